@@ -1,0 +1,75 @@
+#pragma once
+// Every model parameter of granref, with the defaults of ../shared/MODEL.md.
+// Units: m = 1 (grain mass), d = 1 (grain diameter), k_m = 1 (drive spring);
+// time in sqrt(m/k_m), energy in k_m d^2. A parameter marked "decision" in
+// MODEL.md is ours, not the paper's; docs/model.md says why each default holds.
+#include <cstdint>
+#include <string>
+
+namespace granref {
+
+struct SceneParams {
+  int N = 1000;                    // mobile grains (paper)
+  double Lx = 20.0;                // periodic box length in x (paper)
+  double Ly = 5.0;                 // periodic box length in y (paper)
+  double d = 1.0;                  // grain diameter (unit of length)
+  double m = 1.0;                  // grain mass (unit of mass)
+  double plate_density = 1.0;      // plate grains per d^2: Lx*Ly/d^2 grains per plate (paper)
+  double plate_roughness = 0.5;    // plate grain z shift uniform in [0, roughness] (decision)
+  double plate_block_overlap = 0.1;// tightness: crossing a plate needs an overlap >= this (decision)
+  double top_plate_mass = 100.0;   // M, one m per plate grain (decision)
+  double pressure = 1.0;           // p along -z on the top plate, force p*Lx*Ly (paper)
+  std::uint64_t seed = 1;          // Random123 key for every random choice of the scene
+};
+
+struct ContactParams {
+  double k_n = 1000.0;             // normal stiffness (decision, MODEL.md)
+  double e = 0.88;                 // restitution (paper)
+  bool clamp = false;              // forbid attractive normal force (then e_realised > e)
+};
+
+struct DriveParams {
+  double k_m = 1.0;                // drive spring (unit of stiffness)
+  double V_d = 0.01;               // velocity of the spring end (paper)
+};
+
+struct IntegrateParams {
+  double dt = 5e-3;                // time step (paper)
+  std::string engine = "cell_list";// "reference" (all pairs) or "cell_list"
+  double skin = 0.2;               // Verlet skin of the cell-list engine, in d
+  double max_overlap = 0.1;        // instability guard: any overlap above this (in d) stops the run
+};
+
+struct PrepareParams {
+  double spacing = 1.1;            // initial lattice spacing of the grains (> d: no overlap)
+  double drag = 1.0;               // background drag rate (1/time) used only while preparing
+  double t_max = 1000.0;           // give up preparing after this time (error)
+  double rest_ke = 1e-8;           // at rest when grain kinetic energy per grain is below this
+  double rest_plate_speed = 1e-5;  // ... and the top plate's speed is below this
+};
+
+struct RunParams {
+  double t_max = 5000.0;           // drive duration
+  int stop_after_slips = 1;        // stop when this many slips ended (0: never)
+  double sample_every = 1.0;       // time between rows of the TSV series
+  double dump_every = 0.0;         // time between LAMMPS-dump snapshots (0: none)
+  double slip_threshold = 1e-2;    // plate speed marking slip start/end (paper)
+  double slip_min_duration = 1.0;  // shorter excursions above the threshold are noise (decision)
+};
+
+struct OutputParams {
+  std::string dir = "granref-out"; // folder for every output of a run
+  std::string prefix = "run";      // file stem
+};
+
+struct Params {
+  SceneParams scene;
+  ContactParams contact;
+  DriveParams drive;
+  IntegrateParams integrate;
+  PrepareParams prepare;
+  RunParams run;
+  OutputParams output;
+};
+
+}  // namespace granref

@@ -1,0 +1,56 @@
+#pragma once
+// The whole dynamical state of a scene: particles, the rigid top plate, the
+// drive spring, the clock and the ledger's two path integrals. Builders in
+// scene/ fill it; the integrator advances it; observe/ reads it.
+#include <cstddef>
+#include <vector>
+
+#include "granref/contact/contact_table.hpp"
+#include "granref/core/box.hpp"
+#include "granref/core/particles.hpp"
+
+namespace granref {
+
+// Totals of one force evaluation, returned by every engine.
+struct ForceSummary {
+  double U_elastic = 0.0;     // sum over contacts of k_n delta^2 / 2
+  double P_dissipation = 0.0; // sum over contacts of the dashpot dissipation rate
+  double max_overlap = 0.0;   // largest delta (0 if no contact)
+  std::size_t n_contacts = 0;
+};
+
+// The top plate: a rigid body translating in x and z (y held). Its member
+// particles sit at (X + ox, oy, Z + oz) and move with (VX, 0, VZ).
+struct TopPlate {
+  bool present = false;
+  double M = 0.0;
+  double X = 0.0, Z = 0.0, VX = 0.0, VZ = 0.0;
+  double FX = 0.0, FZ = 0.0;  // total force: contacts + spring + pressure
+  std::size_t begin = 0, end = 0;  // member particle range
+  std::vector<double> ox, oy, oz;
+};
+
+struct System {
+  Box box;
+  Particles p;
+  std::size_t n_grains = 0;                    // particles [0, n_grains) are mobile grains
+  std::size_t bottom_begin = 0, bottom_end = 0; // fixed plate members
+  TopPlate top;
+  double m = 1.0;               // grain mass
+  double pressure_force = 0.0;  // p Lx Ly, pushes the top plate along -z
+  double k_m = 0.0;             // drive spring (0: no spring)
+  double V_d = 0.0;             // speed of the spring end
+  double X_end = 0.0;           // position of the spring end (rest length 0, along x)
+  contact::ContactTable contact;
+
+  double t = 0.0;
+  long long step = 0;
+  double t_origin = 0.0;      // t = t_origin + (step - step_origin) dt
+  long long step_origin = 0;
+  double D = 0.0;        // cumulative dashpot dissipation
+  double W_drive = 0.0;  // cumulative work of the moving spring end
+  double E0 = 0.0;       // ledger total at its last reset
+  ForceSummary last;     // of the latest force evaluation (positions of time t)
+};
+
+}  // namespace granref

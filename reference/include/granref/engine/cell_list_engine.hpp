@@ -1,0 +1,46 @@
+#pragma once
+// The cell-list engine: particles binned in cells of side >= d + skin, a
+// Verlet list of candidate pairs closer than d + skin, rebuilt when the
+// largest displacement since the last build exceeds skin/2 (then no pair can
+// have come into contact unseen: each moved < skin/2). The list may hold more
+// candidates than contacts, never fewer. Each candidate stores the periodic
+// shift found at build time, so the force loop needs no rounding.
+#include <cstdint>
+#include <vector>
+
+#include "granref/engine/engine.hpp"
+
+namespace granref {
+
+class CellListEngine final : public Engine {
+ public:
+  explicit CellListEngine(const EngineConfig& config);
+  const char* name() const override { return "cell_list"; }
+  ForceSummary compute_forces(Particles& p) override;
+  std::vector<std::pair<int, int>> contact_pairs(const Particles& p) override;
+
+  std::size_t n_candidates() const { return pair_i_.size(); }
+  long long n_builds() const { return n_builds_; }
+  // Forces the next evaluation to rebuild (after positions jump, e.g. a restart).
+  void invalidate() { valid_ = false; }
+
+ private:
+  bool needs_rebuild(const Particles& p) const;
+  void rebuild(const Particles& p);
+
+  Box box_;
+  contact::ContactTable table_;
+  double skin_;
+  double r_list_;  // d + skin
+  bool valid_ = false;
+  long long n_builds_ = 0;
+  // candidate pairs (structure of arrays)
+  std::vector<std::int32_t> pair_i_, pair_j_;
+  std::vector<double> shift_x_, shift_y_, pair_eta_;
+  // positions at the last build
+  std::vector<double> x0_, y0_, z0_;
+  // cell binning scratch (kept to avoid allocation)
+  std::vector<std::int32_t> cell_head_, cell_next_;
+};
+
+}  // namespace granref

@@ -1,0 +1,38 @@
+#pragma once
+// One interface for every engine. An engine knows the box and the contact
+// table and nothing of protocols or files; it turns positions and velocities
+// into contact forces. Engines share the contact law (contact/) and nothing
+// else: each finds pairs and applies the periodic images in its own code, so
+// that a bug in one is caught by comparing it with the other.
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "granref/contact/contact_table.hpp"
+#include "granref/core/box.hpp"
+#include "granref/core/particles.hpp"
+#include "granref/core/system.hpp"
+
+namespace granref {
+
+struct EngineConfig {
+  Box box;
+  contact::ContactTable table;
+  double skin = 0.2;  // used by the cell-list engine only
+};
+
+class Engine {
+ public:
+  virtual ~Engine() = default;
+  virtual const char* name() const = 0;
+  // Overwrites p.fx, p.fy, p.fz with the contact forces at the current
+  // positions, using the current velocities in the dashpot.
+  virtual ForceSummary compute_forces(Particles& p) = 0;
+  // Every interacting pair (i < j) currently in contact, in ascending order.
+  virtual std::vector<std::pair<int, int>> contact_pairs(const Particles& p) = 0;
+};
+
+std::unique_ptr<Engine> make_engine(const std::string& kind, const EngineConfig& config);
+
+}  // namespace granref

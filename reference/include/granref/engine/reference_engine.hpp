@@ -1,0 +1,21 @@
+#pragma once
+// The reference engine: every pair i < j, plain loops, minimum image by
+// rounding. O(N^2), written to be checked by eye; the cell-list engine is
+// tested against it.
+#include "granref/engine/engine.hpp"
+
+namespace granref {
+
+class ReferenceEngine final : public Engine {
+ public:
+  explicit ReferenceEngine(const EngineConfig& config) : box_(config.box), table_(config.table) {}
+  const char* name() const override { return "reference"; }
+  ForceSummary compute_forces(Particles& p) override;
+  std::vector<std::pair<int, int>> contact_pairs(const Particles& p) override;
+
+ private:
+  Box box_;
+  contact::ContactTable table_;
+};
+
+}  // namespace granref

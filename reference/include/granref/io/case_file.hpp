@@ -1,0 +1,29 @@
+#pragma once
+// Case files (TOML). Sections and keys mirror Params one to one; an empty
+// file is the paper's scene. Every key has a type and an accepted range; a
+// file with an unknown key, a wrong type or a value out of range is refused
+// as a whole, with a message naming the key and the range, before any work.
+#include <stdexcept>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "granref/core/params.hpp"
+
+namespace granref {
+
+class CaseError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+Params parse_case(const std::string& toml_text, const std::string& source = "case");
+Params load_case(const std::string& path);
+// Cross-field checks (geometry, guard vs plate tightness); parse_case calls it.
+void validate(const Params& P, const std::string& source = "case");
+
+// Every parameter, by section, as JSON (for the outputs' metadata) and TOML.
+nlohmann::json params_to_json(const Params& P);
+std::string params_to_toml(const Params& P);
+
+}  // namespace granref

@@ -1,0 +1,28 @@
+#pragma once
+// The smallest scene: two spheres approaching head-on along a unit direction,
+// no plates, no drive. The second sphere is either a grain (m_eff = m/2) or a
+// fixed plate grain (m_eff = m). Used to measure restitution against the
+// analytic e. Box large enough that no periodic image is ever near.
+#include <array>
+
+#include "granref/core/system.hpp"
+
+namespace granref {
+
+struct BinaryCollisionSpec {
+  double k_n = 1000.0, e = 0.88, m = 1.0, d = 1.0;
+  bool clamp = false;
+  bool against_plate = false;        // second sphere fixed (Body::bottom_plate)
+  double speed = 1.0;                // approach speed |v_n| before contact
+  std::array<double, 3> direction{{1.0, 0.0, 0.0}};  // unit vector from sphere 0 to sphere 1
+  double gap = 0.0;                  // initial surface gap (>= 0)
+};
+
+System binary_collision(const BinaryCollisionSpec& spec);
+
+// Runs the collision until the spheres separate; returns the measured
+// restitution -v_n(after)/v_n(before) along the initial line of centres.
+class Engine;
+double measure_restitution(System& s, Engine& engine, double dt, long long max_steps = 10000000);
+
+}  // namespace granref

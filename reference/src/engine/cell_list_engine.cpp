@@ -1,0 +1,158 @@
+#include "granref/engine/cell_list_engine.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "granref/contact/spring_dashpot.hpp"
+#include "granref/engine/reference_engine.hpp"
+
+namespace granref {
+
+CellListEngine::CellListEngine(const EngineConfig& config)
+    : box_(config.box), table_(config.table), skin_(config.skin), r_list_(config.table.d + config.skin) {
+  if (!(skin_ > 0.0)) throw std::invalid_argument("cell_list engine: skin must be > 0");
+  // One periodic image per pair within r_list: needs L > 2 r_list.
+  if (box_.Lx <= 2.0 * r_list_ || box_.Ly <= 2.0 * r_list_)
+    throw std::invalid_argument("cell_list engine: Lx and Ly must exceed 2 (d + skin) = " +
+                                std::to_string(2.0 * r_list_));
+}
+
+bool CellListEngine::needs_rebuild(const Particles& p) const {
+  if (!valid_ || x0_.size() != p.size()) return true;
+  const double limit2 = 0.25 * skin_ * skin_;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double dx = p.x[i] - x0_[i], dy = p.y[i] - y0_[i], dz = p.z[i] - z0_[i];
+    if (dx * dx + dy * dy + dz * dz > limit2) return true;
+  }
+  return false;
+}
+
+void CellListEngine::rebuild(const Particles& p) {
+  const std::size_t n = p.size();
+  x0_ = p.x; y0_ = p.y; z0_ = p.z;
+  pair_i_.clear(); pair_j_.clear(); shift_x_.clear(); shift_y_.clear(); pair_eta_.clear();
+  if (n == 0) { valid_ = true; ++n_builds_; return; }
+
+  // Cells: at least r_list wide, periodic in x and y, open in z.
+  const int ncx = std::max(1, int(std::floor(box_.Lx / r_list_)));
+  const int ncy = std::max(1, int(std::floor(box_.Ly / r_list_)));
+  const auto [zlo_it, zhi_it] = std::minmax_element(p.z.begin(), p.z.end());
+  const double zlo = *zlo_it, zspan = *zhi_it - zlo;
+  if (!std::isfinite(zspan)) throw std::runtime_error("cell_list engine: non-finite particle position");
+  const int ncz_max = int(std::min<std::size_t>(4 * n + 1, 1u << 20));
+  const int ncz = std::max(1, std::min(ncz_max, int(std::floor(zspan / r_list_))));
+  const double cx = box_.Lx / ncx, cy = box_.Ly / ncy, cz = std::max(r_list_, zspan / ncz);
+
+  auto cell_of = [&](std::size_t i) {
+    const double xw = p.x[i] - box_.Lx * std::floor(p.x[i] / box_.Lx);
+    const double yw = p.y[i] - box_.Ly * std::floor(p.y[i] / box_.Ly);
+    const int ix = std::min(ncx - 1, int(xw / cx));
+    const int iy = std::min(ncy - 1, int(yw / cy));
+    const int iz = std::min(ncz - 1, int((p.z[i] - zlo) / cz));
+    return (iz * ncy + iy) * ncx + ix;
+  };
+  cell_head_.assign(std::size_t(ncx) * ncy * ncz, -1);
+  cell_next_.assign(n, -1);
+  for (std::size_t i = n; i-- > 0;) {  // reverse so each cell lists ascending indices
+    const int c = cell_of(i);
+    cell_next_[i] = cell_head_[c];
+    cell_head_[c] = int(i);
+  }
+
+  const double r2_list = r_list_ * r_list_;
+  std::array<int, 27> neighbours{};
+  for (int iz = 0; iz < ncz; ++iz)
+    for (int iy = 0; iy < ncy; ++iy)
+      for (int ix = 0; ix < ncx; ++ix) {
+        const int c = (iz * ncy + iy) * ncx + ix;
+        if (cell_head_[c] < 0) continue;
+        // Neighbour cells, de-duplicated: with fewer than 3 cells along a
+        // periodic axis two offsets wrap onto the same cell.
+        int nn = 0;
+        for (int oz = -1; oz <= 1; ++oz) {
+          const int jz = iz + oz;
+          if (jz < 0 || jz >= ncz) continue;
+          for (int oy = -1; oy <= 1; ++oy)
+            for (int ox = -1; ox <= 1; ++ox) {
+              const int jx = (ix + ox + ncx) % ncx, jy = (iy + oy + ncy) % ncy;
+              neighbours[nn++] = (jz * ncy + jy) * ncx + jx;
+            }
+        }
+        std::sort(neighbours.begin(), neighbours.begin() + nn);
+        nn = int(std::unique(neighbours.begin(), neighbours.begin() + nn) - neighbours.begin());
+        for (int a = cell_head_[c]; a >= 0; a = cell_next_[a])
+          for (int k = 0; k < nn; ++k)
+            for (int b = cell_head_[neighbours[k]]; b >= 0; b = cell_next_[b]) {
+              if (b <= a || !table_.interacts_of(p.body[a], p.body[b])) continue;
+              const double raw_x = p.x[b] - p.x[a], raw_y = p.y[b] - p.y[a];
+              const double sx = -box_.Lx * std::round(raw_x / box_.Lx);
+              const double sy = -box_.Ly * std::round(raw_y / box_.Ly);
+              const double dx = raw_x + sx, dy = raw_y + sy, dz = p.z[b] - p.z[a];
+              if (dx * dx + dy * dy + dz * dz >= r2_list) continue;
+              pair_i_.push_back(a); pair_j_.push_back(b);
+              shift_x_.push_back(sx); shift_y_.push_back(sy);
+              pair_eta_.push_back(table_.eta_of(p.body[a], p.body[b]));
+            }
+      }
+  valid_ = true;
+  ++n_builds_;
+}
+
+ForceSummary CellListEngine::compute_forces(Particles& p) {
+  if (needs_rebuild(p)) rebuild(p);
+  std::fill(p.fx.begin(), p.fx.end(), 0.0);
+  std::fill(p.fy.begin(), p.fy.end(), 0.0);
+  std::fill(p.fz.begin(), p.fz.end(), 0.0);
+  ForceSummary sum;
+  const double d = table_.d, d2 = d * d, k_n = table_.k_n;
+  const bool clamp = table_.clamp;
+  const std::size_t np = pair_i_.size();
+  for (std::size_t k = 0; k < np; ++k) {
+    const int i = pair_i_[k], j = pair_j_[k];
+    const double dx = p.x[j] - p.x[i] + shift_x_[k];
+    const double dy = p.y[j] - p.y[i] + shift_y_[k];
+    const double dz = p.z[j] - p.z[i];
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    if (r2 >= d2) continue;
+    const double r = std::sqrt(r2);
+    const double delta = d - r;
+    ++sum.n_contacts;
+    sum.max_overlap = std::max(sum.max_overlap, delta);
+    if (r == 0.0) continue;
+    const double inv_r = 1.0 / r;
+    const double nx = dx * inv_r, ny = dy * inv_r, nz = dz * inv_r;
+    const double v_n = (p.vx[j] - p.vx[i]) * nx + (p.vy[j] - p.vy[i]) * ny + (p.vz[j] - p.vz[i]) * nz;
+    const auto c = contact::spring_dashpot(delta, v_n, k_n, pair_eta_[k], clamp);
+    const double fx = c.f_n * nx, fy = c.f_n * ny, fz = c.f_n * nz;
+    p.fx[j] += fx; p.fy[j] += fy; p.fz[j] += fz;
+    p.fx[i] -= fx; p.fy[i] -= fy; p.fz[i] -= fz;
+    sum.U_elastic += c.U;
+    sum.P_dissipation += c.P;
+  }
+  return sum;
+}
+
+std::vector<std::pair<int, int>> CellListEngine::contact_pairs(const Particles& p) {
+  if (needs_rebuild(p)) rebuild(p);
+  std::vector<std::pair<int, int>> out;
+  const double d2 = table_.d * table_.d;
+  for (std::size_t k = 0; k < pair_i_.size(); ++k) {
+    const int i = pair_i_[k], j = pair_j_[k];
+    const double dx = p.x[j] - p.x[i] + shift_x_[k], dy = p.y[j] - p.y[i] + shift_y_[k];
+    const double dz = p.z[j] - p.z[i];
+    if (dx * dx + dy * dy + dz * dz < d2) out.emplace_back(i, j);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::unique_ptr<Engine> make_engine(const std::string& kind, const EngineConfig& config) {
+  if (kind == "reference") return std::make_unique<ReferenceEngine>(config);
+  if (kind == "cell_list") return std::make_unique<CellListEngine>(config);
+  throw std::invalid_argument("unknown engine '" + kind + "' (accepted: reference, cell_list)");
+}
+
+}  // namespace granref

@@ -1,0 +1,104 @@
+#include "granref/integrate/velocity_verlet.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "granref/contact/spring_dashpot.hpp"
+
+namespace granref {
+
+void sync_top_plate(System& s) {
+  TopPlate& T = s.top;
+  if (!T.present) return;
+  Particles& p = s.p;
+  for (std::size_t i = T.begin, k = 0; i < T.end; ++i, ++k) {
+    p.x[i] = T.X + T.ox[k];
+    p.y[i] = T.oy[k];
+    p.z[i] = T.Z + T.oz[k];
+    p.vx[i] = T.VX; p.vy[i] = 0.0; p.vz[i] = T.VZ;
+  }
+}
+
+// The top plate's total force: contacts on its members, the drive spring
+// (rest length 0 along x, F = -k_m (X - X_end)) and the pressure (-p Lx Ly along z).
+static void assemble_top_plate_force(System& s) {
+  TopPlate& T = s.top;
+  if (!T.present) return;
+  double fx = 0.0, fz = 0.0;
+  for (std::size_t i = T.begin; i < T.end; ++i) { fx += s.p.fx[i]; fz += s.p.fz[i]; }
+  T.FX = fx - s.k_m * (T.X - s.X_end);
+  T.FZ = fz - s.pressure_force;
+}
+
+void evaluate_forces(System& s, Engine& engine) {
+  sync_top_plate(s);
+  s.last = engine.compute_forces(s.p);
+  assemble_top_plate_force(s);
+}
+
+static void half_kick(System& s, double half_dt) {
+  Particles& p = s.p;
+  const double c = half_dt / s.m;
+  for (std::size_t i = 0; i < s.n_grains; ++i) {
+    p.vx[i] += c * p.fx[i];
+    p.vy[i] += c * p.fy[i];
+    p.vz[i] += c * p.fz[i];
+  }
+  if (s.top.present) {
+    s.top.VX += half_dt / s.top.M * s.top.FX;
+    s.top.VZ += half_dt / s.top.M * s.top.FZ;
+  }
+}
+
+void velocity_verlet_step(System& s, Engine& engine, const StepConfig& config) {
+  const double dt = config.dt;
+  half_kick(s, 0.5 * dt);
+
+  const double X_before = s.top.X, end_before = s.X_end;
+  Particles& p = s.p;
+  for (std::size_t i = 0; i < s.n_grains; ++i) {
+    p.x[i] += dt * p.vx[i];
+    p.y[i] += dt * p.vy[i];
+    p.z[i] += dt * p.vz[i];
+  }
+  if (s.top.present) {
+    s.top.X += dt * s.top.VX;
+    s.top.Z += dt * s.top.VZ;
+  }
+  s.X_end += dt * s.V_d;
+  // Power of the spring end: its force on the spring, k_m (X_end - X), times V_d.
+  if (s.top.present && s.k_m != 0.0 && s.V_d != 0.0)
+    s.W_drive += dt * s.V_d * s.k_m * 0.5 * ((end_before - X_before) + (s.X_end - s.top.X));
+
+  evaluate_forces(s, engine);  // members get the half-step plate velocity for their dashpots
+  half_kick(s, 0.5 * dt);
+  s.D += dt * s.last.P_dissipation;
+  s.step += 1;
+  s.t = s.t_origin + double(s.step - s.step_origin) * dt;  // no round-off accumulation in t
+  check_stability(s, config);
+}
+
+void check_stability(const System& s, const StepConfig& config) {
+  const Particles& p = s.p;
+  double sum = s.last.U_elastic + s.last.P_dissipation + s.top.X + s.top.Z + s.top.VX + s.top.VZ;
+  for (std::size_t i = 0; i < s.n_grains; ++i) sum += p.x[i] + p.y[i] + p.z[i] + p.vx[i] + p.vy[i] + p.vz[i];
+  const bool finite = std::isfinite(sum);
+  const bool overlap_ok = s.last.max_overlap <= config.max_overlap;
+  if (finite && overlap_ok) return;
+
+  const auto& tab = s.contact;
+  const double t_c = contact::contact_time(tab.k_n, tab.eta[0][0], tab.m_eff[0][0]);
+  std::ostringstream msg;
+  msg << "unstable at step " << s.step << " (t = " << s.t << "): ";
+  if (!finite)
+    msg << "a position, velocity or energy is not finite (NaN or inf)";
+  else
+    msg << "overlap " << s.last.max_overlap << " d exceeds the bound integrate.max_overlap = "
+        << config.max_overlap << " d";
+  msg << ". Likely cause: dt = " << config.dt << " is too large for k_n = " << tab.k_n
+      << " (grain-grain contact time t_c = " << t_c << ", " << t_c / config.dt
+      << " steps per contact; keep at least ~10), or grains were placed overlapping.";
+  throw InstabilityError(msg.str(), s.step, s.t);
+}
+
+}  // namespace granref

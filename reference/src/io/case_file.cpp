@@ -1,0 +1,216 @@
+#include "granref/io/case_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <sstream>
+#include <variant>
+#include <vector>
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+namespace granref {
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+// One key of the schema: where it lives in Params and what it accepts.
+struct Field {
+  const char* section;
+  const char* key;
+  std::variant<int*, std::uint64_t*, double*, bool*, std::string*> target;
+  double lo = -inf, hi = inf;
+  bool lo_open = false, hi_open = false;
+  std::vector<std::string> choices = {};  // strings: accepted values (empty: any non-empty)
+
+  std::string name() const { return std::string(section) + "." + key; }
+  std::string range() const {
+    if (std::holds_alternative<bool*>(target)) return "true or false";
+    if (std::holds_alternative<std::string*>(target)) {
+      if (choices.empty()) return "a non-empty string without '/'";
+      std::string s = "one of";
+      for (const auto& c : choices) s += " \"" + c + "\"";
+      return s;
+    }
+    auto num = [](double v) { return std::isinf(v) ? std::string(v < 0 ? "-inf" : "inf") : fmt::format("{}", v); };
+    return fmt::format("{}{}, {}{}", lo_open ? "(" : "[", num(lo), num(hi), hi_open ? ")" : "]");
+  }
+  bool in_range(double v) const {
+    if (!std::isfinite(v)) return false;
+    if (lo_open ? !(v > lo) : !(v >= lo)) return false;
+    if (hi_open ? !(v < hi) : !(v <= hi)) return false;
+    return true;
+  }
+};
+
+std::vector<Field> schema(Params& P) {
+  auto& sc = P.scene; auto& c = P.contact; auto& dr = P.drive; auto& in = P.integrate;
+  auto& pr = P.prepare; auto& r = P.run; auto& o = P.output;
+  return {
+      {"scene", "N", &sc.N, 1, 1e7},
+      {"scene", "Lx", &sc.Lx, 0, inf, true, true},
+      {"scene", "Ly", &sc.Ly, 0, inf, true, true},
+      {"scene", "d", &sc.d, 0, inf, true, true},
+      {"scene", "m", &sc.m, 0, inf, true, true},
+      {"scene", "plate_density", &sc.plate_density, 0, 100, true, false},
+      {"scene", "plate_roughness", &sc.plate_roughness, 0, 1},
+      {"scene", "plate_block_overlap", &sc.plate_block_overlap, 0, 1, true, true},
+      {"scene", "top_plate_mass", &sc.top_plate_mass, 0, inf, true, true},
+      {"scene", "pressure", &sc.pressure, 0, inf, true, true},
+      {"scene", "seed", &sc.seed, 0, 9.2e18},
+      {"contact", "k_n", &c.k_n, 0, inf, true, true},
+      {"contact", "e", &c.e, 0, 1, true, false},
+      {"contact", "clamp", &c.clamp},
+      {"drive", "k_m", &dr.k_m, 0, inf, false, true},
+      {"drive", "V_d", &dr.V_d, 0, inf, false, true},
+      {"integrate", "dt", &in.dt, 0, inf, true, true},
+      {"integrate", "engine", &in.engine, 0, 0, false, false, {"cell_list", "reference"}},
+      {"integrate", "skin", &in.skin, 0, inf, true, true},
+      {"integrate", "max_overlap", &in.max_overlap, 0, 1, true, false},
+      {"prepare", "spacing", &pr.spacing, 0, inf, true, true},
+      {"prepare", "drag", &pr.drag, 0, inf, true, true},
+      {"prepare", "t_max", &pr.t_max, 0, inf, true, true},
+      {"prepare", "rest_ke", &pr.rest_ke, 0, inf, true, true},
+      {"prepare", "rest_plate_speed", &pr.rest_plate_speed, 0, inf, true, true},
+      {"run", "t_max", &r.t_max, 0, inf, true, true},
+      {"run", "stop_after_slips", &r.stop_after_slips, 0, 1e9},
+      {"run", "sample_every", &r.sample_every, 0, inf, true, true},
+      {"run", "dump_every", &r.dump_every, 0, inf, false, true},
+      {"run", "slip_threshold", &r.slip_threshold, 0, inf, true, true},
+      {"run", "slip_min_duration", &r.slip_min_duration, 0, inf, false, true},
+      {"output", "dir", &o.dir},
+      {"output", "prefix", &o.prefix},
+  };
+}
+
+[[noreturn]] void fail(const std::string& source, const std::string& what) {
+  throw CaseError(source + ": " + what);
+}
+
+void assign(const Field& f, const toml::node& v, const std::string& src) {
+  const std::string name = "key '" + f.name() + "'";
+  std::visit(
+      [&](auto* ptr) {
+        using T = std::remove_pointer_t<decltype(ptr)>;
+        if constexpr (std::is_same_v<T, bool>) {
+          if (!v.is_boolean()) fail(src, name + " must be a boolean (" + f.range() + ")");
+          *ptr = *v.value<bool>();
+        } else if constexpr (std::is_same_v<T, std::string>) {
+          if (!v.is_string()) fail(src, name + " must be a string (" + f.range() + ")");
+          const std::string s = *v.value<std::string>();
+          const bool ok = f.choices.empty() ? (!s.empty() && (f.key == std::string("dir") || s.find('/') == std::string::npos))
+                                            : std::find(f.choices.begin(), f.choices.end(), s) != f.choices.end();
+          if (!ok) fail(src, name + " = \"" + s + "\" is not accepted: " + f.range());
+          *ptr = s;
+        } else if constexpr (std::is_same_v<T, double>) {
+          if (!v.is_number()) fail(src, name + " must be a number in " + f.range());
+          const double x = *v.value<double>();
+          if (!f.in_range(x)) fail(src, fmt::format("{} = {} is out of range: accepted {}", name, x, f.range()));
+          *ptr = x;
+        } else {
+          if (!v.is_integer()) fail(src, name + " must be an integer in " + f.range());
+          const auto x = *v.value<std::int64_t>();
+          if (!f.in_range(double(x))) fail(src, fmt::format("{} = {} is out of range: accepted {}", name, x, f.range()));
+          *ptr = T(x);
+        }
+      },
+      f.target);
+}
+
+}  // namespace
+
+void validate(const Params& P, const std::string& src) {
+  const double r_list = P.scene.d + P.integrate.skin;
+  if (P.scene.Lx <= 2 * r_list || P.scene.Ly <= 2 * r_list)
+    fail(src, fmt::format("scene.Lx = {} and scene.Ly = {} must both exceed 2 (scene.d + integrate.skin) = {}",
+                          P.scene.Lx, P.scene.Ly, 2 * r_list));
+  if (P.scene.plate_roughness >= P.scene.d)
+    fail(src, fmt::format("scene.plate_roughness = {} must be in [0, scene.d = {})", P.scene.plate_roughness, P.scene.d));
+  if (P.scene.plate_block_overlap >= P.scene.d || P.integrate.max_overlap > P.scene.plate_block_overlap)
+    fail(src, fmt::format("integrate.max_overlap = {} must not exceed scene.plate_block_overlap = {} (< scene.d): "
+                          "the guard is what keeps grains from crossing a plate",
+                          P.integrate.max_overlap, P.scene.plate_block_overlap));
+  if (0.5 * P.scene.plate_roughness >= P.scene.d - P.scene.plate_block_overlap)
+    fail(src, "scene.plate_roughness / 2 must be below scene.d - scene.plate_block_overlap");
+  if (P.prepare.spacing <= P.scene.d)
+    fail(src, fmt::format("prepare.spacing = {} must exceed scene.d = {} (grains may not start overlapping)",
+                          P.prepare.spacing, P.scene.d));
+  if (P.run.sample_every < P.integrate.dt)
+    fail(src, fmt::format("run.sample_every = {} must be at least integrate.dt = {}", P.run.sample_every, P.integrate.dt));
+}
+
+Params parse_case(const std::string& text, const std::string& src) {
+  toml::table tbl;
+  try {
+    tbl = toml::parse(text, src);
+  } catch (const toml::parse_error& e) {
+    fail(src, fmt::format("line {}: {}", e.source().begin.line, e.description()));
+  }
+  Params P;
+  const std::vector<Field> fields = schema(P);
+  for (auto&& [sec_key, sec_node] : tbl) {
+    const std::string sec(sec_key.str());
+    std::string known;
+    bool section_known = false;
+    for (const auto& f : fields)
+      if (sec == f.section) { section_known = true; known += (known.empty() ? "" : ", ") + std::string(f.key); }
+    if (!section_known)
+      fail(src, "unknown section [" + sec + "] (accepted: scene, contact, drive, integrate, prepare, run, output)");
+    if (!sec_node.is_table()) fail(src, "'" + sec + "' must be a [section] table");
+    for (auto&& [key, node] : *sec_node.as_table()) {
+      const auto it = std::find_if(fields.begin(), fields.end(),
+                                   [&](const Field& f) { return sec == f.section && key.str() == f.key; });
+      if (it == fields.end())
+        fail(src, "unknown key '" + sec + "." + std::string(key.str()) + "' (accepted in [" + sec + "]: " + known + ")");
+      assign(*it, node, src);
+    }
+  }
+  validate(P, src);
+  return P;
+}
+
+Params load_case(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw CaseError(path + ": cannot open the case file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_case(ss.str(), path);
+}
+
+nlohmann::json params_to_json(const Params& P0) {
+  Params P = P0;
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& f : schema(P))
+    std::visit([&](auto* ptr) { j[f.section][f.key] = *ptr; }, f.target);
+  return j;
+}
+
+std::string params_to_toml(const Params& P0) {
+  Params P = P0;
+  std::string out, section;
+  for (const auto& f : schema(P)) {
+    if (section != f.section) {
+      section = f.section;
+      out += (out.empty() ? "" : "\n") + fmt::format("[{}]\n", section);
+    }
+    std::visit(
+        [&](auto* ptr) {
+          using T = std::remove_pointer_t<decltype(ptr)>;
+          if constexpr (std::is_same_v<T, std::string>) out += fmt::format("{} = \"{}\"", f.key, *ptr);
+          else if constexpr (std::is_same_v<T, bool>) out += fmt::format("{} = {}", f.key, *ptr ? "true" : "false");
+          else if constexpr (std::is_same_v<T, double>) {
+            std::string v = fmt::format("{}", *ptr);
+            if (v.find_first_of(".eEn") == std::string::npos) v += ".0";  // keep it a TOML float
+            out += fmt::format("{} = {}", f.key, v);
+          } else out += fmt::format("{} = {}", f.key, *ptr);
+        },
+        f.target);
+    out += fmt::format("    # {}\n", f.range());
+  }
+  return out;
+}
+
+}  // namespace granref

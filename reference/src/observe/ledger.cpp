@@ -1,0 +1,36 @@
+#include "granref/observe/ledger.hpp"
+
+namespace granref {
+
+double kinetic_energy_grains(const System& s) {
+  double k = 0.0;
+  for (std::size_t i = 0; i < s.n_grains; ++i)
+    k += s.p.vx[i] * s.p.vx[i] + s.p.vy[i] * s.p.vy[i] + s.p.vz[i] * s.p.vz[i];
+  return 0.5 * s.m * k;
+}
+
+Ledger ledger(const System& s) {
+  Ledger l;
+  l.K_grains = kinetic_energy_grains(s);
+  if (s.top.present) {
+    l.K_plate = 0.5 * s.top.M * (s.top.VX * s.top.VX + s.top.VZ * s.top.VZ);
+    const double stretch = s.top.X - s.X_end;
+    l.U_spring = 0.5 * s.k_m * stretch * stretch;
+    l.U_pressure = s.pressure_force * s.top.Z;
+  }
+  l.U_elastic = s.last.U_elastic;
+  l.D = s.D;
+  l.W_drive = s.W_drive;
+  l.E_total = l.K_grains + l.K_plate + l.U_elastic + l.U_spring + l.U_pressure + l.D - l.W_drive;
+  l.residual = l.E_total - s.E0;
+  return l;
+}
+
+void reset_ledger(System& s) {
+  s.D = 0.0;
+  s.W_drive = 0.0;
+  s.E0 = 0.0;
+  s.E0 = ledger(s).E_total;
+}
+
+}  // namespace granref

@@ -1,0 +1,49 @@
+find_package(Catch2 REQUIRED)
+find_package(rapidcheck REQUIRED)
+include(Catch)
+
+add_executable(granref_tests
+  main.cpp
+  unit/test_contact.cpp
+  property/test_restitution.cpp
+  unit/test_ledger.cpp
+  differential/test_engines_agree.cpp
+  unit/test_plates.cpp
+  unit/test_case_file.cpp
+  unit/test_slip_detector.cpp
+  unit/test_drive.cpp
+)
+target_include_directories(granref_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(granref_tests PRIVATE granref_lib Catch2::Catch2 rapidcheck rapidcheck_catch)
+
+# RapidCheck's seed is pinned so every CI run checks the same cases.
+set(GRANREF_RC_ENV "RC_PARAMS=seed=20261214")
+catch_discover_tests(granref_tests
+  TEST_SPEC "~[slow]"
+  EXTRA_ARGS --warn NoTests
+  PROPERTIES ENVIRONMENT "${GRANREF_RC_ENV}" LABELS "fast")
+catch_discover_tests(granref_tests
+  TEST_SPEC "[slow]"
+  EXTRA_ARGS --warn NoTests
+  TEST_PREFIX "slow: "
+  PROPERTIES ENVIRONMENT "${GRANREF_RC_ENV}" LABELS "slow")
+
+# The granref program: bad case files are refused before any work, with the
+# key and its range on stderr and a non-zero exit; an unstable run says why.
+set(CASES ${CMAKE_CURRENT_SOURCE_DIR}/data/cases)
+function(granref_cli_failure name expect)
+  add_test(NAME cli_${name}
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:granref>;run;${CASES}/${name}.toml;-o;${CMAKE_CURRENT_BINARY_DIR}/cli-${name}"
+            "-DEXPECT=${expect}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.cmake)
+  set_tests_properties(cli_${name} PROPERTIES LABELS "fast;cli")
+endfunction()
+granref_cli_failure(bad_e "contact\\.e. = 1.5 is out of range: accepted \\(0, 1\\]")
+granref_cli_failure(bad_dt "integrate\\.dt. = 0 is out of range: accepted \\(0, inf\\)")
+granref_cli_failure(bad_N "scene\\.N. = 0 is out of range: accepted \\[1, 10000000\\]")
+granref_cli_failure(unknown_key "unknown key .contact\\.restitution.")
+granref_cli_failure(wrong_type "scene\\.N. must be an integer")
+granref_cli_failure(unstable "unstable at step [0-9]+.*too large for k_n")
+add_test(NAME cli_tiny_run COMMAND granref run ${CASES}/tiny.toml -o ${CMAKE_CURRENT_BINARY_DIR}/cli-tiny)
+set_tests_properties(cli_tiny_run PROPERTIES LABELS "fast;cli" PASS_REGULAR_EXPRESSION "wrote .*run\\.json")
+add_test(NAME cli_defaults COMMAND granref defaults)
+set_tests_properties(cli_defaults PROPERTIES LABELS "fast;cli" PASS_REGULAR_EXPRESSION "\\[contact\\].*e = 0\\.88")

@@ -1,0 +1,164 @@
+// The cell-list engine against the reference engine: forces on random
+// configurations (RapidCheck), the contact sets, Newton's third law, and a
+// long stick-slip trajectory.
+#include <catch2/catch.hpp>
+#include <rapidcheck/catch.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "granref/core/random.hpp"
+#include "granref/engine/cell_list_engine.hpp"
+#include "granref/engine/reference_engine.hpp"
+#include "granref/integrate/velocity_verlet.hpp"
+#include "granref/observe/ledger.hpp"
+#include "support/scenes.hpp"
+#include "support/tolerances.hpp"
+
+using namespace granref;
+
+namespace {
+
+double unit(int k) { return k / 1e6; }
+rc::Gen<double> in(double lo, double hi) {
+  return rc::gen::map(rc::gen::inRange(0, 1000001), [lo, hi](int k) { return lo + (hi - lo) * unit(k); });
+}
+
+struct Config {
+  Box box;
+  double skin;
+  Particles p;
+};
+
+// Random particles of all three body kinds in a slab, some placed exactly on
+// cell boundaries, some near the periodic faces (and beyond them: positions
+// are unwrapped), at moderate density so that contacts abound.
+Config random_config() {
+  Config c;
+  c.box = Box{*in(2.6, 9.0), *in(2.6, 9.0)};
+  // skin from tiny to the largest the box allows (L > 2 (d + skin))
+  const double skin_max = 0.5 * std::min(c.box.Lx, c.box.Ly) - 1.0;
+  c.skin = *in(0.01, 0.999) * skin_max;
+  const double r_list = 1.0 + c.skin;
+  const int ncx = std::max(1, int(std::floor(c.box.Lx / r_list)));
+  const double cell = c.box.Lx / ncx;
+  const double height = *in(1.0, 4.0);
+  const int n = *rc::gen::inRange(2, 120);
+  for (int i = 0; i < n; ++i) {
+    const int kind = *rc::gen::inRange(0, 10);
+    double x = *in(0.0, c.box.Lx), y = *in(0.0, c.box.Ly);
+    const double z = *in(0.0, height);
+    if (kind == 0) x = cell * *rc::gen::inRange(0, ncx + 1);          // exactly on a cell boundary
+    if (kind == 1) x = *in(-0.3, 0.3);                                // across the periodic face
+    if (kind == 2) y = c.box.Ly * *rc::gen::inRange(-1, 3) + *in(-0.2, 0.2);  // unwrapped images
+    const Body b = kind == 3 ? Body::bottom_plate : kind == 4 ? Body::top_plate : Body::grain;
+    c.p.add(x, y, z, b);
+    c.p.vx.back() = *in(-1, 1); c.p.vy.back() = *in(-1, 1); c.p.vz.back() = *in(-1, 1);
+  }
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("cell list matches reference on random configurations", "[engines]") {
+  rc::prop("forces, contacts, third law", [] {
+    Config c = random_config();
+    const auto table = contact::ContactTable::make(1.0, 1000.0, 0.88, *rc::gen::arbitrary<bool>(), {1.0, 0.0, 0.01});
+    const EngineConfig cfg{c.box, table, c.skin};
+    ReferenceEngine ref(cfg);
+    CellListEngine cell(cfg);
+    Particles a = c.p, b = c.p;
+    const ForceSummary sa = ref.compute_forces(a);
+    const ForceSummary sb = cell.compute_forces(b);
+
+    RC_ASSERT(ref.contact_pairs(a) == cell.contact_pairs(b));  // never misses (nor invents) a contact
+    RC_ASSERT(cell.n_candidates() >= sb.n_contacts);
+    RC_ASSERT(sa.n_contacts == sb.n_contacts);
+
+    // Scale: the largest pair force is at most k_n d + eta v_max.
+    double f_max = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      f_max = std::max({f_max, std::abs(a.fx[i]), std::abs(a.fy[i]), std::abs(a.fz[i])});
+    const double tol = test::force_rel_tol * std::max(f_max, 1.0);
+    double sum[3] = {0, 0, 0};
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      RC_ASSERT(std::abs(a.fx[i] - b.fx[i]) <= tol);
+      RC_ASSERT(std::abs(a.fy[i] - b.fy[i]) <= tol);
+      RC_ASSERT(std::abs(a.fz[i] - b.fz[i]) <= tol);
+      sum[0] += b.fx[i]; sum[1] += b.fy[i]; sum[2] += b.fz[i];
+    }
+    // Newton's third law: pair forces cancel up to round-off, which grows at
+    // most like the number of terms summed (2 per contact) times eps F_max.
+    const double third_tol = 4.0 * double(sb.n_contacts + 1) * test::eps * std::max(f_max, 1.0);
+    for (double s : sum) RC_ASSERT(std::abs(s) <= third_tol);
+    RC_ASSERT(std::abs(sa.U_elastic - sb.U_elastic) <= 1e-12 * std::max(1.0, sa.U_elastic));
+    RC_ASSERT(std::abs(sa.P_dissipation - sb.P_dissipation) <= 1e-12 * std::max(1.0, sa.P_dissipation));
+    RC_ASSERT(sa.max_overlap == sb.max_overlap);
+  });
+}
+
+namespace {
+// Largest |x_a - x_b| over grains and plate coordinates.
+double max_deviation(const System& a, const System& b) {
+  double dev = std::max(std::abs(a.top.X - b.top.X), std::abs(a.top.Z - b.top.Z));
+  for (std::size_t i = 0; i < a.n_grains; ++i)
+    dev = std::max({dev, std::abs(a.p.x[i] - b.p.x[i]), std::abs(a.p.y[i] - b.p.y[i]), std::abs(a.p.z[i] - b.p.z[i])});
+  return dev;
+}
+
+// Drives copies of a prepared scene with the two engines, and a third copy with
+// the reference engine from a state perturbed by one ulp in every grain's x:
+// the chaos baseline. Round-off differences between the engines are of the
+// same size as that perturbation, so after any time they may have grown at
+// most as fast: engine deviation <= 100 x baseline (the factor absorbs the
+// spread of exponential growth between realisations; measured ratio ~1-10),
+// and both must stay far below the grain size.
+void compare_trajectories(const Params& P, long long n_steps, double agitation) {
+  System s0 = test::prepared<CellListEngine>(P);
+  // Stir: random grain velocities of rms `agitation`, so that contacts form
+  // and break and grains cross cells within the window (a jammed cell barely moves).
+  Rng rng(P.scene.seed, 77);
+  for (std::size_t i = 0; i < s0.n_grains; ++i) {
+    s0.p.vx[i] = agitation * rng.normal(); s0.p.vy[i] = agitation * rng.normal(); s0.p.vz[i] = agitation * rng.normal();
+  }
+  System a = s0, b = s0, c = s0;
+  for (std::size_t i = 0; i < c.n_grains; ++i) c.p.x[i] = std::nextafter(c.p.x[i], 1e300);
+  ReferenceEngine ra(engine_config_for(P)), rc_(engine_config_for(P));
+  CellListEngine cb(engine_config_for(P));
+  const StepConfig cfg{P.integrate.dt, P.integrate.max_overlap};
+  evaluate_forces(a, ra); evaluate_forces(b, cb); evaluate_forces(c, rc_);
+  std::size_t contacts_changed = 0, prev = a.last.n_contacts;
+  double worst_ratio = 0.0;
+  for (long long k = 1; k <= n_steps; ++k) {
+    velocity_verlet_step(a, ra, cfg);
+    velocity_verlet_step(b, cb, cfg);
+    velocity_verlet_step(c, rc_, cfg);
+    contacts_changed += a.last.n_contacts != prev;
+    prev = a.last.n_contacts;
+    if (k % 500 != 0) continue;
+    // Along the whole growth curve (from ~1e-15 to ~1e-3 here): engines no
+    // further apart than 100 x the chaos baseline, with a floor of 100 ulps of
+    // a coordinate ~10 d (2e-13) for the first, round-off-dominated checkpoints.
+    const double dev = max_deviation(a, b), base = max_deviation(a, c);
+    worst_ratio = std::max(worst_ratio, dev / base);
+    INFO("step " << k << ": engine deviation " << dev << ", chaos baseline " << base);
+    REQUIRE(dev <= 100.0 * base + 2e-13);
+  }
+  INFO("contact-count changes " << contacts_changed << ", cell-list builds " << cb.n_builds()
+                                << ", worst deviation / baseline " << worst_ratio);
+  CHECK(contacts_changed > 100);     // contacts did form and break
+  CHECK(cb.n_builds() > 1);          // grains did cross cells (lists were rebuilt)
+}
+}  // namespace
+
+TEST_CASE("engines agree over 1e4 steps of a small stick-slip cell", "[engines]") {
+  Params P = test::small_cell(160);
+  P.integrate.skin = 0.02;  // small skin: frequent rebuilds
+  compare_trajectories(P, 10000, 0.005);
+}
+
+TEST_CASE("engines agree over 1e4 steps of the paper's scene", "[engines][slow]") {
+  Params P;
+  P.integrate.skin = 0.02;
+  compare_trajectories(P, 10000, 0.005);
+}

@@ -1,0 +1,30 @@
+#pragma once
+// Small scenes for tests, built from the paper's parameters with fewer grains.
+#include "granref/core/params.hpp"
+#include "granref/engine/engine.hpp"
+#include "granref/scene/stick_slip.hpp"
+
+namespace granref::test {
+
+// A stick-slip cell of 8 x 4 (32 plate grains each) holding n grains.
+inline Params small_cell(int n = 160, std::uint64_t seed = 7) {
+  Params P;
+  P.scene.N = n;
+  P.scene.Lx = 8.0;
+  P.scene.Ly = 4.0;
+  P.scene.top_plate_mass = 32.0;  // one m per plate grain, as in the paper's scene
+  P.scene.seed = seed;
+  return P;
+}
+
+// Builds and prepares P's scene with engine E; returns the system ready to drive.
+template <class E>
+System prepared(const Params& P) {
+  System s = build_stick_slip(P);
+  E engine(engine_config_for(P));
+  prepare_packing(s, engine, P);
+  start_drive(s, engine, P);
+  return s;
+}
+
+}  // namespace granref::test

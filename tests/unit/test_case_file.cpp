@@ -1,0 +1,72 @@
+// Case files: the empty file is the paper's scene; every class of bad input
+// is refused with a message naming the key and the accepted range.
+#include <catch2/catch.hpp>
+
+#include "granref/io/case_file.hpp"
+
+using namespace granref;
+
+TEST_CASE("an empty case file is the paper's scene", "[case]") {
+  const Params P = parse_case("");
+  CHECK(P.scene.N == 1000);
+  CHECK(P.scene.Lx == 20.0);
+  CHECK(P.scene.Ly == 5.0);
+  CHECK(P.contact.e == 0.88);
+  CHECK(P.contact.k_n == 1000.0);
+  CHECK(P.drive.V_d == 0.01);
+  CHECK(P.integrate.dt == 5e-3);
+  CHECK(P.scene.pressure == 1.0);
+  CHECK(P.scene.top_plate_mass == 100.0);
+}
+
+TEST_CASE("case file values are read and integers are accepted for reals", "[case]") {
+  const Params P = parse_case("[scene]\nN = 20\nLx = 8\n[contact]\ne = 0.5\nclamp = true\n[integrate]\nengine = \"reference\"\n");
+  CHECK(P.scene.N == 20);
+  CHECK(P.scene.Lx == 8.0);
+  CHECK(P.contact.e == 0.5);
+  CHECK(P.contact.clamp);
+  CHECK(P.integrate.engine == "reference");
+}
+
+TEST_CASE("defaults round-trip through TOML and JSON", "[case]") {
+  Params P;
+  P.scene.N = 321;
+  P.contact.e = 0.7;
+  const Params Q = parse_case(params_to_toml(P));
+  CHECK(params_to_json(Q) == params_to_json(P));
+}
+
+namespace {
+void check_refused(const std::string& toml, const std::vector<std::string>& must_contain) {
+  INFO("case file:\n" << toml);
+  try {
+    parse_case(toml, "bad.toml");
+    FAIL("accepted a bad case file");
+  } catch (const CaseError& e) {
+    const std::string msg = e.what();
+    INFO("message: " << msg);
+    for (const auto& s : must_contain) CHECK(msg.find(s) != std::string::npos);
+  }
+}
+}  // namespace
+
+TEST_CASE("bad case files are refused with the key and the accepted range", "[case]") {
+  check_refused("[contact]\ne = 1.5\n", {"contact.e", "(0, 1]"});
+  check_refused("[contact]\ne = 0.0\n", {"contact.e", "(0, 1]"});
+  check_refused("[integrate]\ndt = 0.0\n", {"integrate.dt", "(0, inf)"});
+  check_refused("[integrate]\ndt = -1e-3\n", {"integrate.dt", "(0, inf)"});
+  check_refused("[scene]\nN = 0\n", {"scene.N", "[1, 10000000]"});
+  check_refused("[scene]\nN = 10.5\n", {"scene.N", "integer"});
+  check_refused("[scene]\nN = \"many\"\n", {"scene.N", "integer"});
+  check_refused("[contact]\ne = \"high\"\n", {"contact.e", "number"});
+  check_refused("[contact]\nclamp = 1\n", {"contact.clamp", "boolean"});
+  check_refused("[contact]\nee = 0.5\n", {"unknown key", "contact.ee", "k_n, e, clamp"});
+  check_refused("[contakt]\ne = 0.5\n", {"unknown section", "contakt"});
+  check_refused("[integrate]\nengine = \"gpu\"\n", {"integrate.engine", "cell_list", "reference"});
+  check_refused("[contact]\ne = nan\n", {"contact.e"});
+  check_refused("[scene]\nLx = 2.0\n", {"scene.Lx", "2 (scene.d + integrate.skin)"});
+  check_refused("[integrate]\nmax_overlap = 0.2\n", {"integrate.max_overlap", "plate_block_overlap"});
+  check_refused("[prepare]\nspacing = 0.9\n", {"prepare.spacing", "scene.d"});
+  check_refused("[contact\ne = 0.5\n", {"bad.toml", "line 1"});
+  check_refused("e = 0.5\n", {"unknown section", "e"});
+}

@@ -1,0 +1,67 @@
+// The driven run end to end on a small cell: outputs written, well formed and
+// carrying their parameters; an unstable run stops with a clear message and
+// keeps what it wrote.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "granref/io/case_file.hpp"
+#include "granref/protocol/drive.hpp"
+#include "support/scenes.hpp"
+
+using namespace granref;
+namespace fs = std::filesystem;
+
+namespace {
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+}  // namespace
+
+TEST_CASE("a short driven run writes its series, catalogue, dump and parameters", "[drive]") {
+  Params P = test::small_cell(60);
+  P.run.t_max = 10.0;
+  P.run.dump_every = 5.0;
+  P.output.dir = (fs::temp_directory_path() / "granref-test-drive").string();
+  fs::remove_all(P.output.dir);
+  const DriveReport rep = run_driven(P);
+  CHECK(rep.error.empty());
+  CHECK(rep.t_end == Approx(10.0));
+  for (const auto& f : rep.files) CHECK(fs::exists(f));
+  const std::string series = slurp(P.output.dir + "/run.series.tsv");
+  CHECK(series.find("# t\tX\tVX\tZ") != std::string::npos);
+  CHECK(std::count(series.begin(), series.end(), '\n') == 3 + 11);  // 2 comments + header + t = 0..10
+  const auto j = nlohmann::json::parse(slurp(P.output.dir + "/run.json"));
+  CHECK(j["parameters"] == params_to_json(P));
+  CHECK(j["outcome"]["status"] == "completed");
+  CHECK(j["derived"]["contacts"]["grain-grain"]["m_eff"] == 0.5);
+  const std::string dump = slurp(P.output.dir + "/run.dump");
+  CHECK(dump.find("ITEM: ATOMS id type x y z vx vy vz radius") != std::string::npos);
+  CHECK(!fs::exists(P.output.dir + "/run.series.tsv.partial"));
+}
+
+TEST_CASE("a run with dt too large for k_n stops with a clear message and keeps its outputs", "[drive]") {
+  Params P = test::small_cell(60);
+  P.integrate.dt = 0.2;  // ~0.35 steps per contact: the grains pass through each other
+  P.output.dir = (fs::temp_directory_path() / "granref-test-unstable").string();
+  fs::remove_all(P.output.dir);
+  try {
+    const DriveReport rep = run_driven(P);
+    INFO(rep.error);
+    CHECK(rep.error.find("unstable at step") != std::string::npos);
+    CHECK(rep.error.find("dt = 0.2 is too large for k_n") != std::string::npos);
+    CHECK(fs::exists(P.output.dir + "/run.json"));
+  } catch (const std::runtime_error& e) {
+    // Preparing already diverged: the guard's message must still say why.
+    const std::string msg = e.what();
+    INFO(msg);
+    CHECK(msg.find("too large for k_n") != std::string::npos);
+  }
+}
