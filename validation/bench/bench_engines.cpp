@@ -1,0 +1,45 @@
+// Wall time per particle-step of each engine on the paper's scene (1000 grains
+// + 200 plate grains), single-threaded, one velocity-Verlet step per iteration,
+// starting from the prepared packing being driven at V_d.
+// Run: ./build/release/validation/bench/bench_engines --benchmark_min_time=2
+#include <benchmark/benchmark.h>
+
+#include "granref/engine/cell_list_engine.hpp"
+#include "granref/engine/reference_engine.hpp"
+#include "granref/integrate/velocity_verlet.hpp"
+#include "granref/scene/stick_slip.hpp"
+
+using namespace granref;
+
+namespace {
+const System& prepared_paper_scene() {
+  static const System s = [] {
+    const Params P;
+    System sys = build_stick_slip(P);
+    CellListEngine engine(engine_config_for(P));
+    prepare_packing(sys, engine, P);
+    start_drive(sys, engine, P);
+    return sys;
+  }();
+  return s;
+}
+
+template <class E>
+void BM_step(benchmark::State& state) {
+  const Params P;
+  System s = prepared_paper_scene();
+  E engine(engine_config_for(P));
+  const StepConfig cfg{P.integrate.dt, P.integrate.max_overlap};
+  evaluate_forces(s, engine);
+  for (auto _ : state) velocity_verlet_step(s, engine, cfg);
+  const double particle_steps = double(state.iterations()) * double(s.p.size());
+  state.counters["particles"] = double(s.p.size());
+  // seconds per particle-step (printed with an SI prefix, e.g. 45n = 45 ns)
+  state.counters["time_per_particle_step"] =
+      benchmark::Counter(particle_steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+}  // namespace
+
+BENCHMARK_TEMPLATE(BM_step, ReferenceEngine)->Unit(benchmark::kMicrosecond);
+BENCHMARK_TEMPLATE(BM_step, CellListEngine)->Unit(benchmark::kMicrosecond);
+BENCHMARK_MAIN();
