@@ -30,11 +30,9 @@ find_package(nlohmann_json REQUIRED)
 find_package(fmt REQUIRED)
 
 add_subdirectory(reference)
+add_subdirectory(validation)
 
 if(GRANREF_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
-endif()
-if(GRANREF_BUILD_BENCH)
-  add_subdirectory(validation/bench)
 endif()

@@ -1,0 +1,6 @@
+add_executable(restitution_convergence accuracy/restitution_convergence.cpp)
+target_link_libraries(restitution_convergence PRIVATE granref_lib)
+set_target_properties(restitution_convergence PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/accuracy)
+if(GRANREF_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
