@@ -32,7 +32,8 @@ struct Config {
 
 // Random particles of all three body kinds in a slab, some placed exactly on
 // cell boundaries, some near the periodic faces (and beyond them: positions
-// are unwrapped), at moderate density so that contacts abound.
+// are unwrapped), some exactly touching another particle (plate grains
+// included), at moderate density so that contacts abound.
 Config random_config() {
   Config c;
   c.box = Box{*in(2.6, 9.0), *in(2.6, 9.0)};
@@ -52,7 +53,11 @@ Config random_config() {
     if (kind == 1) x = *in(-0.3, 0.3);                                // across the periodic face
     if (kind == 2) y = c.box.Ly * *rc::gen::inRange(-1, 3) + *in(-0.2, 0.2);  // unwrapped images
     const Body b = kind == 3 ? Body::bottom_plate : kind == 4 ? Body::top_plate : Body::grain;
-    c.p.add(x, y, z, b);
+    if (kind == 5 && i > 0) {  // exactly touching the previous particle (often a plate grain): r == d
+      c.p.add(c.p.x.back() + 1.0, c.p.y.back(), c.p.z.back(), Body::grain);
+    } else {
+      c.p.add(x, y, z, b);
+    }
     c.p.vx.back() = *in(-1, 1); c.p.vy.back() = *in(-1, 1); c.p.vz.back() = *in(-1, 1);
   }
   return c;
