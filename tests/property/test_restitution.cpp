@@ -50,15 +50,26 @@ double phase_averaged_restitution(BinaryCollisionSpec spec, double dt) {
   return sum / n_phases;
 }
 
+// eta written out here, independently of contact::eta_for, so that a wrong
+// damping in the library cannot move the test's target with it.
+double independent_eta(const BinaryCollisionSpec& spec, double m_eff) {
+  const double l = std::log(spec.e);
+  return 2.0 * (-l / std::sqrt(M_PI * M_PI + l * l)) * std::sqrt(m_eff * spec.k_n);
+}
+
 double modified_equation_restitution(const BinaryCollisionSpec& spec, double dt) {
   const double m_eff = spec.against_plate ? spec.m : 0.5 * spec.m;
-  const double eta = contact::eta_for(spec.e, m_eff, spec.k_n);
+  const double eta = independent_eta(spec, m_eff);
   const double m_mod = m_eff - eta * 0.5 * dt;
   return spec.clamp ? contact::restitution_clamped(spec.k_n, eta, m_mod)
                     : contact::restitution(spec.k_n, eta, m_mod);
 }
 
-double target_restitution(const BinaryCollisionSpec& spec) { return modified_equation_restitution(spec, 0.0); }
+// The analytic restitution: e itself unclamped; the clamped formula (checked
+// against an ODE solution in test_contact.cpp) when clamping is on.
+double target_restitution(const BinaryCollisionSpec& spec) {
+  return spec.clamp ? modified_equation_restitution(spec, 0.0) : spec.e;
+}
 
 }  // namespace
 
