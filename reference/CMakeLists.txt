@@ -1,4 +1,5 @@
 add_library(granref_lib
+  src/engine/engine.cpp
   src/engine/reference_engine.cpp
   src/engine/cell_list_engine.cpp
   src/integrate/velocity_verlet.cpp

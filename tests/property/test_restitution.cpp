@@ -38,18 +38,6 @@ namespace {
 
 constexpr int n_phases = 1024;  // initial gaps spread over one step of travel
 
-template <class E>
-double phase_averaged_restitution(BinaryCollisionSpec spec, double dt) {
-  double sum = 0.0;
-  for (int k = 0; k < n_phases; ++k) {
-    spec.gap = spec.speed * dt * (0.5 + k) / n_phases;
-    System s = binary_collision(spec);
-    E engine(EngineConfig{s.box, s.contact, 0.2});
-    sum += measure_restitution(s, engine, dt);
-  }
-  return sum / n_phases;
-}
-
 // eta written out here, independently of contact::eta_for, so that a wrong
 // damping in the library cannot move the test's target with it.
 double independent_eta(const BinaryCollisionSpec& spec, double m_eff) {
@@ -84,7 +72,9 @@ TEMPLATE_LIST_TEST_CASE("restitution converges to e at first order", "[restituti
     spec.direction = {std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)};
     const double dt_paper = 5e-3;
     const double e_target = target_restitution(spec);
-    auto error = [&](double dt) { return phase_averaged_restitution<TestType>(spec, dt) - e_target; };
+    auto error = [&](double dt) {
+      return phase_averaged_restitution(spec, dt, n_phases, TestType::kind).mean - e_target;
+    };
     auto first_order = [&](double dt) { return modified_equation_restitution(spec, dt) - e_target; };
 
     const double err_paper = error(dt_paper);

@@ -3,11 +3,9 @@
 // beside the first-order prediction of the modified equation (see
 // tests/property/test_restitution.cpp). Prints a Markdown table.
 // Run: ./build/release/validation/accuracy/restitution_convergence
-#include <algorithm>
 #include <cstdio>
 
 #include "granref/contact/spring_dashpot.hpp"
-#include "granref/engine/reference_engine.hpp"
 #include "granref/scene/binary_collision.hpp"
 
 using namespace granref;
@@ -23,20 +21,13 @@ int main() {
         sp.against_plate = plate;
         sp.clamp = clamp;
         sp.speed = 0.1;
-        double sum = 0, lo = 1e300, hi = -1e300;
-        for (int k = 0; k < n_phases; ++k) {
-          sp.gap = sp.speed * dt * (0.5 + k) / n_phases;
-          System s = binary_collision(sp);
-          ReferenceEngine engine(EngineConfig{s.box, s.contact, 0.2});
-          const double e = measure_restitution(s, engine, dt);
-          sum += e; lo = std::min(lo, e); hi = std::max(hi, e);
-        }
+        const auto r = phase_averaged_restitution(sp, dt, n_phases, "reference");
         const double m_eff = plate ? 1.0 : 0.5;
         const double eta = contact::eta_for(sp.e, m_eff, sp.k_n);
         auto e_of = [&](double m) { return clamp ? contact::restitution_clamped(sp.k_n, eta, m) : contact::restitution(sp.k_n, eta, m); };
         const double target = e_of(m_eff);
         const double t_c = contact::contact_time(sp.k_n, eta, m_eff);
         std::printf("| %s | %s | %g | 1/%.0f | %.4e | %.4e | %.2e |\n", plate ? "grain-plate" : "grain-grain",
-                    clamp ? "yes" : "no", dt, t_c / dt, sum / n_phases - target, e_of(m_eff - 0.5 * eta * dt) - target, hi - lo);
+                    clamp ? "yes" : "no", dt, t_c / dt, r.mean - target, e_of(m_eff - 0.5 * eta * dt) - target, r.max - r.min);
       }
 }

@@ -7,7 +7,6 @@
 #include <string>
 
 #include "granref/contact/spring_dashpot.hpp"
-#include "granref/engine/reference_engine.hpp"
 
 namespace granref {
 
@@ -147,12 +146,6 @@ std::vector<std::pair<int, int>> CellListEngine::contact_pairs(const Particles& 
   }
   std::sort(out.begin(), out.end());
   return out;
-}
-
-std::unique_ptr<Engine> make_engine(const std::string& kind, const EngineConfig& config) {
-  if (kind == "reference") return std::make_unique<ReferenceEngine>(config);
-  if (kind == "cell_list") return std::make_unique<CellListEngine>(config);
-  throw std::invalid_argument("unknown engine '" + kind + "' (accepted: reference, cell_list)");
 }
 
 }  // namespace granref

@@ -1,5 +1,6 @@
 #include "granref/scene/binary_collision.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -52,6 +53,22 @@ double measure_restitution(System& s, Engine& engine, double dt, long long max_s
     if (touched && s.last.n_contacts == 0) return -v_n() / before;  // separated: velocities final
   }
   throw std::runtime_error("measure_restitution: the collision did not end");
+}
+
+PhaseAveragedRestitution phase_averaged_restitution(BinaryCollisionSpec spec, double dt, int n_phases,
+                                                    const std::string& engine_kind) {
+  PhaseAveragedRestitution r{0.0, 1e300, -1e300};
+  for (int k = 0; k < n_phases; ++k) {
+    spec.gap = spec.speed * dt * (0.5 + k) / n_phases;
+    System s = binary_collision(spec);
+    const auto engine = make_engine(engine_kind, EngineConfig{s.box, s.contact, 0.2});
+    const double e = measure_restitution(s, *engine, dt);
+    r.mean += e;
+    r.min = std::min(r.min, e);
+    r.max = std::max(r.max, e);
+  }
+  r.mean /= n_phases;
+  return r;
 }
 
 }  // namespace granref

@@ -15,7 +15,8 @@ namespace granref {
 class CellListEngine final : public Engine {
  public:
   explicit CellListEngine(const EngineConfig& config);
-  const char* name() const override { return "cell_list"; }
+  static constexpr const char* kind = "cell_list";  // make_engine() key
+  const char* name() const override { return kind; }
   ForceSummary compute_forces(Particles& p) override;
   std::vector<std::pair<int, int>> contact_pairs(const Particles& p) override;
 

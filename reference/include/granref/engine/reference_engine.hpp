@@ -9,7 +9,8 @@ namespace granref {
 class ReferenceEngine final : public Engine {
  public:
   explicit ReferenceEngine(const EngineConfig& config) : box_(config.box), table_(config.table) {}
-  const char* name() const override { return "reference"; }
+  static constexpr const char* kind = "reference";  // make_engine() key
+  const char* name() const override { return kind; }
   ForceSummary compute_forces(Particles& p) override;
   std::vector<std::pair<int, int>> contact_pairs(const Particles& p) override;
 

@@ -4,6 +4,7 @@
 // fixed plate grain (m_eff = m). Used to measure restitution against the
 // analytic e. Box large enough that no periodic image is ever near.
 #include <array>
+#include <string>
 
 #include "granref/core/system.hpp"
 
@@ -24,5 +25,15 @@ System binary_collision(const BinaryCollisionSpec& spec);
 // restitution -v_n(after)/v_n(before) along the initial line of centres.
 class Engine;
 double measure_restitution(System& s, Engine& engine, double dt, long long max_steps = 10000000);
+
+// The restitution of spec's collision over n_phases initial gaps spread
+// uniformly over one step of travel (gap = speed dt (k + 1/2) / n_phases), so
+// that the contact begins at every phase of the step grid; engine_kind as for
+// make_engine(). spec.gap is ignored.
+struct PhaseAveragedRestitution {
+  double mean = 0.0, min = 0.0, max = 0.0;
+};
+PhaseAveragedRestitution phase_averaged_restitution(BinaryCollisionSpec spec, double dt, int n_phases,
+                                                    const std::string& engine_kind);
 
 }  // namespace granref
