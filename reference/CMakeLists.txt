@@ -10,7 +10,9 @@ add_library(granref_lib
   src/scene/binary_collision.cpp
   src/io/case_file.cpp
   src/io/output.cpp
+  src/io/checkpoint.cpp
   src/protocol/drive.cpp
+  src/protocol/metadata.cpp
 )
 target_include_directories(granref_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(granref_lib PUBLIC GRANREF_VERSION="${PROJECT_VERSION}")

@@ -96,8 +96,28 @@ void CellListEngine::rebuild(const Particles& p) {
               pair_eta_.push_back(table_.eta_of(p.body[a], p.body[b]));
             }
       }
+  sort_pairs();
   valid_ = true;
   ++n_builds_;
+}
+
+// Canonical order (i, then j): the force sums then add the same terms in the
+// same order whichever superset of the contacts the list holds (pairs out of
+// contact are skipped, not added as zeros), so forces are a pure function of
+// the state, independent of when the list was built. This is what makes a
+// resumed run bitwise equal to the uninterrupted one.
+void CellListEngine::sort_pairs() {
+  const std::size_t np = pair_i_.size();
+  order_.resize(np);
+  for (std::size_t k = 0; k < np; ++k) order_[k] = k;
+  std::sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) {
+    return pair_i_[a] != pair_i_[b] ? pair_i_[a] < pair_i_[b] : pair_j_[a] < pair_j_[b];
+  });
+  auto permute = [&](auto& v) {
+    auto tmp = v;
+    for (std::size_t k = 0; k < np; ++k) v[k] = tmp[order_[k]];
+  };
+  permute(pair_i_); permute(pair_j_); permute(shift_x_); permute(shift_y_); permute(pair_eta_);
 }
 
 ForceSummary CellListEngine::compute_forces(Particles& p) {

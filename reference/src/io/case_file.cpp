@@ -48,7 +48,7 @@ struct Field {
 
 std::vector<Field> schema(Params& P) {
   auto& sc = P.scene; auto& c = P.contact; auto& dr = P.drive; auto& in = P.integrate;
-  auto& pr = P.prepare; auto& r = P.run; auto& o = P.output;
+  auto& pr = P.prepare; auto& r = P.run; auto& o = P.output; auto& ra = P.rattler; auto& re = P.replica;
   return {
       {"scene", "N", &sc.N, 1, 1e7},
       {"scene", "Lx", &sc.Lx, 0, inf, true, true},
@@ -81,6 +81,21 @@ std::vector<Field> schema(Params& P) {
       {"run", "dump_every", &r.dump_every, 0, inf, false, true},
       {"run", "slip_threshold", &r.slip_threshold, 0, inf, true, true},
       {"run", "slip_min_duration", &r.slip_min_duration, 0, inf, false, true},
+      {"run", "checkpoint_every", &r.checkpoint_every, 0, inf, false, true},
+      {"rattler", "window", &ra.window, 0, inf, true, true},
+      {"rattler", "persistence", &ra.persistence, 0, 1, true, false},
+      {"rattler", "min_contacts", &ra.min_contacts, 1, 12},
+      {"rattler", "sample_every", &ra.sample_every, 0, inf, true, true},
+      {"replica", "delta", &re.delta, 0, inf, false, true},
+      {"replica", "Q", &re.Q, 0, 1000, false, false},
+      {"replica", "tau_max", &re.tau_max, 0, inf, true, true},
+      {"replica", "bins_per_decade", &re.bins_per_decade, 1, 1000},
+      {"replica", "sample_every", &re.sample_every, 0, inf, true, true},
+      {"replica", "dtau", &re.dtau, 0, inf, true, true},
+      {"replica", "t_ave", &re.t_ave, 0, inf, true, true},
+      {"replica", "snapshots", &re.snapshots},
+      {"campaign", "n_slips", &P.campaign.n_slips, 1, 1e6},
+      {"campaign", "workers", &P.campaign.workers, 0, 1024},
       {"output", "dir", &o.dir},
       {"output", "prefix", &o.prefix},
   };
@@ -120,7 +135,67 @@ void assign(const Field& f, const toml::node& v, const std::string& src) {
       f.target);
 }
 
+// [[campaign.set]]: an array of tables, each one ReplicaSet.
+std::vector<double> number_list(const toml::node& v, const std::string& name, double lo, bool lo_open,
+                                const std::string& src) {
+  const auto* arr = v.as_array();
+  if (!arr || arr->empty()) fail(src, "key '" + name + "' must be a non-empty array of numbers");
+  std::vector<double> out;
+  for (const auto& x : *arr) {
+    if (!x.is_number()) fail(src, "key '" + name + "' must hold numbers only");
+    const double d = *x.value<double>();
+    if (!std::isfinite(d) || (lo_open ? !(d > lo) : !(d >= lo)))
+      fail(src, fmt::format("key '{}' holds {}: accepted {}{}, inf)", name, d, lo_open ? "(" : "[", lo));
+    out.push_back(d);
+  }
+  return out;
+}
+
+ReplicaSet parse_replica_set(const toml::table& t, const std::string& src, std::size_t k) {
+  ReplicaSet r;
+  const std::string at = fmt::format("campaign.set[{}].", k);
+  for (auto&& [key, node] : t) {
+    const std::string name = at + std::string(key.str());
+    if (key == "slips") {
+      r.slips.clear();
+      const auto* arr = node.as_array();
+      if (!arr) fail(src, "key '" + name + "' must be an array of slip indices (integers >= 0)");
+      for (const auto& x : *arr) {
+        if (!x.is_integer() || *x.value<std::int64_t>() < 0)
+          fail(src, "key '" + name + "' must hold slip indices: integers in [0, campaign.n_slips)");
+        r.slips.push_back(int(*x.value<std::int64_t>()));
+      }
+    } else if (key == "min_slip_size") {
+      if (!node.is_number() || !(*node.value<double>() >= 0))
+        fail(src, "key '" + name + "' must be a number in [0, inf)");
+      r.min_slip_size = *node.value<double>();
+    } else if (key == "max_slips") {
+      if (!node.is_integer() || *node.value<std::int64_t>() < 0)
+        fail(src, "key '" + name + "' must be an integer in [0, 1000000]");
+      r.max_slips = int(*node.value<std::int64_t>());
+    } else if (key == "deltas") {
+      r.deltas = number_list(node, name, 0, false, src);
+    } else if (key == "qs") {
+      r.qs = number_list(node, name, 0, false, src);
+      for (double q : r.qs)
+        if (q > 1000) fail(src, fmt::format("key '{}' holds {}: accepted [0, 1000]", name, q));
+    } else {
+      fail(src, "unknown key '" + name + "' (accepted: slips, min_slip_size, max_slips, deltas, qs)");
+    }
+  }
+  return r;
+}
+
 }  // namespace
+
+void validate_replica(const Params& P, const std::string& src) {
+  if (P.replica.sample_every < P.integrate.dt || P.rattler.sample_every < P.integrate.dt)
+    fail(src, fmt::format("replica.sample_every = {} and rattler.sample_every = {} must be at least integrate.dt = {}",
+                          P.replica.sample_every, P.rattler.sample_every, P.integrate.dt));
+  if (P.replica.dtau < P.replica.sample_every)
+    fail(src, fmt::format("replica.dtau = {} must be at least replica.sample_every = {}", P.replica.dtau,
+                          P.replica.sample_every));
+}
 
 void validate(const Params& P, const std::string& src) {
   const double r_list = P.scene.d + P.integrate.skin;
@@ -138,6 +213,13 @@ void validate(const Params& P, const std::string& src) {
   if (P.prepare.spacing <= P.scene.d)
     fail(src, fmt::format("prepare.spacing = {} must exceed scene.d = {} (grains may not start overlapping)",
                           P.prepare.spacing, P.scene.d));
+  for (const auto& set : P.campaign.sets)
+    for (int k : set.slips)
+      if (k >= P.campaign.n_slips)
+        fail(src, fmt::format("campaign.set slips holds {}: accepted [0, campaign.n_slips = {})", k, P.campaign.n_slips));
+  if (P.rattler.window < P.rattler.sample_every)
+    fail(src, fmt::format("rattler.window = {} must be at least rattler.sample_every = {}", P.rattler.window,
+                          P.rattler.sample_every));
   if (P.run.sample_every < P.integrate.dt)
     fail(src, fmt::format("run.sample_every = {} must be at least integrate.dt = {}", P.run.sample_every, P.integrate.dt));
 }
@@ -158,13 +240,20 @@ Params parse_case(const std::string& text, const std::string& src) {
     for (const auto& f : fields)
       if (sec == f.section) { section_known = true; known += (known.empty() ? "" : ", ") + std::string(f.key); }
     if (!section_known)
-      fail(src, "unknown section [" + sec + "] (accepted: scene, contact, drive, integrate, prepare, run, output)");
+      fail(src, "unknown section [" + sec + "] (accepted: scene, contact, drive, integrate, prepare, run, rattler, replica, campaign, output)");
     if (!sec_node.is_table()) fail(src, "'" + sec + "' must be a [section] table");
     for (auto&& [key, node] : *sec_node.as_table()) {
+      if (sec == "campaign" && key == "set") {
+        const auto* arr = node.as_array();
+        if (!arr || !arr->is_array_of_tables()) fail(src, "'campaign.set' must be an array of tables [[campaign.set]]");
+        P.campaign.sets.clear();
+        for (std::size_t k = 0; k < arr->size(); ++k) P.campaign.sets.push_back(parse_replica_set(*arr->get(k)->as_table(), src, k));
+        continue;
+      }
       const auto it = std::find_if(fields.begin(), fields.end(),
                                    [&](const Field& f) { return sec == f.section && key.str() == f.key; });
       if (it == fields.end())
-        fail(src, "unknown key '" + sec + "." + std::string(key.str()) + "' (accepted in [" + sec + "]: " + known + ")");
+        fail(src, "unknown key '" + sec + "." + std::string(key.str()) + "' (accepted in [" + sec + "]: " + known + (sec == "campaign" ? ", [[campaign.set]]" : "") + ")");
       assign(*it, node, src);
     }
   }
@@ -185,6 +274,10 @@ nlohmann::json params_to_json(const Params& P0) {
   nlohmann::json j = nlohmann::json::object();
   for (const auto& f : schema(P))
     std::visit([&](auto* ptr) { j[f.section][f.key] = *ptr; }, f.target);
+  j["campaign"]["set"] = nlohmann::json::array();
+  for (const auto& r : P.campaign.sets)
+    j["campaign"]["set"].push_back({{"slips", r.slips}, {"min_slip_size", r.min_slip_size}, {"max_slips", r.max_slips},
+                                    {"deltas", r.deltas}, {"qs", r.qs}});
   return j;
 }
 
@@ -209,6 +302,25 @@ std::string params_to_toml(const Params& P0) {
         },
         f.target);
     out += fmt::format("    # {}\n", f.range());
+  }
+  auto num = [](double x) {
+    std::string v = fmt::format("{}", x);
+    return v.find_first_of(".eEn") == std::string::npos ? v + ".0" : v;  // keep it a TOML float
+  };
+  auto list = [&](const std::vector<double>& v) {
+    std::string s;
+    for (double x : v) s += (s.empty() ? "" : ", ") + num(x);
+    return "[" + s + "]";
+  };
+  for (const auto& r : P.campaign.sets) {
+    std::string slips;
+    for (int k : r.slips) slips += (slips.empty() ? "" : ", ") + std::to_string(k);
+    out += "\n[[campaign.set]]    # one replica per (slip, delta, Q); slips empty: every slip of size >= min_slip_size\n";
+    out += "slips = [" + slips + "]\n";
+    out += "min_slip_size = " + num(r.min_slip_size) + "\n";
+    out += fmt::format("max_slips = {}    # 0: no limit\n", r.max_slips);
+    out += "deltas = " + list(r.deltas) + "\n";
+    out += "qs = " + list(r.qs) + "\n";
   }
   return out;
 }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -16,6 +17,26 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), partial_(path
   out_.open(partial_, std::ios::out | std::ios::trunc);
   if (!out_) throw std::runtime_error("cannot write " + partial_);
   out_.precision(17);
+}
+
+AtomicFile::AtomicFile(std::string path, std::uint64_t keep_bytes)
+    : path_(std::move(path)), partial_(path_ + ".partial") {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const auto size = fs::file_size(partial_, ec);
+  if (ec) throw std::runtime_error("cannot resume " + path_ + ": " + partial_ + " is missing (" + ec.message() + ")");
+  if (size < keep_bytes)
+    throw std::runtime_error(fmt::format("cannot resume {}: {} holds {} bytes, the checkpoint recorded {}", path_,
+                                         partial_, size, keep_bytes));
+  fs::resize_file(partial_, keep_bytes);
+  out_.open(partial_, std::ios::out | std::ios::app);
+  if (!out_) throw std::runtime_error("cannot append to " + partial_);
+  out_.precision(17);
+}
+
+std::uint64_t AtomicFile::bytes() {
+  out_.flush();
+  return std::uint64_t(out_.tellp());
 }
 
 AtomicFile::~AtomicFile() {
@@ -86,6 +107,48 @@ void LammpsDumpWriter::frame(const System& s) {
                        p.vz[i], 0.5 * s.contact.d);
   }
   o << buf;
+}
+
+std::string VtuSeriesWriter::frame(const System& s, double time, const std::vector<int>* flag, const char* flag_name) {
+  namespace fs = std::filesystem;
+  const Particles& p = s.p;
+  const std::string path = fmt::format("{}.{:06d}.vtu", stem_, frames_.size());
+  std::string o;
+  o += "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n";
+  o += fmt::format("<UnstructuredGrid>\n<Piece NumberOfPoints=\"{}\" NumberOfCells=\"0\">\n", p.size());
+  o += "<PointData Scalars=\"radius\" Vectors=\"velocity\">\n";
+  o += "<DataArray type=\"Float64\" Name=\"radius\" format=\"ascii\">\n";
+  for (std::size_t i = 0; i < p.size(); ++i) o += fmt::format("{}\n", 0.5 * s.contact.d);
+  o += "</DataArray>\n<DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for (std::size_t i = 0; i < p.size(); ++i) o += fmt::format("{} {} {}\n", p.vx[i], p.vy[i], p.vz[i]);
+  o += "</DataArray>\n<DataArray type=\"Int32\" Name=\"body\" format=\"ascii\">\n";
+  for (std::size_t i = 0; i < p.size(); ++i) o += fmt::format("{}\n", int(p.body[i]));
+  o += "</DataArray>\n";
+  if (flag) {
+    o += fmt::format("<DataArray type=\"Int32\" Name=\"{}\" format=\"ascii\">\n", flag_name);
+    for (std::size_t i = 0; i < p.size(); ++i) o += fmt::format("{}\n", i < flag->size() ? (*flag)[i] : 0);
+    o += "</DataArray>\n";
+  }
+  o += "</PointData>\n<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double x = p.x[i] - s.box.Lx * std::floor(p.x[i] / s.box.Lx);
+    const double y = p.y[i] - s.box.Ly * std::floor(p.y[i] / s.box.Ly);
+    o += fmt::format("{} {} {}\n", x, y, p.z[i]);
+  }
+  o += "</DataArray>\n</Points>\n<Cells>\n";
+  o += "<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\"></DataArray>\n";
+  o += "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\"></DataArray>\n";
+  o += "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\"></DataArray>\n";
+  o += "</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+  write_file_atomic(path, o);
+  frames_.emplace_back(time, fs::path(path).filename().string());
+
+  pvd_ = stem_ + ".pvd";
+  std::string c = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n<Collection>\n";
+  for (const auto& [t, file] : frames_) c += fmt::format("<DataSet timestep=\"{}\" part=\"0\" file=\"{}\"/>\n", t, file);
+  c += "</Collection>\n</VTKFile>\n";
+  write_file_atomic(pvd_, c);
+  return path;
 }
 
 }  // namespace granref

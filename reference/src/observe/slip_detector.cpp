@@ -39,4 +39,27 @@ std::optional<Slip> SlipDetector::ongoing(double t, double X, double F_spring) c
   return s;
 }
 
+void to_json(nlohmann::json& j, const Slip& s) {
+  j = {{"index", s.index}, {"t_start", s.t_start}, {"t_s", s.t_s}, {"duration", s.duration}, {"S", s.S},
+       {"F_before", s.F_before}, {"F_after", s.F_after}, {"stress_drop", s.stress_drop}};
+}
+
+void from_json(const nlohmann::json& j, Slip& s) {
+  s.index = j.at("index"); s.t_start = j.at("t_start"); s.t_s = j.at("t_s"); s.duration = j.at("duration");
+  s.S = j.at("S"); s.F_before = j.at("F_before"); s.F_after = j.at("F_after"); s.stress_drop = j.at("stress_drop");
+}
+
+nlohmann::json state_to_json(const SlipDetector::State& s) {
+  return {{"in_slip", s.in_slip}, {"current", s.current}, {"X_start", s.X_start}, {"slips", s.slips}};
+}
+
+SlipDetector::State state_from_json(const nlohmann::json& j) {
+  SlipDetector::State s;
+  s.in_slip = j.at("in_slip");
+  s.current = j.at("current").get<Slip>();
+  s.X_start = j.at("X_start");
+  s.slips = j.at("slips").get<std::vector<Slip>>();
+  return s;
+}
+
 }  // namespace granref

@@ -5,94 +5,124 @@
 #include <filesystem>
 #include <memory>
 
-#include "granref/contact/spring_dashpot.hpp"
+#include <fmt/format.h>
+
 #include "granref/integrate/velocity_verlet.hpp"
 #include "granref/io/case_file.hpp"
+#include "granref/io/checkpoint.hpp"
 #include "granref/io/output.hpp"
 #include "granref/observe/ledger.hpp"
+#include "granref/protocol/metadata.hpp"
 
 namespace granref {
 namespace {
 
-nlohmann::json slip_json(const Slip& s) {
-  return {{"index", s.index}, {"t_start", s.t_start}, {"t_s", s.t_s}, {"duration", s.duration},
-          {"S", s.S}, {"F_before", s.F_before}, {"F_after", s.F_after}, {"stress_drop", s.stress_drop}};
-}
+const std::vector<std::string> kSeriesColumns = {
+    "t", "X", "VX", "Z", "VZ", "X_end", "F_spring", "K_grains", "K_plate", "U_elastic", "U_spring",
+    "U_pressure", "D", "W_drive", "E_total", "residual", "n_contacts", "max_overlap"};
+const std::vector<std::string> kSlipColumns = {"index", "t_start", "t_s", "duration", "S",
+                                               "stress_drop", "F_before", "F_after"};
 
-nlohmann::json derived_json(const System& s, const Params& P) {
-  nlohmann::json j;
-  const auto& t = s.contact;
-  const char* names[3] = {"grain", "bottom_plate", "top_plate"};
-  j["zeta"] = contact::damping_ratio(P.contact.e);
-  for (int a = 0; a < 3; ++a)
-    for (int b = a; b < 3; ++b) {
-      if (!t.interacts[a][b]) continue;
-      const std::string key = std::string(names[a]) + "-" + names[b];
-      j["contacts"][key] = {{"m_eff", t.m_eff[a][b]},
-                            {"eta", t.eta[a][b]},
-                            {"t_c", contact::contact_time(t.k_n, t.eta[a][b], t.m_eff[a][b])},
-                            {"e_clamped", contact::restitution_clamped(t.k_n, t.eta[a][b], t.m_eff[a][b])}};
-    }
-  j["n_grains"] = s.n_grains;
-  j["n_bottom_plate"] = s.bottom_end - s.bottom_begin;
-  j["n_top_plate"] = s.top.end - s.top.begin;
-  j["pressure_force"] = s.pressure_force;
-  return j;
-}
-
-}  // namespace
-
-DriveReport run_driven(const Params& P, const std::function<void(const char*, double, double)>& progress) {
-  namespace fs = std::filesystem;
-  fs::create_directories(P.output.dir);
-  const std::string stem = (fs::path(P.output.dir) / P.output.prefix).string();
-
-  DriveReport rep;
-  System s = build_stick_slip(P);
-  auto engine = make_engine(P.integrate.engine, engine_config_for(P));
-  rep.prepare = prepare_packing(s, *engine, P, [&](double t) { if (progress) progress("prepare", t, P.prepare.t_max); });
-  start_drive(s, *engine, P);
-
-  const StepConfig cfg{P.integrate.dt, P.integrate.max_overlap};
-  const std::vector<std::string> meta = {"granref " GRANREF_VERSION " run: driven stick-slip; parameters in " +
-                                         P.output.prefix + ".json",
-                                         "energies in k_m d^2; E_total = K_grains + K_plate + U_elastic + U_spring + "
-                                         "U_pressure + D - W_drive; residual = E_total - E0"};
-  TsvWriter series(stem + ".series.tsv", meta,
-                   {"t", "X", "VX", "Z", "VZ", "X_end", "F_spring", "K_grains", "K_plate", "U_elastic", "U_spring",
-                    "U_pressure", "D", "W_drive", "E_total", "residual", "n_contacts", "max_overlap"});
-  TsvWriter slips(stem + ".slips.tsv", {"granref " GRANREF_VERSION " slip catalogue; S = plate displacement"},
-                  {"index", "t_start", "t_s", "duration", "S", "stress_drop", "F_before", "F_after"});
+struct Writers {
+  std::unique_ptr<TsvWriter> series, slips;
   std::unique_ptr<LammpsDumpWriter> dump;
-  if (P.run.dump_every > 0) dump = std::make_unique<LammpsDumpWriter>(stem + ".dump");
+};
 
+std::string stem_of(const Params& P) {
+  return (std::filesystem::path(P.output.dir) / P.output.prefix).string();
+}
+
+Writers fresh_writers(const Params& P) {
+  const std::string stem = stem_of(P);
+  Writers w;
+  w.series = std::make_unique<TsvWriter>(
+      stem + ".series.tsv",
+      std::vector<std::string>{"granref " GRANREF_VERSION " run: driven stick-slip; parameters in " + P.output.prefix +
+                                   ".json",
+                               "energies in k_m d^2; E_total = K_grains + K_plate + U_elastic + U_spring + "
+                               "U_pressure + D - W_drive; residual = E_total - E0"},
+      kSeriesColumns);
+  w.slips = std::make_unique<TsvWriter>(
+      stem + ".slips.tsv", std::vector<std::string>{"granref " GRANREF_VERSION " slip catalogue; S = plate displacement"},
+      kSlipColumns);
+  if (P.run.dump_every > 0) w.dump = std::make_unique<LammpsDumpWriter>(stem + ".dump");
+  return w;
+}
+
+Writers resumed_writers(const Params& P, const nlohmann::json& outputs) {
+  const std::string stem = stem_of(P);
+  Writers w;
+  w.series = std::make_unique<TsvWriter>(stem + ".series.tsv", kSeriesColumns.size(), outputs.at("series"));
+  w.slips = std::make_unique<TsvWriter>(stem + ".slips.tsv", kSlipColumns.size(), outputs.at("slips"));
+  if (P.run.dump_every > 0) w.dump = std::make_unique<LammpsDumpWriter>(stem + ".dump", outputs.at("dump"));
+  return w;
+}
+
+nlohmann::json prepare_json(const PrepareReport& r) {
+  return {{"t", r.t}, {"steps", r.steps}, {"K_per_grain", r.K_per_grain}, {"Z_top", r.Z_top}, {"gap", r.gap}};
+}
+PrepareReport prepare_from_json(const nlohmann::json& j) {
+  PrepareReport r;
+  r.t = j.at("t"); r.steps = j.at("steps"); r.K_per_grain = j.at("K_per_grain"); r.Z_top = j.at("Z_top");
+  r.gap = j.at("gap");
+  return r;
+}
+
+// The loop shared by a fresh and a resumed run. Checkpoints are written at the
+// end of an iteration, after every output of that step, so a resumed loop
+// carries on with the next step exactly as the uninterrupted one does.
+DriveReport drive_loop(const Params& P, System& s, Engine& engine, SlipDetector& detector, Writers& w,
+                       const PrepareReport& prep, const Progress& progress, const std::string& resumed_from) {
+  DriveReport rep;
+  rep.prepare = prep;
+  const StepConfig cfg{P.integrate.dt, P.integrate.max_overlap};
   auto spring_force = [&] { return s.k_m * (s.X_end - s.top.X); };
   auto sample = [&] {
     const Ledger l = ledger(s);
-    series.row({s.t, s.top.X, s.top.VX, s.top.Z, s.top.VZ, s.X_end, spring_force(), l.K_grains, l.K_plate,
-                l.U_elastic, l.U_spring, l.U_pressure, l.D, l.W_drive, l.E_total, l.residual,
-                double(s.last.n_contacts), s.last.max_overlap});
+    w.series->row({s.t, s.top.X, s.top.VX, s.top.Z, s.top.VZ, s.X_end, spring_force(), l.K_grains, l.K_plate,
+                   l.U_elastic, l.U_spring, l.U_pressure, l.D, l.W_drive, l.E_total, l.residual,
+                   double(s.last.n_contacts), s.last.max_overlap});
   };
-  const long long sample_steps = std::max<long long>(1, std::llround(P.run.sample_every / cfg.dt));
-  const long long dump_steps = P.run.dump_every > 0 ? std::max<long long>(1, std::llround(P.run.dump_every / cfg.dt)) : 0;
-  const long long progress_steps = std::max<long long>(1, std::llround(1.0 / cfg.dt));
+  auto steps_of = [&](double time) { return std::max<long long>(1, std::llround(time / cfg.dt)); };
+  const long long sample_steps = steps_of(P.run.sample_every);
+  const long long dump_steps = P.run.dump_every > 0 ? steps_of(P.run.dump_every) : 0;
+  const long long ckpt_steps = P.run.checkpoint_every > 0 ? steps_of(P.run.checkpoint_every) : 0;
+  const long long progress_steps = steps_of(1.0);
   const long long n_steps = std::llround(P.run.t_max / cfg.dt);
+  auto checkpoint = [&](const std::string& path, const nlohmann::json& extra) {
+    nlohmann::json proto = {{"kind", "driven"},
+                            {"detector", state_to_json(detector.state())},
+                            {"prepare", prepare_json(prep)},
+                            {"outputs", {{"series", w.series->bytes()}, {"slips", w.slips->bytes()},
+                                         {"dump", w.dump ? w.dump->bytes() : 0}}}};
+    proto.update(extra);
+    write_checkpoint(path, s, P, proto);
+  };
+  const auto stop_reached = [&] {
+    return P.run.stop_after_slips > 0 && int(detector.slips().size()) >= P.run.stop_after_slips;
+  };
+  for (int k = 0; k < int(detector.slips().size()); ++k) rep.slip_checkpoints.push_back(slip_checkpoint_path(P, k));
 
-  SlipDetector detector(P.run.slip_threshold, P.run.slip_min_duration, P.scene.Lx * P.scene.Ly);
-  sample();
-  if (dump) dump->frame(s);
+  if (resumed_from.empty()) {  // a fresh run: the initial state opens the outputs
+    sample();
+    if (w.dump) w.dump->frame(s);
+  }
   const auto wall0 = std::chrono::steady_clock::now();
+  const long long step0 = s.step;
   try {
-    while (s.step < n_steps) {
-      velocity_verlet_step(s, *engine, cfg);
-      if (auto slip = detector.update(s.t, s.top.X, s.top.VX, spring_force())) {
-        slips.row({double(slip->index), slip->t_start, slip->t_s, slip->duration, slip->S, slip->stress_drop,
-                   slip->F_before, slip->F_after});
-        slips.flush();
-        if (P.run.stop_after_slips > 0 && int(detector.slips().size()) >= P.run.stop_after_slips) break;
-      }
+    while (s.step < n_steps && !stop_reached()) {
+      velocity_verlet_step(s, engine, cfg);
+      const auto slip = detector.update(s.t, s.top.X, s.top.VX, spring_force());
+      if (slip)
+        w.slips->row({double(slip->index), slip->t_start, slip->t_s, slip->duration, slip->S, slip->stress_drop,
+                      slip->F_before, slip->F_after});
       if (s.step % sample_steps == 0) sample();
-      if (dump_steps && s.step % dump_steps == 0) dump->frame(s);
+      if (dump_steps && s.step % dump_steps == 0) w.dump->frame(s);
+      if (slip) {
+        rep.slip_checkpoints.push_back(slip_checkpoint_path(P, slip->index));
+        checkpoint(rep.slip_checkpoints.back(), {{"slip", *slip}});
+      }
+      if (ckpt_steps && s.step % ckpt_steps == 0) checkpoint(stem_of(P) + ".latest.ckpt", nlohmann::json::object());
       if (progress && s.step % progress_steps == 0) progress("drive", s.t, P.run.t_max);
     }
   } catch (const InstabilityError& e) {
@@ -106,30 +136,63 @@ DriveReport run_driven(const Params& P, const std::function<void(const char*, do
   rep.t_end = s.t;
   rep.steps = s.step;
   rep.wall_seconds = wall;
-  rep.seconds_per_particle_step = s.step > 0 ? wall / (double(s.step) * double(s.p.size())) : 0.0;
+  const long long done = s.step - step0;
+  rep.seconds_per_particle_step = done > 0 ? wall / (double(done) * double(s.p.size())) : 0.0;
 
+  const std::string stem = stem_of(P);
   nlohmann::json j;
   j["granref_version"] = GRANREF_VERSION;
   j["command"] = "run";
   j["parameters"] = params_to_json(P);
   j["derived"] = derived_json(s, P);
-  j["prepare"] = {{"t", rep.prepare.t}, {"K_per_grain", rep.prepare.K_per_grain}, {"Z_top", rep.prepare.Z_top},
-                  {"gap", rep.prepare.gap}};
+  j["prepare"] = prepare_json(rep.prepare);
   j["outcome"] = {{"t_end", rep.t_end}, {"steps", rep.steps}, {"wall_seconds", rep.wall_seconds},
                   {"seconds_per_particle_step", rep.seconds_per_particle_step},
                   {"status", rep.error.empty() ? "completed" : "unstable"}, {"error", rep.error},
-                  {"final_residual", ledger(s).residual}};
-  j["slips"] = nlohmann::json::array();
-  for (const auto& sl : rep.slips) j["slips"].push_back(slip_json(sl));
-  if (rep.ongoing) j["ongoing_slip"] = slip_json(*rep.ongoing);
+                  {"final_residual", ledger(s).residual}, {"resumed_from", resumed_from}};
+  j["slips"] = rep.slips;
+  j["slip_checkpoints"] = rep.slip_checkpoints;
+  if (rep.ongoing) j["ongoing_slip"] = *rep.ongoing;
 
-  series.commit();
-  slips.commit();
-  if (dump) dump->commit();
+  w.series->commit();
+  w.slips->commit();
+  if (w.dump) w.dump->commit();
   write_json_atomic(stem + ".json", j);
-  rep.files = {series.path(), slips.path(), stem + ".json"};
-  if (dump) rep.files.push_back(stem + ".dump");
+  rep.files = {w.series->path(), w.slips->path(), stem + ".json"};
+  if (w.dump) rep.files.push_back(stem + ".dump");
+  rep.final_state = s;
   return rep;
+}
+
+}  // namespace
+
+std::string slip_checkpoint_path(const Params& P, int slip_index) {
+  return fmt::format("{}.slip-{:04d}.ckpt", stem_of(P), slip_index);
+}
+
+DriveReport run_driven(const Params& P, const Progress& progress) {
+  std::filesystem::create_directories(P.output.dir);
+  System s = build_stick_slip(P);
+  auto engine = make_engine(P.integrate.engine, engine_config_for(P));
+  const PrepareReport prep =
+      prepare_packing(s, *engine, P, [&](double t) { if (progress) progress("prepare", t, P.prepare.t_max); });
+  start_drive(s, *engine, P);
+  Writers w = fresh_writers(P);
+  SlipDetector detector(P.run.slip_threshold, P.run.slip_min_duration, P.scene.Lx * P.scene.Ly);
+  return drive_loop(P, s, *engine, detector, w, prep, progress, "");
+}
+
+DriveReport resume_driven(const std::string& path, const Progress& progress, const std::string& output_dir) {
+  Checkpoint c = read_checkpoint(path);
+  if (c.protocol.value("kind", "") != "driven")
+    throw CheckpointError(path + ": not a driven-run checkpoint (kind '" + c.protocol.value("kind", "?") + "')");
+  if (!output_dir.empty()) c.params.output.dir = output_dir;
+  const Params& P = c.params;
+  auto engine = make_engine(P.integrate.engine, engine_config_for(P));
+  SlipDetector detector(P.run.slip_threshold, P.run.slip_min_duration, P.scene.Lx * P.scene.Ly);
+  detector.restore(state_from_json(c.protocol.at("detector")));
+  Writers w = resumed_writers(P, c.protocol.at("outputs"));
+  return drive_loop(P, c.system, *engine, detector, w, prepare_from_json(c.protocol.at("prepare")), progress, path);
 }
 
 }  // namespace granref

@@ -5,6 +5,7 @@
 // MODEL.md is ours, not the paper's; docs/model.md says why each default holds.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace granref {
 
@@ -55,6 +56,49 @@ struct RunParams {
   double dump_every = 0.0;         // time between LAMMPS-dump snapshots (0: none)
   double slip_threshold = 1e-2;    // plate speed marking slip start/end (paper)
   double slip_min_duration = 1.0;  // shorter excursions above the threshold are noise (decision)
+  double checkpoint_every = 100.0; // time between rolling checkpoints <prefix>.latest.ckpt (0: none);
+                                   // a checkpoint is also written at every slip end
+};
+
+// Rattlers and backbone (MODEL.md "Protocol" 4, decision): a contact is
+// persistent if present in >= persistence of the samples over a window of
+// length window; the backbone survives iterative removal of grains with fewer
+// than min_contacts persistent contacts (plate grains anchor it); the rest rattle.
+struct RattlerParams {
+  double window = 10.0;            // W
+  double persistence = 0.9;        // share of samples a persistent contact must be present in
+  int min_contacts = 4;            // d + 1 in three dimensions
+  double sample_every = 0.1;       // contact samples within a window (100 per W)
+};
+
+// One replica (MODEL.md "Protocol" 3, 5, 6): from the checkpoint at the end
+// t_s of a slip, keep driving for delta, then freeze the spring end (V_d = 0),
+// rescale rattler velocities by Q and evolve to tau = t - t_s = tau_max.
+struct ReplicaParams {
+  double delta = 10.0;             // t_c = t_s + delta
+  double Q = 1.0;                  // rattler velocity factor at t_c (paper: [0.25, 10])
+  double tau_max = 1e4;            // end of the replica, in tau = t - t_s
+  int bins_per_decade = 10;        // logarithmic bins of tau, edges at 10^(k/bins_per_decade)
+  double sample_every = 0.05;      // time between samples of K, U, plate state
+  double dtau = 1.0;               // interval of the loss Delta K = K(tau + dtau) - K(tau) (Fig. 4)
+  double t_ave = 10.0;             // window of the fluctuation sigma of U (Fig. 7)
+  bool snapshots = false;          // VTU (+ .pvd) and LAMMPS dump at t_c and every decade of tau
+};
+
+// Which replicas a campaign makes: for each listed slip (or each slip of size
+// >= min_slip_size, up to max_slips), one replica per (delta, Q).
+struct ReplicaSet {
+  std::vector<int> slips;          // explicit slip indices (empty: select by size)
+  double min_slip_size = 0.0;
+  int max_slips = 0;               // 0: no limit
+  std::vector<double> deltas = {10.0};
+  std::vector<double> qs = {1.0};
+};
+
+struct CampaignParams {
+  int n_slips = 2;                 // the driven run stops after this many slips
+  int workers = 0;                 // parallel replicas (0: one per hardware thread)
+  std::vector<ReplicaSet> sets = {ReplicaSet{}};
 };
 
 struct OutputParams {
@@ -69,6 +113,9 @@ struct Params {
   IntegrateParams integrate;
   PrepareParams prepare;
   RunParams run;
+  RattlerParams rattler;
+  ReplicaParams replica;
+  CampaignParams campaign;
   OutputParams output;
 };
 

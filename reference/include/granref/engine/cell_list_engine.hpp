@@ -4,7 +4,8 @@
 // largest displacement since the last build exceeds skin/2 (then no pair can
 // have come into contact unseen: each moved < skin/2). The list may hold more
 // candidates than contacts, never fewer. Each candidate stores the periodic
-// shift found at build time, so the force loop needs no rounding.
+// shift found at build time, so the force loop needs no rounding. Pairs are
+// kept sorted by (i, j): forces do not depend on when the list was built.
 #include <cstdint>
 #include <vector>
 
@@ -28,6 +29,7 @@ class CellListEngine final : public Engine {
  private:
   bool needs_rebuild(const Particles& p) const;
   void rebuild(const Particles& p);
+  void sort_pairs();
 
   Box box_;
   contact::ContactTable table_;
@@ -42,6 +44,7 @@ class CellListEngine final : public Engine {
   std::vector<double> x0_, y0_, z0_;
   // cell binning scratch (kept to avoid allocation)
   std::vector<std::int32_t> cell_head_, cell_next_;
+  std::vector<std::size_t> order_;
 };
 
 }  // namespace granref

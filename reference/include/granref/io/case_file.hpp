@@ -21,6 +21,8 @@ Params parse_case(const std::string& toml_text, const std::string& source = "cas
 Params load_case(const std::string& path);
 // Cross-field checks (geometry, guard vs plate tightness); parse_case calls it.
 void validate(const Params& P, const std::string& source = "case");
+// What a replica needs besides validate(): sampling intervals of at least one step.
+void validate_replica(const Params& P, const std::string& source = "case");
 
 // Every parameter, by section, as JSON (for the outputs' metadata) and TOML.
 nlohmann::json params_to_json(const Params& P);

@@ -3,6 +3,7 @@
 // then flushed, fsync'ed and renamed over <path> by commit(). A run that dies
 // leaves its .partial behind (never lost); a reader never sees half a file
 // under the final name.
+#include <cstdint>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -16,12 +17,17 @@ namespace granref {
 class AtomicFile {
  public:
   explicit AtomicFile(std::string path);
+  // Resume: reopen "<path>.partial" left by an interrupted run, cut it back to
+  // the first `keep_bytes` bytes (what a checkpoint recorded) and append.
+  // Throws if the .partial is missing or shorter than keep_bytes.
+  AtomicFile(std::string path, std::uint64_t keep_bytes);
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
   ~AtomicFile();  // without commit(): flushes and keeps the .partial
   std::ostream& out() { return out_; }
   void commit();
   const std::string& path() const { return path_; }
+  std::uint64_t bytes();  // flushes; bytes in the file so far (for a checkpoint)
 
  private:
   std::string path_, partial_;
@@ -38,8 +44,12 @@ class TsvWriter {
  public:
   TsvWriter(const std::string& path, const std::vector<std::string>& comments,
             const std::vector<std::string>& columns);
+  // Resume after a checkpoint (see AtomicFile); the header is already there.
+  TsvWriter(const std::string& path, std::size_t n_columns, std::uint64_t keep_bytes)
+      : file_(path, keep_bytes), n_columns_(n_columns) {}
   void row(const std::vector<double>& values);
   void flush() { file_.out().flush(); }
+  std::uint64_t bytes() { return file_.bytes(); }
   void commit() { file_.commit(); }
   const std::string& path() const { return file_.path(); }
 
@@ -54,11 +64,30 @@ class TsvWriter {
 class LammpsDumpWriter {
  public:
   explicit LammpsDumpWriter(const std::string& path) : file_(path) {}
+  LammpsDumpWriter(const std::string& path, std::uint64_t keep_bytes) : file_(path, keep_bytes) {}
   void frame(const System& s);
   void commit() { file_.commit(); }
+  std::uint64_t bytes() { return file_.bytes(); }
 
  private:
   AtomicFile file_;
+};
+
+// VTK XML unstructured grid of points (ParaView, OVITO): one .vtu per frame,
+// written atomically, plus a .pvd collection listing every frame with its
+// time, rewritten atomically after each frame. Point data: radius, velocity,
+// body (0 grain, 1 bottom plate, 2 top plate), and an optional per-particle
+// integer field (e.g. rattler = 1).
+class VtuSeriesWriter {
+ public:
+  explicit VtuSeriesWriter(std::string stem) : stem_(std::move(stem)) {}
+  std::string frame(const System& s, double time, const std::vector<int>* flag = nullptr,
+                    const char* flag_name = "flag");
+  const std::string& pvd_path() const { return pvd_; }
+
+ private:
+  std::string stem_, pvd_;
+  std::vector<std::pair<double, std::string>> frames_;
 };
 
 }  // namespace granref

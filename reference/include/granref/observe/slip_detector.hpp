@@ -5,6 +5,8 @@
 // are noise and are dropped. Size S is the plate displacement from start to
 // end; the spring force k_m (X_end - X) before and after gives the stress drop.
 #include <optional>
+
+#include <nlohmann/json.hpp>
 #include <vector>
 
 namespace granref {
@@ -31,6 +33,16 @@ class SlipDetector {
   std::optional<Slip> ongoing(double t, double X, double F_spring) const;
   const std::vector<Slip>& slips() const { return slips_; }
 
+  // The whole internal state, for checkpoints.
+  struct State {
+    bool in_slip = false;
+    Slip current;
+    double X_start = 0.0;
+    std::vector<Slip> slips;
+  };
+  State state() const { return {in_slip_, current_, X_start_, slips_}; }
+  void restore(const State& s) { in_slip_ = s.in_slip; current_ = s.current; X_start_ = s.X_start; slips_ = s.slips; }
+
  private:
   double threshold_, min_duration_, area_;
   bool in_slip_ = false;
@@ -38,5 +50,11 @@ class SlipDetector {
   double X_start_ = 0.0;
   std::vector<Slip> slips_;
 };
+
+// JSON (checkpoints, metadata). Doubles round-trip exactly.
+void to_json(nlohmann::json& j, const Slip& s);
+void from_json(const nlohmann::json& j, Slip& s);
+nlohmann::json state_to_json(const SlipDetector::State& s);
+SlipDetector::State state_from_json(const nlohmann::json& j);
 
 }  // namespace granref

@@ -1,0 +1,56 @@
+#pragma once
+// Checkpoints: the whole state of a run in one self-describing binary file.
+//
+// Layout (little-endian):
+//   magic      16 bytes  "GRANREF-CKPT\r\n\x1a\n"  (catches text-mode mangling)
+//   version    u32       kCheckpointVersion; any other version is refused
+//   hdr_bytes  u64       length of the header
+//   header     JSON      granref version, parameters (as the case-file TOML),
+//                        every scalar of the System, the protocol's own state,
+//                        and the list of arrays that follow (name, type, count)
+//   arrays     raw       particle positions, velocities, forces (f64), bodies
+//                        (u8), the top plate's member offsets (f64)
+//   total      u64       number of bytes before this field
+//   crc32      u32       CRC-32 of every byte before this field
+// Forces are part of the state: velocity Verlet carries f(t) into the next
+// step, and they were computed with half-step velocities that are not stored.
+// The reader checks size, magic, version, lengths and CRC before it parses
+// anything, so a truncated, corrupted or foreign file is refused whole, never
+// half-read. Writing goes through AtomicFile (.partial, fsync, rename).
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "granref/core/params.hpp"
+#include "granref/core/system.hpp"
+
+namespace granref {
+
+constexpr std::uint32_t kCheckpointVersion = 1;
+
+class CheckpointError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Checkpoint {
+  Params params;
+  System system;
+  nlohmann::json protocol;  // what the writing protocol needs to resume (slip detector, outputs, ...)
+  nlohmann::json header;    // the whole header, for inspection
+};
+
+// protocol: any JSON object; stored verbatim and returned by read_checkpoint.
+void write_checkpoint(const std::string& path, const System& s, const Params& P,
+                      const nlohmann::json& protocol = nlohmann::json::object());
+std::string checkpoint_bytes(const System& s, const Params& P, const nlohmann::json& protocol);
+Checkpoint read_checkpoint(const std::string& path);
+Checkpoint parse_checkpoint(const std::string& bytes, const std::string& source);
+
+// Bitwise equality of two states (every particle array and scalar), for tests
+// and for the resume check; returns an empty string or the first difference.
+std::string first_difference(const System& a, const System& b);
+
+}  // namespace granref

@@ -1,0 +1,206 @@
+#include "granref/io/checkpoint.hpp"
+
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include <boost/crc.hpp>
+#include <fmt/format.h>
+
+#include "granref/io/case_file.hpp"
+#include "granref/io/output.hpp"
+#include "granref/scene/stick_slip.hpp"
+
+namespace granref {
+namespace {
+
+constexpr char kMagic[16] = {'G', 'R', 'A', 'N', 'R', 'E', 'F', '-', 'C', 'K', 'P', 'T', '\r', '\n', '\x1a', '\n'};
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "checkpoints are written little-endian");
+
+template <class T>
+void put(std::string& out, const T& v) {
+  out.append(reinterpret_cast<const char*>(&v), sizeof(T));
+}
+template <class T>
+void put_array(std::string& out, const std::vector<T>& v) {
+  if (!v.empty()) out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+}
+
+std::uint32_t crc32(const char* data, std::size_t n) {
+  boost::crc_32_type crc;
+  crc.process_bytes(data, n);
+  return crc.checksum();
+}
+
+// The arrays, in file order. One table so writer and reader cannot disagree.
+struct ArraySpec {
+  const char* name;
+  std::vector<double>* f64;
+  std::vector<Body>* u8;
+};
+std::vector<ArraySpec> arrays_of(System& s) {
+  Particles& p = s.p;
+  return {{"x", &p.x, nullptr},   {"y", &p.y, nullptr},   {"z", &p.z, nullptr},
+          {"vx", &p.vx, nullptr}, {"vy", &p.vy, nullptr}, {"vz", &p.vz, nullptr},
+          {"fx", &p.fx, nullptr}, {"fy", &p.fy, nullptr}, {"fz", &p.fz, nullptr},
+          {"body", nullptr, &p.body},
+          {"top_ox", &s.top.ox, nullptr}, {"top_oy", &s.top.oy, nullptr}, {"top_oz", &s.top.oz, nullptr}};
+}
+
+nlohmann::json scalars_of(const System& s) {
+  const TopPlate& T = s.top;
+  return {{"Lx", s.box.Lx}, {"Ly", s.box.Ly}, {"n_particles", s.p.size()}, {"n_grains", s.n_grains},
+          {"bottom_begin", s.bottom_begin}, {"bottom_end", s.bottom_end},
+          {"top", {{"present", T.present}, {"M", T.M}, {"X", T.X}, {"Z", T.Z}, {"VX", T.VX}, {"VZ", T.VZ},
+                   {"FX", T.FX}, {"FZ", T.FZ}, {"begin", T.begin}, {"end", T.end}}},
+          {"m", s.m}, {"pressure_force", s.pressure_force}, {"k_m", s.k_m}, {"V_d", s.V_d}, {"X_end", s.X_end},
+          {"t", s.t}, {"step", s.step}, {"t_origin", s.t_origin}, {"step_origin", s.step_origin},
+          {"D", s.D}, {"W_drive", s.W_drive}, {"E0", s.E0},
+          {"last", {{"U_elastic", s.last.U_elastic}, {"P_dissipation", s.last.P_dissipation},
+                    {"max_overlap", s.last.max_overlap}, {"n_contacts", s.last.n_contacts}}}};
+}
+
+void restore_scalars(System& s, const nlohmann::json& j) {
+  TopPlate& T = s.top;
+  const auto& t = j.at("top");
+  s.box.Lx = j.at("Lx"); s.box.Ly = j.at("Ly");
+  s.n_grains = j.at("n_grains"); s.bottom_begin = j.at("bottom_begin"); s.bottom_end = j.at("bottom_end");
+  T.present = t.at("present"); T.M = t.at("M"); T.X = t.at("X"); T.Z = t.at("Z"); T.VX = t.at("VX");
+  T.VZ = t.at("VZ"); T.FX = t.at("FX"); T.FZ = t.at("FZ"); T.begin = t.at("begin"); T.end = t.at("end");
+  s.m = j.at("m"); s.pressure_force = j.at("pressure_force"); s.k_m = j.at("k_m"); s.V_d = j.at("V_d");
+  s.X_end = j.at("X_end"); s.t = j.at("t"); s.step = j.at("step"); s.t_origin = j.at("t_origin");
+  s.step_origin = j.at("step_origin"); s.D = j.at("D"); s.W_drive = j.at("W_drive"); s.E0 = j.at("E0");
+  const auto& l = j.at("last");
+  s.last.U_elastic = l.at("U_elastic"); s.last.P_dissipation = l.at("P_dissipation");
+  s.last.max_overlap = l.at("max_overlap"); s.last.n_contacts = l.at("n_contacts");
+}
+
+[[noreturn]] void refuse(const std::string& source, const std::string& why) {
+  throw CheckpointError(source + ": not a usable granref checkpoint: " + why);
+}
+
+}  // namespace
+
+std::string checkpoint_bytes(const System& s0, const Params& P, const nlohmann::json& protocol) {
+  System& s = const_cast<System&>(s0);  // arrays_of() hands out pointers; nothing is modified here
+  nlohmann::json h;
+  h["format"] = "granref checkpoint";
+  h["granref_version"] = GRANREF_VERSION;
+  h["parameters_toml"] = params_to_toml(P);
+  h["system"] = scalars_of(s);
+  h["protocol"] = protocol;
+  // The dynamics draws no random numbers; the scene's Philox streams are keyed
+  // by scene.seed (in the parameters) and were only used to build the scene.
+  h["rng"] = {{"generator", "Philox4x64 (Random123)"}, {"key", P.scene.seed}, {"draws_after_build", 0}};
+  h["arrays"] = nlohmann::json::array();
+  for (const auto& a : arrays_of(s))
+    h["arrays"].push_back({{"name", a.name}, {"type", a.f64 ? "f64" : "u8"},
+                           {"count", a.f64 ? a.f64->size() : a.u8->size()}});
+  const std::string header = h.dump();
+
+  std::string out(kMagic, sizeof kMagic);
+  put(out, kCheckpointVersion);
+  put(out, std::uint64_t(header.size()));
+  out += header;
+  for (const auto& a : arrays_of(s)) {
+    if (a.f64) put_array(out, *a.f64);
+    else put_array(out, *a.u8);
+  }
+  put(out, std::uint64_t(out.size()));
+  put(out, crc32(out.data(), out.size()));
+  return out;
+}
+
+void write_checkpoint(const std::string& path, const System& s, const Params& P, const nlohmann::json& protocol) {
+  write_file_atomic(path, checkpoint_bytes(s, P, protocol));
+}
+
+Checkpoint parse_checkpoint(const std::string& b, const std::string& src) {
+  const std::size_t fixed = sizeof kMagic + 4 + 8;
+  if (b.size() < fixed + 12) refuse(src, fmt::format("only {} bytes (truncated or empty)", b.size()));
+  if (std::memcmp(b.data(), kMagic, sizeof kMagic) != 0) refuse(src, "wrong magic bytes (not a checkpoint)");
+  std::uint32_t version;
+  std::memcpy(&version, b.data() + sizeof kMagic, 4);
+  if (version != kCheckpointVersion)
+    refuse(src, fmt::format("format version {} (this granref reads version {} only)", version, kCheckpointVersion));
+  std::uint64_t total;
+  std::memcpy(&total, b.data() + b.size() - 12, 8);
+  if (total != b.size() - 12)
+    refuse(src, fmt::format("length field says {} bytes of content, file has {} (truncated or appended to)", total,
+                            b.size() - 12));
+  std::uint32_t crc_stored;
+  std::memcpy(&crc_stored, b.data() + b.size() - 4, 4);
+  if (crc32(b.data(), b.size() - 4) != crc_stored) refuse(src, "CRC-32 mismatch (corrupted)");
+  std::uint64_t hdr_bytes;
+  std::memcpy(&hdr_bytes, b.data() + sizeof kMagic + 4, 8);
+  if (hdr_bytes > total - fixed) refuse(src, "header length exceeds the file");
+
+  Checkpoint c;
+  try {
+    c.header = nlohmann::json::parse(b.begin() + fixed, b.begin() + fixed + std::ptrdiff_t(hdr_bytes));
+    c.params = parse_case(c.header.at("parameters_toml").get<std::string>(), src + " (stored parameters)");
+    System& s = c.system;
+    restore_scalars(s, c.header.at("system"));
+    const std::size_t n = c.header.at("system").at("n_particles");
+    const std::size_t n_top = s.top.end - s.top.begin;
+    std::size_t at = fixed + hdr_bytes;
+    const auto& listed = c.header.at("arrays");
+    auto specs = arrays_of(s);
+    if (listed.size() != specs.size()) refuse(src, "unexpected list of arrays");
+    for (std::size_t k = 0; k < specs.size(); ++k) {
+      const auto& a = specs[k];
+      const std::size_t count = listed[k].at("count");
+      const std::size_t expect = std::string(a.name).rfind("top_", 0) == 0 ? n_top : n;
+      if (listed[k].at("name") != a.name || count != expect)
+        refuse(src, fmt::format("array '{}' has {} entries, expected {}", a.name, count, expect));
+      const std::size_t bytes = count * (a.f64 ? sizeof(double) : sizeof(Body));
+      if (at + bytes > total) refuse(src, "arrays run past the end of the file");
+      if (a.f64) {
+        a.f64->resize(count);
+        if (bytes) std::memcpy(a.f64->data(), b.data() + at, bytes);
+      } else {
+        a.u8->resize(count);
+        if (bytes) std::memcpy(a.u8->data(), b.data() + at, bytes);
+        for (Body body : *a.u8)
+          if (std::uint8_t(body) >= n_body_kinds) refuse(src, "invalid body kind");
+      }
+      at += bytes;
+    }
+    if (at != total) refuse(src, "bytes left over after the arrays");
+    if (s.n_grains > n || s.bottom_end > n || s.top.end > n || s.top.begin > s.top.end)
+      refuse(src, "particle ranges exceed the particle count");
+    s.contact = contact_table_for(c.params);
+    c.protocol = c.header.at("protocol");
+  } catch (const nlohmann::json::exception& e) {
+    refuse(src, std::string("header: ") + e.what());
+  } catch (const CaseError& e) {
+    refuse(src, e.what());
+  }
+  return c;
+}
+
+Checkpoint read_checkpoint(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CheckpointError(path + ": cannot open the checkpoint");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_checkpoint(ss.str(), path);
+}
+
+std::string first_difference(const System& a0, const System& b0) {
+  System& a = const_cast<System&>(a0);
+  System& b = const_cast<System&>(b0);
+  const std::string sa = scalars_of(a).dump(), sb = scalars_of(b).dump();
+  if (sa != sb) return "scalars differ: " + sa + " vs " + sb;
+  auto A = arrays_of(a), B = arrays_of(b);
+  for (std::size_t k = 0; k < A.size(); ++k) {
+    const bool same = A[k].f64 ? (A[k].f64->size() == B[k].f64->size() &&
+                                  (A[k].f64->empty() ||
+                                   std::memcmp(A[k].f64->data(), B[k].f64->data(), A[k].f64->size() * 8) == 0))
+                               : (*A[k].u8 == *B[k].u8);
+    if (!same) return std::string("array '") + A[k].name + "' differs";
+  }
+  return "";
+}
+
+}  // namespace granref

@@ -1,0 +1,164 @@
+// Checkpoints: resuming reproduces the uninterrupted run bit for bit (both
+// engines, and the driven run's outputs byte for byte); a truncated,
+// corrupted, foreign or wrong-version file is refused whole.
+#include <catch2/catch.hpp>
+#include <rapidcheck/catch.h>
+
+#include <boost/crc.hpp>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "granref/core/random.hpp"
+#include "granref/integrate/velocity_verlet.hpp"
+#include "granref/io/checkpoint.hpp"
+#include "granref/protocol/drive.hpp"
+#include "support/engines.hpp"
+#include "support/scenes.hpp"
+
+using namespace granref;
+namespace fs = std::filesystem;
+
+namespace {
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+void run_steps(System& s, Engine& e, const Params& P, long long n) {
+  const StepConfig cfg{P.integrate.dt, P.integrate.max_overlap};
+  for (long long k = 0; k < n; ++k) velocity_verlet_step(s, e, cfg);
+}
+// Rewrites the trailing CRC so that a deliberate edit is judged on its content.
+void reseal(std::string& b) {
+  boost::crc_32_type crc;
+  crc.process_bytes(b.data(), b.size() - 4);
+  const std::uint32_t c = crc.checksum();
+  std::memcpy(&b[b.size() - 4], &c, 4);
+}
+}  // namespace
+
+TEMPLATE_LIST_TEST_CASE("resuming from a checkpoint reproduces the uninterrupted run bitwise", "[checkpoint]",
+                        test::EngineTypes) {
+  const Params P = test::small_cell(120);
+  System start = test::prepared<TestType>(P);
+  // Stirred (rms grain speed 0.3): grains cross cells and the neighbour list is
+  // rebuilt often, so the list the resumed engine builds at step n differs
+  // from the one the uninterrupted engine holds there. Without a canonical
+  // pair order this test fails on the cell-list engine.
+  Rng rng(P.scene.seed, 78);
+  for (std::size_t i = 0; i < start.n_grains; ++i) {
+    start.p.vx[i] = 0.3 * rng.normal(); start.p.vy[i] = 0.3 * rng.normal(); start.p.vz[i] = 0.3 * rng.normal();
+  }
+  const long long n = 1500;
+
+  System straight = start;
+  TestType e1(engine_config_for(P));
+  run_steps(straight, e1, P, 2 * n);
+
+  System first = start;
+  TestType e2(engine_config_for(P));
+  run_steps(first, e2, P, n);
+  Checkpoint c = parse_checkpoint(checkpoint_bytes(first, P, {{"kind", "test"}}), "memory");
+  CHECK(first_difference(first, c.system).empty());  // the file holds the whole state
+  TestType e3(engine_config_for(c.params));           // a fresh engine: its list is built at step n
+  run_steps(c.system, e3, c.params, n);
+
+  const std::string diff = first_difference(straight, c.system);
+  INFO(diff);
+  CHECK(diff.empty());
+  CHECK(c.system.step == 2 * n);
+  CHECK(c.protocol["kind"] == "test");
+}
+
+TEST_CASE("a killed driven run resumed from its rolling checkpoint writes the uninterrupted outputs byte for byte",
+          "[checkpoint][drive]") {
+  Params P = test::small_cell(80);
+  P.run.t_max = 30.0;
+  P.run.stop_after_slips = 0;
+  P.run.checkpoint_every = 8.0;
+  P.run.dump_every = 5.0;
+  const fs::path root = fs::temp_directory_path() / "granref-test-resume";
+  fs::remove_all(root);
+  P.output.dir = (root / "straight").string();
+  const DriveReport a = run_driven(P);
+  REQUIRE(a.error.empty());
+
+  P.output.dir = (root / "killed").string();
+  struct Killed {};
+  CHECK_THROWS_AS(run_driven(P, [](const char* phase, double t, double) {
+                    if (std::string(phase) == "drive" && t >= 21.0) throw Killed{};
+                  }),
+                  Killed);
+  CHECK(!fs::exists(P.output.dir + "/run.series.tsv"));  // only .partial files: nothing committed
+  CHECK(fs::exists(P.output.dir + "/run.series.tsv.partial"));
+  const Checkpoint latest = read_checkpoint(P.output.dir + "/run.latest.ckpt");
+  CHECK(latest.system.t == Approx(16.0));  // the last rolling checkpoint before the kill
+
+  const DriveReport b = resume_driven(P.output.dir + "/run.latest.ckpt");
+  REQUIRE(b.error.empty());
+  for (const char* f : {"run.series.tsv", "run.slips.tsv", "run.dump"}) {
+    INFO(f);
+    CHECK(slurp((root / "straight" / f).string()) == slurp((root / "killed" / f).string()));
+  }
+  CHECK(first_difference(a.final_state, b.final_state).empty());
+}
+
+TEST_CASE("damaged checkpoints are refused with a reason", "[checkpoint]") {
+  const Params P = test::small_cell(20);
+  const System s = build_stick_slip(P);
+  const std::string good = checkpoint_bytes(s, P, {{"kind", "test"}});
+  REQUIRE_NOTHROW(parse_checkpoint(good, "good"));
+  auto refused = [](const std::string& bytes) {
+    try {
+      parse_checkpoint(bytes, "damaged");
+    } catch (const CheckpointError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  SECTION("truncated") {
+    CHECK_THAT(refused(good.substr(0, good.size() - 1)), Catch::Contains("truncated"));
+    CHECK_THAT(refused(good.substr(0, good.size() / 2)), Catch::Contains("truncated"));
+    CHECK_THAT(refused(""), Catch::Contains("truncated or empty"));
+  }
+  SECTION("wrong version") {
+    std::string b = good;
+    const std::uint32_t v = kCheckpointVersion + 1;
+    std::memcpy(&b[16], &v, 4);
+    CHECK_THAT(refused(b), Catch::Contains("format version 2"));
+  }
+  SECTION("not a checkpoint") {
+    CHECK_THAT(refused(std::string(good.size(), 'x')), Catch::Contains("wrong magic"));
+  }
+  SECTION("stored parameters out of range, with a valid CRC") {
+    std::string b = good;
+    const auto at = b.find("e = 0.88");
+    REQUIRE(at != std::string::npos);
+    b.replace(at, 8, "e = 1.88");
+    reseal(b);
+    CHECK_THAT(refused(b), Catch::Contains("contact.e") && Catch::Contains("out of range"));
+  }
+  SECTION("a changed particle count, with a valid CRC") {
+    std::string b = good;
+    const auto at = b.find("\"n_particles\":");
+    REQUIRE(at != std::string::npos);
+    b[at + 14] = b[at + 14] == '9' ? '1' : char(b[at + 14] + 1);
+    reseal(b);
+    CHECK_THAT(refused(b), Catch::Contains("array 'x' has"));
+  }
+}
+
+TEST_CASE("every single-byte corruption of a checkpoint is refused", "[checkpoint][property]") {
+  const Params P = test::small_cell(20);
+  const std::string good = checkpoint_bytes(build_stick_slip(P), P, {{"kind", "test"}});
+  rc::prop("flip one byte anywhere", [&] {
+    const auto at = *rc::gen::inRange<std::size_t>(0, good.size());
+    const auto mask = *rc::gen::inRange<int>(1, 256);
+    std::string b = good;
+    b[at] = char(std::uint8_t(b[at]) ^ std::uint8_t(mask));
+    RC_ASSERT_THROWS_AS(parse_checkpoint(b, "flipped"), CheckpointError);
+  });
+}
