@@ -21,6 +21,7 @@ if(NOT _fastmath EQUAL -1)
   message(FATAL_ERROR "granref must not be built with -ffast-math")
 endif()
 
+find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(GSL 2.7 REQUIRED)

@@ -5,6 +5,8 @@ add_library(granref_lib
   src/integrate/velocity_verlet.cpp
   src/observe/ledger.cpp
   src/observe/slip_detector.cpp
+  src/observe/rattlers.cpp
+  src/observe/log_bins.cpp
   src/scene/plate.cpp
   src/scene/stick_slip.cpp
   src/scene/binary_collision.cpp
@@ -13,13 +15,15 @@ add_library(granref_lib
   src/io/checkpoint.cpp
   src/protocol/drive.cpp
   src/protocol/metadata.cpp
+  src/protocol/replica.cpp
+  src/protocol/campaign.cpp
 )
 target_include_directories(granref_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(granref_lib PUBLIC GRANREF_VERSION="${PROJECT_VERSION}")
 # -ffp-contract=off: see the top-level CMakeLists.txt (floating-point policy).
 target_compile_options(granref_lib PRIVATE -ffp-contract=off -Wall -Wextra)
 target_link_libraries(granref_lib PUBLIC Eigen3::Eigen Boost::headers GSL::gsl
-  tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt)
+  tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
 
 add_executable(granref app/main.cpp)
 target_compile_options(granref PRIVATE -Wall -Wextra)

@@ -13,6 +13,7 @@ add_executable(granref_tests
   unit/test_slip_detector.cpp
   unit/test_drive.cpp
   unit/test_checkpoint.cpp
+  unit/test_rattlers.cpp
 )
 target_include_directories(granref_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(granref_tests PRIVATE granref_lib Catch2::Catch2 rapidcheck rapidcheck_catch)

@@ -1,6 +1,7 @@
 // granref: the command-line program. Thin: parse, call protocol/, report.
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -9,7 +10,9 @@
 
 #include "granref/io/case_file.hpp"
 #include "granref/io/checkpoint.hpp"
+#include "granref/protocol/campaign.hpp"
 #include "granref/protocol/drive.hpp"
+#include "granref/protocol/replica.hpp"
 
 namespace {
 
@@ -50,6 +53,68 @@ int cmd_resume(const std::string& ckpt, const std::string& out_dir) {
   }
 }
 
+struct ReplicaFlags {
+  std::string checkpoint, case_path, out_dir, prefix;
+  double delta = NAN, Q = NAN, tau_max = NAN;
+  int bins_per_decade = 0;
+  bool snapshots = false;
+};
+
+int cmd_replica(const ReplicaFlags& f) {
+  granref::Params P;
+  try {
+    P = f.case_path.empty() ? granref::Params{} : granref::load_case(f.case_path);
+    if (!f.out_dir.empty()) P.output.dir = f.out_dir;
+    P.output.prefix = f.prefix.empty() ? "replica" : f.prefix;
+    if (!std::isnan(f.delta)) P.replica.delta = f.delta;
+    if (!std::isnan(f.Q)) P.replica.Q = f.Q;
+    if (!std::isnan(f.tau_max)) P.replica.tau_max = f.tau_max;
+    if (f.bins_per_decade > 0) P.replica.bins_per_decade = f.bins_per_decade;
+    if (f.snapshots) P.replica.snapshots = true;
+    const bool tty = stderr_is_tty();
+    const auto rep = granref::run_replica(f.checkpoint, P, [tty](double tau, double tau_max) {
+      if (tty) std::cerr << fmt::format("\r[replica] tau = {:.0f} / {:.0f}   ", tau, tau_max) << std::flush;
+    });
+    if (tty) std::cerr << "\n";
+    std::cout << fmt::format("replica of slip {} (t_s = {:.3f}): t_c = t_s + {}, Q = {}; {} rattlers at t_c ({:.1f}%); "
+                             "tau_end = {:.4g}, K = {:.4g} -> {:.4g}; {:.3g} s wall ({:.3g} s per decade of tau)\n",
+                             rep.slip.index, rep.t_s, rep.delta, rep.Q, rep.at_start.n_rattlers,
+                             100 * rep.at_start.fraction, rep.tau_end, rep.K_after_rescale, rep.K_end,
+                             rep.wall_seconds, rep.wall_seconds_per_decade);
+    for (const auto& file : rep.files) std::cout << "wrote " << file << "\n";
+    if (!rep.error.empty()) {
+      std::cerr << "granref: " << rep.error << "\n";
+      return 3;
+    }
+    return 0;
+  } catch (const granref::CaseError& e) {
+    std::cerr << "granref: bad replica settings: " << e.what() << "\n";
+    return 2;
+  } catch (const granref::CheckpointError& e) {
+    std::cerr << "granref: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+int cmd_campaign(const std::string& case_path, const std::string& out_dir, int workers) {
+  granref::Params P;
+  try {
+    P = case_path.empty() ? granref::Params{} : granref::load_case(case_path);
+    if (!out_dir.empty()) P.output.dir = out_dir;
+    if (workers > 0) P.campaign.workers = workers;
+    granref::validate(P, case_path.empty() ? "built-in default case" : case_path);
+    granref::validate_replica(P, case_path.empty() ? "built-in default case" : case_path);
+    const auto rep = granref::run_campaign(P, &std::cout);
+    std::cout << fmt::format("campaign: {} slips, {} replicas ({} run now, {} already done, {} failed) in {:.1f} s; "
+                             "manifest {}\n", rep.slips_found, rep.replicas_total, rep.replicas_run,
+                             rep.replicas_skipped, rep.replicas_failed, rep.wall_seconds, rep.manifest);
+    return rep.replicas_failed ? 3 : 0;
+  } catch (const granref::CaseError& e) {
+    std::cerr << "granref: bad case file: " << e.what() << "\n";
+    return 2;
+  }
+}
+
 int cmd_run(const std::string& case_path, const std::string& out_dir) {
   granref::Params P;
   try {
@@ -76,11 +141,32 @@ int main(int argc, char** argv) {
   auto* resume = app.add_subcommand("resume", "continue a driven run from one of its checkpoints (<prefix>.latest.ckpt)");
   resume->add_option("checkpoint", ckpt, "checkpoint file")->required()->check(CLI::ExistingFile);
   resume->add_option("-o,--out", out_dir, "output folder holding the run's .partial files (default: the stored one)");
+  ReplicaFlags rf;
+  auto* replica = app.add_subcommand("replica", "evolve a copy of a slip's end state with the spring end frozen (V_d = 0)");
+  replica->add_option("checkpoint", rf.checkpoint, "<prefix>.slip-NNNN.ckpt of a driven run, or a replica's start.ckpt")
+      ->required()->check(CLI::ExistingFile);
+  replica->add_option("case", rf.case_path, "TOML case file for the [replica] and [rattler] settings")->check(CLI::ExistingFile);
+  replica->add_option("--delta", rf.delta, "t_c = t_s + delta (overrides replica.delta)");
+  replica->add_option("--Q", rf.Q, "rattler velocity factor at t_c (overrides replica.Q)");
+  replica->add_option("--tau-max", rf.tau_max, "end, in tau = t - t_s (overrides replica.tau_max)");
+  replica->add_option("--bins-per-decade", rf.bins_per_decade, "log bins of tau per decade");
+  replica->add_flag("--snapshots", rf.snapshots, "VTU/PVD and LAMMPS dump at t_c and every decade of tau");
+  replica->add_option("-o,--out", rf.out_dir, "output folder (overrides output.dir)");
+  replica->add_option("--prefix", rf.prefix, "file stem (default: replica)");
+  int workers = 0;
+  auto* campaign = app.add_subcommand("campaign", "driven run, then every replica of the case's [[campaign.set]], "
+                                                  "in parallel; resumable (re-run the same command)");
+  campaign->add_option("case", case_path, "TOML case file (none: the built-in default)")->check(CLI::ExistingFile);
+  campaign->add_option("-o,--out", out_dir, "results folder (overrides output.dir)");
+  campaign->add_option("-j,--workers", workers, "parallel replicas (overrides campaign.workers; 0: all cores)")
+      ->check(CLI::Range(0, 1024));
   auto* defaults = app.add_subcommand("defaults", "print every case-file key with its default and accepted range");
   CLI11_PARSE(app, argc, argv);
   try {
     if (*run) return cmd_run(case_path, out_dir);
     if (*resume) return cmd_resume(ckpt, out_dir);
+    if (*replica) return cmd_replica(rf);
+    if (*campaign) return cmd_campaign(case_path, out_dir, workers);
     if (*defaults) { std::cout << granref::params_to_toml(granref::Params{}); return 0; }
   } catch (const std::exception& e) {
     std::cerr << "granref: " << e.what() << "\n";

@@ -1,0 +1,35 @@
+#pragma once
+// The campaign (MODEL.md "Protocol" end to end): from one case file, the
+// driven run to campaign.n_slips slips, then every replica the
+// [[campaign.set]] tables ask for, in parallel over campaign.workers threads.
+// Everything goes under output.dir:
+//   manifest.json          every run, its parameters, status and files
+//   case.toml              the full case (every parameter, defaults included)
+//   driven/run.*           the driven run (series, slip catalogue, checkpoints)
+//   replicas/<id>.*        one replica per (slip, delta, Q); id = s0003-d10-q1
+// Resumable: a second invocation on the same folder and case skips finished
+// runs, resumes the driven run from its rolling checkpoint, and redoes only
+// replicas that had not finished. Each replica is serial and deterministic,
+// so results do not depend on the number of workers or on scheduling.
+#include <functional>
+#include <ostream>
+#include <string>
+
+#include "granref/core/params.hpp"
+
+namespace granref {
+
+struct CampaignReport {
+  std::string manifest;
+  int slips_found = 0;
+  int replicas_total = 0, replicas_run = 0, replicas_skipped = 0, replicas_failed = 0;
+  bool driven_ran = false;
+  double wall_seconds = 0.0;
+};
+
+// log receives one line per finished step (thread-safe); may be null.
+CampaignReport run_campaign(const Params& P, std::ostream* log = nullptr);
+
+std::string replica_id(int slip, double delta, double Q);
+
+}  // namespace granref

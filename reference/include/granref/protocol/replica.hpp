@@ -1,0 +1,61 @@
+#pragma once
+// A replica (MODEL.md "Protocol" 3-6, paper section III): the system copied
+// at t_c = t_s + Delta after a slip and evolved with the spring end frozen.
+//
+//  1. From the checkpoint a driven run wrote at the end t_s of slip k, keep
+//     driving for Delta (bitwise the driven run's own trajectory), sampling
+//     contacts over the last rattler.window before t_c (shortened to Delta
+//     when Delta < W; the length used is recorded).
+//  2. At t_c: V_d = 0 (the spring end stays where it is: stretch kept),
+//     classify rattlers and backbone, multiply every rattler's velocity by Q,
+//     write <prefix>.start.ckpt (a replica can be re-run from it alone).
+//  3. Evolve to tau = t - t_s = tau_max, sampling every replica.sample_every
+//     into logarithmic bins of tau (<prefix>.bins.tsv): K, K of rattlers and
+//     of the backbone, the plate's kinetic energy, velocity and displacement,
+//     the backbone's elastic energy U, sigma(U) over consecutive windows of
+//     t_ave, the loss Delta K = K(tau + dtau) - K(tau), the rattler count,
+//     and per quantity the number of samples behind it.
+//  4. Re-classify at the end of every window W (each sample used once; the K
+//     split uses the latest completed classification, so it is causal) and
+//     write each classification's count and its change from the previous one
+//     (<prefix>.rattlers.tsv).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "granref/core/params.hpp"
+#include "granref/observe/rattlers.hpp"
+#include "granref/observe/slip_detector.hpp"
+
+namespace granref {
+
+struct ReplicaReport {
+  Slip slip;
+  double t_s = 0.0, t_c = 0.0, delta = 0.0, Q = 1.0;
+  double classification_window = 0.0;  // length of the window behind the classification at t_c
+  int window_samples = 0;
+  RattlerStats at_start;
+  double K_before_rescale = 0.0, K_after_rescale = 0.0;
+  int n_classifications = 0;
+  double mean_rattler_fraction = 0.0, mean_jaccard = 1.0, min_jaccard = 1.0;
+  double plate_V_start = 0.0;          // top-plate VX at t_c
+  double plate_max_displacement = 0.0; // max |X - X(t_c)|
+  double plate_dX_first_half = 0.0, plate_dX_second_half = 0.0;  // |X(mid) - X(t_c)|, |X(end) - X(mid)|
+  double plate_mean_speed_first_quarter = 0.0, plate_mean_speed_last_quarter = 0.0;
+  double K_end = 0.0;
+  double tau_end = 0.0;
+  long long steps = 0;
+  double wall_seconds = 0.0;
+  double wall_seconds_per_decade = 0.0;
+  std::string error;
+  std::vector<std::string> files;
+};
+
+// The replica's settings come from P.replica, P.rattler and P.output; the
+// physics (scene, contact, integrate) from the checkpoint, which is either a
+// driven run's slip checkpoint or a replica's start checkpoint.
+// Throws CheckpointError / CaseError for unusable input.
+ReplicaReport run_replica(const std::string& checkpoint, const Params& P,
+                          const std::function<void(double tau, double tau_max)>& progress = {});
+
+}  // namespace granref
