@@ -14,6 +14,9 @@ add_executable(granref_tests
   unit/test_drive.cpp
   unit/test_checkpoint.cpp
   unit/test_rattlers.cpp
+  unit/test_log_bins.cpp
+  unit/test_replica.cpp
+  unit/test_campaign.cpp
 )
 target_include_directories(granref_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(granref_tests PRIVATE granref_lib Catch2::Catch2 rapidcheck rapidcheck_catch)
@@ -21,9 +24,17 @@ target_link_libraries(granref_tests PRIVATE granref_lib Catch2::Catch2 rapidchec
 # RapidCheck's seed is pinned so every CI run checks the same cases.
 set(GRANREF_RC_ENV "RC_PARAMS=seed=20261214")
 catch_discover_tests(granref_tests
-  TEST_SPEC "~[slow]"
+  TEST_SPEC "~[slow]~[e2e]"
   EXTRA_ARGS --warn NoTests
   PROPERTIES ENVIRONMENT "${GRANREF_RC_ENV}" LABELS "fast")
+# The reduced end-to-end campaign: part of the default suite (the presets
+# exclude only `slow`; it takes seconds) and selectable alone with ctest -L e2e.
+# (One label only: catch_discover_tests splits a list of labels into properties.)
+catch_discover_tests(granref_tests
+  TEST_SPEC "[e2e]"
+  EXTRA_ARGS --warn NoTests
+  TEST_PREFIX "e2e: "
+  PROPERTIES ENVIRONMENT "${GRANREF_RC_ENV}" LABELS "e2e")
 catch_discover_tests(granref_tests
   TEST_SPEC "[slow]"
   EXTRA_ARGS --warn NoTests
@@ -49,3 +60,21 @@ add_test(NAME cli_tiny_run COMMAND granref run ${CASES}/tiny.toml -o ${CMAKE_CUR
 set_tests_properties(cli_tiny_run PROPERTIES LABELS "fast;cli" PASS_REGULAR_EXPRESSION "wrote .*run\\.json")
 add_test(NAME cli_defaults COMMAND granref defaults)
 set_tests_properties(cli_defaults PROPERTIES LABELS "fast;cli" PASS_REGULAR_EXPRESSION "\\[contact\\].*e = 0\\.88")
+
+granref_cli_failure(bad_campaign_key "unknown key .campaign\\.set\\[0\\]\\.delta.")
+# The documented campaign command on a reduced case, from an empty folder.
+add_test(NAME cli_campaign_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_CURRENT_BINARY_DIR}/cli-campaign)
+set_tests_properties(cli_campaign_clean PROPERTIES FIXTURES_SETUP cli_campaign LABELS "e2e")
+add_test(NAME cli_campaign_small
+  COMMAND granref campaign ${CASES}/campaign_small.toml -o ${CMAKE_CURRENT_BINARY_DIR}/cli-campaign -j 2)
+set_tests_properties(cli_campaign_small PROPERTIES LABELS "e2e" FIXTURES_REQUIRED cli_campaign
+  PASS_REGULAR_EXPRESSION "campaign: 2 slips, 2 replicas \\(2 run now")
+# A file that is not a checkpoint is refused with the reason, exit 2.
+add_test(NAME cli_replica_not_a_checkpoint
+  COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:granref>;replica;${CASES}/tiny.toml"
+          "-DEXPECT=not a usable granref checkpoint: .*wrong magic" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.cmake)
+set_tests_properties(cli_replica_not_a_checkpoint PROPERTIES LABELS "cli")
+add_test(NAME cli_resume_not_a_checkpoint
+  COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:granref>;resume;${CASES}/tiny.toml"
+          "-DEXPECT=not a usable granref checkpoint" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.cmake)
+set_tests_properties(cli_resume_not_a_checkpoint PROPERTIES LABELS "cli")

@@ -15,18 +15,14 @@
 #include "granref/io/checkpoint.hpp"
 #include "granref/protocol/drive.hpp"
 #include "support/engines.hpp"
+#include "support/files.hpp"
 #include "support/scenes.hpp"
 
 using namespace granref;
 namespace fs = std::filesystem;
+using test::slurp;
 
 namespace {
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 void run_steps(System& s, Engine& e, const Params& P, long long n) {
   const StepConfig cfg{P.integrate.dt, P.integrate.max_overlap};
   for (long long k = 0; k < n; ++k) velocity_verlet_step(s, e, cfg);

@@ -11,19 +11,13 @@
 
 #include "granref/io/case_file.hpp"
 #include "granref/protocol/drive.hpp"
+#include "support/files.hpp"
 #include "support/scenes.hpp"
 
 using namespace granref;
 namespace fs = std::filesystem;
+using test::slurp;
 
-namespace {
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-}  // namespace
 
 TEST_CASE("a short driven run writes its series, catalogue, dump and parameters", "[drive]") {
   Params P = test::small_cell(60);

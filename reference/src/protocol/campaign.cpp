@@ -54,12 +54,19 @@ CampaignReport run_campaign(const Params& P0, std::ostream* log) {
     *log << line << std::endl;
   };
 
-  // The manifest: refuse a folder that holds another case's campaign.
+  // The manifest: refuse a folder that holds another case's campaign. What
+  // identifies a campaign is every parameter but where it runs and how many
+  // workers it uses (neither changes a result).
   const nlohmann::json params = params_to_json(P0);
+  auto identity = [](nlohmann::json p) {
+    p["campaign"].erase("workers");
+    p["output"].erase("dir");
+    return p;
+  };
   nlohmann::json manifest;
   if (fs::exists(rep.manifest)) {
     manifest = read_json(rep.manifest);
-    if (manifest.at("parameters") != params)
+    if (identity(manifest.at("parameters")) != identity(params))
       throw CaseError(rep.manifest + ": this folder holds a campaign of a different case; "
                       "use another output folder or the same case file");
   } else {

@@ -1,0 +1,132 @@
+// Replicas on a small cell: the frozen spring shows no creep, a replica re-run
+// from its start checkpoint reproduces its curve bit for bit, the bins hold
+// every sample once, and bad starting points are refused.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "granref/io/case_file.hpp"
+#include "granref/io/checkpoint.hpp"
+#include "granref/protocol/drive.hpp"
+#include "granref/protocol/replica.hpp"
+#include "support/files.hpp"
+#include "support/scenes.hpp"
+
+using namespace granref;
+namespace fs = std::filesystem;
+using test::slurp;
+
+namespace {
+// The small cell driven to its first slip, once for all tests here.
+const std::string& first_slip_checkpoint() {
+  static const std::string path = [] {
+    Params P = test::small_cell(160);
+    P.output.dir = (fs::temp_directory_path() / "granref-test-replica" / "driven").string();
+    fs::remove_all(P.output.dir);
+    const DriveReport rep = run_driven(P);
+    REQUIRE(rep.slips.size() == 1);
+    return rep.slip_checkpoints.at(0);
+  }();
+  return path;
+}
+Params replica_settings(const std::string& prefix) {
+  Params R = test::small_cell(160);
+  R.output.dir = (fs::temp_directory_path() / "granref-test-replica").string();
+  R.output.prefix = prefix;
+  return R;
+}
+}  // namespace
+
+TEST_CASE("a replica with the spring end frozen shows no creep", "[replica]") {
+  Params R = replica_settings("creep");
+  R.replica.delta = 10.0;
+  R.replica.tau_max = 810.0;
+  const ReplicaReport r = run_replica(first_slip_checkpoint(), R);
+  REQUIRE(r.error.empty());
+  const double T = r.tau_end - r.delta;
+  // The plate performs damped oscillations and comes to rest (paper, sec. III):
+  // its speed decays (it follows the grains' agitation, K ~ tau^-psi, so by
+  // a few times here, not to zero) ...
+  CHECK(r.plate_mean_speed_last_quarter < r.plate_mean_speed_first_quarter);
+  // ... and no creep: creep at even v_creep = slip_threshold / 100 = 1e-4 d per
+  // unit time would move the plate v_creep T / 2 = 0.04 d in the second half;
+  // a driven plate would move V_d T / 2 = 4 d. The bound is that creep speed.
+  const double v_creep = 1e-2 * R.run.slip_threshold;
+  CHECK(r.plate_dX_second_half < v_creep * 0.5 * T);
+  CHECK(r.plate_mean_speed_last_quarter < v_creep);
+  // The kinetic energy decays by orders of magnitude, but does not vanish.
+  CHECK(r.K_end < 1e-3 * r.K_after_rescale);
+  CHECK(r.K_end > 0.0);
+}
+
+TEST_CASE("a replica re-run from its start checkpoint reproduces its curve bitwise", "[replica]") {
+  Params R = replica_settings("again");
+  R.replica.delta = 5.0;
+  R.replica.tau_max = 60.0;
+  R.replica.Q = 2.0;
+  const ReplicaReport a = run_replica(first_slip_checkpoint(), R);
+  REQUIRE(a.error.empty());
+  Params R2 = R;
+  R2.output.prefix = "again-from-start";
+  R2.replica.Q = 1.0;  // ignored: the start checkpoint carries delta, Q and the rattlers
+  const ReplicaReport b = run_replica(R.output.dir + "/again.start.ckpt", R2);
+  CHECK(b.Q == 2.0);
+  CHECK(b.at_start.n_rattlers == a.at_start.n_rattlers);
+  auto body = [](const std::string& tsv) { return tsv.substr(tsv.find("\n# tau_lo")); };  // skip the comment naming the file
+  CHECK(body(slurp(R.output.dir + "/again.bins.tsv")) == body(slurp(R.output.dir + "/again-from-start.bins.tsv")));
+  CHECK(slurp(R.output.dir + "/again.rattlers.tsv") == slurp(R.output.dir + "/again-from-start.rattlers.tsv"));
+  // Q rescaled the rattlers' kinetic energy only: K grows by at most Q^2.
+  CHECK(a.K_after_rescale > a.K_before_rescale);
+  CHECK(a.K_after_rescale <= 4.0 * a.K_before_rescale * (1 + 1e-12));
+}
+
+TEST_CASE("replica bins hold every sample once and share their edges across delta", "[replica]") {
+  Params R = replica_settings("bins");
+  R.replica.delta = 3.0;
+  R.replica.tau_max = 53.0;
+  R.replica.bins_per_decade = 8;
+  REQUIRE(run_replica(first_slip_checkpoint(), R).error.empty());
+  std::istringstream in(slurp(R.output.dir + "/bins.bins.tsv"));
+  std::string line;
+  long long n_total = 0, n_dK = 0;
+  double prev_hi = 0.0;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream row(line);
+    std::vector<double> v;
+    std::string cell;
+    while (std::getline(row, cell, '\t')) v.push_back(std::stod(cell));
+    REQUIRE(v.size() == 18);
+    const double lo = v[0], hi = v[1], tau_mean = v[2];
+    CHECK(std::abs(std::log10(lo) * 8 - std::round(std::log10(lo) * 8)) < 1e-9);  // edges at 10^(k/8)
+    CHECK(lo <= tau_mean);
+    CHECK(tau_mean < hi);
+    if (rows++) CHECK(lo == Approx(prev_hi).epsilon(1e-15));  // contiguous
+    prev_hi = hi;
+    n_total += (long long)v[3];
+    n_dK += (long long)v[15];
+    CHECK(v[4] > 0);                                  // K
+    CHECK(v[6] + v[7] == Approx(v[4]).epsilon(1e-12)); // K = K_rattlers + K_backbone
+  }
+  CHECK(n_total == std::llround((53.0 - 3.0) / R.replica.sample_every));
+  CHECK(n_dK == std::llround((53.0 - 3.0) / R.replica.dtau));
+}
+
+TEST_CASE("replicas refuse a rolling checkpoint and a delta beyond tau_max", "[replica]") {
+  // A rolling checkpoint: a driven run's state that is not at a slip end.
+  Checkpoint c = read_checkpoint(first_slip_checkpoint());
+  c.protocol.erase("slip");
+  const std::string rolling = (fs::temp_directory_path() / "granref-test-replica" / "rolling.ckpt").string();
+  write_checkpoint(rolling, c.system, c.params, c.protocol);
+  Params R = replica_settings("bad");
+  CHECK_THROWS_WITH(run_replica(rolling, R), Catch::Contains("not one at a slip end"));
+  R.replica.delta = 2e4;
+  CHECK_THROWS_WITH(run_replica(first_slip_checkpoint(), R), Catch::Contains("must be below replica.tau_max"));
+  R.replica.delta = 1.0;
+  R.replica.sample_every = 1e-4;
+  CHECK_THROWS_WITH(run_replica(first_slip_checkpoint(), R), Catch::Contains("at least integrate.dt"));
+}
