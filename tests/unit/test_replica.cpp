@@ -20,31 +20,31 @@ namespace fs = std::filesystem;
 using test::slurp;
 
 namespace {
-// The small cell driven to its first slip, once for all tests here.
-const std::string& first_slip_checkpoint() {
-  static const std::string path = [] {
-    Params P = test::small_cell(160);
-    P.output.dir = (fs::temp_directory_path() / "granref-test-replica" / "driven").string();
-    fs::remove_all(P.output.dir);
-    const DriveReport rep = run_driven(P);
-    REQUIRE(rep.slips.size() == 1);
-    return rep.slip_checkpoints.at(0);
-  }();
-  return path;
+// Each test case has a folder of its own (ctest runs them in parallel).
+fs::path folder(const std::string& name) { return fs::temp_directory_path() / ("granref-test-replica-" + name); }
+// The small cell driven to its first slip.
+std::string first_slip_checkpoint(const std::string& name) {
+  Params P = test::small_cell(160);
+  P.output.dir = (folder(name) / "driven").string();
+  fs::remove_all(folder(name));
+  const DriveReport rep = run_driven(P);
+  REQUIRE(rep.slips.size() == 1);
+  return rep.slip_checkpoints.at(0);
 }
-Params replica_settings(const std::string& prefix) {
+Params replica_settings(const std::string& name) {
   Params R = test::small_cell(160);
-  R.output.dir = (fs::temp_directory_path() / "granref-test-replica").string();
-  R.output.prefix = prefix;
+  R.output.dir = folder(name).string();
+  R.output.prefix = name;
   return R;
 }
 }  // namespace
 
 TEST_CASE("a replica with the spring end frozen shows no creep", "[replica]") {
+  const std::string start = first_slip_checkpoint("creep");
   Params R = replica_settings("creep");
   R.replica.delta = 10.0;
   R.replica.tau_max = 810.0;
-  const ReplicaReport r = run_replica(first_slip_checkpoint(), R);
+  const ReplicaReport r = run_replica(start, R);
   REQUIRE(r.error.empty());
   const double T = r.tau_end - r.delta;
   // The plate performs damped oscillations and comes to rest (paper, sec. III):
@@ -63,11 +63,12 @@ TEST_CASE("a replica with the spring end frozen shows no creep", "[replica]") {
 }
 
 TEST_CASE("a replica re-run from its start checkpoint reproduces its curve bitwise", "[replica]") {
+  const std::string start = first_slip_checkpoint("again");
   Params R = replica_settings("again");
   R.replica.delta = 5.0;
   R.replica.tau_max = 60.0;
   R.replica.Q = 2.0;
-  const ReplicaReport a = run_replica(first_slip_checkpoint(), R);
+  const ReplicaReport a = run_replica(start, R);
   REQUIRE(a.error.empty());
   Params R2 = R;
   R2.output.prefix = "again-from-start";
@@ -84,11 +85,12 @@ TEST_CASE("a replica re-run from its start checkpoint reproduces its curve bitwi
 }
 
 TEST_CASE("replica bins hold every sample once and share their edges across delta", "[replica]") {
+  const std::string start = first_slip_checkpoint("bins");
   Params R = replica_settings("bins");
   R.replica.delta = 3.0;
   R.replica.tau_max = 53.0;
   R.replica.bins_per_decade = 8;
-  REQUIRE(run_replica(first_slip_checkpoint(), R).error.empty());
+  REQUIRE(run_replica(start, R).error.empty());
   std::istringstream in(slurp(R.output.dir + "/bins.bins.tsv"));
   std::string line;
   long long n_total = 0, n_dK = 0;
@@ -118,15 +120,16 @@ TEST_CASE("replica bins hold every sample once and share their edges across delt
 
 TEST_CASE("replicas refuse a rolling checkpoint and a delta beyond tau_max", "[replica]") {
   // A rolling checkpoint: a driven run's state that is not at a slip end.
-  Checkpoint c = read_checkpoint(first_slip_checkpoint());
+  const std::string start = first_slip_checkpoint("bad");
+  Checkpoint c = read_checkpoint(start);
   c.protocol.erase("slip");
-  const std::string rolling = (fs::temp_directory_path() / "granref-test-replica" / "rolling.ckpt").string();
+  const std::string rolling = (folder("bad") / "rolling.ckpt").string();
   write_checkpoint(rolling, c.system, c.params, c.protocol);
   Params R = replica_settings("bad");
   CHECK_THROWS_WITH(run_replica(rolling, R), Catch::Contains("not one at a slip end"));
   R.replica.delta = 2e4;
-  CHECK_THROWS_WITH(run_replica(first_slip_checkpoint(), R), Catch::Contains("must be below replica.tau_max"));
+  CHECK_THROWS_WITH(run_replica(start, R), Catch::Contains("must be below replica.tau_max"));
   R.replica.delta = 1.0;
   R.replica.sample_every = 1e-4;
-  CHECK_THROWS_WITH(run_replica(first_slip_checkpoint(), R), Catch::Contains("at least integrate.dt"));
+  CHECK_THROWS_WITH(run_replica(start, R), Catch::Contains("at least integrate.dt"));
 }
