@@ -55,6 +55,7 @@ TEST_CASE("a replica with the spring end frozen shows no creep", "[replica]") {
   // unit time would move the plate v_creep T / 2 = 0.04 d in the second half;
   // a driven plate would move V_d T / 2 = 4 d. The bound is that creep speed.
   const double v_creep = 1e-2 * R.run.slip_threshold;
+  CHECK(r.slips_during.empty());
   CHECK(r.plate_dX_second_half < v_creep * 0.5 * T);
   CHECK(r.plate_mean_speed_last_quarter < v_creep);
   // The kinetic energy decays by orders of magnitude, but does not vanish.
@@ -132,4 +133,21 @@ TEST_CASE("replicas refuse a rolling checkpoint and a delta beyond tau_max", "[r
   R.replica.delta = 1.0;
   R.replica.sample_every = 1e-4;
   CHECK_THROWS_WITH(run_replica(start, R), Catch::Contains("at least integrate.dt"));
+}
+
+TEST_CASE("a replica whose plate slips again reports the slip", "[replica]") {
+  // The slip checkpoint with its spring end moved 5 d further: the frozen
+  // spring then pulls with ~5 k_m d more than the pile held at t_s, far above
+  // the yield force of the small cell (its slips start near F = 1).
+  Checkpoint c = read_checkpoint(first_slip_checkpoint("slips-again"));
+  c.system.X_end += 5.0;
+  const std::string loaded = (folder("slips-again") / "loaded.ckpt").string();
+  write_checkpoint(loaded, c.system, c.params, c.protocol);
+  Params R = replica_settings("slips-again");
+  R.replica.delta = 0.0;
+  R.replica.tau_max = 200.0;
+  const ReplicaReport r = run_replica(loaded, R);
+  REQUIRE(!r.slips_during.empty());
+  CHECK(r.slips_during.front().S > 1.0);
+  CHECK(r.plate_max_displacement > 1.0);
 }

@@ -169,11 +169,15 @@ CampaignReport run_campaign(const Params& P0, std::ostream* log) {
         for (const auto& f : r.files) files.push_back(fs::relative(f, root).string());
         entry.update({{"status", r.error.empty() ? "done" : "failed"}, {"error", r.error}, {"t_s", r.t_s},
                       {"t_c", r.t_c}, {"tau_end", r.tau_end}, {"rattler_fraction_start", r.at_start.fraction},
-                      {"rattler_fraction_mean", r.mean_rattler_fraction}, {"wall_seconds", r.wall_seconds},
+                      {"rattler_fraction_mean", r.mean_rattler_fraction},
+                      {"rattler_fraction_end", r.end_rattler_fraction}, {"slips_during", r.slips_during.size()}, {"rattler_K_share_end", r.end_K_share},
+                      {"wall_seconds", r.wall_seconds}, {"wall_seconds_per_decade", r.wall_seconds_per_decade},
                       {"files", files}});
-        say(fmt::format("replica {} {} in {:.1f} s (rattlers: {:.1f}% on average)", j.id,
+        say(fmt::format("replica {} {} in {:.1f} s (rattlers at tau_end: {:.1f}% of grains, {:.0f}% of K){}", j.id,
                         r.error.empty() ? "done" : "FAILED: " + r.error, r.wall_seconds,
-                        100 * r.mean_rattler_fraction));
+                        100 * r.end_rattler_fraction, 100 * r.end_K_share,
+                        r.slips_during.empty() ? "" : fmt::format("; the plate slipped {} time(s) during it",
+                                                                  r.slips_during.size())));
         (r.error.empty() ? n_run : n_failed)++;
       } catch (const std::exception& e) {
         entry.update({{"status", "failed"}, {"error", e.what()}});

@@ -135,6 +135,8 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
   long long U_n = 0;
   double speed_first = 0.0, speed_last = 0.0;
   long long n_first = 0, n_last = 0;
+  SlipDetector detector(P.run.slip_threshold, P.run.slip_min_duration, P.scene.Lx * P.scene.Ly);
+  auto spring_force = [&] { return s.k_m * (s.X_end - s.top.X); };
   PersistentContacts window;
   int current_rattlers = rep.at_start.n_rattlers;
   double sum_fraction = 0.0, sum_jaccard = 0.0;
@@ -144,6 +146,7 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
     for (long long k = 1; k <= n_steps; ++k) {
       velocity_verlet_step(s, *engine, cfg);
       const double tau = s.t - rep.t_s;
+      detector.update(s.t, s.top.X, s.top.VX, spring_force());
       std::vector<std::pair<int, int>> contacts;
       bool have_contacts = false;
       auto get_contacts = [&]() -> const std::vector<std::pair<int, int>>& {
@@ -178,8 +181,10 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
       }
       if (k % dk_steps == 0) {  // Delta K over dtau, attributed to the interval's start (Fig. 4)
         const double K_now = kinetic_energy_grains(s);
-        bins.add(tau_prev, dK, K_now - K_prev);
-        bins.add(tau_prev, K_dK, K_prev);
+        if (tau_prev > 0) {  // with delta = 0 the first interval starts at tau = 0, which no log bin holds
+          bins.add(tau_prev, dK, K_now - K_prev);
+          bins.add(tau_prev, K_dK, K_prev);
+        }
         K_prev = K_now;
         tau_prev = tau;
       }
@@ -190,6 +195,8 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
         classifications.row({s.t, tau, double(window.n_samples()), double(st.n_rattlers), st.fraction,
                              double(st.n_changed), st.jaccard, Kt > 0 ? Kr / Kt : 0.0});
         ++rep.n_classifications;
+        rep.end_rattler_fraction = st.fraction;
+        rep.end_K_share = Kt > 0 ? Kr / Kt : 0.0;
         sum_fraction += st.fraction;
         sum_jaccard += st.jaccard;
         rep.min_jaccard = std::min(rep.min_jaccard, st.jaccard);
@@ -208,6 +215,8 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
   rep.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   rep.steps = s.step;
   rep.K_end = kinetic_energy_grains(s);
+  rep.slips_during = detector.slips();
+  if (auto ongoing = detector.ongoing(s.t, s.top.X, spring_force())) rep.slips_during.push_back(*ongoing);
   rep.tau_end = s.t - rep.t_s;
   rep.plate_dX_first_half = std::abs(X_mid - X_c);
   rep.plate_dX_second_half = std::abs(s.top.X - X_mid);
@@ -263,11 +272,13 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
   j["rattlers"] = {{"at_start", {{"n", rep.at_start.n_rattlers}, {"fraction", rep.at_start.fraction},
                                  {"window", rep.classification_window}, {"window_samples", rep.window_samples}}},
                    {"n_classifications", rep.n_classifications}, {"mean_fraction", rep.mean_rattler_fraction},
-                   {"mean_jaccard", rep.mean_jaccard}, {"min_jaccard", rep.min_jaccard}};
+                   {"mean_jaccard", rep.mean_jaccard}, {"min_jaccard", rep.min_jaccard},
+                   {"end_fraction", rep.end_rattler_fraction}, {"end_K_share", rep.end_K_share}};
   j["plate"] = {{"V_start", rep.plate_V_start}, {"max_displacement", rep.plate_max_displacement},
                 {"dX_first_half", rep.plate_dX_first_half}, {"dX_second_half", rep.plate_dX_second_half},
                 {"mean_speed_first_quarter", rep.plate_mean_speed_first_quarter},
-                {"mean_speed_last_quarter", rep.plate_mean_speed_last_quarter}};
+                {"mean_speed_last_quarter", rep.plate_mean_speed_last_quarter},
+                {"slips_during_replica", rep.slips_during}};
   j["outcome"] = {{"status", rep.error.empty() ? "completed" : "unstable"}, {"error", rep.error},
                   {"tau_end", rep.tau_end}, {"steps", rep.steps}, {"K_end", rep.K_end},
                   {"wall_seconds", rep.wall_seconds}, {"wall_seconds_per_decade", rep.wall_seconds_per_decade},

@@ -19,6 +19,8 @@
 //     split uses the latest completed classification, so it is causal) and
 //     write each classification's count and its change from the previous one
 //     (<prefix>.rattlers.tsv).
+//  5. Watch the plate with the driven run's slip detector: a replica that
+//     slips is reported as such (its K(tau) is not a relaxation curve).
 #include <functional>
 #include <string>
 #include <vector>
@@ -38,10 +40,16 @@ struct ReplicaReport {
   double K_before_rescale = 0.0, K_after_rescale = 0.0;
   int n_classifications = 0;
   double mean_rattler_fraction = 0.0, mean_jaccard = 1.0, min_jaccard = 1.0;
+  double end_rattler_fraction = 0.0;   // of the last classification
+  double end_K_share = 0.0;            // share of K carried by the rattlers of the last classification
   double plate_V_start = 0.0;          // top-plate VX at t_c
   double plate_max_displacement = 0.0; // max |X - X(t_c)|
   double plate_dX_first_half = 0.0, plate_dX_second_half = 0.0;  // |X(mid) - X(t_c)|, |X(end) - X(mid)|
   double plate_mean_speed_first_quarter = 0.0, plate_mean_speed_last_quarter = 0.0;
+  // A replica whose plate slips again (delayed failure: the frozen spring
+  // still loads a pile near yield) is no aging curve; the same detector as
+  // the driven run's finds such slips.
+  std::vector<Slip> slips_during;
   double K_end = 0.0;
   double tau_end = 0.0;
   long long steps = 0;
