@@ -95,7 +95,7 @@ TEST_CASE("a killed driven run resumed from its rolling checkpoint writes the un
 
   const DriveReport b = resume_driven(P.output.dir + "/run.latest.ckpt");
   REQUIRE(b.error.empty());
-  for (const char* f : {"run.series.tsv", "run.slips.tsv", "run.dump"}) {
+  for (const char* f : {"run.series.tsv", "run.slips.tsv", "run.dump", "run.pvd", "run.000006.vtu"}) {
     INFO(f);
     CHECK(slurp((root / "straight" / f).string()) == slurp((root / "killed" / f).string()));
   }

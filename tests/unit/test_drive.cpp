@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "granref/io/case_file.hpp"
@@ -39,6 +40,15 @@ TEST_CASE("a short driven run writes its series, catalogue, dump and parameters"
   const std::string dump = slurp(P.output.dir + "/run.dump");
   CHECK(dump.find("ITEM: ATOMS id type x y z vx vy vz radius") != std::string::npos);
   CHECK(!fs::exists(P.output.dir + "/run.series.tsv.partial"));
+  // VTK XML beside the dump: a frame per dump frame (t = 0, 5, 10), listed in the .pvd with its time.
+  const std::string pvd = slurp(P.output.dir + "/run.pvd");
+  CHECK(pvd.find("<DataSet timestep=\"5\" part=\"0\" file=\"run.000001.vtu\"/>") != std::string::npos);
+  CHECK(std::count(pvd.begin(), pvd.end(), '\n') == 5 + 3);  // 5 lines of XML around the frames
+  const std::string vtu = slurp(P.output.dir + "/run.000002.vtu");
+  CHECK(vtu.find(fmt::format("<Piece NumberOfPoints=\"{}\" NumberOfCells=\"0\">", rep.final_state.p.size())) !=
+        std::string::npos);
+  CHECK(vtu.find("Name=\"velocity\" NumberOfComponents=\"3\"") != std::string::npos);
+  CHECK(vtu.rfind("</VTKFile>") != std::string::npos);
 }
 
 TEST_CASE("a run with dt too large for k_n stops with a clear message and keeps its outputs", "[drive]") {

@@ -69,8 +69,14 @@ TEST_CASE("a replica re-run from its start checkpoint reproduces its curve bitwi
   R.replica.delta = 5.0;
   R.replica.tau_max = 60.0;
   R.replica.Q = 2.0;
+  R.replica.snapshots = true;
   const ReplicaReport a = run_replica(start, R);
   REQUIRE(a.error.empty());
+  // Snapshots at t_c (tau = 5), at tau = 10 and at the end (tau = 60), rattlers flagged.
+  const std::string pvd = slurp(R.output.dir + "/again.pvd");
+  CHECK(std::count(pvd.begin(), pvd.end(), '\n') == 5 + 3);  // 5 lines of XML around the frames
+  CHECK(slurp(R.output.dir + "/again.000000.vtu").find("Name=\"rattler\"") != std::string::npos);
+  CHECK(fs::exists(R.output.dir + "/again.dump"));
   Params R2 = R;
   R2.output.prefix = "again-from-start";
   R2.replica.Q = 1.0;  // ignored: the start checkpoint carries delta, Q and the rattlers

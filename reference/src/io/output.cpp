@@ -143,7 +143,6 @@ std::string VtuSeriesWriter::frame(const System& s, double time, const std::vect
   write_file_atomic(path, o);
   frames_.emplace_back(time, fs::path(path).filename().string());
 
-  pvd_ = stem_ + ".pvd";
   std::string c = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n<Collection>\n";
   for (const auto& [t, file] : frames_) c += fmt::format("<DataSet timestep=\"{}\" part=\"0\" file=\"{}\"/>\n", t, file);
   c += "</Collection>\n</VTKFile>\n";

@@ -26,6 +26,7 @@ const std::vector<std::string> kSlipColumns = {"index", "t_start", "t_s", "durat
 struct Writers {
   std::unique_ptr<TsvWriter> series, slips;
   std::unique_ptr<LammpsDumpWriter> dump;
+  std::unique_ptr<VtuSeriesWriter> vtu;  // with the dump: <prefix>.NNNNNN.vtu + <prefix>.pvd
 };
 
 std::string stem_of(const Params& P) {
@@ -45,7 +46,10 @@ Writers fresh_writers(const Params& P) {
   w.slips = std::make_unique<TsvWriter>(
       stem + ".slips.tsv", std::vector<std::string>{"granref " GRANREF_VERSION " slip catalogue; S = plate displacement"},
       kSlipColumns);
-  if (P.run.dump_every > 0) w.dump = std::make_unique<LammpsDumpWriter>(stem + ".dump");
+  if (P.run.dump_every > 0) {
+    w.dump = std::make_unique<LammpsDumpWriter>(stem + ".dump");
+    w.vtu = std::make_unique<VtuSeriesWriter>(stem);
+  }
   return w;
 }
 
@@ -54,7 +58,11 @@ Writers resumed_writers(const Params& P, const nlohmann::json& outputs) {
   Writers w;
   w.series = std::make_unique<TsvWriter>(stem + ".series.tsv", kSeriesColumns.size(), outputs.at("series"));
   w.slips = std::make_unique<TsvWriter>(stem + ".slips.tsv", kSlipColumns.size(), outputs.at("slips"));
-  if (P.run.dump_every > 0) w.dump = std::make_unique<LammpsDumpWriter>(stem + ".dump", outputs.at("dump"));
+  if (P.run.dump_every > 0) {
+    w.dump = std::make_unique<LammpsDumpWriter>(stem + ".dump", outputs.at("dump"));
+    w.vtu = std::make_unique<VtuSeriesWriter>(
+        stem, outputs.at("vtu_frames").get<std::vector<std::pair<double, std::string>>>());
+  }
   return w;
 }
 
@@ -94,7 +102,9 @@ DriveReport drive_loop(const Params& P, System& s, Engine& engine, SlipDetector&
                             {"detector", state_to_json(detector.state())},
                             {"prepare", prepare_json(prep)},
                             {"outputs", {{"series", w.series->bytes()}, {"slips", w.slips->bytes()},
-                                         {"dump", w.dump ? w.dump->bytes() : 0}}}};
+                                         {"dump", w.dump ? w.dump->bytes() : 0},
+                                         {"vtu_frames", w.vtu ? w.vtu->frames()
+                                                              : std::vector<std::pair<double, std::string>>{}}}}};
     proto.update(extra);
     write_checkpoint(path, s, P, proto);
   };
@@ -105,7 +115,7 @@ DriveReport drive_loop(const Params& P, System& s, Engine& engine, SlipDetector&
 
   if (resumed_from.empty()) {  // a fresh run: the initial state opens the outputs
     sample();
-    if (w.dump) w.dump->frame(s);
+    if (w.dump) { w.dump->frame(s); w.vtu->frame(s, s.t); }
   }
   const auto wall0 = std::chrono::steady_clock::now();
   const long long step0 = s.step;
@@ -117,7 +127,7 @@ DriveReport drive_loop(const Params& P, System& s, Engine& engine, SlipDetector&
         w.slips->row({double(slip->index), slip->t_start, slip->t_s, slip->duration, slip->S, slip->stress_drop,
                       slip->F_before, slip->F_after});
       if (s.step % sample_steps == 0) sample();
-      if (dump_steps && s.step % dump_steps == 0) w.dump->frame(s);
+      if (dump_steps && s.step % dump_steps == 0) { w.dump->frame(s); w.vtu->frame(s, s.t); }
       if (slip) {
         rep.slip_checkpoints.push_back(slip_checkpoint_path(P, slip->index));
         checkpoint(rep.slip_checkpoints.back(), {{"slip", *slip}});
@@ -160,6 +170,7 @@ DriveReport drive_loop(const Params& P, System& s, Engine& engine, SlipDetector&
   write_json_atomic(stem + ".json", j);
   rep.files = {w.series->path(), w.slips->path(), stem + ".json"};
   if (w.dump) rep.files.push_back(stem + ".dump");
+  if (w.vtu && !w.vtu->frames().empty()) rep.files.push_back(w.vtu->pvd_path());
   rep.final_state = s;
   return rep;
 }

@@ -141,6 +141,7 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
   int current_rattlers = rep.at_start.n_rattlers;
   double sum_fraction = 0.0, sum_jaccard = 0.0;
   snapshot();
+  double decade_of_last_snapshot = std::floor(std::log10(std::max(s.t - rep.t_s, cfg.dt)));
   const auto wall0 = std::chrono::steady_clock::now();
   try {
     for (long long k = 1; k <= n_steps; ++k) {
@@ -206,7 +207,10 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
       }
       if (2 * k == n_steps || 2 * k == n_steps + 1) X_mid = s.top.X;
       rep.plate_max_displacement = std::max(rep.plate_max_displacement, std::abs(s.top.X - X_c));
-      if (vtu && std::floor(std::log10(tau)) > std::floor(std::log10(tau - cfg.dt))) snapshot();
+      if (vtu && std::floor(std::log10(tau)) > decade_of_last_snapshot) {  // first step into a new decade
+        decade_of_last_snapshot = std::floor(std::log10(tau));
+        snapshot();
+      }
       if (progress && k % 2000 == 0) progress(tau, P.replica.tau_max);
     }
   } catch (const InstabilityError& e) {

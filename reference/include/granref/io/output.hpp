@@ -80,7 +80,11 @@ class LammpsDumpWriter {
 // integer field (e.g. rattler = 1).
 class VtuSeriesWriter {
  public:
-  explicit VtuSeriesWriter(std::string stem) : stem_(std::move(stem)) {}
+  explicit VtuSeriesWriter(std::string stem) : stem_(std::move(stem)), pvd_(stem_ + ".pvd") {}
+  // Resume: the frames already written (from a checkpoint), kept in the .pvd.
+  VtuSeriesWriter(std::string stem, std::vector<std::pair<double, std::string>> frames)
+      : stem_(std::move(stem)), pvd_(stem_ + ".pvd"), frames_(std::move(frames)) {}
+  const std::vector<std::pair<double, std::string>>& frames() const { return frames_; }
   std::string frame(const System& s, double time, const std::vector<int>* flag = nullptr,
                     const char* flag_name = "flag");
   const std::string& pvd_path() const { return pvd_; }
