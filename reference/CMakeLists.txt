@@ -17,6 +17,8 @@ add_library(granref_lib
   src/protocol/metadata.cpp
   src/protocol/replica.cpp
   src/protocol/campaign.cpp
+  src/analysis/fits.cpp
+  src/analysis/collapse.cpp
 )
 target_include_directories(granref_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(granref_lib PUBLIC GRANREF_VERSION="${PROJECT_VERSION}")

@@ -17,6 +17,7 @@ add_executable(granref_tests
   unit/test_log_bins.cpp
   unit/test_replica.cpp
   unit/test_campaign.cpp
+  analysis/test_fits.cpp
 )
 target_include_directories(granref_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(granref_tests PRIVATE granref_lib Catch2::Catch2 rapidcheck rapidcheck_catch)

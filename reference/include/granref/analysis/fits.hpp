@@ -1,0 +1,69 @@
+#pragma once
+// Fits of the paper's relaxation law (Eq. 1),
+//   K(tau) = A tau^-psi1 (tau/tau_c + 1)^(psi1 - psi2),
+// by GSL nonlinear least squares (trust region, analytic Jacobian) in log
+// space: the residuals are (ln K_model - ln K_i) / s_i with s_i the error of
+// ln K_i (sem_i / K_i), so every decade of tau weighs alike. Parameters are
+// fitted as (ln A, psi1, psi2, ln tau_c), which keeps A and tau_c positive.
+//
+// Errors: with given s_i the covariance is (J^T J)^-1 (the s_i are taken as
+// the true errors); without (all s_i = 1) it is scaled by chi^2/dof, the
+// usual estimate when the noise level is unknown. Standard errors of A and
+// tau_c follow by the delta method (se(A) = A se(ln A)).
+#include <string>
+#include <vector>
+
+namespace granref::analysis {
+
+struct Eq1Params {
+  double A = 1.0, psi1 = 1.3, psi2 = 1.8, tau_c = 7000.0;
+};
+double eq1(const Eq1Params& p, double tau);
+
+struct Eq1Fit {
+  Eq1Params value, se;
+  double chi2 = 0.0;      // sum of squared weighted residuals
+  int dof = 0;
+  double rms_log = 0.0;   // rms of ln K_model - ln K_i (unweighted): the fit residual in log space
+  int iterations = 0;
+  bool converged = false;
+  std::string message;    // GSL's status when not converged
+};
+
+// tau, K > 0; s_log (may be empty: unweighted) the errors of ln K.
+Eq1Fit fit_eq1(const std::vector<double>& tau, const std::vector<double>& K, const std::vector<double>& s_log = {},
+               const Eq1Params* guess = nullptr);
+
+// Joint fit over several curves: psi1, psi2 shared, A and tau_c per curve.
+struct Curve {
+  std::vector<double> tau, K, s_log;  // s_log empty: unweighted
+  std::string name;
+};
+struct JointFit {
+  double psi1 = 0.0, psi2 = 0.0, se_psi1 = 0.0, se_psi2 = 0.0;
+  std::vector<double> A, tau_c, se_A, se_tau_c;
+  double chi2 = 0.0, rms_log = 0.0;
+  int dof = 0;
+  bool converged = false;
+  std::string message;
+};
+JointFit fit_eq1_joint(const std::vector<Curve>& curves);
+
+// K = B tau^-psi over tau in [lo, hi]: weighted linear least squares of ln K
+// on ln tau (GSL gsl_fit_wlinear); unweighted errors scaled by chi^2/dof.
+struct PowerLawFit {
+  double psi = 0.0, se_psi = 0.0, B = 0.0;
+  int n = 0;
+};
+PowerLawFit fit_power_law(const std::vector<double>& tau, const std::vector<double>& K, double lo, double hi,
+                          const std::vector<double>& s_log = {});
+
+// Straight line y = c0 + c1 x by least squares (weights optional), with
+// standard errors: the exponent of a log-log scaling (Delta K against K).
+struct LineFit {
+  double c0 = 0.0, c1 = 0.0, se_c0 = 0.0, se_c1 = 0.0;
+  int n = 0;
+};
+LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& s_y = {});
+
+}  // namespace granref::analysis

@@ -1,0 +1,117 @@
+#include "granref/analysis/collapse.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_min.h>
+
+namespace granref::analysis {
+
+double alpha_of_psi1(double psi1) { return psi1 + psi1 / (1.0 + psi1); }
+
+namespace {
+// ln y at ln x = u by linear interpolation of a curve sorted in x.
+double interp(const std::vector<double>& lx, const std::vector<double>& ly, double u) {
+  const auto it = std::upper_bound(lx.begin(), lx.end(), u);
+  if (it == lx.begin()) return ly.front();
+  if (it == lx.end()) return ly.back();
+  const std::size_t k = std::size_t(it - lx.begin());
+  const double w = (u - lx[k - 1]) / (lx[k] - lx[k - 1]);
+  return (1 - w) * ly[k - 1] + w * ly[k];
+}
+}  // namespace
+
+double spread(const std::vector<std::vector<double>>& x, const std::vector<std::vector<double>>& y) {
+  const std::size_t m = x.size();
+  if (m < 2) throw std::invalid_argument("collapse: needs at least two curves");
+  std::vector<std::vector<double>> lx(m), ly(m);
+  double lo = -INFINITY, hi = INFINITY;
+  for (std::size_t k = 0; k < m; ++k) {
+    std::vector<std::size_t> order;
+    for (std::size_t i = 0; i < x[k].size(); ++i)
+      if (x[k][i] > 0 && y[k][i] > 0) order.push_back(i);
+    if (order.size() < 2) throw std::invalid_argument("collapse: a curve has fewer than two positive points");
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return x[k][a] < x[k][b]; });
+    for (std::size_t i : order) { lx[k].push_back(std::log(x[k][i])); ly[k].push_back(std::log(y[k][i])); }
+    lo = std::max(lo, lx[k].front());
+    hi = std::min(hi, lx[k].back());
+  }
+  if (!(hi > lo)) throw std::invalid_argument("collapse: the curves share no range of x");
+  const int n_grid = 64;
+  double total = 0.0;
+  for (int g = 0; g < n_grid; ++g) {
+    const double u = lo + (hi - lo) * (g + 0.5) / n_grid;
+    double mean = 0.0, m2 = 0.0;
+    for (std::size_t k = 0; k < m; ++k) mean += interp(lx[k], ly[k], u) / double(m);
+    for (std::size_t k = 0; k < m; ++k) {
+      const double d = interp(lx[k], ly[k], u) - mean;
+      m2 += d * d;
+    }
+    total += m2 / double(m - 1);
+  }
+  return total / n_grid;
+}
+
+static std::pair<std::vector<std::vector<double>>, std::vector<std::vector<double>>> rescaled(
+    const std::vector<Curve>& curves, const std::vector<double>& tau_c, double alpha) {
+  std::vector<std::vector<double>> x, y;
+  for (std::size_t k = 0; k < curves.size(); ++k) {
+    x.emplace_back();
+    y.emplace_back();
+    const double f = std::pow(tau_c[k], alpha);
+    for (std::size_t i = 0; i < curves[k].tau.size(); ++i) {
+      x.back().push_back(curves[k].tau[i] / tau_c[k]);
+      y.back().push_back(f * curves[k].K[i]);
+    }
+  }
+  return {x, y};
+}
+
+Collapse collapse_quality(const std::vector<Curve>& curves, const std::vector<double>& tau_c, double alpha) {
+  if (tau_c.size() != curves.size()) throw std::invalid_argument("collapse: one tau_c per curve");
+  std::vector<std::vector<double>> x, y;
+  for (const auto& c : curves) { x.push_back(c.tau); y.push_back(c.K); }
+  Collapse r;
+  r.raw_spread = spread(x, y);
+  const auto [xs, ys] = rescaled(curves, tau_c, alpha);
+  r.rescaled_spread = spread(xs, ys);
+  r.quality = r.raw_spread > 0 ? r.rescaled_spread / r.raw_spread : 0.0;
+  return r;
+}
+
+double fit_alpha(const std::vector<Curve>& curves, const std::vector<double>& tau_c, double lo, double hi) {
+  struct Ctx { const std::vector<Curve>* c; const std::vector<double>* t; };
+  Ctx ctx{&curves, &tau_c};
+  gsl_function F;
+  F.function = [](double a, void* p) {
+    const auto* c = static_cast<Ctx*>(p);
+    const auto [xs, ys] = rescaled(*c->c, *c->t, a);
+    return spread(xs, ys);
+  };
+  F.params = &ctx;
+  // Brent needs a bracket f(m) < f(lo), f(hi): scan for the grid minimum first.
+  const int n = 50;
+  double best = lo, fbest = INFINITY;
+  for (int k = 0; k <= n; ++k) {
+    const double a = lo + (hi - lo) * k / n, fa = F.function(a, &ctx);
+    if (fa < fbest) { fbest = fa; best = a; }
+  }
+  const double h = (hi - lo) / n;
+  const double a_lo = std::max(lo, best - h), a_hi = std::min(hi, best + h);
+  if (!(F.function(a_lo, &ctx) > fbest && F.function(a_hi, &ctx) > fbest)) return best;  // minimum at an end
+  gsl_set_error_handler_off();
+  gsl_min_fminimizer* s = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
+  gsl_min_fminimizer_set(s, &F, best, a_lo, a_hi);
+  for (int it = 0; it < 100; ++it) {
+    gsl_min_fminimizer_iterate(s);
+    if (gsl_min_test_interval(gsl_min_fminimizer_x_lower(s), gsl_min_fminimizer_x_upper(s), 1e-10, 0.0) == GSL_SUCCESS)
+      break;
+  }
+  const double a = gsl_min_fminimizer_x_minimum(s);
+  gsl_min_fminimizer_free(s);
+  return a;
+}
+
+}  // namespace granref::analysis

@@ -1,0 +1,129 @@
+// Fits of Eq. 1 and the collapse of Eq. 2 on synthetic data with known
+// parameters: recovered within their error bars, error bars honest (they
+// cover the truth at the nominal rate over many seeds), and a collapse
+// measure that is small only for the right alpha and tau_c.
+#include <catch2/catch.hpp>
+#include <rapidcheck/catch.h>
+
+#include <cmath>
+
+#include "granref/analysis/collapse.hpp"
+#include "granref/analysis/fits.hpp"
+#include "granref/core/random.hpp"
+
+using namespace granref;
+using namespace granref::analysis;
+
+namespace {
+// Eq. 1 sampled at n points log-spaced over [10, 1e5], with Gaussian noise
+// of standard deviation sigma in ln K (log-binned replica data look so).
+Curve synthetic(const Eq1Params& p, double sigma, std::uint64_t seed, int n = 50, double lo = 10, double hi = 1e5) {
+  Curve c;
+  Rng rng(seed, 3);
+  for (int i = 0; i < n; ++i) {
+    const double tau = lo * std::pow(hi / lo, (i + 0.5) / n);
+    c.tau.push_back(tau);
+    c.K.push_back(eq1(p, tau) * std::exp(sigma * rng.normal()));
+    c.s_log.push_back(sigma);
+  }
+  return c;
+}
+}  // namespace
+
+TEST_CASE("the Eq. 1 fit recovers known parameters from noisy data", "[analysis][property]") {
+  rc::prop("psi1, psi2, tau_c, noise", [] {
+    Eq1Params p;
+    p.psi1 = *rc::gen::inRange(100, 160) / 100.0;
+    p.psi2 = p.psi1 + *rc::gen::inRange(30, 80) / 100.0;  // a visible crossover
+    p.tau_c = std::pow(10.0, *rc::gen::inRange(250, 410) / 100.0);  // inside the data's range, >= 1.5 decades from its ends
+    p.A = std::pow(10.0, *rc::gen::inRange(-20, 20) / 10.0);
+    const double sigma = *rc::gen::inRange(1, 6) / 100.0;
+    const Curve c = synthetic(p, sigma, *rc::gen::inRange<std::uint64_t>(1, 1u << 30));
+    const Eq1Fit f = fit_eq1(c.tau, c.K, c.s_log);
+    RC_ASSERT(f.converged);
+    // 5 standard errors: a failure here is a 1-in-10^6 event, not noise.
+    RC_ASSERT(std::abs(f.value.psi1 - p.psi1) < 5 * f.se.psi1);
+    RC_ASSERT(std::abs(f.value.psi2 - p.psi2) < 5 * f.se.psi2);
+    RC_ASSERT(std::abs(std::log(f.value.tau_c / p.tau_c)) < 5 * f.se.tau_c / f.value.tau_c);
+    RC_ASSERT(f.rms_log < 2 * sigma);
+  });
+}
+
+TEST_CASE("Eq. 1 error bars cover the truth at the nominal rate", "[analysis]") {
+  const Eq1Params p{2.0, 1.3, 1.8, 7000.0};
+  const int n_seeds = 400;
+  // 1.96 se is a 95% interval. Over 400 independent seeds the number of hits
+  // is binomial: mean 380, sd 4.4; accept mean +- 3 sd. Too small error bars
+  // (overconfident) or too large (useless) both fail.
+  auto covered = [&](bool weighted) {
+    int psi1 = 0, psi2 = 0, tau_c = 0;
+    for (int seed = 1; seed <= n_seeds; ++seed) {
+      Curve c = synthetic(p, 0.03, std::uint64_t(seed));
+      if (!weighted) c.s_log.clear();
+      const Eq1Fit f = fit_eq1(c.tau, c.K, c.s_log);
+      psi1 += std::abs(f.value.psi1 - p.psi1) <= 1.96 * f.se.psi1;
+      psi2 += std::abs(f.value.psi2 - p.psi2) <= 1.96 * f.se.psi2;
+      tau_c += std::abs(std::log(f.value.tau_c / p.tau_c)) <= 1.96 * f.se.tau_c / f.value.tau_c;
+    }
+    return std::array<int, 3>{psi1, psi2, tau_c};
+  };
+  for (bool weighted : {true, false}) {
+    INFO("weighted = " << weighted);
+    for (int hits : covered(weighted)) {
+      CHECK(hits >= 367);
+      CHECK(hits <= 393);
+    }
+  }
+}
+
+TEST_CASE("the joint fit shares psi1 and psi2 and keeps tau_c per curve", "[analysis]") {
+  std::vector<Curve> curves;
+  const std::vector<double> tau_c = {2000.0, 5000.0, 12000.0};
+  for (std::size_t k = 0; k < tau_c.size(); ++k)
+    curves.push_back(synthetic({1.0 + k, 1.3, 1.8, tau_c[k]}, 0.03, 100 + k));
+  const JointFit j = fit_eq1_joint(curves);
+  REQUIRE(j.converged);
+  CHECK(std::abs(j.psi1 - 1.3) < 5 * j.se_psi1);
+  CHECK(std::abs(j.psi2 - 1.8) < 5 * j.se_psi2);
+  for (std::size_t k = 0; k < tau_c.size(); ++k) CHECK(std::abs(std::log(j.tau_c[k] / tau_c[k])) < 5 * j.se_tau_c[k] / j.tau_c[k]);
+  // Sharing the exponents makes them better determined than any single fit.
+  const Eq1Fit single = fit_eq1(curves[1].tau, curves[1].K, curves[1].s_log);
+  CHECK(j.se_psi1 < single.se.psi1);
+}
+
+TEST_CASE("power-law and line fits are exact on exact data", "[analysis]") {
+  std::vector<double> tau, K;
+  for (int i = 0; i < 20; ++i) { tau.push_back(std::pow(10.0, 1 + 0.2 * i)); K.push_back(3.0 * std::pow(tau.back(), -2.0)); }
+  const PowerLawFit f = fit_power_law(tau, K, 100, 1e4);
+  CHECK(f.n == 11);
+  CHECK(f.psi == Approx(2.0).epsilon(1e-12));
+  CHECK(f.B == Approx(3.0).epsilon(1e-10));
+  CHECK_THROWS(fit_power_law(tau, K, 1e6, 1e7));
+}
+
+TEST_CASE("the collapse measure is small for Eq. 2 curves and large for a wrong alpha or tau_c", "[analysis]") {
+  const double psi1 = 1.3, psi2 = 1.8, alpha = alpha_of_psi1(psi1);
+  CHECK(alpha == Approx(1.3 + 1.3 / 2.3));
+  std::vector<Curve> curves;
+  const std::vector<double> tau_c = {1500.0, 4000.0, 9000.0, 20000.0};
+  for (double tc : tau_c) {
+    Curve c;
+    for (int i = 0; i < 60; ++i) {
+      const double tau = 10 * std::pow(1e4, (i + 0.5) / 60);  // [10, 1e5]
+      const double x = tau / tc;
+      c.tau.push_back(tau);
+      c.K.push_back(std::pow(tc, -alpha) * std::pow(x, -psi1) * std::pow(x + 1, psi1 - psi2));  // Eq. 2
+    }
+    curves.push_back(c);
+  }
+  const Collapse right = collapse_quality(curves, tau_c, alpha);
+  // Exact data: only the linear interpolation between samples 0.067 apart in
+  // ln tau leaves a residue, of order (curvature * h^2 / 8)^2: ~1e-8.
+  CHECK(right.quality < 1e-6);
+  CHECK(right.raw_spread > 0.1);
+  CHECK(collapse_quality(curves, tau_c, alpha + 0.3).quality > 0.1);
+  std::vector<double> wrong = tau_c;
+  wrong[0] *= 3;
+  CHECK(collapse_quality(curves, wrong, alpha).quality > 0.01);
+  CHECK(fit_alpha(curves, tau_c) == Approx(alpha).margin(1e-3));
+}
