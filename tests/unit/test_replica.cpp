@@ -109,7 +109,7 @@ TEST_CASE("replica bins hold every sample once and share their edges across delt
     std::vector<double> v;
     std::string cell;
     while (std::getline(row, cell, '\t')) v.push_back(std::stod(cell));
-    REQUIRE(v.size() == 18);
+    REQUIRE(v.size() == 19);
     const double lo = v[0], hi = v[1], tau_mean = v[2];
     CHECK(std::abs(std::log10(lo) * 8 - std::round(std::log10(lo) * 8)) < 1e-9);  // edges at 10^(k/8)
     CHECK(lo <= tau_mean);
@@ -120,6 +120,7 @@ TEST_CASE("replica bins hold every sample once and share their edges across delt
     n_dK += (long long)v[15];
     CHECK(v[4] > 0);                                  // K
     CHECK(v[6] + v[7] == Approx(v[4]).epsilon(1e-12)); // K = K_rattlers + K_backbone
+    CHECK(v[18] >= 0);                                // collisions per interval dtau
   }
   CHECK(n_total == std::llround((53.0 - 3.0) / R.replica.sample_every));
   CHECK(n_dK == std::llround((53.0 - 3.0) / R.replica.dtau));

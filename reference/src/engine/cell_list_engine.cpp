@@ -164,8 +164,7 @@ std::vector<std::pair<int, int>> CellListEngine::contact_pairs(const Particles& 
     const double dz = p.z[j] - p.z[i];
     if (dx * dx + dy * dy + dz * dz < d2) out.emplace_back(i, j);
   }
-  std::sort(out.begin(), out.end());
-  return out;
+  return out;  // ascending already: the list is kept in canonical (i, j) order
 }
 
 }  // namespace granref

@@ -94,6 +94,7 @@ std::vector<Field> schema(Params& P) {
       {"replica", "dtau", &re.dtau, 0, inf, true, true},
       {"replica", "t_ave", &re.t_ave, 0, inf, true, true},
       {"replica", "snapshots", &re.snapshots},
+      {"replica", "collision_sample_every", &re.collision_sample_every, 0, inf, false, true},
       {"campaign", "n_slips", &P.campaign.n_slips, 1, 1e6},
       {"campaign", "workers", &P.campaign.workers, 0, 1024},
       {"output", "dir", &o.dir},
@@ -192,6 +193,9 @@ void validate_replica(const Params& P, const std::string& src) {
   if (P.replica.sample_every < P.integrate.dt || P.rattler.sample_every < P.integrate.dt)
     fail(src, fmt::format("replica.sample_every = {} and rattler.sample_every = {} must be at least integrate.dt = {}",
                           P.replica.sample_every, P.rattler.sample_every, P.integrate.dt));
+  if (P.replica.collision_sample_every > 0 && P.replica.collision_sample_every < P.integrate.dt)
+    fail(src, fmt::format("replica.collision_sample_every = {} must be 0 (off) or at least integrate.dt = {}",
+                          P.replica.collision_sample_every, P.integrate.dt));
   if (P.replica.dtau < P.replica.sample_every)
     fail(src, fmt::format("replica.dtau = {} must be at least replica.sample_every = {}", P.replica.dtau,
                           P.replica.sample_every));

@@ -1,6 +1,7 @@
 #include "granref/protocol/replica.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -22,9 +23,18 @@ namespace {
 
 // Quantities of the log bins, in the order of LogBins' columns.
 enum Q_ : std::size_t { tau_mean, K, K_rattlers, K_backbone, K_plate, VX, dX, U_backbone, n_rattlers,
-                        sigma_U, dK, K_dK, n_quantities };
+                        sigma_U, dK, K_dK, n_coll, n_quantities };
 const std::vector<std::string> kQuantities = {"tau_mean", "K", "K_rattlers", "K_backbone", "K_plate", "VX", "dX",
-                                              "U_backbone", "n_rattlers", "sigma_U", "dK", "K_dK"};
+                                              "U_backbone", "n_rattlers", "sigma_U", "dK", "K_dK", "n_coll"};
+
+// Contacts that involve a rattler (collisions are their onsets).
+std::vector<std::pair<int, int>> rattler_contacts(const std::vector<std::pair<int, int>>& contacts,
+                                                  const std::vector<int>& is_rattler) {
+  std::vector<std::pair<int, int>> out;
+  for (const auto& c : contacts)
+    if (is_rattler[c.first] || is_rattler[c.second]) out.push_back(c);
+  return out;
+}
 
 std::vector<int> rattler_indices(const std::vector<int>& flag) {
   std::vector<int> out;
@@ -128,6 +138,9 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
   };
   const long long sample_steps = steps_of(P.replica.sample_every), dk_steps = steps_of(P.replica.dtau);
   const long long ave_steps = steps_of(P.replica.t_ave);
+  const long long coll_steps = P.replica.collision_sample_every > 0 ? steps_of(P.replica.collision_sample_every) : 0;
+  std::vector<std::pair<int, int>> prev_rattler_contacts = rattler_contacts(engine->contact_pairs(s.p), is_rattler);
+  long long collisions = 0;  // onsets of rattler contacts in the current interval dtau
   const long long n_steps = std::max<long long>(0, std::llround((P.replica.tau_max - (s.t - rep.t_s)) / cfg.dt));
   const double X_c = s.top.X;
   double X_mid = X_c, K_prev = kinetic_energy_grains(s), tau_prev = s.t - rep.t_s;
@@ -155,6 +168,14 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
         return contacts;
       };
       if (k % contact_steps == 0) window.add_sample(get_contacts());
+      if (coll_steps && k % coll_steps == 0) {
+        auto now = rattler_contacts(get_contacts(), is_rattler);  // both sorted: count what is new
+        std::vector<std::pair<int, int>> onsets;
+        std::set_difference(now.begin(), now.end(), prev_rattler_contacts.begin(), prev_rattler_contacts.end(),
+                            std::back_inserter(onsets));
+        collisions += (long long)onsets.size();
+        prev_rattler_contacts = std::move(now);
+      }
       if (k % sample_steps == 0) {
         const double Kr = kinetic_energy_of(s, is_rattler, 1), Kb = kinetic_energy_of(s, is_rattler, 0);
         const double U = backbone_elastic_energy(s, get_contacts(), is_rattler);
@@ -185,7 +206,9 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
         if (tau_prev > 0) {  // with delta = 0 the first interval starts at tau = 0, which no log bin holds
           bins.add(tau_prev, dK, K_now - K_prev);
           bins.add(tau_prev, K_dK, K_prev);
+          if (coll_steps) bins.add(tau_prev, n_coll, double(collisions));
         }
+        collisions = 0;
         K_prev = K_now;
         tau_prev = tau;
       }
@@ -203,6 +226,7 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
         rep.min_jaccard = std::min(rep.min_jaccard, st.jaccard);
         is_rattler = next;
         current_rattlers = st.n_rattlers;
+        prev_rattler_contacts = rattler_contacts(get_contacts(), is_rattler);  // no false onsets from the switch
         window.clear();
       }
       if (2 * k == n_steps || 2 * k == n_steps + 1) X_mid = s.top.X;
@@ -242,16 +266,18 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
                        std::to_string(P.replica.bins_per_decade) + " per decade; parameters in " + P.output.prefix +
                        ".json",
                    "n: samples behind K..n_rattlers; n_sigma: windows of t_ave behind sigma_U; n_dK: intervals dtau "
-                   "behind dK and K_dK (dK = K(tau+dtau) - K(tau), K_dK = K(tau)); energies in k_m d^2"},
+                   "behind dK, K_dK and n_coll (dK = K(tau+dtau) - K(tau), K_dK = K(tau), n_coll = collisions of "
+                   "rattlers, i.e. onsets of their contacts, in the interval); energies in k_m d^2"},
                   {"tau_lo", "tau_hi", "tau_mean", "n", "K", "K_sem", "K_rattlers", "K_backbone", "K_plate", "VX",
-                   "dX", "U_backbone", "n_rattlers", "n_sigma", "sigma_U", "n_dK", "dK", "K_dK"});
+                   "dX", "U_backbone", "n_rattlers", "n_sigma", "sigma_U", "n_dK", "dK", "K_dK", "n_coll"});
     for (int b : bins.bins()) {
       const auto st = [&](std::size_t q) { return bins.stat(b, q); };
       if (st(K).n == 0 && st(dK).n == 0 && st(sigma_U).n == 0) continue;
       out.row({bins.lower_edge(b), bins.upper_edge(b), st(tau_mean).mean, double(st(K).n), st(K).mean, st(K).sem,
                st(K_rattlers).mean, st(K_backbone).mean, st(K_plate).mean, st(VX).mean, st(dX).mean,
                st(U_backbone).mean, st(n_rattlers).mean, double(st(sigma_U).n), st(sigma_U).n ? st(sigma_U).mean : NAN,
-               double(st(dK).n), st(dK).n ? st(dK).mean : NAN, st(dK).n ? st(K_dK).mean : NAN});
+               double(st(dK).n), st(dK).n ? st(dK).mean : NAN, st(dK).n ? st(K_dK).mean : NAN,
+               st(n_coll).n ? st(n_coll).mean : NAN});
     }
     out.commit();
     rep.files.push_back(out.path());

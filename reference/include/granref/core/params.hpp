@@ -82,6 +82,8 @@ struct ReplicaParams {
   double sample_every = 0.05;      // time between samples of K, U, plate state
   double dtau = 1.0;               // interval of the loss Delta K = K(tau + dtau) - K(tau) (Fig. 4)
   double t_ave = 10.0;             // window of the fluctuation sigma of U (Fig. 7)
+  double collision_sample_every = 0.03;  // contact samples for counting rattler collisions (0: none);
+                                   // below t_c/2 so that every contact is seen twice (t_c = 0.070 at the defaults)
   bool snapshots = false;          // VTU (+ .pvd) and LAMMPS dump at t_c and every decade of tau
 };
 
