@@ -13,12 +13,14 @@ add_library(granref_lib
   src/io/case_file.cpp
   src/io/output.cpp
   src/io/checkpoint.cpp
+  src/io/tsv_reader.cpp
   src/protocol/drive.cpp
   src/protocol/metadata.cpp
   src/protocol/replica.cpp
   src/protocol/campaign.cpp
   src/analysis/fits.cpp
   src/analysis/collapse.cpp
+  src/analysis/campaign_analysis.cpp
 )
 target_include_directories(granref_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(granref_lib PUBLIC GRANREF_VERSION="${PROJECT_VERSION}")
@@ -30,3 +32,5 @@ target_link_libraries(granref_lib PUBLIC Eigen3::Eigen Boost::headers GSL::gsl
 add_executable(granref app/main.cpp)
 target_compile_options(granref PRIVATE -Wall -Wextra)
 target_link_libraries(granref PRIVATE granref_lib CLI11::CLI11)
+# The analyze command finds its plotting script beside the sources.
+target_compile_definitions(granref PRIVATE GRANREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -18,6 +18,7 @@ add_executable(granref_tests
   unit/test_replica.cpp
   unit/test_campaign.cpp
   analysis/test_fits.cpp
+  unit/test_tsv_reader.cpp
 )
 target_include_directories(granref_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(granref_tests PRIVATE granref_lib Catch2::Catch2 rapidcheck rapidcheck_catch)
@@ -69,6 +70,7 @@ set_tests_properties(cli_campaign_clean PROPERTIES FIXTURES_SETUP cli_campaign L
 add_test(NAME cli_campaign_small
   COMMAND granref campaign ${CASES}/campaign_small.toml -o ${CMAKE_CURRENT_BINARY_DIR}/cli-campaign -j 2)
 set_tests_properties(cli_campaign_small PROPERTIES LABELS "e2e" FIXTURES_REQUIRED cli_campaign
+  FIXTURES_SETUP cli_campaign_done
   PASS_REGULAR_EXPRESSION "campaign: 2 slips, 2 replicas \\(2 run now")
 # A file that is not a checkpoint is refused with the reason, exit 2.
 add_test(NAME cli_replica_not_a_checkpoint
@@ -79,3 +81,7 @@ add_test(NAME cli_resume_not_a_checkpoint
   COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:granref>;resume;${CASES}/tiny.toml"
           "-DEXPECT=not a usable granref checkpoint" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.cmake)
 set_tests_properties(cli_resume_not_a_checkpoint PROPERTIES LABELS "cli")
+# granref analyze on that folder: the table, analysis.json (figures skipped here: see docs/analysis.md).
+add_test(NAME cli_analyze_small COMMAND granref analyze ${CMAKE_CURRENT_BINARY_DIR}/cli-campaign --no-plots --tau-min 2)
+set_tests_properties(cli_analyze_small PROPERTIES LABELS "e2e" FIXTURES_REQUIRED cli_campaign_done
+  PASS_REGULAR_EXPRESSION "s0001-d1-q1.*wrote .*analysis\\.json")

@@ -3,12 +3,16 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "granref/analysis/campaign_analysis.hpp"
 #include "granref/io/case_file.hpp"
+#include "granref/io/output.hpp"
 #include "granref/io/checkpoint.hpp"
 #include "granref/protocol/campaign.hpp"
 #include "granref/protocol/drive.hpp"
@@ -115,6 +119,33 @@ int cmd_campaign(const std::string& case_path, const std::string& out_dir, int w
   }
 }
 
+int cmd_analyze(const std::string& dir, const granref::analysis::AnalyzeOptions& opt, bool plots) {
+  std::string table;
+  nlohmann::json summary;
+  try {
+    summary = granref::analysis::analyze_campaign(dir, opt, &table);
+  } catch (const std::exception& e) {
+    std::cerr << "granref: cannot analyze " << dir << ": " << e.what() << "\n";
+    return 2;
+  }
+  std::cout << table;
+  const std::string path = (std::filesystem::path(dir) / "analysis.json").string();
+  granref::write_json_atomic(path, summary);
+  std::cout << "wrote " << path << std::endl;
+  if (!plots) return 0;
+  // The figures: a Python + matplotlib script beside the sources (Debian's
+  // /usr/bin/python3 has matplotlib; GRANREF_PLOTS overrides the script).
+  const char* env = std::getenv("GRANREF_PLOTS");
+  const std::string script = env ? env : GRANREF_SOURCE_DIR "/validation/plots/plot_campaign.py";
+  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + dir + "'";
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0) {
+    std::cerr << "granref: the figures failed (" << cmd << "); analysis.json is written\n";
+    return 4;
+  }
+  return 0;
+}
+
 int cmd_run(const std::string& case_path, const std::string& out_dir) {
   granref::Params P;
   try {
@@ -160,6 +191,16 @@ int main(int argc, char** argv) {
   campaign->add_option("-o,--out", out_dir, "results folder (overrides output.dir)");
   campaign->add_option("-j,--workers", workers, "parallel replicas (overrides campaign.workers; 0: all cores)")
       ->check(CLI::Range(0, 1024));
+  granref::analysis::AnalyzeOptions aopt;
+  std::string analyze_dir;
+  bool no_plots = false;
+  auto* analyze = app.add_subcommand("analyze", "fit Eq. 1, the loss scaling and the collapses of a campaign folder; "
+                                                "write analysis.json and figures/");
+  analyze->add_option("dir", analyze_dir, "results folder of `granref campaign`")->required()->check(CLI::ExistingDirectory);
+  analyze->add_option("--tau-min", aopt.tau_min, "fit bins from max(tau_min, factor * delta) on");
+  analyze->add_option("--tau-min-factor", aopt.tau_min_factor, "see --tau-min");
+  analyze->add_flag("--include-slipping", aopt.include_slipping, "also fit replicas whose plate slipped again");
+  analyze->add_flag("--no-plots", no_plots, "skip the figures");
   auto* defaults = app.add_subcommand("defaults", "print every case-file key with its default and accepted range");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -167,6 +208,7 @@ int main(int argc, char** argv) {
     if (*resume) return cmd_resume(ckpt, out_dir);
     if (*replica) return cmd_replica(rf);
     if (*campaign) return cmd_campaign(case_path, out_dir, workers);
+    if (*analyze) return cmd_analyze(analyze_dir, aopt, !no_plots);
     if (*defaults) { std::cout << granref::params_to_toml(granref::Params{}); return 0; }
   } catch (const std::exception& e) {
     std::cerr << "granref: " << e.what() << "\n";

@@ -1,0 +1,36 @@
+#pragma once
+// `granref analyze`: a campaign's replicas (their <id>.bins.tsv) turned into
+// the paper's numbers.
+//  - per replica: the Eq. 1 fit (A, psi1, psi2, tau_c with standard errors);
+//  - jointly over the Q = 1 replicas: psi1, psi2 shared (the paper averages
+//    over 10 slips);
+//  - dissipation (Fig. 4): ln(-Delta K) against ln K in the windows before
+//    and after tau_c, per fixed interval dtau and per rattler collision.
+//    Over a fixed interval the loss scales as K^(3/2 + eps) (collision rate
+//    ~ K^(1/2)); per collision as K^(1 + eps) (MODEL.md). Each slope is
+//    reported with both readings and the psi = 2/(1+2 eps) it predicts;
+//  - collapses (Eq. 2): across slips (alpha derived from the joint psi1 and
+//    alpha fitted), across Q, and across Delta in tau = t - t_s against
+//    t - t_c (Figs. 1-2).
+// Bins are fitted from tau_min = max(tau_min_factor * Delta, tau_min) on, so
+// the first moments after t_c (the frozen spring's transient) stay out.
+// Fits are unweighted in log space (errors scaled by chi^2/dof): the samples
+// in a bin are correlated, so their standard error would overstate the
+// precision.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace granref::analysis {
+
+struct AnalyzeOptions {
+  double tau_min = 10.0;
+  double tau_min_factor = 2.0;
+  bool include_slipping = false;  // replicas whose plate slipped again are left out by default
+};
+
+// Reads <dir>/manifest.json and the replicas' bins; returns the summary and
+// fills `table` with a plain-text table for the terminal.
+nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& options, std::string* table = nullptr);
+
+}  // namespace granref::analysis

@@ -1,0 +1,234 @@
+#include "granref/analysis/campaign_analysis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "granref/analysis/collapse.hpp"
+#include "granref/analysis/fits.hpp"
+#include "granref/io/tsv_reader.hpp"
+
+namespace granref::analysis {
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Replica {
+  std::string id;
+  int slip = 0;
+  double delta = 0, Q = 1, K_share = 0, fraction = 0;
+  int slips_during = 0;
+  Curve curve;                          // (tau_mean, K) from tau_min on
+  std::vector<double> tau_dk, dK, K_dk, n_coll;  // per-interval loss
+  Eq1Fit fit;
+  bool fitted = false;
+  std::string why_not;
+};
+
+nlohmann::json fit_json(const Eq1Fit& f) {
+  return {{"A", f.value.A}, {"psi1", f.value.psi1}, {"psi2", f.value.psi2}, {"tau_c", f.value.tau_c},
+          {"se_A", f.se.A}, {"se_psi1", f.se.psi1}, {"se_psi2", f.se.psi2}, {"se_tau_c", f.se.tau_c},
+          {"rms_log", f.rms_log}, {"dof", f.dof}, {"converged", f.converged}};
+}
+
+// Slope of ln(loss) on ln K over the bins with tau in [lo, hi).
+nlohmann::json loss_slope(const Replica& r, double lo, double hi, bool per_collision) {
+  std::vector<double> x, y;
+  for (std::size_t i = 0; i < r.tau_dk.size(); ++i) {
+    if (r.tau_dk[i] < lo || r.tau_dk[i] >= hi || !(r.dK[i] < 0) || !(r.K_dk[i] > 0)) continue;
+    double loss = -r.dK[i];
+    if (per_collision) {
+      if (!(r.n_coll[i] > 0)) continue;
+      loss /= r.n_coll[i];
+    }
+    x.push_back(std::log(r.K_dk[i]));
+    y.push_back(std::log(loss));
+  }
+  if (x.size() < 3) return nullptr;
+  const LineFit f = fit_line(x, y);
+  // Per interval: loss ~ K^(3/2 + eps) (consistent reading) or K^(1 + eps) (the paper's reading of Fig. 4).
+  const double eps = per_collision ? f.c1 - 1.0 : f.c1 - 1.5;
+  nlohmann::json j = {{"n_bins", f.n}, {"slope", f.c1}, {"se_slope", f.se_c1}, {"epsilon", eps},
+                      {"psi_predicted", 2.0 / (1.0 + 2.0 * eps)}};
+  if (!per_collision) {
+    j["epsilon_paper_reading"] = f.c1 - 1.0;
+    j["psi_predicted_paper_reading"] = 2.0 / (1.0 + 2.0 * (f.c1 - 1.0));
+  }
+  return j;
+}
+
+nlohmann::json collapse_json(const std::vector<const Replica*>& group, double alpha_derived) {
+  std::vector<Curve> curves;
+  std::vector<double> tau_c;
+  std::vector<std::string> ids;
+  for (const auto* r : group) {
+    curves.push_back(r->curve);
+    tau_c.push_back(r->fit.value.tau_c);
+    ids.push_back(r->id);
+  }
+  nlohmann::json j = {{"replicas", ids}};
+  try {
+    const Collapse derived = collapse_quality(curves, tau_c, alpha_derived);
+    const double alpha_fit = fit_alpha(curves, tau_c);
+    const Collapse fitted = collapse_quality(curves, tau_c, alpha_fit);
+    j.update({{"raw_spread", derived.raw_spread}, {"alpha_derived", alpha_derived},
+              {"quality_alpha_derived", derived.quality}, {"alpha_fitted", alpha_fit},
+              {"quality_alpha_fitted", fitted.quality}});
+  } catch (const std::exception& e) {
+    j["error"] = e.what();
+  }
+  return j;
+}
+
+}  // namespace
+
+nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& opt, std::string* table) {
+  const fs::path root(dir);
+  std::ifstream in(root / "manifest.json");
+  if (!in) throw std::runtime_error(dir + ": no manifest.json (not a granref campaign folder)");
+  nlohmann::json manifest;
+  in >> manifest;
+
+  std::vector<Replica> reps;
+  for (const auto& [id, m] : manifest.at("replicas").items()) {
+    if (m.value("status", "") != "done") continue;
+    Replica r;
+    r.id = id;
+    r.slip = m.at("slip");
+    r.delta = m.at("delta");
+    r.Q = m.at("Q");
+    r.slips_during = m.value("slips_during", 0);
+    r.K_share = m.value("rattler_K_share_end", 0.0);
+    r.fraction = m.value("rattler_fraction_end", 0.0);
+    const Table t = read_tsv((root / "replicas" / (id + ".bins.tsv")).string());
+    const double lo = std::max(opt.tau_min, opt.tau_min_factor * r.delta);
+    const auto &tau = t.col("tau_mean"), &K = t.col("K"), &n = t.col("n");
+    for (std::size_t i = 0; i < t.rows(); ++i)
+      if (tau[i] >= lo && K[i] > 0 && n[i] >= 2) { r.curve.tau.push_back(tau[i]); r.curve.K.push_back(K[i]); }
+    const std::vector<double> no_counts(t.rows(), NAN);  // bins written without collision counting
+    const auto &dK = t.col("dK"), &KdK = t.col("K_dK"), &lo_edge = t.col("tau_lo");
+    const auto& nc = t.data.count("n_coll") ? t.col("n_coll") : no_counts;
+    for (std::size_t i = 0; i < t.rows(); ++i)
+      if (lo_edge[i] >= lo && std::isfinite(dK[i])) {
+        r.tau_dk.push_back(tau[i]); r.dK.push_back(dK[i]); r.K_dk.push_back(KdK[i]); r.n_coll.push_back(nc[i]);
+      }
+    r.curve.name = id;
+    if (r.slips_during > 0 && !opt.include_slipping) r.why_not = "the plate slipped during the replica";
+    else if (r.curve.tau.size() < 8) r.why_not = "fewer than 8 bins beyond tau_min";
+    else {
+      r.fit = fit_eq1(r.curve.tau, r.curve.K);
+      r.fitted = r.fit.converged;
+      if (!r.fitted) r.why_not = "Eq. 1 fit did not converge: " + r.fit.message;
+    }
+    reps.push_back(std::move(r));
+  }
+
+  nlohmann::json out;
+  out["folder"] = dir;
+  out["options"] = {{"tau_min", opt.tau_min}, {"tau_min_factor", opt.tau_min_factor},
+                    {"include_slipping", opt.include_slipping}};
+  std::vector<const Replica*> q1;
+  std::ostringstream tab;
+  tab << fmt::format("{:<16} {:>8} {:>6} {:>10} {:>14} {:>14} {:>16} {:>8}  {}\n", "replica", "delta", "Q", "A",
+                     "psi1", "psi2", "tau_c", "rms_ln", "note");
+  for (const auto& r : reps) {
+    nlohmann::json j = {{"id", r.id}, {"slip", r.slip}, {"delta", r.delta}, {"Q", r.Q},
+                        {"slips_during", r.slips_during}, {"rattler_fraction_end", r.fraction},
+                        {"rattler_K_share_end", r.K_share}, {"used", r.fitted}, {"why_not", r.why_not}};
+    if (r.fitted) {
+      j["eq1"] = fit_json(r.fit);
+      const double tc = r.fit.value.tau_c;
+      j["dissipation"] = {{"per_interval", {{"before_tau_c", loss_slope(r, 0, tc, false)},
+                                            {"after_tau_c", loss_slope(r, tc, INFINITY, false)}}},
+                          {"per_collision", {{"before_tau_c", loss_slope(r, 0, tc, true)},
+                                             {"after_tau_c", loss_slope(r, tc, INFINITY, true)}}}};
+      if (r.Q == 1.0) q1.push_back(&r);
+      tab << fmt::format("{:<16} {:>8} {:>6} {:>10.3g} {:>7.3f}+-{:<5.3f} {:>7.3f}+-{:<5.3f} {:>9.4g}+-{:<6.2g} {:>8.3f}\n",
+                         r.id, r.delta, r.Q, r.fit.value.A, r.fit.value.psi1, r.fit.se.psi1, r.fit.value.psi2,
+                         r.fit.se.psi2, r.fit.value.tau_c, r.fit.se.tau_c, r.fit.rms_log);
+    } else {
+      tab << fmt::format("{:<16} {:>8} {:>6} {:>10} {:>14} {:>14} {:>16} {:>8}  {}\n", r.id, r.delta, r.Q, "-", "-",
+                         "-", "-", "-", r.why_not);
+    }
+    out["replicas"].push_back(j);
+  }
+
+  // Joint fit over the Q = 1 replicas, and the averages the paper reports.
+  if (q1.size() >= 2) {
+    std::vector<Curve> curves;
+    for (const auto* r : q1) curves.push_back(r->curve);
+    const JointFit jf = fit_eq1_joint(curves);
+    double m1 = 0, m2 = 0, s1 = 0, s2 = 0;
+    for (const auto* r : q1) { m1 += r->fit.value.psi1; m2 += r->fit.value.psi2; }
+    m1 /= q1.size(); m2 /= q1.size();
+    for (const auto* r : q1) { s1 += std::pow(r->fit.value.psi1 - m1, 2); s2 += std::pow(r->fit.value.psi2 - m2, 2); }
+    s1 = std::sqrt(s1 / (q1.size() - 1)); s2 = std::sqrt(s2 / (q1.size() - 1));
+    out["joint"] = {{"n_curves", q1.size()}, {"psi1", jf.psi1}, {"se_psi1", jf.se_psi1}, {"psi2", jf.psi2},
+                    {"se_psi2", jf.se_psi2}, {"tau_c", jf.tau_c}, {"rms_log", jf.rms_log}, {"converged", jf.converged}};
+    out["mean_over_replicas"] = {{"psi1", m1}, {"sd_psi1", s1}, {"psi2", m2}, {"sd_psi2", s2}};
+    tab << fmt::format("\njoint fit over {} Q = 1 replicas: psi1 = {:.3f} +- {:.3f}, psi2 = {:.3f} +- {:.3f}\n",
+                       q1.size(), jf.psi1, jf.se_psi1, jf.psi2, jf.se_psi2);
+    tab << fmt::format("mean over replicas: psi1 = {:.3f} (sd {:.3f}), psi2 = {:.3f} (sd {:.3f}); paper 1.3 +- 0.1, 1.8 +- 0.1\n",
+                       m1, s1, m2, s2);
+    const double alpha = alpha_of_psi1(jf.psi1);
+    // Across slips: one curve per slip (the smallest delta).
+    std::map<int, const Replica*> per_slip;
+    for (const auto* r : q1)
+      if (!per_slip.count(r->slip) || r->delta < per_slip[r->slip]->delta) per_slip[r->slip] = r;
+    if (per_slip.size() >= 2) {
+      std::vector<const Replica*> g;
+      for (const auto& [k, r] : per_slip) g.push_back(r);
+      out["collapse"]["across_slips"] = collapse_json(g, alpha);
+      const auto& c = out["collapse"]["across_slips"];
+      if (!c.contains("error"))
+        tab << fmt::format("collapse across {} slips: alpha derived {:.3f} -> quality {:.3g}; alpha fitted {:.3f} -> {:.3g}\n",
+                           g.size(), alpha, c["quality_alpha_derived"].get<double>(), c["alpha_fitted"].get<double>(),
+                           c["quality_alpha_fitted"].get<double>());
+    }
+  }
+  // Across Q (same slip and delta) and across delta (same slip, Q = 1).
+  std::map<std::pair<int, double>, std::vector<const Replica*>> by_slip_delta;
+  std::map<int, std::vector<const Replica*>> by_slip;
+  for (const auto& r : reps) {
+    if (!r.fitted) continue;
+    by_slip_delta[{r.slip, r.delta}].push_back(&r);
+    if (r.Q == 1.0) by_slip[r.slip].push_back(&r);
+  }
+  for (const auto& [key, g] : by_slip_delta)
+    if (g.size() >= 2) {
+      double alpha = 0;
+      for (const auto* r : g) alpha += alpha_of_psi1(r->fit.value.psi1) / g.size();
+      auto j = collapse_json(g, alpha);
+      j["slip"] = key.first;
+      j["delta"] = key.second;
+      out["collapse"]["across_Q"].push_back(j);
+    }
+  for (const auto& [slip, g] : by_slip)
+    if (g.size() >= 2) {
+      // Replicas after one slip at different delta: spread in tau = t - t_s against t - t_c.
+      std::vector<std::vector<double>> x_s, x_c, y;
+      for (const auto* r : g) {
+        x_s.push_back(r->curve.tau);
+        x_c.emplace_back();
+        for (double t : r->curve.tau) x_c.back().push_back(t - r->delta);
+        y.push_back(r->curve.K);
+      }
+      nlohmann::json j = {{"slip", slip}, {"n_curves", g.size()}};
+      try {
+        j["spread_in_t_minus_t_s"] = spread(x_s, y);
+        j["spread_in_t_minus_t_c"] = spread(x_c, y);
+      } catch (const std::exception& e) {
+        j["error"] = e.what();
+      }
+      out["collapse"]["across_delta"].push_back(j);
+    }
+  if (table) *table = tab.str();
+  return out;
+}
+
+}  // namespace granref::analysis
