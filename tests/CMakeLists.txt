@@ -19,6 +19,7 @@ add_executable(granref_tests
   unit/test_campaign.cpp
   analysis/test_fits.cpp
   unit/test_tsv_reader.cpp
+  toy/test_toy.cpp
 )
 target_include_directories(granref_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(granref_tests PRIVATE granref_lib Catch2::Catch2 rapidcheck rapidcheck_catch)
@@ -37,11 +38,13 @@ catch_discover_tests(granref_tests
   EXTRA_ARGS --warn NoTests
   TEST_PREFIX "e2e: "
   PROPERTIES ENVIRONMENT "${GRANREF_RC_ENV}" LABELS "e2e")
+# Slow properties run 10 cases (each case of the toy-model property is six
+# simulations of ~1e6 steps).
 catch_discover_tests(granref_tests
   TEST_SPEC "[slow]"
   EXTRA_ARGS --warn NoTests
   TEST_PREFIX "slow: "
-  PROPERTIES ENVIRONMENT "${GRANREF_RC_ENV}" LABELS "slow")
+  PROPERTIES ENVIRONMENT "RC_PARAMS=seed=20261214 max_success=10" LABELS "slow")
 
 # The granref program: bad case files are refused before any work, with the
 # key and its range on stderr and a non-zero exit; an unstable run says why.

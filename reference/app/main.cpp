@@ -17,6 +17,7 @@
 #include "granref/protocol/campaign.hpp"
 #include "granref/protocol/drive.hpp"
 #include "granref/protocol/replica.hpp"
+#include "granref/protocol/toy.hpp"
 
 namespace {
 
@@ -146,6 +147,42 @@ int cmd_analyze(const std::string& dir, const granref::analysis::AnalyzeOptions&
   return 0;
 }
 
+int cmd_toy(const granref::ToySpec& spec, const std::string& out_dir) {
+  namespace fs = std::filesystem;
+  try {
+    const auto r = granref::run_toy(spec);
+    const auto f = granref::fit_toy(r, granref::toy_fit_start(r));  // fit bias below 2% (toy.hpp)
+    const std::string dir = out_dir.empty() ? "granref-toy" : out_dir;
+    fs::create_directories(dir);
+    granref::TsvWriter bins((fs::path(dir) / "toy.bins.tsv").string(),
+                           {"granref " GRANREF_VERSION " toy: the rattler's kinetic energy on log bins of t; "
+                            "n_coll = collisions ending in the bin"},
+                           {"t_lo", "t_hi", "t_mean", "K", "n_coll"});
+    for (std::size_t i = 0; i < r.t_mean.size(); ++i) bins.row({r.t_lo[i], r.t_hi[i], r.t_mean[i], r.K[i], r.n_coll[i]});
+    bins.commit();
+    granref::TsvWriter coll((fs::path(dir) / "toy.collisions.tsv").string(),
+                           {"granref " GRANREF_VERSION " toy: every collision of the rattler"},
+                           {"index", "t_onset", "t_end", "K_before", "K_after"});
+    for (std::size_t i = 0; i < r.collisions.size(); ++i) {
+      const auto& c = r.collisions[i];
+      coll.row({double(i), c.t_onset, c.t_end, c.K_before, c.K_after});
+    }
+    coll.commit();
+    const auto j = granref::toy_json(r, f);
+    granref::write_json_atomic((fs::path(dir) / "toy.json").string(), j);
+    std::cout << fmt::format("toy ({}D{}, gap {}, e {}, eps {}): {} collisions; psi = {:.3f} +- {:.3f} "
+                             "(2/(1+2 eps) = {:.3f}); collision rate ~ K^{:.3f}; loss per collision ~ K^{:.3f}\n",
+                             spec.dimension, spec.soft ? " soft cage" : "", spec.gap, spec.e, spec.eps,
+                             r.collisions.size(), f.psi, f.se_psi, 2.0 / (1.0 + 2.0 * spec.eps), f.rate_vs_K.c1,
+                             f.loss_vs_K.c1);
+    std::cout << "wrote " << dir << "/toy.bins.tsv, toy.collisions.tsv, toy.json\n";
+    return 0;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "granref: bad toy settings: " << e.what() << "\n";
+    return 2;
+  }
+}
+
 int cmd_run(const std::string& case_path, const std::string& out_dir) {
   granref::Params P;
   try {
@@ -201,6 +238,21 @@ int main(int argc, char** argv) {
   analyze->add_option("--tau-min-factor", aopt.tau_min_factor, "see --tau-min");
   analyze->add_flag("--include-slipping", aopt.include_slipping, "also fit replicas whose plate slipped again");
   analyze->add_flag("--no-plots", no_plots, "skip the figures");
+  granref::ToySpec toy_spec;
+  std::string toy_out;
+  auto* toy = app.add_subcommand("toy", "one rattler in a cage (MODEL.md toy model): K(t), collisions, fitted exponents");
+  toy->add_option("--dimension", toy_spec.dimension, "1 (between two walls) or 3 (FCC cage)")->check(CLI::IsMember({1, 3}));
+  toy->add_option("--gap", toy_spec.gap, "free travel, in d")->check(CLI::PositiveNumber);
+  toy->add_option("--v0", toy_spec.v0, "initial speed")->check(CLI::PositiveNumber);
+  toy->add_option("--e", toy_spec.e, "restitution")->check(CLI::Range(0.01, 1.0));
+  toy->add_option("--eps", toy_spec.eps, "imposed epsilon: loss per collision ~ K^(1+eps)")->check(CLI::Range(0.0, 1.0));
+  toy->add_option("--t-max", toy_spec.t_max, "duration")->check(CLI::PositiveNumber);
+  toy->add_option("--steps-per-contact", toy_spec.steps_per_contact, "dt = t_c / this")->check(CLI::Range(5.0, 1e4));
+  toy->add_flag("--soft", toy_spec.soft, "tether the cage grains to their sites (damped springs)");
+  toy->add_option("--k-tether", toy_spec.k_tether, "tether stiffness")->check(CLI::PositiveNumber);
+  toy->add_option("--eta-tether", toy_spec.eta_tether, "tether damping")->check(CLI::NonNegativeNumber);
+  toy->add_option("--seed", toy_spec.seed, "direction of the initial velocity (3D)");
+  toy->add_option("-o,--out", toy_out, "output folder (default granref-toy)");
   auto* defaults = app.add_subcommand("defaults", "print every case-file key with its default and accepted range");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -209,6 +261,7 @@ int main(int argc, char** argv) {
     if (*replica) return cmd_replica(rf);
     if (*campaign) return cmd_campaign(case_path, out_dir, workers);
     if (*analyze) return cmd_analyze(analyze_dir, aopt, !no_plots);
+    if (*toy) return cmd_toy(toy_spec, toy_out);
     if (*defaults) { std::cout << granref::params_to_toml(granref::Params{}); return 0; }
   } catch (const std::exception& e) {
     std::cerr << "granref: " << e.what() << "\n";

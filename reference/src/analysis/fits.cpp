@@ -47,6 +47,52 @@ PowerLawFit fit_power_law(const std::vector<double>& tau, const std::vector<doub
   return {-l.c1, l.se_c1, std::exp(l.c0), l.n};
 }
 
+DecayFit fit_decay(const std::vector<double>& t, const std::vector<double>& K) {
+  if (t.size() < 4 || K.size() != t.size()) throw std::invalid_argument("fit_decay: needs >= 4 points");
+  std::vector<double> y;
+  for (double k : K) {
+    if (!(k > 0)) throw std::invalid_argument("fit_decay: K must be > 0");
+    y.push_back(std::log(k));
+  }
+  auto line_at = [&](double u) {  // u = ln t0
+    std::vector<double> x;
+    for (double ti : t) x.push_back(std::log1p(ti * std::exp(-u)));
+    return fit_line(x, y);
+  };
+  auto rss = [&](double u) {
+    const LineFit l = line_at(u);
+    double r = 0.0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const double d = l.c0 + l.c1 * std::log1p(t[i] * std::exp(-u)) - y[i];
+      r += d * d;
+    }
+    return r;
+  };
+  const double lo0 = std::log(*std::min_element(t.begin(), t.end())) - 7.0;
+  const double hi0 = std::log(*std::max_element(t.begin(), t.end()));
+  double best = lo0, f_best = rss(lo0);
+  for (int k = 1; k <= 100; ++k) {
+    const double u = lo0 + (hi0 - lo0) * k / 100.0, f = rss(u);
+    if (f < f_best) { f_best = f; best = u; }
+  }
+  double a = best - (hi0 - lo0) / 100.0, b = best + (hi0 - lo0) / 100.0;
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  for (int it = 0; it < 80; ++it) {  // golden section
+    const double c = b - g * (b - a), d = a + g * (b - a);
+    if (rss(c) < rss(d)) b = d; else a = c;
+  }
+  const double u = 0.5 * (a + b);
+  const LineFit l = line_at(u);
+  DecayFit f;
+  f.A = std::exp(l.c0);
+  f.psi = -l.c1;
+  f.se_psi = l.se_c1;
+  f.t0 = std::exp(u);
+  f.n = l.n;
+  f.rms_log = std::sqrt(rss(u) / double(t.size()));
+  return f;
+}
+
 namespace {
 
 // Parameters of curve k inside the joint vector: [psi1, psi2, lnA_0, u_0, lnA_1, u_1, ...].

@@ -126,8 +126,7 @@ ForceSummary CellListEngine::compute_forces(Particles& p) {
   std::fill(p.fy.begin(), p.fy.end(), 0.0);
   std::fill(p.fz.begin(), p.fz.end(), 0.0);
   ForceSummary sum;
-  const double d = table_.d, d2 = d * d, k_n = table_.k_n;
-  const bool clamp = table_.clamp;
+  const double d = table_.d, d2 = d * d;
   const std::size_t np = pair_i_.size();
   for (std::size_t k = 0; k < np; ++k) {
     const int i = pair_i_[k], j = pair_j_[k];
@@ -144,7 +143,7 @@ ForceSummary CellListEngine::compute_forces(Particles& p) {
     const double inv_r = 1.0 / r;
     const double nx = dx * inv_r, ny = dy * inv_r, nz = dz * inv_r;
     const double v_n = (p.vx[j] - p.vx[i]) * nx + (p.vy[j] - p.vy[i]) * ny + (p.vz[j] - p.vz[i]) * nz;
-    const auto c = contact::spring_dashpot(delta, v_n, k_n, pair_eta_[k], clamp);
+    const auto c = table_.evaluate(delta, v_n, pair_eta_[k]);
     const double fx = c.f_n * nx, fy = c.f_n * ny, fz = c.f_n * nz;
     p.fx[j] += fx; p.fy[j] += fy; p.fz[j] += fz;
     p.fx[i] -= fx; p.fy[i] -= fy; p.fz[i] -= fz;

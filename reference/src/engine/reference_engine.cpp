@@ -34,8 +34,7 @@ ForceSummary ReferenceEngine::compute_forces(Particles& p) {
       if (r == 0.0) continue;  // coincident centres: no normal; max_overlap = d trips the guard
       const double nx = dx / r, ny = dy / r, nz = dz / r;
       const double v_n = (p.vx[j] - p.vx[i]) * nx + (p.vy[j] - p.vy[i]) * ny + (p.vz[j] - p.vz[i]) * nz;
-      const auto c = contact::spring_dashpot(delta, v_n, table_.k_n,
-                                             table_.eta_of(p.body[i], p.body[j]), table_.clamp);
+      const auto c = table_.evaluate(delta, v_n, table_.eta_of(p.body[i], p.body[j]));
       p.fx[j] += c.f_n * nx; p.fy[j] += c.f_n * ny; p.fz[j] += c.f_n * nz;
       p.fx[i] -= c.f_n * nx; p.fy[i] -= c.f_n * ny; p.fz[i] -= c.f_n * nz;
       sum.U_elastic += c.U;

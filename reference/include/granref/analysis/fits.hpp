@@ -58,6 +58,16 @@ struct PowerLawFit {
 PowerLawFit fit_power_law(const std::vector<double>& tau, const std::vector<double>& K, double lo, double hi,
                           const std::vector<double>& s_log = {});
 
+// K = A (1 + t/t0)^-psi: the toy model's decay (Eq. 1 with psi1 = 0). For
+// each t0 the rest is a straight line in (ln(1 + t/t0), ln K); t0 is found by
+// minimising the residual over ln t0 (a scan, then golden-section refinement),
+// and se_psi is the line fit's at the best t0.
+struct DecayFit {
+  double A = 0.0, psi = 0.0, t0 = 0.0, se_psi = 0.0, rms_log = 0.0;
+  int n = 0;
+};
+DecayFit fit_decay(const std::vector<double>& t, const std::vector<double>& K);
+
 // Straight line y = c0 + c1 x by least squares (weights optional), with
 // standard errors: the exponent of a log-log scaling (Delta K against K).
 struct LineFit {

@@ -4,6 +4,7 @@
 // scene; engines index it by the two particles' Body.
 #include <array>
 
+#include "granref/contact/power_dashpot.hpp"
 #include "granref/contact/spring_dashpot.hpp"
 #include "granref/core/particles.hpp"
 
@@ -13,12 +14,22 @@ struct ContactTable {
   double d = 1.0;        // contact distance (all spheres have diameter d)
   double k_n = 1000.0;
   bool clamp = false;
+  // Dashpot sub-model: 0 is the linear dashpot (the paper's); > 0 makes eta
+  // speed-dependent, eta (|v_n|/v_ref)^dashpot_exponent (power_dashpot.hpp;
+  // dashpot_exponent = 2 eps, toy model only).
+  double dashpot_exponent = 0.0;
+  double v_ref = 1.0;
   std::array<std::array<double, n_body_kinds>, n_body_kinds> eta{};
   std::array<std::array<double, n_body_kinds>, n_body_kinds> m_eff{};
   std::array<std::array<bool, n_body_kinds>, n_body_kinds> interacts{};
 
   double eta_of(Body a, Body b) const { return eta[int(a)][int(b)]; }
   bool interacts_of(Body a, Body b) const { return interacts[int(a)][int(b)]; }
+  // The contact law this table composes: spring + the chosen dashpot.
+  Evaluation evaluate(double delta, double v_n, double eta_pair) const {
+    return dashpot_exponent == 0.0 ? spring_dashpot(delta, v_n, k_n, eta_pair, clamp)
+                                   : spring_power_dashpot(delta, v_n, k_n, eta_pair, dashpot_exponent, v_ref, clamp);
+  }
 
   // inv_mass[k]: inverse mass of a particle of body kind k (0: immovable).
   static ContactTable make(double d, double k_n, double e, bool clamp,

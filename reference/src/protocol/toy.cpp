@@ -1,0 +1,189 @@
+#include "granref/protocol/toy.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "granref/core/random.hpp"
+#include "granref/core/system.hpp"
+#include "granref/engine/reference_engine.hpp"
+#include "granref/integrate/velocity_verlet.hpp"
+#include "granref/observe/log_bins.hpp"
+
+namespace granref {
+
+ToyResult run_toy(const ToySpec& spec) {
+  if (spec.dimension != 1 && spec.dimension != 3) throw std::invalid_argument("toy: dimension must be 1 or 3");
+  if (!(spec.gap > 0) || !(spec.v0 > 0) || !(spec.e > 0 && spec.e <= 1) || !(spec.eps >= 0 && spec.eps <= 1))
+    throw std::invalid_argument("toy: needs gap > 0, v0 > 0, e in (0, 1], eps in [0, 1]");
+  if (spec.soft && spec.dimension != 3) throw std::invalid_argument("toy: a soft cage needs dimension 3");
+  const double d = 1.0, m = 1.0;
+  System s;
+  s.box = {6.0, 6.0};  // periodic images of the cage are > 2 d away
+  const Body cage = spec.soft ? Body::grain : Body::bottom_plate;
+  const double c0 = 3.0;
+  s.p.add(c0, c0, c0, Body::grain);  // the rattler, particle 0
+  std::vector<std::array<double, 3>> sites;
+  if (spec.dimension == 1) {
+    const double W = d + 0.5 * spec.gap;
+    sites = {{c0, c0, c0 - W}, {c0, c0, c0 + W}};
+  } else {
+    const double a = (d + spec.gap) / std::sqrt(2.0);
+    for (int u = -1; u <= 1; u += 2)
+      for (int v = -1; v <= 1; v += 2) {
+        sites.push_back({c0 + u * a, c0 + v * a, c0});
+        sites.push_back({c0 + u * a, c0, c0 + v * a});
+        sites.push_back({c0, c0 + u * a, c0 + v * a});
+      }
+  }
+  for (const auto& x : sites) s.p.add(x[0], x[1], x[2], cage);
+  s.n_grains = spec.soft ? s.p.size() : 1;
+  s.m = m;
+  s.contact = contact::ContactTable::make(d, spec.k_n, spec.e, false, {1.0 / m, 0.0, 0.0});
+  s.contact.dashpot_exponent = 2.0 * spec.eps;
+  s.contact.v_ref = spec.v0;
+  Rng rng(spec.seed, 11);
+  double ux = 0, uy = 0, uz = 1;
+  if (spec.dimension == 3) {
+    do { ux = rng.normal(); uy = rng.normal(); uz = rng.normal(); } while (ux * ux + uy * uy + uz * uz == 0.0);
+    const double n = std::sqrt(ux * ux + uy * uy + uz * uz);
+    ux /= n; uy /= n; uz /= n;
+  }
+  s.p.vx[0] = spec.v0 * ux; s.p.vy[0] = spec.v0 * uy; s.p.vz[0] = spec.v0 * uz;
+
+  ToyResult r;
+  r.spec = spec;
+  const double eta = s.contact.eta[0][1];  // grain-wall (m_eff = m); grain-grain for the soft cage's neighbours
+  r.t_c = contact::contact_time(spec.k_n, eta, m);
+  r.dt = r.t_c / spec.steps_per_contact;
+  ReferenceEngine engine({s.box, s.contact, 0.2});
+  const StepConfig cfg{r.dt, 0.1};
+  LogBins bins(spec.bins_per_decade, {"t", "K", "coll"});
+  auto K_rattler = [&] { return 0.5 * m * (s.p.vx[0] * s.p.vx[0] + s.p.vy[0] * s.p.vy[0] + s.p.vz[0] * s.p.vz[0]); };
+  auto rattler_in_contact = [&] {
+    for (std::size_t j = 1; j < s.p.size(); ++j) {
+      const double dx = s.p.x[j] - s.p.x[0], dy = s.p.y[j] - s.p.y[0], dz = s.p.z[j] - s.p.z[0];
+      if (dx * dx + dy * dy + dz * dz < d * d) return true;
+    }
+    return false;
+  };
+  // Tethers of the soft cage: F = -k (x - site) - eta_t v on each cage grain,
+  // added to the contact forces (with the half-step velocities, like the dashpot).
+  auto add_tethers = [&] {
+    for (std::size_t i = 1; i < s.p.size(); ++i) {
+      s.p.fx[i] += -spec.k_tether * (s.p.x[i] - sites[i - 1][0]) - spec.eta_tether * s.p.vx[i];
+      s.p.fy[i] += -spec.k_tether * (s.p.y[i] - sites[i - 1][1]) - spec.eta_tether * s.p.vy[i];
+      s.p.fz[i] += -spec.k_tether * (s.p.z[i] - sites[i - 1][2]) - spec.eta_tether * s.p.vz[i];
+    }
+  };
+  evaluate_forces(s, engine);
+  if (spec.soft) add_tethers();
+  bool in_contact = false;
+  ToyCollision current{};
+  double K_prev = K_rattler();
+  const long long n_steps = std::llround(spec.t_max / r.dt);
+  for (long long k = 1; k <= n_steps; ++k) {
+    if (spec.soft) {
+      // Velocity Verlet (kick-drift-kick) with the tethers added to the contact forces.
+      const double h = 0.5 * r.dt;  // the forces of time t (contacts + tethers) are already in f
+      for (std::size_t i = 0; i < s.p.size(); ++i) {
+        s.p.vx[i] += h * s.p.fx[i] / m; s.p.vy[i] += h * s.p.fy[i] / m; s.p.vz[i] += h * s.p.fz[i] / m;
+        s.p.x[i] += r.dt * s.p.vx[i]; s.p.y[i] += r.dt * s.p.vy[i]; s.p.z[i] += r.dt * s.p.vz[i];
+      }
+      evaluate_forces(s, engine);
+      add_tethers();
+      for (std::size_t i = 0; i < s.p.size(); ++i) {
+        s.p.vx[i] += h * s.p.fx[i] / m; s.p.vy[i] += h * s.p.fy[i] / m; s.p.vz[i] += h * s.p.fz[i] / m;
+      }
+      s.step += 1;
+      s.t = double(s.step) * r.dt;
+      check_stability(s, cfg);
+    } else {
+      velocity_verlet_step(s, engine, cfg);
+    }
+    const double t = s.t, K = K_rattler();
+    const bool now = rattler_in_contact();
+    if (now && !in_contact) { current.t_onset = t; current.K_before = K_prev; }
+    if (!now && in_contact) {
+      current.t_end = t;
+      current.K_after = K;
+      r.collisions.push_back(current);
+      bins.add(t, 2, 1.0);
+    }
+    in_contact = now;
+    bins.add(t, 0, t);
+    bins.add(t, 1, K);
+    K_prev = K;
+  }
+  for (int b : bins.bins()) {
+    const auto st = bins.stat(b, 1);
+    if (st.n == 0) continue;
+    r.t_lo.push_back(bins.lower_edge(b));
+    r.t_hi.push_back(bins.upper_edge(b));
+    r.t_mean.push_back(bins.stat(b, 0).mean);
+    r.K.push_back(st.mean);
+    r.n_coll.push_back(double(bins.stat(b, 2).n));
+  }
+  for (std::size_t i = 1; i < s.p.size(); ++i)
+    r.K_cage_end += 0.5 * m * (s.p.vx[i] * s.p.vx[i] + s.p.vy[i] * s.p.vy[i] + s.p.vz[i] * s.p.vz[i]);
+  if (!spec.soft) r.K_cage_end = 0.0;
+  return r;
+}
+
+double toy_fit_start(const ToyResult& r, double bound) {
+  const double K0 = 0.5 * r.spec.v0 * r.spec.v0, lambda0 = 1 - r.spec.e * r.spec.e;
+  for (const auto& c : r.collisions)
+    if (r.spec.eps * lambda0 * std::pow(c.K_before / K0, r.spec.eps) <= bound) return c.t_end;
+  return r.collisions.empty() ? 0.0 : r.collisions.back().t_end;
+}
+
+ToyFit fit_toy(const ToyResult& r, double t_from) {
+  ToyFit f;
+  if (r.collisions.empty()) throw std::runtime_error("toy: no collision happened (t_max too short)");
+  const double t0 = std::max(t_from, r.collisions.front().t_end);
+  std::vector<double> t, K;
+  for (std::size_t i = 0; i < r.t_mean.size(); ++i)
+    if (r.t_lo[i] >= t0 && r.K[i] > 0) { t.push_back(r.t_mean[i]); K.push_back(r.K[i]); }
+  if (t.size() < 6) throw std::runtime_error("toy: fewer than 6 bins after the first collision");
+  f.decay = analysis::fit_decay(t, K);
+  f.psi = f.decay.psi;
+  f.se_psi = f.decay.se_psi;
+  // Collision rate from the flights: the flight after collision k lasts
+  // t_onset(k+1) - t_end(k) at the constant energy K_after(k); the rate's
+  // exponent is minus the slope of ln(flight) on ln K. (Counting collisions
+  // per bin instead biases the slope: E[ln N] < ln E[N] for the few
+  // collisions of a late bin.)
+  std::vector<double> lK, lrate;
+  for (std::size_t k = 0; k + 1 < r.collisions.size(); ++k) {
+    const auto& c = r.collisions[k];
+    const double flight = r.collisions[k + 1].t_onset - c.t_end;
+    if (c.t_end >= t0 && flight > 0 && c.K_after > 0) {
+      lK.push_back(std::log(c.K_after));
+      lrate.push_back(-std::log(flight));
+    }
+  }
+  if (lrate.size() >= 3) f.rate_vs_K = analysis::fit_line(lK, lrate);
+  std::vector<double> x, y;
+  for (const auto& c : r.collisions)
+    if (c.t_end >= t0 && c.K_before > c.K_after && c.K_after > 0) {
+      x.push_back(std::log(c.K_before));
+      y.push_back(std::log(c.K_before - c.K_after));
+    }
+  if (x.size() >= 3) f.loss_vs_K = analysis::fit_line(x, y);
+  return f;
+}
+
+nlohmann::json toy_json(const ToyResult& r, const ToyFit& f) {
+  const auto& s = r.spec;
+  return {{"spec", {{"dimension", s.dimension}, {"gap", s.gap}, {"v0", s.v0}, {"e", s.e}, {"eps", s.eps},
+                    {"k_n", s.k_n}, {"steps_per_contact", s.steps_per_contact}, {"t_max", s.t_max},
+                    {"soft", s.soft}, {"k_tether", s.k_tether}, {"eta_tether", s.eta_tether}, {"seed", s.seed}}},
+          {"dt", r.dt}, {"t_c", r.t_c}, {"n_collisions", r.collisions.size()},
+          {"psi", f.psi}, {"se_psi", f.se_psi}, {"psi_expected", 2.0 / (1.0 + 2.0 * s.eps)},
+          {"decay", {{"A", f.decay.A}, {"psi", f.decay.psi}, {"t0", f.decay.t0}, {"rms_log", f.decay.rms_log},
+                     {"n_bins", f.decay.n}}},
+          {"collision_rate_exponent", f.rate_vs_K.c1}, {"se_collision_rate_exponent", f.rate_vs_K.se_c1},
+          {"loss_exponent", f.loss_vs_K.c1}, {"se_loss_exponent", f.loss_vs_K.se_c1},
+          {"epsilon_measured", f.loss_vs_K.c1 - 1.0}, {"K_cage_end", r.K_cage_end}};
+}
+
+}  // namespace granref
