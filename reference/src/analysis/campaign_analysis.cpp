@@ -158,6 +158,28 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
     out["replicas"].push_back(j);
   }
 
+  // Loss scaling (Fig. 4) per fitted replica: eps from the slopes before and after tau_c.
+  auto eps_of = [](const nlohmann::json& w) { return w.is_null() ? std::string("-") : fmt::format("{:.3f}", w["epsilon"].get<double>()); };
+  bool header = false;
+  for (const auto& j : out["replicas"]) {
+    if (!j.contains("dissipation")) continue;
+    if (!header) {
+      tab << fmt::format("\n{:<16} {:>22} {:>22} {:>22}\n", "eps", "interval (3/2+eps)", "paper reading (1+eps)",
+                         "per collision (1+eps)");
+      tab << fmt::format("{:<16} {:>11}{:>11} {:>11}{:>11} {:>11}{:>11}\n", "", "before", "after", "before", "after",
+                         "before", "after");
+      header = true;
+    }
+    const auto& d = j["dissipation"];
+    auto paper = [](const nlohmann::json& w) {
+      return w.is_null() ? std::string("-") : fmt::format("{:.3f}", w["epsilon_paper_reading"].get<double>());
+    };
+    tab << fmt::format("{:<16} {:>11}{:>11} {:>11}{:>11} {:>11}{:>11}\n", j["id"].get<std::string>(),
+                       eps_of(d["per_interval"]["before_tau_c"]), eps_of(d["per_interval"]["after_tau_c"]),
+                       paper(d["per_interval"]["before_tau_c"]), paper(d["per_interval"]["after_tau_c"]),
+                       eps_of(d["per_collision"]["before_tau_c"]), eps_of(d["per_collision"]["after_tau_c"]));
+  }
+
   // Joint fit over the Q = 1 replicas, and the averages the paper reports.
   if (q1.size() >= 2) {
     std::vector<Curve> curves;
