@@ -14,6 +14,7 @@ add_library(granref_lib
   src/io/output.cpp
   src/io/checkpoint.cpp
   src/io/tsv_reader.cpp
+  src/io/lammps_export.cpp
   src/protocol/drive.cpp
   src/protocol/metadata.cpp
   src/protocol/replica.cpp

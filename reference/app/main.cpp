@@ -1,6 +1,7 @@
 // granref: the command-line program. Thin: parse, call protocol/, report.
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,6 +14,9 @@
 #include "granref/analysis/campaign_analysis.hpp"
 #include "granref/io/case_file.hpp"
 #include "granref/io/output.hpp"
+#include "granref/io/lammps_export.hpp"
+#include "granref/integrate/velocity_verlet.hpp"
+#include "granref/scene/stick_slip.hpp"
 #include "granref/io/checkpoint.hpp"
 #include "granref/protocol/campaign.hpp"
 #include "granref/protocol/drive.hpp"
@@ -183,6 +187,61 @@ int cmd_toy(const granref::ToySpec& spec, const std::string& out_dir) {
   }
 }
 
+// export-lammps: the prepared scene of a case (or a checkpoint's state) as a
+// LAMMPS deck + data file, and the same state as DIR/start.ckpt for `granref bench`.
+int cmd_export_lammps(const std::string& case_path, const std::string& from, const std::string& dir, long long steps) {
+  namespace fs = std::filesystem;
+  try {
+    granref::Params P;
+    granref::System s;
+    if (!from.empty()) {
+      auto c = granref::read_checkpoint(from);
+      P = c.params;
+      s = std::move(c.system);
+    } else {
+      P = case_path.empty() ? granref::Params{} : granref::load_case(case_path);
+      s = granref::build_stick_slip(P);
+      auto engine = granref::make_engine(P.integrate.engine, granref::engine_config_for(P));
+      std::cerr << "preparing the packing (as granref run does)...\n";
+      granref::prepare_packing(s, *engine, P);
+      granref::start_drive(s, *engine, P);
+    }
+    fs::create_directories(dir);
+    granref::write_checkpoint((fs::path(dir) / "start.ckpt").string(), s, P, {{"kind", "export"}});
+    const auto e = granref::export_lammps(s, P, dir, steps);
+    std::cout << fmt::format("wrote {}, {} (gran/hooke gamma_n = {}) and {}/start.ckpt; run: cd {} && lmp -in in.granref\n",
+                             e.deck, e.data, e.gamma_n, dir, dir);
+    return 0;
+  } catch (const granref::CaseError& e) {
+    std::cerr << "granref: bad case file: " << e.what() << "\n";
+    return 2;
+  } catch (const granref::CheckpointError& e) {
+    std::cerr << "granref: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+// bench: time `steps` velocity-Verlet steps of a checkpoint's state on one engine.
+int cmd_bench(const std::string& ckpt, const std::string& engine_kind, long long steps) {
+  try {
+    auto c = granref::read_checkpoint(ckpt);
+    auto engine = granref::make_engine(engine_kind, granref::engine_config_for(c.params));
+    const granref::StepConfig cfg{c.params.integrate.dt, c.params.integrate.max_overlap};
+    const auto t0 = std::chrono::steady_clock::now();
+    for (long long k = 0; k < steps; ++k) granref::velocity_verlet_step(c.system, *engine, cfg);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double n = double(c.system.p.size());
+    std::cout << nlohmann::json{{"engine", engine_kind}, {"steps", steps}, {"particles", c.system.p.size()},
+                                {"seconds", wall}, {"seconds_per_particle_step", wall / (double(steps) * n)}}
+                     .dump()
+              << "\n";
+    return 0;
+  } catch (const granref::CheckpointError& e) {
+    std::cerr << "granref: " << e.what() << "\n";
+    return 2;
+  }
+}
+
 int cmd_run(const std::string& case_path, const std::string& out_dir) {
   granref::Params P;
   try {
@@ -253,6 +312,20 @@ int main(int argc, char** argv) {
   toy->add_option("--eta-tether", toy_spec.eta_tether, "tether damping")->check(CLI::NonNegativeNumber);
   toy->add_option("--seed", toy_spec.seed, "direction of the initial velocity (3D)");
   toy->add_option("-o,--out", toy_out, "output folder (default granref-toy)");
+  std::string export_dir = "granref-lammps", export_from;
+  long long export_steps = 10000;
+  auto* exporter = app.add_subcommand("export-lammps", "write an equivalent LAMMPS deck and data file of a case's prepared scene");
+  exporter->add_option("case", case_path, "TOML case file (none: the built-in default)")->check(CLI::ExistingFile);
+  exporter->add_option("--from", export_from, "export this checkpoint's state instead of preparing the case")
+      ->check(CLI::ExistingFile);
+  exporter->add_option("-o,--out", export_dir, "output folder");
+  exporter->add_option("--steps", export_steps, "steps the deck runs")->check(CLI::Range(0LL, 1000000000LL));
+  std::string bench_ckpt, bench_engine = "cell_list";
+  long long bench_steps = 10000;
+  auto* bench = app.add_subcommand("bench", "time steps of a checkpoint's state on one engine (JSON on stdout)");
+  bench->add_option("checkpoint", bench_ckpt, "e.g. the start.ckpt of export-lammps")->required()->check(CLI::ExistingFile);
+  bench->add_option("--engine", bench_engine, "cell_list or reference")->check(CLI::IsMember({"cell_list", "reference"}));
+  bench->add_option("--steps", bench_steps, "steps to time")->check(CLI::Range(1LL, 1000000000LL));
   auto* defaults = app.add_subcommand("defaults", "print every case-file key with its default and accepted range");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -262,6 +335,8 @@ int main(int argc, char** argv) {
     if (*campaign) return cmd_campaign(case_path, out_dir, workers);
     if (*analyze) return cmd_analyze(analyze_dir, aopt, !no_plots);
     if (*toy) return cmd_toy(toy_spec, toy_out);
+    if (*exporter) return cmd_export_lammps(case_path, export_from, export_dir, export_steps);
+    if (*bench) return cmd_bench(bench_ckpt, bench_engine, bench_steps);
     if (*defaults) { std::cout << granref::params_to_toml(granref::Params{}); return 0; }
   } catch (const std::exception& e) {
     std::cerr << "granref: " << e.what() << "\n";

@@ -112,12 +112,13 @@ double max_deviation(const System& a, const System& b) {
 }
 
 // Drives copies of a prepared scene with the two engines, and a third copy with
-// the reference engine from a state perturbed by one ulp in every grain's x:
-// the chaos baseline. Round-off differences between the engines are of the
-// same size as that perturbation, so after any time they may have grown at
-// most as fast: engine deviation <= 100 x baseline (the factor absorbs the
-// spread of exponential growth between realisations; measured ratio ~1-10),
-// and both must stay far below the grain size.
+// the reference engine perturbed by one ulp, of random sign, in every grain's x
+// at every step: the chaos baseline. The engines differ by round-off at every
+// step (e.g. the reference divides by r where the cell list multiplies by 1/r),
+// so the baseline injects round-off at the same rate; both then grow at the
+// same Lyapunov rate, and the engines may deviate at most 100 x the baseline
+// (the factor absorbs the spread between realisations; measured ratios are in
+// the test's INFO), and both must stay far below the grain size.
 void compare_trajectories(const Params& P, long long n_steps, double agitation) {
   System s0 = test::prepared<CellListEngine>(P);
   // Stir: random grain velocities of rms `agitation`, so that contacts form
@@ -138,6 +139,8 @@ void compare_trajectories(const Params& P, long long n_steps, double agitation) 
     velocity_verlet_step(a, ra, cfg);
     velocity_verlet_step(b, cb, cfg);
     velocity_verlet_step(c, rc_, cfg);
+    for (std::size_t i = 0; i < c.n_grains; ++i)
+      c.p.x[i] = std::nextafter(c.p.x[i], rng.uniform() < 0.5 ? -1e300 : 1e300);
     contacts_changed += a.last.n_contacts != prev;
     prev = a.last.n_contacts;
     if (k % 500 != 0) continue;

@@ -120,37 +120,74 @@ void CellListEngine::sort_pairs() {
   permute(pair_i_); permute(pair_j_); permute(shift_x_); permute(shift_y_); permute(pair_eta_);
 }
 
+namespace {
+// The force loop over the candidate pairs. The table's constants are copied
+// into locals and the arrays reached through restrict pointers: the force
+// writes can then not alias them, so nothing is reloaded per pair. The dashpot
+// sub-model is a template parameter: no per-pair branch on it.
+struct PairArrays {
+  const std::int32_t* i;
+  const std::int32_t* j;
+  const double* shift_x;
+  const double* shift_y;
+  const double* eta;
+  std::size_t n;
+};
+template <bool kPowerDashpot>
+ForceSummary force_loop(Particles& p, const PairArrays& pairs, const contact::ContactTable& table) {
+  const double* x = p.x.data();
+  const double* y = p.y.data();
+  const double* z = p.z.data();
+  const double* vx = p.vx.data();
+  const double* vy = p.vy.data();
+  const double* vz = p.vz.data();
+  double* fx = p.fx.data();
+  double* fy = p.fy.data();
+  double* fz = p.fz.data();
+  const double d = table.d, d2 = d * d, k_n = table.k_n, exponent = table.dashpot_exponent, v_ref = table.v_ref;
+  const bool clamp = table.clamp;
+  ForceSummary sum;
+  double U = 0.0, P = 0.0, max_overlap = 0.0;
+  std::size_t n_contacts = 0;
+  for (std::size_t k = 0; k < pairs.n; ++k) {
+    const int i = pairs.i[k], j = pairs.j[k];
+    const double dx = x[j] - x[i] + pairs.shift_x[k];
+    const double dy = y[j] - y[i] + pairs.shift_y[k];
+    const double dz = z[j] - z[i];
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    if (r2 >= d2) continue;
+    const double r = std::sqrt(r2);
+    const double delta = d - r;
+    ++n_contacts;
+    max_overlap = std::max(max_overlap, delta);
+    if (r == 0.0) continue;
+    const double inv_r = 1.0 / r;
+    const double nx = dx * inv_r, ny = dy * inv_r, nz = dz * inv_r;
+    const double v_n = (vx[j] - vx[i]) * nx + (vy[j] - vy[i]) * ny + (vz[j] - vz[i]) * nz;
+    const auto c = kPowerDashpot ? contact::spring_power_dashpot(delta, v_n, k_n, pairs.eta[k], exponent, v_ref, clamp)
+                                 : contact::spring_dashpot(delta, v_n, k_n, pairs.eta[k], clamp);
+    const double gx = c.f_n * nx, gy = c.f_n * ny, gz = c.f_n * nz;
+    fx[j] += gx; fy[j] += gy; fz[j] += gz;
+    fx[i] -= gx; fy[i] -= gy; fz[i] -= gz;
+    U += c.U;
+    P += c.P;
+  }
+  sum.U_elastic = U;
+  sum.P_dissipation = P;
+  sum.max_overlap = max_overlap;
+  sum.n_contacts = n_contacts;
+  return sum;
+}
+}  // namespace
+
 ForceSummary CellListEngine::compute_forces(Particles& p) {
   if (needs_rebuild(p)) rebuild(p);
   std::fill(p.fx.begin(), p.fx.end(), 0.0);
   std::fill(p.fy.begin(), p.fy.end(), 0.0);
   std::fill(p.fz.begin(), p.fz.end(), 0.0);
-  ForceSummary sum;
-  const double d = table_.d, d2 = d * d;
-  const std::size_t np = pair_i_.size();
-  for (std::size_t k = 0; k < np; ++k) {
-    const int i = pair_i_[k], j = pair_j_[k];
-    const double dx = p.x[j] - p.x[i] + shift_x_[k];
-    const double dy = p.y[j] - p.y[i] + shift_y_[k];
-    const double dz = p.z[j] - p.z[i];
-    const double r2 = dx * dx + dy * dy + dz * dz;
-    if (r2 >= d2) continue;
-    const double r = std::sqrt(r2);
-    const double delta = d - r;
-    ++sum.n_contacts;
-    sum.max_overlap = std::max(sum.max_overlap, delta);
-    if (r == 0.0) continue;
-    const double inv_r = 1.0 / r;
-    const double nx = dx * inv_r, ny = dy * inv_r, nz = dz * inv_r;
-    const double v_n = (p.vx[j] - p.vx[i]) * nx + (p.vy[j] - p.vy[i]) * ny + (p.vz[j] - p.vz[i]) * nz;
-    const auto c = table_.evaluate(delta, v_n, pair_eta_[k]);
-    const double fx = c.f_n * nx, fy = c.f_n * ny, fz = c.f_n * nz;
-    p.fx[j] += fx; p.fy[j] += fy; p.fz[j] += fz;
-    p.fx[i] -= fx; p.fy[i] -= fy; p.fz[i] -= fz;
-    sum.U_elastic += c.U;
-    sum.P_dissipation += c.P;
-  }
-  return sum;
+  const PairArrays pairs{pair_i_.data(), pair_j_.data(), shift_x_.data(), shift_y_.data(), pair_eta_.data(),
+                         pair_i_.size()};
+  return table_.dashpot_exponent == 0.0 ? force_loop<false>(p, pairs, table_) : force_loop<true>(p, pairs, table_);
 }
 
 std::vector<std::pair<int, int>> CellListEngine::contact_pairs(const Particles& p) {
