@@ -88,3 +88,8 @@ set_tests_properties(cli_resume_not_a_checkpoint PROPERTIES LABELS "cli")
 add_test(NAME cli_analyze_small COMMAND granref analyze ${CMAKE_CURRENT_BINARY_DIR}/cli-campaign --no-plots --tau-min 2)
 set_tests_properties(cli_analyze_small PROPERTIES LABELS "e2e" FIXTURES_REQUIRED cli_campaign_done
   PASS_REGULAR_EXPRESSION "s0001-d1-q1.*wrote .*analysis\\.json")
+# The exported LAMMPS deck runs with Debian's lmp (tiny case: 60 grains + 2 x 32 plate grains).
+add_test(NAME cli_export_lammps_runs
+  COMMAND ${CMAKE_COMMAND} -DGRANREF=$<TARGET_FILE:granref> -DCASE=${CASES}/tiny.toml
+          -DDIR=${CMAKE_CURRENT_BINARY_DIR}/cli-lammps -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/lammps_deck_runs.cmake)
+set_tests_properties(cli_export_lammps_runs PROPERTIES LABELS "cli")
