@@ -15,6 +15,7 @@
 #include "granref/io/case_file.hpp"
 #include "granref/io/output.hpp"
 #include "granref/io/lammps_export.hpp"
+#include "granref/engine/cell_list_engine.hpp"
 #include "granref/integrate/velocity_verlet.hpp"
 #include "granref/scene/stick_slip.hpp"
 #include "granref/io/checkpoint.hpp"
@@ -231,10 +232,12 @@ int cmd_bench(const std::string& ckpt, const std::string& engine_kind, long long
     for (long long k = 0; k < steps; ++k) granref::velocity_verlet_step(c.system, *engine, cfg);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double n = double(c.system.p.size());
-    std::cout << nlohmann::json{{"engine", engine_kind}, {"steps", steps}, {"particles", c.system.p.size()},
-                                {"seconds", wall}, {"seconds_per_particle_step", wall / (double(steps) * n)}}
-                     .dump()
-              << "\n";
+    nlohmann::json j = {{"engine", engine_kind}, {"steps", steps}, {"particles", c.system.p.size()},
+                        {"seconds", wall}, {"seconds_per_particle_step", wall / (double(steps) * n)},
+                        {"contacts", c.system.last.n_contacts}};
+    if (const auto* cl = dynamic_cast<const granref::CellListEngine*>(engine.get()))
+      j.update({{"list_builds", cl->n_builds()}, {"candidates", cl->n_candidates()}});
+    std::cout << j.dump() << "\n";
     return 0;
   } catch (const granref::CheckpointError& e) {
     std::cerr << "granref: " << e.what() << "\n";
