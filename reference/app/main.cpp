@@ -55,12 +55,7 @@ int report_drive(const granref::DriveReport& rep) {
 }
 
 int cmd_resume(const std::string& ckpt, const std::string& out_dir) {
-  try {
-    return report_drive(granref::resume_driven(ckpt, progress_printer(), out_dir));
-  } catch (const granref::CheckpointError& e) {
-    std::cerr << "granref: " << e.what() << "\n";
-    return 2;
-  }
+  return report_drive(granref::resume_driven(ckpt, progress_printer(), out_dir));
 }
 
 struct ReplicaFlags {
@@ -99,9 +94,6 @@ int cmd_replica(const ReplicaFlags& f) {
     return 0;
   } catch (const granref::CaseError& e) {
     std::cerr << "granref: bad replica settings: " << e.what() << "\n";
-    return 2;
-  } catch (const granref::CheckpointError& e) {
-    std::cerr << "granref: " << e.what() << "\n";
     return 2;
   }
 }
@@ -216,33 +208,25 @@ int cmd_export_lammps(const std::string& case_path, const std::string& from, con
   } catch (const granref::CaseError& e) {
     std::cerr << "granref: bad case file: " << e.what() << "\n";
     return 2;
-  } catch (const granref::CheckpointError& e) {
-    std::cerr << "granref: " << e.what() << "\n";
-    return 2;
   }
 }
 
 // bench: time `steps` velocity-Verlet steps of a checkpoint's state on one engine.
 int cmd_bench(const std::string& ckpt, const std::string& engine_kind, long long steps) {
-  try {
-    auto c = granref::read_checkpoint(ckpt);
-    auto engine = granref::make_engine(engine_kind, granref::engine_config_for(c.params));
-    const granref::StepConfig cfg{c.params.integrate.dt, c.params.integrate.max_overlap};
-    const auto t0 = std::chrono::steady_clock::now();
-    for (long long k = 0; k < steps; ++k) granref::velocity_verlet_step(c.system, *engine, cfg);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double n = double(c.system.p.size());
-    nlohmann::json j = {{"engine", engine_kind}, {"steps", steps}, {"particles", c.system.p.size()},
-                        {"seconds", wall}, {"seconds_per_particle_step", wall / (double(steps) * n)},
-                        {"contacts", c.system.last.n_contacts}};
-    if (const auto* cl = dynamic_cast<const granref::CellListEngine*>(engine.get()))
-      j.update({{"list_builds", cl->n_builds()}, {"candidates", cl->n_candidates()}});
-    std::cout << j.dump() << "\n";
-    return 0;
-  } catch (const granref::CheckpointError& e) {
-    std::cerr << "granref: " << e.what() << "\n";
-    return 2;
-  }
+  auto c = granref::read_checkpoint(ckpt);
+  auto engine = granref::make_engine(engine_kind, granref::engine_config_for(c.params));
+  const granref::StepConfig cfg{c.params.integrate.dt, c.params.integrate.max_overlap};
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long long k = 0; k < steps; ++k) granref::velocity_verlet_step(c.system, *engine, cfg);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double n = double(c.system.p.size());
+  nlohmann::json j = {{"engine", engine_kind}, {"steps", steps}, {"particles", c.system.p.size()},
+                      {"seconds", wall}, {"seconds_per_particle_step", wall / (double(steps) * n)},
+                      {"contacts", c.system.last.n_contacts}};
+  if (const auto* cl = dynamic_cast<const granref::CellListEngine*>(engine.get()))
+    j.update({{"list_builds", cl->n_builds()}, {"candidates", cl->n_candidates()}});
+  std::cout << j.dump() << "\n";
+  return 0;
 }
 
 int cmd_run(const std::string& case_path, const std::string& out_dir) {
@@ -341,6 +325,9 @@ int main(int argc, char** argv) {
     if (*exporter) return cmd_export_lammps(case_path, export_from, export_dir, export_steps);
     if (*bench) return cmd_bench(bench_ckpt, bench_engine, bench_steps);
     if (*defaults) { std::cout << granref::params_to_toml(granref::Params{}); return 0; }
+  } catch (const granref::CheckpointError& e) {  // any command that reads a checkpoint: refused, exit 2
+    std::cerr << "granref: " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "granref: " << e.what() << "\n";
     return 1;

@@ -33,6 +33,7 @@ static void assemble_top_plate_force(System& s) {
 void evaluate_forces(System& s, Engine& engine) {
   sync_top_plate(s);
   s.last = engine.compute_forces(s.p);
+  if (s.external_forces) s.external_forces(s);
   assemble_top_plate_force(s);
 }
 

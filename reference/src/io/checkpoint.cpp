@@ -1,6 +1,7 @@
 #include "granref/io/checkpoint.hpp"
 
 #include <cstring>
+#include <type_traits>
 #include <fstream>
 #include <sstream>
 
@@ -33,13 +34,18 @@ std::uint32_t crc32(const char* data, std::size_t n) {
 }
 
 // The arrays, in file order. One table so writer and reader cannot disagree.
+// S is System (the reader fills the arrays) or const System (writer, comparison).
+template <class S>
 struct ArraySpec {
+  template <class T>
+  using Ptr = std::conditional_t<std::is_const_v<S>, const std::vector<T>*, std::vector<T>*>;
   const char* name;
-  std::vector<double>* f64;
-  std::vector<Body>* u8;
+  Ptr<double> f64;
+  Ptr<Body> u8;
 };
-std::vector<ArraySpec> arrays_of(System& s) {
-  Particles& p = s.p;
+template <class S>
+std::vector<ArraySpec<S>> arrays_of(S& s) {
+  auto& p = s.p;
   return {{"x", &p.x, nullptr},   {"y", &p.y, nullptr},   {"z", &p.z, nullptr},
           {"vx", &p.vx, nullptr}, {"vy", &p.vy, nullptr}, {"vz", &p.vz, nullptr},
           {"fx", &p.fx, nullptr}, {"fy", &p.fy, nullptr}, {"fz", &p.fz, nullptr},
@@ -81,8 +87,7 @@ void restore_scalars(System& s, const nlohmann::json& j) {
 
 }  // namespace
 
-std::string checkpoint_bytes(const System& s0, const Params& P, const nlohmann::json& protocol) {
-  System& s = const_cast<System&>(s0);  // arrays_of() hands out pointers; nothing is modified here
+std::string checkpoint_bytes(const System& s, const Params& P, const nlohmann::json& protocol) {
   nlohmann::json h;
   h["format"] = "granref checkpoint";
   h["granref_version"] = GRANREF_VERSION;
@@ -187,9 +192,7 @@ Checkpoint read_checkpoint(const std::string& path) {
   return parse_checkpoint(ss.str(), path);
 }
 
-std::string first_difference(const System& a0, const System& b0) {
-  System& a = const_cast<System&>(a0);
-  System& b = const_cast<System&>(b0);
+std::string first_difference(const System& a, const System& b) {
   const std::string sa = scalars_of(a).dump(), sb = scalars_of(b).dump();
   if (sa != sb) return "scalars differ: " + sa + " vs " + sb;
   auto A = arrays_of(a), B = arrays_of(b);

@@ -67,40 +67,25 @@ ToyResult run_toy(const ToySpec& spec) {
     return false;
   };
   // Tethers of the soft cage: F = -k (x - site) - eta_t v on each cage grain,
-  // added to the contact forces (with the half-step velocities, like the dashpot).
-  auto add_tethers = [&] {
-    for (std::size_t i = 1; i < s.p.size(); ++i) {
-      s.p.fx[i] += -spec.k_tether * (s.p.x[i] - sites[i - 1][0]) - spec.eta_tether * s.p.vx[i];
-      s.p.fy[i] += -spec.k_tether * (s.p.y[i] - sites[i - 1][1]) - spec.eta_tether * s.p.vy[i];
-      s.p.fz[i] += -spec.k_tether * (s.p.z[i] - sites[i - 1][2]) - spec.eta_tether * s.p.vz[i];
-    }
-  };
+  // added to the contact forces at every evaluation (with the half-step
+  // velocities, like the dashpot); velocity Verlet integrates all 13 grains.
+  if (spec.soft)
+    s.external_forces = [&spec, &sites](System& sys) {
+      Particles& q = sys.p;
+      for (std::size_t i = 1; i < q.size(); ++i) {
+        q.fx[i] += -spec.k_tether * (q.x[i] - sites[i - 1][0]) - spec.eta_tether * q.vx[i];
+        q.fy[i] += -spec.k_tether * (q.y[i] - sites[i - 1][1]) - spec.eta_tether * q.vy[i];
+        q.fz[i] += -spec.k_tether * (q.z[i] - sites[i - 1][2]) - spec.eta_tether * q.vz[i];
+      }
+    };
   evaluate_forces(s, engine);
-  if (spec.soft) add_tethers();
   bool in_contact = false;
   ToyCollision current{};
   double K_prev = K_rattler();
   const long long n_steps = std::llround(spec.t_max / r.dt);
   for (long long k = 1; k <= n_steps; ++k) {
-    if (spec.soft) {
-      // Velocity Verlet (kick-drift-kick) with the tethers added to the contact forces.
-      const double h = 0.5 * r.dt;  // the forces of time t (contacts + tethers) are already in f
-      for (std::size_t i = 0; i < s.p.size(); ++i) {
-        s.p.vx[i] += h * s.p.fx[i] / m; s.p.vy[i] += h * s.p.fy[i] / m; s.p.vz[i] += h * s.p.fz[i] / m;
-        s.p.x[i] += r.dt * s.p.vx[i]; s.p.y[i] += r.dt * s.p.vy[i]; s.p.z[i] += r.dt * s.p.vz[i];
-      }
-      evaluate_forces(s, engine);
-      add_tethers();
-      for (std::size_t i = 0; i < s.p.size(); ++i) {
-        s.p.vx[i] += h * s.p.fx[i] / m; s.p.vy[i] += h * s.p.fy[i] / m; s.p.vz[i] += h * s.p.fz[i] / m;
-      }
-      s.step += 1;
-      s.t = double(s.step) * r.dt;
-      check_stability(s, cfg);
-    } else {
-      velocity_verlet_step(s, engine, cfg);
-    }
-    const double t = s.t, K = K_rattler();
+    velocity_verlet_step(s, engine, cfg);
+  const double t = s.t, K = K_rattler();
     const bool now = rattler_in_contact();
     if (now && !in_contact) { current.t_onset = t; current.K_before = K_prev; }
     if (!now && in_contact) {
@@ -125,7 +110,6 @@ ToyResult run_toy(const ToySpec& spec) {
   }
   for (std::size_t i = 1; i < s.p.size(); ++i)
     r.K_cage_end += 0.5 * m * (s.p.vx[i] * s.p.vx[i] + s.p.vy[i] * s.p.vy[i] + s.p.vz[i] * s.p.vz[i]);
-  if (!spec.soft) r.K_cage_end = 0.0;
   return r;
 }
 

@@ -3,6 +3,7 @@
 // drive spring, the clock and the ledger's two path integrals. Builders in
 // scene/ fill it; the integrator advances it; observe/ reads it.
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "granref/contact/contact_table.hpp"
@@ -51,6 +52,10 @@ struct System {
   double W_drive = 0.0;  // cumulative work of the moving spring end
   double E0 = 0.0;       // ledger total at its last reset
   ForceSummary last;     // of the latest force evaluation (positions of time t)
+  // Forces beyond the contacts, added to p.f at every evaluation (after the
+  // engine's, before the top plate's total): the toy model's tethers. Not part
+  // of a checkpoint; the paper's scene has none.
+  std::function<void(System&)> external_forces;
 };
 
 }  // namespace granref
