@@ -3,6 +3,8 @@ add_library(granref_lib
   src/engine/reference_engine.cpp
   src/engine/cell_list_engine.cpp
   src/integrate/velocity_verlet.cpp
+  src/integrate/integrator.cpp
+  src/integrate/odeint_integrators.cpp
   src/observe/ledger.cpp
   src/observe/slip_detector.cpp
   src/observe/rattlers.cpp

@@ -20,6 +20,7 @@ add_executable(granref_tests
   analysis/test_fits.cpp
   unit/test_tsv_reader.cpp
   toy/test_toy.cpp
+  unit/test_integrators.cpp
 )
 target_include_directories(granref_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(granref_tests PRIVATE granref_lib Catch2::Catch2 rapidcheck rapidcheck_catch)

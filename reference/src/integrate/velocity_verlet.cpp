@@ -37,42 +37,44 @@ void evaluate_forces(System& s, Engine& engine) {
   assemble_top_plate_force(s);
 }
 
-static void half_kick(System& s, double half_dt) {
+void kick(System& s, double h) {
   Particles& p = s.p;
-  const double c = half_dt / s.m;
+  const double c = h / s.m;
   for (std::size_t i = 0; i < s.n_grains; ++i) {
     p.vx[i] += c * p.fx[i];
     p.vy[i] += c * p.fy[i];
     p.vz[i] += c * p.fz[i];
   }
   if (s.top.present) {
-    s.top.VX += half_dt / s.top.M * s.top.FX;
-    s.top.VZ += half_dt / s.top.M * s.top.FZ;
+    s.top.VX += h / s.top.M * s.top.FX;
+    s.top.VZ += h / s.top.M * s.top.FZ;
   }
+}
+
+void drift(System& s, double h) {
+  Particles& p = s.p;
+  for (std::size_t i = 0; i < s.n_grains; ++i) {
+    p.x[i] += h * p.vx[i];
+    p.y[i] += h * p.vy[i];
+    p.z[i] += h * p.vz[i];
+  }
+  const double X_before = s.top.X, end_before = s.X_end;
+  if (s.top.present) {
+    s.top.X += h * s.top.VX;
+    s.top.Z += h * s.top.VZ;
+  }
+  s.X_end += h * s.V_d;
+  // Power of the spring end: its force on the spring, k_m (X_end - X), times V_d.
+  if (s.top.present && s.k_m != 0.0 && s.V_d != 0.0)
+    s.W_drive += h * s.V_d * s.k_m * 0.5 * ((end_before - X_before) + (s.X_end - s.top.X));
 }
 
 void velocity_verlet_step(System& s, Engine& engine, const StepConfig& config) {
   const double dt = config.dt;
-  half_kick(s, 0.5 * dt);
-
-  const double X_before = s.top.X, end_before = s.X_end;
-  Particles& p = s.p;
-  for (std::size_t i = 0; i < s.n_grains; ++i) {
-    p.x[i] += dt * p.vx[i];
-    p.y[i] += dt * p.vy[i];
-    p.z[i] += dt * p.vz[i];
-  }
-  if (s.top.present) {
-    s.top.X += dt * s.top.VX;
-    s.top.Z += dt * s.top.VZ;
-  }
-  s.X_end += dt * s.V_d;
-  // Power of the spring end: its force on the spring, k_m (X_end - X), times V_d.
-  if (s.top.present && s.k_m != 0.0 && s.V_d != 0.0)
-    s.W_drive += dt * s.V_d * s.k_m * 0.5 * ((end_before - X_before) + (s.X_end - s.top.X));
-
+  kick(s, 0.5 * dt);
+  drift(s, dt);
   evaluate_forces(s, engine);  // members get the half-step plate velocity for their dashpots
-  half_kick(s, 0.5 * dt);
+  kick(s, 0.5 * dt);
   s.D += dt * s.last.P_dissipation;
   s.step += 1;
   s.t = s.t_origin + double(s.step - s.step_origin) * dt;  // no round-off accumulation in t

@@ -39,6 +39,11 @@ class InstabilityError : public std::runtime_error {
 void sync_top_plate(System& s);
 // Evaluates the forces of the current state (no time step) and the plate's total force.
 void evaluate_forces(System& s, Engine& engine);
+// v += h F/m for the grains and the top plate (the forces of the last evaluation).
+void kick(System& s, double h);
+// x += h v for the grains, the top plate and the spring end; W_drive by the
+// trapezoid over the drift (exact for its linear motion).
+void drift(System& s, double h);
 // One velocity-Verlet step of s.
 void velocity_verlet_step(System& s, Engine& engine, const StepConfig& config);
 // Throws InstabilityError if the state is not finite or an overlap is beyond the bound.
