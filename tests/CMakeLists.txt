@@ -61,6 +61,7 @@ granref_cli_failure(bad_dt "integrate\\.dt. = 0 is out of range: accepted \\(0, 
 granref_cli_failure(bad_N "scene\\.N. = 0 is out of range: accepted \\[1, 10000000\\]")
 granref_cli_failure(unknown_key "unknown key .contact\\.restitution.")
 granref_cli_failure(wrong_type "scene\\.N. must be an integer")
+granref_cli_failure(bad_method "integrate\\.method. = \"leapfrog\" is not accepted: one of \"velocity_verlet\"")
 granref_cli_failure(unstable "unstable at step [0-9]+.*too large for k_n")
 add_test(NAME cli_tiny_run COMMAND granref run ${CASES}/tiny.toml -o ${CMAKE_CURRENT_BINARY_DIR}/cli-tiny)
 set_tests_properties(cli_tiny_run PROPERTIES LABELS "fast;cli" PASS_REGULAR_EXPRESSION "wrote .*run\\.json")

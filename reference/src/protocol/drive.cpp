@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "granref/integrate/velocity_verlet.hpp"
+#include "granref/integrate/integrator.hpp"
 #include "granref/io/case_file.hpp"
 #include "granref/io/checkpoint.hpp"
 #include "granref/io/output.hpp"
@@ -84,8 +84,11 @@ DriveReport drive_loop(const Params& P, System& s, Engine& engine, SlipDetector&
   DriveReport rep;
   rep.prepare = prep;
   const StepConfig cfg{P.integrate.dt, P.integrate.max_overlap};
+  auto integ = make_integrator(parse_method(P.integrate.method), cfg, P.integrate.tolerance);
+  integ->assume_forces_current();  // prepared or restored: p.f is the state's
   auto spring_force = [&] { return s.k_m * (s.X_end - s.top.X); };
   auto sample = [&] {
+    integ->synchronize(s, engine);  // the ledger reads s.last
     const Ledger l = ledger(s);
     w.series->row({s.t, s.top.X, s.top.VX, s.top.Z, s.top.VZ, s.X_end, spring_force(), l.K_grains, l.K_plate,
                    l.U_elastic, l.U_spring, l.U_pressure, l.D, l.W_drive, l.E_total, l.residual,
@@ -106,6 +109,7 @@ DriveReport drive_loop(const Params& P, System& s, Engine& engine, SlipDetector&
                                          {"vtu_frames", w.vtu ? w.vtu->frames()
                                                               : std::vector<std::pair<double, std::string>>{}}}}};
     proto.update(extra);
+    integ->synchronize(s, engine);
     write_checkpoint(path, s, P, proto);
   };
   const auto stop_reached = [&] {
@@ -121,7 +125,7 @@ DriveReport drive_loop(const Params& P, System& s, Engine& engine, SlipDetector&
   const long long step0 = s.step;
   try {
     while (s.step < n_steps && !stop_reached()) {
-      velocity_verlet_step(s, engine, cfg);
+      integ->step(s, engine);
       const auto slip = detector.update(s.t, s.top.X, s.top.VX, spring_force());
       if (slip)
         w.slips->row({double(slip->index), slip->t_start, slip->t_s, slip->duration, slip->S, slip->stress_drop,

@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-#include "granref/integrate/velocity_verlet.hpp"
+#include "granref/integrate/integrator.hpp"
 #include "granref/io/case_file.hpp"
 #include "granref/io/checkpoint.hpp"
 #include "granref/io/output.hpp"
@@ -58,6 +58,8 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
   System& s = c.system;
   auto engine = make_engine(P.integrate.engine, engine_config_for(P));
   const StepConfig cfg{P.integrate.dt, P.integrate.max_overlap};
+  auto integ = make_integrator(parse_method(P.integrate.method), cfg, P.integrate.tolerance);
+  integ->assume_forces_current();  // a checkpoint holds the forces of its state
   auto steps_of = [&](double time) { return std::max<long long>(1, std::llround(time / cfg.dt)); };
   const long long window_steps = steps_of(P.rattler.window), contact_steps = steps_of(P.rattler.sample_every);
 
@@ -79,7 +81,7 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
     const long long n_pre = std::llround(rep.delta / cfg.dt);
     PersistentContacts window;
     for (long long k = 1; k <= n_pre; ++k) {
-      velocity_verlet_step(s, *engine, cfg);
+      integ->step(s, *engine);
       const long long left = n_pre - k;
       if (left < window_steps && left % contact_steps == 0) window.add_sample(engine->contact_pairs(s.p));
     }
@@ -92,11 +94,13 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
     rep.K_before_rescale = kinetic_energy_grains(s);
     rescale_rattlers(s, is_rattler, rep.Q);
     rep.K_after_rescale = kinetic_energy_grains(s);
+    integ->synchronize(s, *engine);  // the ledger reads s.last
     reset_ledger(s);
     start_proto = {{"kind", "replica_start"}, {"slip", rep.slip}, {"delta", rep.delta}, {"Q", rep.Q},
                    {"rattlers", rattler_indices(is_rattler)}, {"classification_window", rep.classification_window},
                    {"window_samples", rep.window_samples}, {"K_before_rescale", rep.K_before_rescale},
                    {"K_after_rescale", rep.K_after_rescale}};
+    integ->synchronize(s, *engine);
     write_checkpoint(stem + ".start.ckpt", s, P, start_proto);
   } else if (kind == "replica_start") {
     const auto& j = c.protocol;
@@ -158,7 +162,7 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
   const auto wall0 = std::chrono::steady_clock::now();
   try {
     for (long long k = 1; k <= n_steps; ++k) {
-      velocity_verlet_step(s, *engine, cfg);
+      integ->step(s, *engine);
       const double tau = s.t - rep.t_s;
       detector.update(s.t, s.top.X, s.top.VX, spring_force());
       std::vector<std::pair<int, int>> contacts;
@@ -309,6 +313,7 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
                 {"mean_speed_first_quarter", rep.plate_mean_speed_first_quarter},
                 {"mean_speed_last_quarter", rep.plate_mean_speed_last_quarter},
                 {"slips_during_replica", rep.slips_during}};
+  if (rep.error.empty()) integ->synchronize(s, *engine);  // the ledger reads s.last
   j["outcome"] = {{"status", rep.error.empty() ? "completed" : "unstable"}, {"error", rep.error},
                   {"tau_end", rep.tau_end}, {"steps", rep.steps}, {"K_end", rep.K_end},
                   {"wall_seconds", rep.wall_seconds}, {"wall_seconds_per_decade", rep.wall_seconds_per_decade},

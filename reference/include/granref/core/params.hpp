@@ -37,6 +37,8 @@ struct DriveParams {
 struct IntegrateParams {
   double dt = 5e-3;                // time step (paper)
   std::string engine = "cell_list";// "reference" (all pairs) or "cell_list"
+  std::string method = "velocity_verlet";  // integrate/integrator.hpp: methods() (decision, docs/accuracy.md)
+  double tolerance = 1e-6;         // error tolerance of method = "dopri5" (absolute and relative)
   double skin = 0.2;               // Verlet skin of the cell-list engine, in d
   double max_overlap = 0.1;        // instability guard: any overlap above this (in d) stops the run
 };

@@ -55,6 +55,11 @@ class Integrator {
   // Called when s was changed from outside (a checkpoint, a velocity rescale):
   // forces are recomputed before the next step where the method needs them.
   void invalidate() { current_ = false; }
+  // Declares that p.f and s.last already hold the forces of the state, as a
+  // checkpoint or a previous velocity-Verlet step leaves them (velocity
+  // Verlet's F(x(t), v(t - dt/2))): the first step then reuses them, which
+  // keeps a resumed run bitwise identical to an uninterrupted one.
+  void assume_forces_current() { current_ = true; }
   const StepConfig& config() const { return config_; }
   long long force_evaluations = 0;
   long long observation_evaluations = 0;
