@@ -4,3 +4,8 @@ set_target_properties(restitution_convergence PROPERTIES RUNTIME_OUTPUT_DIRECTOR
 if(GRANREF_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+# The work-precision study (docs/accuracy.md).
+add_executable(work_precision accuracy/work_precision.cpp)
+target_link_libraries(work_precision PRIVATE granref_lib)
+target_compile_definitions(work_precision PRIVATE GRANREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(work_precision PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/accuracy)

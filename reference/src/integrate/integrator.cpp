@@ -59,10 +59,7 @@ void Integrator::synchronize(System& s, Engine& engine) {
   current_ = true;
 }
 
-void Integrator::advance_clock(System& s) {
-  s.step += 1;
-  s.t = s.t_origin + double(s.step - s.step_origin) * config_.dt;
-}
+void Integrator::advance_clock(System& s) { granref::advance_clock(s, config_.dt); }
 
 namespace {
 

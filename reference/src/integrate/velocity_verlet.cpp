@@ -69,6 +69,18 @@ void drift(System& s, double h) {
     s.W_drive += h * s.V_d * s.k_m * 0.5 * ((end_before - X_before) + (s.X_end - s.top.X));
 }
 
+void advance_clock(System& s, double dt) {
+  // t = t_origin + (step - step_origin) dt: no round-off accumulation in t. A
+  // state that arrives with another dt (a checkpoint run on at a finer step)
+  // starts a new origin, so that the clock does not jump.
+  if (s.t_origin + double(s.step - s.step_origin) * dt != s.t) {
+    s.t_origin = s.t;
+    s.step_origin = s.step;
+  }
+  s.step += 1;
+  s.t = s.t_origin + double(s.step - s.step_origin) * dt;
+}
+
 void velocity_verlet_step(System& s, Engine& engine, const StepConfig& config) {
   const double dt = config.dt;
   kick(s, 0.5 * dt);
@@ -76,8 +88,7 @@ void velocity_verlet_step(System& s, Engine& engine, const StepConfig& config) {
   evaluate_forces(s, engine);  // members get the half-step plate velocity for their dashpots
   kick(s, 0.5 * dt);
   s.D += dt * s.last.P_dissipation;
-  s.step += 1;
-  s.t = s.t_origin + double(s.step - s.step_origin) * dt;  // no round-off accumulation in t
+  advance_clock(s, dt);
   check_stability(s, config);
 }
 

@@ -44,6 +44,8 @@ void kick(System& s, double h);
 // x += h v for the grains, the top plate and the spring end; W_drive by the
 // trapezoid over the drift (exact for its linear motion).
 void drift(System& s, double h);
+// step += 1 and t = t_origin + (step - step_origin) dt (a new origin if dt changed).
+void advance_clock(System& s, double dt);
 // One velocity-Verlet step of s.
 void velocity_verlet_step(System& s, Engine& engine, const StepConfig& config);
 // Throws InstabilityError if the state is not finite or an overlap is beyond the bound.

@@ -1,0 +1,375 @@
+// The work-precision study of issue 5 (docs/accuracy.md): every integrator
+// of integrate/integrator.hpp over a sweep of dt (dopri5: of its tolerance),
+// on four problems, against cost (force evaluations and wall time per unit of
+// simulated time); the stability map; the single-precision experiment.
+//   build/release/validation/accuracy/work_precision [--start CKPT] [--out FILE.json] [--quick]
+// CKPT: a replica start checkpoint of the paper's scene (default: the
+// committed validation/campaign/paper/replicas/s0003-d10-q1.start.ckpt).
+// Writes one JSON file; validation/plots/plot_accuracy.py draws the charts.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "granref/contact/spring_dashpot.hpp"
+#include "granref/integrate/integrator.hpp"
+#include "granref/io/checkpoint.hpp"
+#include "granref/observe/ledger.hpp"
+#include "granref/scene/binary_collision.hpp"
+#include "granref/scene/stick_slip.hpp"
+
+using namespace granref;
+using json = nlohmann::json;
+
+namespace {
+
+const double dt_paper = 5e-3;
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// One run of an integrator: error, cost, and whether it failed (and why).
+struct Point {
+  double knob = 0.0;  // dt, or dopri5's tolerance
+  double dt = 0.0;
+  double error = NAN;
+  double evals_per_time = NAN, wall_per_time = NAN;
+  std::string failure;
+};
+json to_json(const Point& p) {
+  return {{"knob", p.knob}, {"dt", p.dt}, {"error", std::isfinite(p.error) ? json(p.error) : json(nullptr)},
+          {"evals_per_time", p.evals_per_time}, {"wall_per_time", p.wall_per_time}, {"failure", p.failure}};
+}
+
+// Runs `body` (which steps the integrator over simulated time T) and fills cost and failure.
+template <class Body>
+Point measure(double knob, double dt, double T, Integrator& integ, Body body) {
+  Point pt;
+  pt.knob = knob; pt.dt = dt;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    pt.error = body();
+  } catch (const InstabilityError& e) {
+    pt.failure = e.what();
+  }
+  const double wall = seconds_since(t0);
+  pt.evals_per_time = double(integ.force_evaluations) / T;
+  pt.wall_per_time = wall / T;
+  return pt;
+}
+
+// ---- problem 1: restitution of a binary collision ---------------------------
+struct CollisionResult { double e = NAN; std::string failure; };
+// The spheres' restitution along the line of centres, separation judged from
+// the positions (the forces of a lazy method may be a stage's).
+CollisionResult collide(Method m, BinaryCollisionSpec spec, double dt, double tol, long long* evals = nullptr) {
+  System s = binary_collision(spec);
+  auto engine = make_engine("reference", EngineConfig{s.box, s.contact, 0.2});
+  auto integ = make_integrator(m, StepConfig{dt, 0.5 * spec.d}, tol);
+  auto gap_and_vn = [&](double& gap) {
+    const double nx = s.p.x[1] - s.p.x[0], ny = s.p.y[1] - s.p.y[0], nz = s.p.z[1] - s.p.z[0];
+    const double r = std::sqrt(nx * nx + ny * ny + nz * nz);
+    gap = r - spec.d;
+    return ((s.p.vx[1] - s.p.vx[0]) * nx + (s.p.vy[1] - s.p.vy[0]) * ny + (s.p.vz[1] - s.p.vz[0]) * nz) / r;
+  };
+  double gap;
+  const double before = gap_and_vn(gap);
+  bool touched = false;
+  CollisionResult out;
+  try {
+    for (long long k = 0; k < 100000000; ++k) {
+      integ->step(s, *engine);
+      const double vn = gap_and_vn(gap);
+      if (gap < 0) touched = true;
+      if (touched && gap > 0) { out.e = -vn / before; break; }
+    }
+  } catch (const InstabilityError& e) {
+    out.failure = e.what();
+  }
+  if (evals) *evals += integ->force_evaluations;
+  return out;
+}
+
+// Phase-averaged restitution error (8 phases of the step grid); fails if any phase fails.
+Point restitution_point(Method m, bool clamp, double dt, double tol) {
+  BinaryCollisionSpec spec;
+  spec.clamp = clamp; spec.speed = 0.1;
+  const double eta = contact::eta_for(spec.e, 0.5, spec.k_n);
+  const double target = clamp ? contact::restitution_clamped(spec.k_n, eta, 0.5) : contact::restitution(spec.k_n, eta, 0.5);
+  const double t_c = contact::contact_time(spec.k_n, eta, 0.5);
+  Point pt;
+  pt.knob = m == Method::dopri5 ? tol : dt; pt.dt = dt;
+  long long evals = 0;
+  double sum = 0.0;
+  const int phases = 8;
+  const auto t0 = std::chrono::steady_clock::now();
+  double T = 0.0;
+  for (int k = 0; k < phases; ++k) {
+    spec.gap = spec.speed * dt * (0.5 + k) / phases;
+    const auto r = collide(m, spec, dt, tol, &evals);
+    if (!r.failure.empty()) { pt.failure = r.failure; break; }
+    sum += r.e;
+    T += t_c + spec.gap / spec.speed;
+  }
+  if (pt.failure.empty()) pt.error = std::abs(sum / phases - target);
+  pt.evals_per_time = double(evals) / std::max(T, t_c);
+  pt.wall_per_time = seconds_since(t0) / std::max(T, t_c);
+  return pt;
+}
+
+// ---- problems 2-4: the paper's scene from a replica start checkpoint -------
+// (2) elastic dense packing: e = 1 (no dashpot), V_d = 0, over T = 10: |E(T) - E(0)| / K(0).
+// (3) driven stick-slip: the checkpoint's physics, V_d = 0.01, over T = 50: |residual| / (D + W_drive).
+// (4) a replica: V_d = 0, over tau in [t_c - t_s, +100]: max over log bins of |K / K_ref - 1|.
+struct Scene {
+  Checkpoint c;
+  double t_s = 0.0;
+};
+
+System scene_system(const Scene& sc, double e, double V_d) {
+  System s = sc.c.system;  // the clock re-origins itself at the first step of another dt
+  Params P = sc.c.params;
+  P.contact.e = e;
+  s.contact = contact_table_for(P);
+  s.V_d = V_d;
+  return s;
+}
+
+template <class Observe>
+void run_scene(System& s, Integrator& integ, double T, Observe observe, double sample_every) {
+  const double dt = integ.config().dt;
+  auto engine = make_engine("cell_list", EngineConfig{s.box, s.contact, 0.2});
+  integ.invalidate();  // the contact law may have changed: forces recomputed before use
+  const long long n = std::llround(T / dt), every = std::max<long long>(1, std::llround(sample_every / dt));
+  for (long long k = 1; k <= n; ++k) {
+    integ.step(s, *engine);
+    if (k % every == 0 || k == n) {
+      integ.synchronize(s, *engine);
+      observe(s);
+    }
+  }
+}
+
+Point packing_point(const Scene& sc, Method m, double dt, double tol) {
+  const double T = 10.0;
+  System s = scene_system(sc, 1.0, 0.0);
+  auto integ = make_integrator(m, StepConfig{dt, 0.1}, tol);
+  return measure(m == Method::dopri5 ? tol : dt, dt, T, *integ, [&] {
+    auto engine = make_engine("cell_list", EngineConfig{s.box, s.contact, 0.2});
+    evaluate_forces(s, *engine);
+    reset_ledger(s);
+    const double K0 = kinetic_energy_grains(s);
+    double worst = 0.0;
+    run_scene(s, *integ, T, [&](const System& x) { worst = std::max(worst, std::abs(ledger(x).residual)); }, 0.5);
+    return worst / K0;
+  });
+}
+
+Point driven_point(const Scene& sc, Method m, double dt, double tol) {
+  const double T = 50.0;
+  System s = scene_system(sc, sc.c.params.contact.e, sc.c.params.drive.V_d);
+  auto integ = make_integrator(m, StepConfig{dt, 0.1}, tol);
+  return measure(m == Method::dopri5 ? tol : dt, dt, T, *integ, [&] {
+    auto engine = make_engine("cell_list", EngineConfig{s.box, s.contact, 0.2});
+    evaluate_forces(s, *engine);
+    reset_ledger(s);
+    double worst = 0.0;
+    run_scene(s, *integ, T, [&](const System& x) { worst = std::max(worst, std::abs(ledger(x).residual)); }, 0.5);
+    const Ledger l = ledger(s);
+    return worst / (l.D + l.W_drive);
+  });
+}
+
+// K averaged in logarithmic bins of tau (10 per decade) over [tau_0, tau_0 + 100].
+std::vector<double> replica_K(const Scene& sc, Integrator& integ) {
+  System s = scene_system(sc, sc.c.params.contact.e, 0.0);
+  auto engine = make_engine("cell_list", EngineConfig{s.box, s.contact, 0.2});
+  evaluate_forces(s, *engine);
+  std::vector<double> sum(40, 0.0), cnt(40, 0.0);
+  run_scene(s, integ, 100.0, [&](const System& x) {
+    const int b = int(std::floor(10.0 * std::log10(x.t - sc.t_s)));
+    if (b >= 0 && b < 40) { sum[std::size_t(b)] += kinetic_energy_grains(x); cnt[std::size_t(b)] += 1; }
+  }, 0.05);
+  std::vector<double> K;
+  for (std::size_t b = 0; b < sum.size(); ++b) K.push_back(cnt[b] > 0 ? sum[b] / cnt[b] : NAN);
+  return K;
+}
+
+Point replica_point(const Scene& sc, const std::vector<double>& K_ref, Method m, double dt, double tol) {
+  auto integ = make_integrator(m, StepConfig{dt, 0.1}, tol);
+  return measure(m == Method::dopri5 ? tol : dt, dt, 100.0, *integ, [&] {
+    const auto K = replica_K(sc, *integ);
+    double worst = 0.0;
+    for (std::size_t b = 0; b < K.size(); ++b)
+      if (std::isfinite(K[b]) && std::isfinite(K_ref[b])) worst = std::max(worst, std::abs(K[b] / K_ref[b] - 1.0));
+    return worst;
+  });
+}
+
+// ---- stability map -----------------------------------------------------------
+// A method is stable at dt = f t_c on a contact if its binary collision at
+// speed 1 (4 phases) ends without the guard firing and with |e - e_target| <= 10%.
+bool stable_at(Method m, bool plate, double e, double f, std::string* why, bool guard_only = false) {
+  BinaryCollisionSpec spec;
+  spec.e = e; spec.against_plate = plate; spec.speed = 1.0;
+  const double m_eff = plate ? 1.0 : 0.5;
+  const double eta = contact::eta_for(e, m_eff, spec.k_n);
+  const double t_c = contact::contact_time(spec.k_n, eta, m_eff), dt = f * t_c;
+  const double target = contact::restitution(spec.k_n, eta, m_eff);
+  for (int k = 0; k < 4; ++k) {
+    spec.gap = spec.speed * dt * (0.5 + k) / 4;
+    const auto r = collide(m, spec, dt, 1e-6);
+    if (!r.failure.empty()) { *why = "guard: " + r.failure.substr(0, r.failure.find(". Likely")); return false; }
+    if (!guard_only && !(std::abs(r.e - target) <= 0.1 * target)) { *why = "restitution error " + std::to_string(r.e - target); return false; }
+  }
+  return true;
+}
+
+json stability_map() {
+  json out = json::array();
+  for (const auto& info : methods())
+    for (bool plate : {false, true})
+      for (double e : {0.5, 0.88, 1.0}) {
+        double lo = 0.01, hi = 2.0;  // in units of t_c
+        std::string why_hi, why;
+        if (stable_at(info.method, plate, e, hi, &why)) {
+          out.push_back({{"method", info.name}, {"contact", plate ? "grain-plate" : "grain-grain"}, {"e", e},
+                         {"stable_up_to", hi}, {"fails_from", nullptr}, {"failure", "none up to 2 t_c"}});
+          continue;
+        }
+        why_hi = why;
+        for (int it = 0; it < 14; ++it) {  // bracket to 2^-14 of the range
+          const double mid = 0.5 * (lo + hi);
+          if (stable_at(info.method, plate, e, mid, &why)) lo = mid; else { hi = mid; why_hi = why; }
+        }
+        // Where the instability guard itself fires (the failure above may be the restitution criterion).
+        double glo = lo, ghi = 2.0;
+        std::string gwhy = "none up to 2 t_c";
+        if (!stable_at(info.method, plate, e, ghi, &why, true)) {
+          gwhy = why;
+          for (int it = 0; it < 14; ++it) {
+            const double mid = 0.5 * (glo + ghi);
+            if (stable_at(info.method, plate, e, mid, &why, true)) glo = mid; else { ghi = mid; gwhy = why; }
+          }
+        }
+        out.push_back({{"method", info.name}, {"contact", plate ? "grain-plate" : "grain-grain"}, {"e", e},
+                       {"stable_up_to", lo}, {"fails_from", hi}, {"failure", why_hi},
+                       {"guard_fires_from", gwhy == "none up to 2 t_c" ? json(nullptr) : json(ghi)}, {"guard_message", gwhy}});
+      }
+  return out;
+}
+
+// ---- single precision --------------------------------------------------------
+// A rattler crossing its cage: a grain of speed v bouncing between two walls
+// (linear springs k_n, gap 0.1 d) at position x0, positions stored as Real,
+// velocities and forces in double, velocity Verlet at dt. Returns the ratio
+// K(T) / K(0) after the given time (elastic walls: exactly 1 in exact arithmetic
+// up to the integrator's O(dt^2) bounded oscillation) and the mean |speed| / v
+// during free flight.
+template <class Real>
+std::pair<double, double> cage_run(double x0, double v, double dt, double T) {
+  const double k = 1000.0, half_gap = 0.05, m = 1.0;
+  Real x = Real(x0);
+  double vel = v;
+  auto force = [&](Real xr) {
+    const double d = double(xr) - x0;  // position relative to the cage centre, as the engine would compute it
+    if (d > half_gap) return -k * (d - half_gap);
+    if (d < -half_gap) return -k * (d + half_gap);
+    return 0.0;
+  };
+  double f = force(x), path = 0.0;
+  const long long n = std::llround(T / dt);
+  for (long long i = 0; i < n; ++i) {
+    vel += 0.5 * dt / m * f;
+    const Real x_new = Real(double(x) + dt * vel);  // the position update rounded to Real
+    path += std::abs(double(x_new) - double(x));
+    x = x_new;
+    f = force(x);
+    vel += 0.5 * dt / m * f;
+  }
+  return {vel * vel / (v * v), path / (T * v)};
+}
+
+json precision_experiment() {
+  json out = json::array();
+  for (double x0 : {0.5, 10.0})
+    for (double v : {1e-2, 1e-3, 1e-4, 1e-5}) {
+      const double T = 20.0 * 0.1 / v;  // ~20 crossings of the cage
+      const auto d = cage_run<double>(x0, v, dt_paper, T);
+      const auto f = cage_run<float>(x0, v, dt_paper, T);
+      out.push_back({{"x0", x0}, {"v", v}, {"T", T}, {"K_ratio_double", d.first}, {"K_ratio_float", f.first},
+                     {"path_speed_double", d.second}, {"path_speed_float", f.second}});
+    }
+  return out;
+}
+
+std::vector<double> dt_sweep(bool quick) {
+  if (quick) return {1e-2, 5e-3, 2.5e-3};
+  return {1e-2, 7.07e-3, 5e-3, 3.54e-3, 2.5e-3, 1.77e-3, 1.25e-3};
+}
+const std::vector<double> tolerances = {1e-3, 1e-4, 1e-5, 1e-6, 1e-7};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string start = std::string(GRANREF_SOURCE_DIR) + "/validation/campaign/paper/replicas/s0003-d10-q1.start.ckpt";
+  std::string out_path = "accuracy.json";
+  bool quick = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--start" && i + 1 < argc) start = argv[++i];
+    else if (a == "--out" && i + 1 < argc) out_path = argv[++i];
+    else if (a == "--quick") quick = true;
+    else { std::fprintf(stderr, "usage: %s [--start CKPT] [--out FILE.json] [--quick]\n", argv[0]); return 2; }
+  }
+  const auto wall0 = std::chrono::steady_clock::now();
+  Scene sc;
+  try {
+    sc.c = read_checkpoint(start);
+    sc.t_s = sc.c.protocol.at("slip").at("t_s").get<double>();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "work_precision: %s\n", e.what());
+    return 2;
+  }
+  const double t_c_gg = contact::contact_time(1000.0, contact::eta_for(0.88, 0.5, 1000.0), 0.5);
+  json J = {{"t_c_grain_grain", t_c_gg}, {"dt_paper", dt_paper}, {"start", start}};
+  for (const auto& info : methods())
+    J["methods"].push_back({{"name", info.name}, {"order_conservative", info.order_conservative},
+                            {"order_damped", info.order_damped}, {"evaluations_per_step", info.evaluations_per_step},
+                            {"assumes", info.assumes}});
+  // The converged replica curve: rk4 at dt = t_c / 112 (dt_paper / 8).
+  std::fprintf(stderr, "reference K(tau): rk4 at dt = %g\n", dt_paper / 8);
+  auto ref_integ = make_integrator(Method::rk4, StepConfig{dt_paper / 8, 0.1});
+  const auto K_ref = replica_K(sc, *ref_integ);
+  J["replica_K_ref"] = K_ref;
+
+  for (const auto& info : methods()) {
+    const Method m = info.method;
+    std::vector<std::pair<double, double>> knobs;  // (dt, tol)
+    if (m == Method::dopri5) for (double tol : tolerances) knobs.push_back({dt_paper, tol});
+    else for (double dt : dt_sweep(quick)) knobs.push_back({dt, 1e-6});
+    json& jm = J["results"][info.name];
+    for (const auto& [dt, tol] : knobs) {
+      std::fprintf(stderr, "%s dt = %g tol = %g (%.0f s)\n", info.name, dt, tol, seconds_since(wall0));
+      jm["restitution"].push_back(to_json(restitution_point(m, false, dt, tol)));
+      jm["restitution_clamped"].push_back(to_json(restitution_point(m, true, dt, tol)));
+      jm["packing_energy_drift"].push_back(to_json(packing_point(sc, m, dt, tol)));
+      jm["driven_ledger_residual"].push_back(to_json(driven_point(sc, m, dt, tol)));
+      jm["replica_K_deviation"].push_back(to_json(replica_point(sc, K_ref, m, dt, tol)));
+    }
+  }
+  std::fprintf(stderr, "stability map (%.0f s)\n", seconds_since(wall0));
+  J["stability"] = stability_map();
+  std::fprintf(stderr, "single precision (%.0f s)\n", seconds_since(wall0));
+  J["precision"] = precision_experiment();
+  J["wall_seconds"] = seconds_since(wall0);
+  const std::string tmp = out_path + ".tmp";
+  { std::ofstream f(tmp); f << J.dump(1) << "\n"; if (!f) { std::fprintf(stderr, "cannot write %s\n", tmp.c_str()); return 1; } }
+  std::rename(tmp.c_str(), out_path.c_str());
+  std::fprintf(stderr, "wrote %s in %.0f s\n", out_path.c_str(), seconds_since(wall0));
+}
