@@ -282,7 +282,10 @@ int main(int argc, char** argv) {
   analyze->add_option("dir", analyze_dir, "results folder of `granref campaign`")->required()->check(CLI::ExistingDirectory);
   analyze->add_option("--tau-min", aopt.tau_min, "fit bins from max(tau_min, factor * delta) on");
   analyze->add_option("--tau-min-factor", aopt.tau_min_factor, "see --tau-min");
-  analyze->add_flag("--include-slipping", aopt.include_slipping, "also fit replicas whose plate slipped again");
+  analyze->add_option("--quiet-factor", aopt.quiet_factor,
+                      "fit from this factor x the end of the replica's last slip (aftershocks stay out)")
+      ->check(CLI::Range(1.0, 100.0));
+  analyze->add_flag("--exclude-slipping", aopt.exclude_slipping, "leave out every replica whose plate slipped again");
   analyze->add_flag("--no-plots", no_plots, "skip the figures");
   granref::ToySpec toy_spec;
   std::string toy_out;

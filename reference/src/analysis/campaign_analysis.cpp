@@ -23,6 +23,8 @@ struct Replica {
   int slip = 0;
   double delta = 0, Q = 1, K_share = 0, fraction = 0;
   int slips_during = 0;
+  double tau_last_slip = 0;             // end of the last slip during the replica, in tau (0: none)
+  double tau_fit_from = 0;
   Curve curve;                          // (tau_mean, K) from tau_min on
   std::vector<double> tau_dk, dK, K_dk, n_coll;  // per-interval loss
   Eq1Fit fit;
@@ -106,7 +108,16 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
     r.K_share = m.value("rattler_K_share_end", 0.0);
     r.fraction = m.value("rattler_fraction_end", 0.0);
     const Table t = read_tsv((root / "replicas" / (id + ".bins.tsv")).string());
-    const double lo = std::max(opt.tau_min, opt.tau_min_factor * r.delta);
+    if (r.slips_during > 0) {  // when did the last one end?
+      std::ifstream rj(root / "replicas" / (id + ".json"));
+      if (!rj) throw std::runtime_error(id + ": the plate slipped during it, but its .json (with the slips) is missing");
+      nlohmann::json info;
+      rj >> info;
+      for (const auto& sl : info.at("plate").at("slips_during_replica"))
+        r.tau_last_slip = std::max(r.tau_last_slip, sl.at("t_s").get<double>() - info.at("replica").at("t_s").get<double>());
+    }
+    const double lo = std::max({opt.tau_min, opt.tau_min_factor * r.delta, opt.quiet_factor * r.tau_last_slip});
+    r.tau_fit_from = lo;
     const auto &tau = t.col("tau_mean"), &K = t.col("K"), &n = t.col("n");
     for (std::size_t i = 0; i < t.rows(); ++i)
       if (tau[i] >= lo && K[i] > 0 && n[i] >= 2) { r.curve.tau.push_back(tau[i]); r.curve.K.push_back(K[i]); }
@@ -118,7 +129,7 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
         r.tau_dk.push_back(tau[i]); r.dK.push_back(dK[i]); r.K_dk.push_back(KdK[i]); r.n_coll.push_back(nc[i]);
       }
     r.curve.name = id;
-    if (r.slips_during > 0 && !opt.include_slipping) r.why_not = "the plate slipped during the replica";
+    if (r.slips_during > 0 && opt.exclude_slipping) r.why_not = "the plate slipped during the replica";
     else if (r.curve.tau.size() < 8) r.why_not = "fewer than 8 bins beyond tau_min";
     else {
       r.fit = fit_eq1(r.curve.tau, r.curve.K);
@@ -131,14 +142,15 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
   nlohmann::json out;
   out["folder"] = dir;
   out["options"] = {{"tau_min", opt.tau_min}, {"tau_min_factor", opt.tau_min_factor},
-                    {"include_slipping", opt.include_slipping}};
+                    {"quiet_factor", opt.quiet_factor}, {"exclude_slipping", opt.exclude_slipping}};
   std::vector<const Replica*> q1;
   std::ostringstream tab;
   tab << fmt::format("{:<16} {:>8} {:>6} {:>10} {:>14} {:>14} {:>16} {:>8}  {}\n", "replica", "delta", "Q", "A",
                      "psi1", "psi2", "tau_c", "rms_ln", "note");
   for (const auto& r : reps) {
     nlohmann::json j = {{"id", r.id}, {"slip", r.slip}, {"delta", r.delta}, {"Q", r.Q},
-                        {"slips_during", r.slips_during}, {"rattler_fraction_end", r.fraction},
+                        {"slips_during", r.slips_during}, {"tau_last_slip", r.tau_last_slip},
+                        {"tau_fit_from", r.tau_fit_from}, {"rattler_fraction_end", r.fraction},
                         {"rattler_K_share_end", r.K_share}, {"used", r.fitted}, {"why_not", r.why_not}};
     if (r.fitted) {
       j["eq1"] = fit_json(r.fit);

@@ -12,8 +12,10 @@
 //  - collapses (Eq. 2): across slips (alpha derived from the joint psi1 and
 //    alpha fitted), across Q, and across Delta in tau = t - t_s against
 //    t - t_c (Figs. 1-2).
-// Bins are fitted from tau_min = max(tau_min_factor * Delta, tau_min) on, so
-// the first moments after t_c (the frozen spring's transient) stay out.
+// Bins are fitted from tau_min = max(tau_min_factor * Delta, tau_min,
+// quiet_factor * tau_last) on, tau_last being the end of the last slip the
+// plate made during the replica (its <id>.json): the frozen spring's
+// transient and the aftershocks stay out, the quiet relaxation is fitted.
 // Fits are unweighted in log space (errors scaled by chi^2/dof): the samples
 // in a bin are correlated, so their standard error would overstate the
 // precision.
@@ -26,7 +28,8 @@ namespace granref::analysis {
 struct AnalyzeOptions {
   double tau_min = 10.0;
   double tau_min_factor = 2.0;
-  bool include_slipping = false;  // replicas whose plate slipped again are left out by default
+  double quiet_factor = 2.0;      // fit from quiet_factor x the end of the replica's last slip
+  bool exclude_slipping = false;  // leave out every replica whose plate slipped again
 };
 
 // Reads <dir>/manifest.json and the replicas' bins; returns the summary and
