@@ -95,7 +95,9 @@ CollisionResult collide(Method m, BinaryCollisionSpec spec, double dt, double to
   return out;
 }
 
-// Phase-averaged restitution error (8 phases of the step grid); fails if any phase fails.
+// Phase-averaged restitution error (256 phases of the step grid: a single
+// collision's error jitters by ~1e-2 with the phase at t_c/14, so fewer phases
+// leave a mean dominated by that jitter); fails if any phase fails.
 Point restitution_point(Method m, bool clamp, double dt, double tol) {
   BinaryCollisionSpec spec;
   spec.clamp = clamp; spec.speed = 0.1;
@@ -106,7 +108,7 @@ Point restitution_point(Method m, bool clamp, double dt, double tol) {
   pt.knob = m == Method::dopri5 ? tol : dt; pt.dt = dt;
   long long evals = 0;
   double sum = 0.0;
-  const int phases = 8;
+  const int phases = 256;
   const auto t0 = std::chrono::steady_clock::now();
   double T = 0.0;
   for (int k = 0; k < phases; ++k) {
@@ -125,7 +127,7 @@ Point restitution_point(Method m, bool clamp, double dt, double tol) {
 // ---- problems 2-4: the paper's scene from a replica start checkpoint -------
 // (2) elastic dense packing: e = 1 (no dashpot), V_d = 0, over T = 10: |E(T) - E(0)| / K(0).
 // (3) driven stick-slip: the checkpoint's physics, V_d = 0.01, over T = 50: |residual| / (D + W_drive).
-// (4) a replica: V_d = 0, over tau in [t_c - t_s, +100]: max over log bins of |K / K_ref - 1|.
+// (4) a replica: V_d = 0, from t_c: K(t) against a converged run (replica_deviation).
 struct Scene {
   Checkpoint c;
   double t_s = 0.0;
@@ -185,30 +187,81 @@ Point driven_point(const Scene& sc, Method m, double dt, double tol) {
   });
 }
 
-// K averaged in logarithmic bins of tau (10 per decade) over [tau_0, tau_0 + 100].
+// The replica's K(t) sampled every 0.1 from t_c over 100 time units.
 std::vector<double> replica_K(const Scene& sc, Integrator& integ) {
   System s = scene_system(sc, sc.c.params.contact.e, 0.0);
   auto engine = make_engine("cell_list", EngineConfig{s.box, s.contact, 0.2});
   evaluate_forces(s, *engine);
-  std::vector<double> sum(40, 0.0), cnt(40, 0.0);
-  run_scene(s, integ, 100.0, [&](const System& x) {
-    const int b = int(std::floor(10.0 * std::log10(x.t - sc.t_s)));
-    if (b >= 0 && b < 40) { sum[std::size_t(b)] += kinetic_energy_grains(x); cnt[std::size_t(b)] += 1; }
-  }, 0.05);
   std::vector<double> K;
-  for (std::size_t b = 0; b < sum.size(); ++b) K.push_back(cnt[b] > 0 ? sum[b] / cnt[b] : NAN);
+  run_scene(s, integ, 100.0, [&](const System& x) { K.push_back(kinetic_energy_grains(x)); }, 0.1);
   return K;
 }
 
-Point replica_point(const Scene& sc, const std::vector<double>& K_ref, Method m, double dt, double tol) {
+// Two deviations from the converged curve: over the first time unit after
+// t_c (rms of K / K_ref - 1 over 10 samples: the trajectories are still close,
+// so this converges with dt; by 5 time units even rk4 at dt/8 sits at a
+// floor of 5e-3, the chaos of the pile amplifying round-off), and over
+// [t_c + 1, t_c + 100] in log bins of tau
+// (max of |<K> / <K_ref> - 1|: chaos has separated the trajectories, this is
+// the statistical floor no dt removes).
+struct ReplicaDeviation { double early = NAN, late = NAN; };
+ReplicaDeviation replica_deviation(const Scene& sc, const std::vector<double>& K, const std::vector<double>& K_ref) {
+  ReplicaDeviation d;
+  const std::size_t n = std::min(K.size(), K_ref.size()), n_early = 10;
+  double sum2 = 0.0;
+  for (std::size_t i = 0; i < std::min(n, n_early); ++i) sum2 += std::pow(K[i] / K_ref[i] - 1.0, 2);
+  d.early = std::sqrt(sum2 / double(std::min(n, n_early)));
+  const double tau0 = sc.c.system.t - sc.t_s;
+  std::vector<double> a(40, 0.0), b(40, 0.0);
+  for (std::size_t i = n_early; i < n; ++i) {
+    const int bin = int(std::floor(10.0 * std::log10(tau0 + 0.1 * double(i + 1))));
+    if (bin >= 0 && bin < 40) { a[std::size_t(bin)] += K[i]; b[std::size_t(bin)] += K_ref[i]; }
+  }
+  d.late = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    if (b[k] > 0) d.late = std::max(d.late, std::abs(a[k] / b[k] - 1.0));
+  return d;
+}
+
+std::pair<Point, Point> replica_points(const Scene& sc, const std::vector<double>& K_ref, Method m, double dt, double tol) {
   auto integ = make_integrator(m, StepConfig{dt, 0.1}, tol);
-  return measure(m == Method::dopri5 ? tol : dt, dt, 100.0, *integ, [&] {
-    const auto K = replica_K(sc, *integ);
-    double worst = 0.0;
-    for (std::size_t b = 0; b < K.size(); ++b)
-      if (std::isfinite(K[b]) && std::isfinite(K_ref[b])) worst = std::max(worst, std::abs(K[b] / K_ref[b] - 1.0));
-    return worst;
+  ReplicaDeviation d;
+  Point early = measure(m == Method::dopri5 ? tol : dt, dt, 100.0, *integ, [&] {
+    d = replica_deviation(sc, replica_K(sc, *integ), K_ref);
+    return d.early;
   });
+  Point late = early;
+  late.error = d.late;
+  return {early, late};
+}
+
+// The largest dt (in units of the grain-grain t_c) at which the elastic or
+// damped dense packing runs 10 time units without the instability guard
+// firing, by bisection; the guard's message at the smallest failing dt.
+json packing_stability(const Scene& sc, Method m, double e) {
+  const double t_c = contact::contact_time(1000.0, contact::eta_for(0.88, 0.5, 1000.0), 0.5);
+  auto fails = [&](double f, std::string* why) {
+    System s = scene_system(sc, e, 0.0);
+    auto integ = make_integrator(m, StepConfig{f * t_c, 0.1}, 1e-6);
+    try {
+      auto engine = make_engine("cell_list", EngineConfig{s.box, s.contact, 0.2});
+      evaluate_forces(s, *engine);
+      run_scene(s, *integ, 10.0, [](const System&) {}, 1.0);
+    } catch (const InstabilityError& err) {
+      *why = std::string(err.what()).substr(0, std::string(err.what()).find(". Likely"));
+      return true;
+    }
+    return false;
+  };
+  double lo = 0.05, hi = 3.0;
+  std::string why;
+  if (!fails(hi, &why)) return {{"stable_up_to", hi}, {"fails_from", nullptr}, {"guard_message", "none up to 3 t_c"}};
+  std::string why_hi = why;
+  for (int it = 0; it < 10; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    if (fails(mid, &why)) { hi = mid; why_hi = why; } else lo = mid;
+  }
+  return {{"stable_up_to", lo}, {"fails_from", hi}, {"guard_message", why_hi}};
 }
 
 // ---- stability map -----------------------------------------------------------
@@ -230,8 +283,15 @@ bool stable_at(Method m, bool plate, double e, double f, std::string* why, bool 
   return true;
 }
 
-json stability_map() {
+json stability_map(const Scene& sc) {
   json out = json::array();
+  for (const auto& info : methods()) {
+    for (double e : {0.88, 1.0}) {
+      json j = packing_stability(sc, info.method, e);
+      j["method"] = info.name; j["contact"] = "dense packing"; j["e"] = e;
+      out.push_back(j);
+    }
+  }
   for (const auto& info : methods())
     for (bool plate : {false, true})
       for (double e : {0.5, 0.88, 1.0}) {
@@ -308,9 +368,12 @@ json precision_experiment() {
   return out;
 }
 
+// dt = 0.1 / n: every dt divides the replica's sampling interval 0.1, so all
+// runs sample K at the same instants; n = 20 is the paper's 5e-3 (t_c / 14).
 std::vector<double> dt_sweep(bool quick) {
-  if (quick) return {1e-2, 5e-3, 2.5e-3};
-  return {1e-2, 7.07e-3, 5e-3, 3.54e-3, 2.5e-3, 1.77e-3, 1.25e-3};
+  std::vector<double> out;
+  for (int n : quick ? std::vector<int>{10, 20, 40} : std::vector<int>{10, 14, 20, 28, 40, 56, 80}) out.push_back(0.1 / n);
+  return out;
 }
 const std::vector<double> tolerances = {1e-3, 1e-4, 1e-5, 1e-6, 1e-7};
 
@@ -343,10 +406,10 @@ int main(int argc, char** argv) {
                             {"order_damped", info.order_damped}, {"evaluations_per_step", info.evaluations_per_step},
                             {"assumes", info.assumes}});
   // The converged replica curve: rk4 at dt = t_c / 112 (dt_paper / 8).
-  std::fprintf(stderr, "reference K(tau): rk4 at dt = %g\n", dt_paper / 8);
-  auto ref_integ = make_integrator(Method::rk4, StepConfig{dt_paper / 8, 0.1});
+  std::fprintf(stderr, "reference K(t): rk4 at dt = %g\n", 0.1 / 160);
+  auto ref_integ = make_integrator(Method::rk4, StepConfig{0.1 / 160, 0.1});
   const auto K_ref = replica_K(sc, *ref_integ);
-  J["replica_K_ref"] = K_ref;
+  J["replica_K_ref_every_0.1"] = K_ref;
 
   for (const auto& info : methods()) {
     const Method m = info.method;
@@ -360,11 +423,13 @@ int main(int argc, char** argv) {
       jm["restitution_clamped"].push_back(to_json(restitution_point(m, true, dt, tol)));
       jm["packing_energy_drift"].push_back(to_json(packing_point(sc, m, dt, tol)));
       jm["driven_ledger_residual"].push_back(to_json(driven_point(sc, m, dt, tol)));
-      jm["replica_K_deviation"].push_back(to_json(replica_point(sc, K_ref, m, dt, tol)));
+      const auto [early, late] = replica_points(sc, K_ref, m, dt, tol);
+      jm["replica_K_deviation"].push_back(to_json(early));
+      jm["replica_K_chaotic"].push_back(to_json(late));
     }
   }
   std::fprintf(stderr, "stability map (%.0f s)\n", seconds_since(wall0));
-  J["stability"] = stability_map();
+  J["stability"] = stability_map(sc);
   std::fprintf(stderr, "single precision (%.0f s)\n", seconds_since(wall0));
   J["precision"] = precision_experiment();
   J["wall_seconds"] = seconds_since(wall0);
