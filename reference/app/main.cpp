@@ -285,6 +285,8 @@ int main(int argc, char** argv) {
   analyze->add_option("--quiet-factor", aopt.quiet_factor,
                       "fit from this factor x the end of the replica's last slip (aftershocks stay out)")
       ->check(CLI::Range(1.0, 100.0));
+  analyze->add_flag("--from-last-slip", aopt.from_last_slip,
+                    "fit against tau' = tau - (end of the replica's last slip): the last slip as the origin");
   analyze->add_flag("--exclude-slipping", aopt.exclude_slipping, "leave out every replica whose plate slipped again");
   analyze->add_flag("--no-plots", no_plots, "skip the figures");
   granref::ToySpec toy_spec;

@@ -29,6 +29,7 @@ struct Replica {
   std::vector<double> tau_dk, dK, K_dk, n_coll;  // per-interval loss
   Eq1Fit fit;
   bool fitted = false;
+  PowerLawFit power;                    // one power law over the same bins (always; the fallback)
   std::string why_not;
 };
 
@@ -120,7 +121,10 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
     r.tau_fit_from = lo;
     const auto &tau = t.col("tau_mean"), &K = t.col("K"), &n = t.col("n");
     for (std::size_t i = 0; i < t.rows(); ++i)
-      if (tau[i] >= lo && K[i] > 0 && n[i] >= 2) { r.curve.tau.push_back(tau[i]); r.curve.K.push_back(K[i]); }
+      if (tau[i] >= lo && K[i] > 0 && n[i] >= 2) {
+        r.curve.tau.push_back(opt.from_last_slip ? tau[i] - r.tau_last_slip : tau[i]);
+        r.curve.K.push_back(K[i]);
+      }
     const std::vector<double> no_counts(t.rows(), NAN);  // bins written without collision counting
     const auto &dK = t.col("dK"), &KdK = t.col("K_dK"), &lo_edge = t.col("tau_lo");
     const auto& nc = t.data.count("n_coll") ? t.col("n_coll") : no_counts;
@@ -132,9 +136,12 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
     if (r.slips_during > 0 && opt.exclude_slipping) r.why_not = "the plate slipped during the replica";
     else if (r.curve.tau.size() < 8) r.why_not = "fewer than 8 bins beyond tau_min";
     else {
+      r.power = fit_power_law(r.curve.tau, r.curve.K, 0.0, INFINITY);
       r.fit = fit_eq1(r.curve.tau, r.curve.K);
       r.fitted = r.fit.converged;
-      if (!r.fitted) r.why_not = "Eq. 1 fit did not converge: " + r.fit.message;
+      if (!r.fitted)
+        r.why_not = fmt::format("Eq. 1 fit did not converge ({}); one power law: psi = {:.3f} +- {:.3f}", r.fit.message,
+                                r.power.psi, r.power.se_psi);
     }
     reps.push_back(std::move(r));
   }
@@ -142,7 +149,8 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
   nlohmann::json out;
   out["folder"] = dir;
   out["options"] = {{"tau_min", opt.tau_min}, {"tau_min_factor", opt.tau_min_factor},
-                    {"quiet_factor", opt.quiet_factor}, {"exclude_slipping", opt.exclude_slipping}};
+                    {"quiet_factor", opt.quiet_factor}, {"exclude_slipping", opt.exclude_slipping},
+                    {"from_last_slip", opt.from_last_slip}};
   std::vector<const Replica*> q1;
   std::ostringstream tab;
   tab << fmt::format("{:<16} {:>8} {:>6} {:>10} {:>14} {:>14} {:>16} {:>8}  {}\n", "replica", "delta", "Q", "A",
@@ -152,6 +160,9 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
                         {"slips_during", r.slips_during}, {"tau_last_slip", r.tau_last_slip},
                         {"tau_fit_from", r.tau_fit_from}, {"rattler_fraction_end", r.fraction},
                         {"rattler_K_share_end", r.K_share}, {"used", r.fitted}, {"why_not", r.why_not}};
+    if (r.power.n > 0)
+      j["power_law"] = {{"psi", r.power.psi}, {"se_psi", r.power.se_psi}, {"B", r.power.B}, {"n_bins", r.power.n},
+                        {"tau_from", r.curve.tau.front()}, {"tau_to", r.curve.tau.back()}};
     if (r.fitted) {
       j["eq1"] = fit_json(r.fit);
       const double tc = r.fit.value.tau_c;

@@ -30,6 +30,7 @@ struct AnalyzeOptions {
   double tau_min_factor = 2.0;
   double quiet_factor = 2.0;      // fit from quiet_factor x the end of the replica's last slip
   bool exclude_slipping = false;  // leave out every replica whose plate slipped again
+  bool from_last_slip = false;    // fit K against tau' = tau - tau_last (the last slip during the replica as the origin)
 };
 
 // Reads <dir>/manifest.json and the replicas' bins; returns the summary and
