@@ -29,6 +29,7 @@ struct Replica {
   std::vector<double> tau_dk, dK, K_dk, n_coll;  // per-interval loss
   Eq1Fit fit;
   bool fitted = false;
+  bool usable = false;                  // enough bins and not excluded: joins the joint fit and the collapses
   PowerLawFit power;                    // one power law over the same bins (always; the fallback)
   std::string why_not;
 };
@@ -65,13 +66,16 @@ nlohmann::json loss_slope(const Replica& r, double lo, double hi, bool per_colli
   return j;
 }
 
-nlohmann::json collapse_json(const std::vector<const Replica*>& group, double alpha_derived) {
+// tau_c of each curve: from `joint` where given (the joint fit's), else the replica's own fit.
+nlohmann::json collapse_json(const std::vector<const Replica*>& group, double alpha_derived,
+                             const std::map<const Replica*, double>& joint = {}) {
   std::vector<Curve> curves;
   std::vector<double> tau_c;
   std::vector<std::string> ids;
   for (const auto* r : group) {
     curves.push_back(r->curve);
-    tau_c.push_back(r->fit.value.tau_c);
+    const auto it = joint.find(r);
+    tau_c.push_back(it != joint.end() ? it->second : r->fit.value.tau_c);
     ids.push_back(r->id);
   }
   nlohmann::json j = {{"replicas", ids}};
@@ -136,6 +140,7 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
     if (r.slips_during > 0 && opt.exclude_slipping) r.why_not = "the plate slipped during the replica";
     else if (r.curve.tau.size() < 8) r.why_not = "fewer than 8 bins beyond tau_min";
     else {
+      r.usable = true;
       r.power = fit_power_law(r.curve.tau, r.curve.K, 0.0, INFINITY);
       r.fit = fit_eq1(r.curve.tau, r.curve.K);
       r.fitted = r.fit.converged;
@@ -152,6 +157,7 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
                     {"quiet_factor", opt.quiet_factor}, {"exclude_slipping", opt.exclude_slipping},
                     {"from_last_slip", opt.from_last_slip}};
   std::vector<const Replica*> q1;
+  std::map<const Replica*, double> joint_tau_c;  // each Q = 1 curve's tau_c in the joint fit
   std::ostringstream tab;
   tab << fmt::format("{:<16} {:>8} {:>6} {:>10} {:>14} {:>14} {:>16} {:>8}  {}\n", "replica", "delta", "Q", "A",
                      "psi1", "psi2", "tau_c", "rms_ln", "note");
@@ -170,7 +176,6 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
                                             {"after_tau_c", loss_slope(r, tc, INFINITY, false)}}},
                           {"per_collision", {{"before_tau_c", loss_slope(r, 0, tc, true)},
                                              {"after_tau_c", loss_slope(r, tc, INFINITY, true)}}}};
-      if (r.Q == 1.0) q1.push_back(&r);
       tab << fmt::format("{:<16} {:>8} {:>6} {:>10.3g} {:>7.3f}+-{:<5.3f} {:>7.3f}+-{:<5.3f} {:>9.4g}+-{:<6.2g} {:>8.3f}\n",
                          r.id, r.delta, r.Q, r.fit.value.A, r.fit.value.psi1, r.fit.se.psi1, r.fit.value.psi2,
                          r.fit.se.psi2, r.fit.value.tau_c, r.fit.se.tau_c, r.fit.rms_log);
@@ -179,6 +184,7 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
                          "-", "-", "-", r.why_not);
     }
     out["replicas"].push_back(j);
+    if (r.usable && r.Q == 1.0) q1.push_back(&r);
   }
 
   // Loss scaling (Fig. 4) per fitted replica: eps from the slopes before and after tau_c.
@@ -208,18 +214,24 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
     std::vector<Curve> curves;
     for (const auto* r : q1) curves.push_back(r->curve);
     const JointFit jf = fit_eq1_joint(curves);
+    // The paper's average over slips: over the replicas whose own fit converged.
     double m1 = 0, m2 = 0, s1 = 0, s2 = 0;
-    for (const auto* r : q1) { m1 += r->fit.value.psi1; m2 += r->fit.value.psi2; }
-    m1 /= q1.size(); m2 /= q1.size();
-    for (const auto* r : q1) { s1 += std::pow(r->fit.value.psi1 - m1, 2); s2 += std::pow(r->fit.value.psi2 - m2, 2); }
-    s1 = std::sqrt(s1 / (q1.size() - 1)); s2 = std::sqrt(s2 / (q1.size() - 1));
-    out["joint"] = {{"n_curves", q1.size()}, {"psi1", jf.psi1}, {"se_psi1", jf.se_psi1}, {"psi2", jf.psi2},
-                    {"se_psi2", jf.se_psi2}, {"tau_c", jf.tau_c}, {"rms_log", jf.rms_log}, {"converged", jf.converged}};
-    out["mean_over_replicas"] = {{"psi1", m1}, {"sd_psi1", s1}, {"psi2", m2}, {"sd_psi2", s2}};
+    std::size_t nf = 0;
+    for (const auto* r : q1) if (r->fitted) { m1 += r->fit.value.psi1; m2 += r->fit.value.psi2; ++nf; }
+    if (nf > 0) { m1 /= double(nf); m2 /= double(nf); }
+    for (const auto* r : q1) if (r->fitted) { s1 += std::pow(r->fit.value.psi1 - m1, 2); s2 += std::pow(r->fit.value.psi2 - m2, 2); }
+    s1 = nf > 1 ? std::sqrt(s1 / double(nf - 1)) : NAN; s2 = nf > 1 ? std::sqrt(s2 / double(nf - 1)) : NAN;
+    std::vector<std::string> joint_ids;
+    for (const auto* r : q1) joint_ids.push_back(r->id);
+    out["joint"] = {{"n_curves", q1.size()}, {"replicas", joint_ids}, {"psi1", jf.psi1}, {"se_psi1", jf.se_psi1},
+                    {"psi2", jf.psi2}, {"se_psi2", jf.se_psi2}, {"tau_c", jf.tau_c}, {"se_tau_c", jf.se_tau_c},
+                    {"rms_log", jf.rms_log}, {"converged", jf.converged}, {"message", jf.message}};
+    out["mean_over_replicas"] = {{"n", nf}, {"psi1", m1}, {"sd_psi1", s1}, {"psi2", m2}, {"sd_psi2", s2}};
+    for (std::size_t k = 0; k < q1.size(); ++k) joint_tau_c[q1[k]] = jf.tau_c[k];
     tab << fmt::format("\njoint fit over {} Q = 1 replicas: psi1 = {:.3f} +- {:.3f}, psi2 = {:.3f} +- {:.3f}\n",
                        q1.size(), jf.psi1, jf.se_psi1, jf.psi2, jf.se_psi2);
-    tab << fmt::format("mean over replicas: psi1 = {:.3f} (sd {:.3f}), psi2 = {:.3f} (sd {:.3f}); paper 1.3 +- 0.1, 1.8 +- 0.1\n",
-                       m1, s1, m2, s2);
+    tab << fmt::format("mean over the {} replicas with a converged fit: psi1 = {:.3f} (sd {:.3f}), psi2 = {:.3f} (sd {:.3f}); "
+                       "paper 1.3 +- 0.1, 1.8 +- 0.1\n", nf, m1, s1, m2, s2);
     const double alpha = alpha_of_psi1(jf.psi1);
     // Across slips: one curve per slip (the smallest delta).
     std::map<int, const Replica*> per_slip;
@@ -228,7 +240,7 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
     if (per_slip.size() >= 2) {
       std::vector<const Replica*> g;
       for (const auto& [k, r] : per_slip) g.push_back(r);
-      out["collapse"]["across_slips"] = collapse_json(g, alpha);
+      out["collapse"]["across_slips"] = collapse_json(g, alpha, joint_tau_c);
       const auto& c = out["collapse"]["across_slips"];
       if (!c.contains("error"))
         tab << fmt::format("collapse across {} slips: alpha derived {:.3f} -> quality {:.3g}; alpha fitted {:.3f} -> {:.3g}\n",
@@ -240,9 +252,8 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
   std::map<std::pair<int, double>, std::vector<const Replica*>> by_slip_delta;
   std::map<int, std::vector<const Replica*>> by_slip;
   for (const auto& r : reps) {
-    if (!r.fitted) continue;
-    by_slip_delta[{r.slip, r.delta}].push_back(&r);
-    if (r.Q == 1.0) by_slip[r.slip].push_back(&r);
+    if (r.fitted) by_slip_delta[{r.slip, r.delta}].push_back(&r);  // Eq. 2 needs each curve's tau_c
+    if (r.usable && r.Q == 1.0) by_slip[r.slip].push_back(&r);       // a spread needs no fit
   }
   for (const auto& [key, g] : by_slip_delta)
     if (g.size() >= 2) {

@@ -268,13 +268,24 @@ Eq1Fit fit_eq1(const std::vector<double>& tau, const std::vector<double>& K, con
 
 JointFit fit_eq1_joint(const std::vector<Curve>& curves) {
   if (curves.empty()) throw std::invalid_argument("fit_eq1_joint: no curves");
+  // Start from the single fits; a curve whose single fit did not converge
+  // starts as one power law (psi1 = psi2 = its slope) with tau_c mid-range
+  // (in ln tau), so that a degenerate single fit cannot throw the start off.
   std::vector<double> x0 = {0.0, 0.0};
   for (const auto& c : curves) {
     const Eq1Fit single = fit_eq1(c.tau, c.K, c.s_log);
-    x0[0] += single.value.psi1 / double(curves.size());
-    x0[1] += single.value.psi2 / double(curves.size());
-    x0.push_back(std::log(single.value.A));
-    x0.push_back(std::log(single.value.tau_c));
+    Eq1Params start = single.value;
+    if (!single.converged) {
+      const PowerLawFit pl = fit_power_law(c.tau, c.K, 0.0, INFINITY);
+      const double lo = *std::min_element(c.tau.begin(), c.tau.end()), hi = *std::max_element(c.tau.begin(), c.tau.end());
+      start.tau_c = std::sqrt(lo * hi);
+      start.psi1 = start.psi2 = pl.psi;
+      start.A = pl.B;
+    }
+    x0[0] += start.psi1 / double(curves.size());
+    x0[1] += start.psi2 / double(curves.size());
+    x0.push_back(std::log(start.A));
+    x0.push_back(std::log(start.tau_c));
   }
   const Solution s = solve(curves, x0);
   JointFit j;
