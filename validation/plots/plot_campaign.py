@@ -104,7 +104,8 @@ def main(root):
 
         # Fig. 4: loss over dtau against K, and per collision, before/after tau_c.
         f = fits.get(first, {})
-        tc = f.get("eq1", {}).get("tau_c", np.inf)
+        joint_tc = dict(zip(summary.get("joint", {}).get("replicas", []), summary.get("joint", {}).get("tau_c", [])))
+        tc = f.get("eq1", {}).get("tau_c", joint_tc.get(first, np.inf))
         fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
         ok = (b["dK"] < 0) & (b["K_dK"] > 0)
         for ax, per_coll in ((axes[0], False), (axes[1], True)):
@@ -129,15 +130,17 @@ def main(root):
     if coll and "error" not in coll:
         fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
         a = coll["alpha_derived"]
+        j = summary["joint"]
+        # tau_c and A of each curve from the joint fit (as the collapse used them).
+        joint = {rid: (A, tc) for rid, A, tc in zip(j["replicas"], j["A"], j["tau_c"])}
         for k, rid in enumerate(coll["replicas"]):
-            b, e = bins[rid], fits[rid]["eq1"]
+            b, (A, tc) = bins[rid], joint[rid]
             c = "C%d" % (k % 10)
             axes[0].loglog(b["tau_mean"], b["K"], ".", color=c, ms=3, label=label(rid))
-            axes[1].loglog(b["tau_mean"] / e["tau_c"], e["tau_c"] ** a * b["K"], ".", color=c, ms=3)
+            axes[1].loglog(b["tau_mean"] / tc, tc ** a * b["K"], ".", color=c, ms=3)
         x = np.logspace(-3, 2, 100)
-        j = summary["joint"]
         axes[1].loglog(x, x ** -j["psi1"] * (x + 1) ** (j["psi1"] - j["psi2"]) * np.median(
-            [fits[r]["eq1"]["A"] * fits[r]["eq1"]["tau_c"] ** (a - j["psi1"]) for r in coll["replicas"]]), "k-",
+            [joint[r][0] * joint[r][1] ** (a - j["psi1"]) for r in coll["replicas"]]), "k-",
             label="G(x), joint psi1=%.2f psi2=%.2f" % (j["psi1"], j["psi2"]))
         axes[0].set_xlabel("tau"); axes[0].set_ylabel("K"); axes[0].legend(fontsize=6)
         axes[1].set_xlabel("tau / tau_c"); axes[1].set_ylabel("tau_c^alpha K"); axes[1].legend(fontsize=7)

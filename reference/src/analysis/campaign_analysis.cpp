@@ -187,7 +187,60 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
     if (r.usable && r.Q == 1.0) q1.push_back(&r);
   }
 
-  // Loss scaling (Fig. 4) per fitted replica: eps from the slopes before and after tau_c.
+  // Joint fit over the Q = 1 replicas, and the averages the paper reports.
+  if (q1.size() >= 2) {
+    std::vector<Curve> curves;
+    for (const auto* r : q1) curves.push_back(r->curve);
+    const JointFit jf = fit_eq1_joint(curves);
+    // The paper's average over slips: over the replicas whose own fit converged.
+    double m1 = 0, m2 = 0, s1 = 0, s2 = 0;
+    std::size_t nf = 0;
+    for (const auto* r : q1) if (r->fitted) { m1 += r->fit.value.psi1; m2 += r->fit.value.psi2; ++nf; }
+    if (nf > 0) { m1 /= double(nf); m2 /= double(nf); }
+    for (const auto* r : q1) if (r->fitted) { s1 += std::pow(r->fit.value.psi1 - m1, 2); s2 += std::pow(r->fit.value.psi2 - m2, 2); }
+    s1 = nf > 1 ? std::sqrt(s1 / double(nf - 1)) : NAN; s2 = nf > 1 ? std::sqrt(s2 / double(nf - 1)) : NAN;
+    std::vector<std::string> joint_ids;
+    for (const auto* r : q1) joint_ids.push_back(r->id);
+    out["joint"] = {{"n_curves", q1.size()}, {"replicas", joint_ids}, {"psi1", jf.psi1}, {"se_psi1", jf.se_psi1},
+                    {"psi2", jf.psi2}, {"se_psi2", jf.se_psi2}, {"tau_c", jf.tau_c}, {"se_tau_c", jf.se_tau_c},
+                    {"rms_log", jf.rms_log}, {"converged", jf.converged}, {"message", jf.message}};
+    out["mean_over_replicas"] = {{"n", nf}, {"psi1", m1}, {"sd_psi1", s1}, {"psi2", m2}, {"sd_psi2", s2}};
+    out["joint"]["A"] = jf.A;
+    for (std::size_t k = 0; k < q1.size(); ++k) joint_tau_c[q1[k]] = jf.tau_c[k];
+    // A replica without a converged fit of its own gets the loss scaling
+    // (Fig. 4) split at its tau_c from the joint fit.
+    for (auto& j : out["replicas"])
+      for (std::size_t k = 0; k < q1.size(); ++k)
+        if (j["id"] == q1[k]->id && !j.contains("dissipation")) {
+          const double tc = jf.tau_c[k];
+          const Replica& r = *q1[k];
+          j["dissipation"] = {{"tau_c_from", "joint fit"},
+                              {"per_interval", {{"before_tau_c", loss_slope(r, 0, tc, false)},
+                                                {"after_tau_c", loss_slope(r, tc, INFINITY, false)}}},
+                              {"per_collision", {{"before_tau_c", loss_slope(r, 0, tc, true)},
+                                                 {"after_tau_c", loss_slope(r, tc, INFINITY, true)}}}};
+        }
+    tab << fmt::format("\njoint fit over {} Q = 1 replicas: psi1 = {:.3f} +- {:.3f}, psi2 = {:.3f} +- {:.3f}\n",
+                       q1.size(), jf.psi1, jf.se_psi1, jf.psi2, jf.se_psi2);
+    tab << fmt::format("mean over the {} replicas with a converged fit: psi1 = {:.3f} (sd {:.3f}), psi2 = {:.3f} (sd {:.3f}); "
+                       "paper 1.3 +- 0.1, 1.8 +- 0.1\n", nf, m1, s1, m2, s2);
+    const double alpha = alpha_of_psi1(jf.psi1);
+    // Across slips: one curve per slip (the smallest delta).
+    std::map<int, const Replica*> per_slip;
+    for (const auto* r : q1)
+      if (!per_slip.count(r->slip) || r->delta < per_slip[r->slip]->delta) per_slip[r->slip] = r;
+    if (per_slip.size() >= 2) {
+      std::vector<const Replica*> g;
+      for (const auto& [k, r] : per_slip) g.push_back(r);
+      out["collapse"]["across_slips"] = collapse_json(g, alpha, joint_tau_c);
+      const auto& c = out["collapse"]["across_slips"];
+      if (!c.contains("error"))
+        tab << fmt::format("collapse across {} slips: alpha derived {:.3f} -> quality {:.3g}; alpha fitted {:.3f} -> {:.3g}\n",
+                           g.size(), alpha, c["quality_alpha_derived"].get<double>(), c["alpha_fitted"].get<double>(),
+                           c["quality_alpha_fitted"].get<double>());
+    }
+  }
+  // Loss scaling (Fig. 4) per replica (tau_c its own, else the joint fit's): eps from the slopes before and after tau_c.
   auto eps_of = [](const nlohmann::json& w) { return w.is_null() ? std::string("-") : fmt::format("{:.3f}", w["epsilon"].get<double>()); };
   bool header = false;
   for (const auto& j : out["replicas"]) {
@@ -209,57 +262,27 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
                        eps_of(d["per_collision"]["before_tau_c"]), eps_of(d["per_collision"]["after_tau_c"]));
   }
 
-  // Joint fit over the Q = 1 replicas, and the averages the paper reports.
-  if (q1.size() >= 2) {
-    std::vector<Curve> curves;
-    for (const auto* r : q1) curves.push_back(r->curve);
-    const JointFit jf = fit_eq1_joint(curves);
-    // The paper's average over slips: over the replicas whose own fit converged.
-    double m1 = 0, m2 = 0, s1 = 0, s2 = 0;
-    std::size_t nf = 0;
-    for (const auto* r : q1) if (r->fitted) { m1 += r->fit.value.psi1; m2 += r->fit.value.psi2; ++nf; }
-    if (nf > 0) { m1 /= double(nf); m2 /= double(nf); }
-    for (const auto* r : q1) if (r->fitted) { s1 += std::pow(r->fit.value.psi1 - m1, 2); s2 += std::pow(r->fit.value.psi2 - m2, 2); }
-    s1 = nf > 1 ? std::sqrt(s1 / double(nf - 1)) : NAN; s2 = nf > 1 ? std::sqrt(s2 / double(nf - 1)) : NAN;
-    std::vector<std::string> joint_ids;
-    for (const auto* r : q1) joint_ids.push_back(r->id);
-    out["joint"] = {{"n_curves", q1.size()}, {"replicas", joint_ids}, {"psi1", jf.psi1}, {"se_psi1", jf.se_psi1},
-                    {"psi2", jf.psi2}, {"se_psi2", jf.se_psi2}, {"tau_c", jf.tau_c}, {"se_tau_c", jf.se_tau_c},
-                    {"rms_log", jf.rms_log}, {"converged", jf.converged}, {"message", jf.message}};
-    out["mean_over_replicas"] = {{"n", nf}, {"psi1", m1}, {"sd_psi1", s1}, {"psi2", m2}, {"sd_psi2", s2}};
-    for (std::size_t k = 0; k < q1.size(); ++k) joint_tau_c[q1[k]] = jf.tau_c[k];
-    tab << fmt::format("\njoint fit over {} Q = 1 replicas: psi1 = {:.3f} +- {:.3f}, psi2 = {:.3f} +- {:.3f}\n",
-                       q1.size(), jf.psi1, jf.se_psi1, jf.psi2, jf.se_psi2);
-    tab << fmt::format("mean over the {} replicas with a converged fit: psi1 = {:.3f} (sd {:.3f}), psi2 = {:.3f} (sd {:.3f}); "
-                       "paper 1.3 +- 0.1, 1.8 +- 0.1\n", nf, m1, s1, m2, s2);
-    const double alpha = alpha_of_psi1(jf.psi1);
-    // Across slips: one curve per slip (the smallest delta).
-    std::map<int, const Replica*> per_slip;
-    for (const auto* r : q1)
-      if (!per_slip.count(r->slip) || r->delta < per_slip[r->slip]->delta) per_slip[r->slip] = r;
-    if (per_slip.size() >= 2) {
-      std::vector<const Replica*> g;
-      for (const auto& [k, r] : per_slip) g.push_back(r);
-      out["collapse"]["across_slips"] = collapse_json(g, alpha, joint_tau_c);
-      const auto& c = out["collapse"]["across_slips"];
-      if (!c.contains("error"))
-        tab << fmt::format("collapse across {} slips: alpha derived {:.3f} -> quality {:.3g}; alpha fitted {:.3f} -> {:.3g}\n",
-                           g.size(), alpha, c["quality_alpha_derived"].get<double>(), c["alpha_fitted"].get<double>(),
-                           c["quality_alpha_fitted"].get<double>());
-    }
-  }
   // Across Q (same slip and delta) and across delta (same slip, Q = 1).
   std::map<std::pair<int, double>, std::vector<const Replica*>> by_slip_delta;
   std::map<int, std::vector<const Replica*>> by_slip;
   for (const auto& r : reps) {
-    if (r.fitted) by_slip_delta[{r.slip, r.delta}].push_back(&r);  // Eq. 2 needs each curve's tau_c
+    if (r.usable) by_slip_delta[{r.slip, r.delta}].push_back(&r);
     if (r.usable && r.Q == 1.0) by_slip[r.slip].push_back(&r);       // a spread needs no fit
   }
   for (const auto& [key, g] : by_slip_delta)
     if (g.size() >= 2) {
-      double alpha = 0;
-      for (const auto* r : g) alpha += alpha_of_psi1(r->fit.value.psi1) / g.size();
-      auto j = collapse_json(g, alpha);
+      // Eq. 2 needs each curve's tau_c: without a fit of every curve, the raw curves only (Figs. 6-7).
+      const bool all_fitted = std::all_of(g.begin(), g.end(), [](const Replica* r) { return r->fitted; });
+      nlohmann::json j;
+      if (all_fitted) {
+        double alpha = 0;
+        for (const auto* r : g) alpha += alpha_of_psi1(r->fit.value.psi1) / double(g.size());
+        j = collapse_json(g, alpha);
+      } else {
+        std::vector<std::string> ids;
+        for (const auto* r : g) ids.push_back(r->id);
+        j = {{"replicas", ids}, {"note", "not every curve has an Eq. 1 fit: no tau_c, no collapse"}};
+      }
       j["slip"] = key.first;
       j["delta"] = key.second;
       out["collapse"]["across_Q"].push_back(j);
