@@ -22,6 +22,7 @@ if(NOT _fastmath EQUAL -1)
 endif()
 
 find_package(Threads REQUIRED)
+find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(GSL 2.7 REQUIRED)

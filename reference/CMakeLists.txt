@@ -32,6 +32,8 @@ target_compile_definitions(granref_lib PUBLIC GRANREF_VERSION="${PROJECT_VERSION
 target_compile_options(granref_lib PRIVATE -ffp-contract=off -Wall -Wextra)
 target_link_libraries(granref_lib PUBLIC Eigen3::Eigen Boost::headers GSL::gsl
   tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
+# OpenMP: the cell-list engine's threaded force path (EngineConfig::threads).
+target_link_libraries(granref_lib PRIVATE OpenMP::OpenMP_CXX)
 
 add_executable(granref app/main.cpp)
 target_compile_options(granref PRIVATE -Wall -Wextra)

@@ -21,6 +21,7 @@ add_executable(granref_tests
   unit/test_tsv_reader.cpp
   toy/test_toy.cpp
   unit/test_integrators.cpp
+  unit/test_threads.cpp
 )
 target_include_directories(granref_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(granref_tests PRIVATE granref_lib Catch2::Catch2 rapidcheck rapidcheck_catch)
@@ -95,3 +96,4 @@ add_test(NAME cli_export_lammps_runs
   COMMAND ${CMAKE_COMMAND} -DGRANREF=$<TARGET_FILE:granref> -DCASE=${CASES}/tiny.toml
           -DDIR=${CMAKE_CURRENT_BINARY_DIR}/cli-lammps -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/lammps_deck_runs.cmake)
 set_tests_properties(cli_export_lammps_runs PROPERTIES LABELS "cli")
+

@@ -212,15 +212,17 @@ int cmd_export_lammps(const std::string& case_path, const std::string& from, con
 }
 
 // bench: time `steps` velocity-Verlet steps of a checkpoint's state on one engine.
-int cmd_bench(const std::string& ckpt, const std::string& engine_kind, long long steps) {
+int cmd_bench(const std::string& ckpt, const std::string& engine_kind, long long steps, int threads) {
   auto c = granref::read_checkpoint(ckpt);
-  auto engine = granref::make_engine(engine_kind, granref::engine_config_for(c.params));
+  auto config = granref::engine_config_for(c.params);
+  config.threads = threads;
+  auto engine = granref::make_engine(engine_kind, config);
   const granref::StepConfig cfg{c.params.integrate.dt, c.params.integrate.max_overlap};
   const auto t0 = std::chrono::steady_clock::now();
   for (long long k = 0; k < steps; ++k) granref::velocity_verlet_step(c.system, *engine, cfg);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double n = double(c.system.p.size());
-  nlohmann::json j = {{"engine", engine_kind}, {"steps", steps}, {"particles", c.system.p.size()},
+  nlohmann::json j = {{"engine", engine_kind}, {"threads", threads}, {"steps", steps}, {"particles", c.system.p.size()},
                       {"seconds", wall}, {"seconds_per_particle_step", wall / (double(steps) * n)},
                       {"contacts", c.system.last.n_contacts}};
   if (const auto* cl = dynamic_cast<const granref::CellListEngine*>(engine.get()))
@@ -314,10 +316,12 @@ int main(int argc, char** argv) {
   exporter->add_option("--steps", export_steps, "steps the deck runs")->check(CLI::Range(0LL, 1000000000LL));
   std::string bench_ckpt, bench_engine = "cell_list";
   long long bench_steps = 10000;
+  int bench_threads = 1;
   auto* bench = app.add_subcommand("bench", "time steps of a checkpoint's state on one engine (JSON on stdout)");
   bench->add_option("checkpoint", bench_ckpt, "e.g. the start.ckpt of export-lammps")->required()->check(CLI::ExistingFile);
   bench->add_option("--engine", bench_engine, "cell_list or reference")->check(CLI::IsMember({"cell_list", "reference"}));
   bench->add_option("--steps", bench_steps, "steps to time")->check(CLI::Range(1LL, 1000000000LL));
+  bench->add_option("--threads", bench_threads, "OpenMP threads of the cell-list force loop")->check(CLI::Range(1, 1024));
   auto* defaults = app.add_subcommand("defaults", "print every case-file key with its default and accepted range");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -328,7 +332,7 @@ int main(int argc, char** argv) {
     if (*analyze) return cmd_analyze(analyze_dir, aopt, !no_plots);
     if (*toy) return cmd_toy(toy_spec, toy_out);
     if (*exporter) return cmd_export_lammps(case_path, export_from, export_dir, export_steps);
-    if (*bench) return cmd_bench(bench_ckpt, bench_engine, bench_steps);
+    if (*bench) return cmd_bench(bench_ckpt, bench_engine, bench_steps, bench_threads);
     if (*defaults) { std::cout << granref::params_to_toml(granref::Params{}); return 0; }
   } catch (const granref::CheckpointError& e) {  // any command that reads a checkpoint: refused, exit 2
     std::cerr << "granref: " << e.what() << "\n";

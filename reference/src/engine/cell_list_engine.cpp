@@ -11,8 +11,10 @@
 namespace granref {
 
 CellListEngine::CellListEngine(const EngineConfig& config)
-    : box_(config.box), table_(config.table), skin_(config.skin), r_list_(config.table.d + config.skin) {
+    : box_(config.box), table_(config.table), skin_(config.skin), r_list_(config.table.d + config.skin),
+      threads_(config.threads) {
   if (!(skin_ > 0.0)) throw std::invalid_argument("cell_list engine: skin must be > 0");
+  if (threads_ < 1) throw std::invalid_argument("cell_list engine: threads must be >= 1");
   // One periodic image per pair within r_list: needs L > 2 r_list.
   if (box_.Lx <= 2.0 * r_list_ || box_.Ly <= 2.0 * r_list_)
     throw std::invalid_argument("cell_list engine: Lx and Ly must exceed 2 (d + skin) = " +
@@ -97,8 +99,22 @@ void CellListEngine::rebuild(const Particles& p) {
             }
       }
   sort_pairs();
+  if (threads_ > 1) build_incidence(n);
   valid_ = true;
   ++n_builds_;
+}
+
+void CellListEngine::build_incidence(std::size_t n) {
+  const std::size_t np = pair_i_.size();
+  inc_start_.assign(n + 1, 0);
+  for (std::size_t k = 0; k < np; ++k) { ++inc_start_[std::size_t(pair_i_[k]) + 1]; ++inc_start_[std::size_t(pair_j_[k]) + 1]; }
+  for (std::size_t i = 0; i < n; ++i) inc_start_[i + 1] += inc_start_[i];
+  inc_pair_.resize(2 * np);
+  std::vector<std::int32_t> fill(inc_start_.begin(), inc_start_.end() - 1);
+  for (std::size_t k = 0; k < np; ++k) {  // ascending k: each particle's list comes out ascending
+    inc_pair_[std::size_t(fill[std::size_t(pair_i_[k])]++)] = std::int32_t(2 * k + 1);
+    inc_pair_[std::size_t(fill[std::size_t(pair_j_[k])]++)] = std::int32_t(2 * k);
+  }
 }
 
 // Canonical order (i, then j): the force sums then add the same terms in the
@@ -182,12 +198,75 @@ ForceSummary force_loop(Particles& p, const PairArrays& pairs, const contact::Co
 
 ForceSummary CellListEngine::compute_forces(Particles& p) {
   if (needs_rebuild(p)) rebuild(p);
+  if (threads_ > 1) return compute_forces_threaded(p);
   std::fill(p.fx.begin(), p.fx.end(), 0.0);
   std::fill(p.fy.begin(), p.fy.end(), 0.0);
   std::fill(p.fz.begin(), p.fz.end(), 0.0);
   const PairArrays pairs{pair_i_.data(), pair_j_.data(), shift_x_.data(), shift_y_.data(), pair_eta_.data(),
                          pair_i_.size()};
   return table_.dashpot_exponent == 0.0 ? force_loop<false>(p, pairs, table_) : force_loop<true>(p, pairs, table_);
+}
+
+// Pass 1 (threads over pairs): each pair's force and terms, as the serial
+// loop computes them. Pass 2 (threads over particles): each particle adds its
+// pairs' forces in ascending pair order, the serial loop's order of the same
+// additions (fx[j] += g for the pair's j, fx[i] -= g for its i). Pass 3
+// (serial, over pairs): U, P, the largest overlap and the count, in pair order.
+ForceSummary CellListEngine::compute_forces_threaded(Particles& p) {
+  const std::size_t np = pair_i_.size(), n = p.size();
+  g_x_.resize(np); g_y_.resize(np); g_z_.resize(np); g_U_.resize(np); g_P_.resize(np); g_delta_.resize(np);
+  g_state_.resize(np);
+  const double* x = p.x.data(); const double* y = p.y.data(); const double* z = p.z.data();
+  const double* vx = p.vx.data(); const double* vy = p.vy.data(); const double* vz = p.vz.data();
+  const double d = table_.d, d2 = d * d, k_n = table_.k_n, exponent = table_.dashpot_exponent, v_ref = table_.v_ref;
+  const bool clamp = table_.clamp, power = exponent != 0.0;
+  const long long np_ll = (long long)np, n_ll = (long long)n;
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (long long kk = 0; kk < np_ll; ++kk) {
+    const std::size_t k = std::size_t(kk);
+    const int i = pair_i_[k], j = pair_j_[k];
+    const double dx = x[j] - x[i] + shift_x_[k], dy = y[j] - y[i] + shift_y_[k], dz = z[j] - z[i];
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    if (r2 >= d2) { g_state_[k] = 0; continue; }
+    const double r = std::sqrt(r2);
+    g_delta_[k] = d - r;
+    if (r == 0.0) { g_state_[k] = 1; g_U_[k] = g_P_[k] = 0.0; continue; }
+    const double inv_r = 1.0 / r;
+    const double nx = dx * inv_r, ny = dy * inv_r, nz = dz * inv_r;
+    const double v_n = (vx[j] - vx[i]) * nx + (vy[j] - vy[i]) * ny + (vz[j] - vz[i]) * nz;
+    const auto c = power ? contact::spring_power_dashpot(d - r, v_n, k_n, pair_eta_[k], exponent, v_ref, clamp)
+                         : contact::spring_dashpot(d - r, v_n, k_n, pair_eta_[k], clamp);
+    g_x_[k] = c.f_n * nx; g_y_[k] = c.f_n * ny; g_z_[k] = c.f_n * nz;
+    g_U_[k] = c.U; g_P_[k] = c.P;
+    g_state_[k] = 2;
+  }
+  double* fx = p.fx.data(); double* fy = p.fy.data(); double* fz = p.fz.data();
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (long long ii = 0; ii < n_ll; ++ii) {
+    const std::size_t i = std::size_t(ii);
+    double ax = 0.0, ay = 0.0, az = 0.0;
+    for (std::int32_t m = inc_start_[i]; m < inc_start_[i + 1]; ++m) {
+      const std::int32_t code = inc_pair_[std::size_t(m)];
+      const std::size_t k = std::size_t(code >> 1);
+      if (g_state_[k] != 2) continue;
+      if (code & 1) { ax -= g_x_[k]; ay -= g_y_[k]; az -= g_z_[k]; }
+      else { ax += g_x_[k]; ay += g_y_[k]; az += g_z_[k]; }
+    }
+    fx[i] = ax; fy[i] = ay; fz[i] = az;
+  }
+  ForceSummary sum;
+  double U = 0.0, P = 0.0, max_overlap = 0.0;
+  std::size_t n_contacts = 0;
+  for (std::size_t k = 0; k < np; ++k) {
+    if (g_state_[k] == 0) continue;
+    ++n_contacts;
+    max_overlap = std::max(max_overlap, g_delta_[k]);
+    if (g_state_[k] == 1) continue;
+    U += g_U_[k];
+    P += g_P_[k];
+  }
+  sum.U_elastic = U; sum.P_dissipation = P; sum.max_overlap = max_overlap; sum.n_contacts = n_contacts;
+  return sum;
 }
 
 std::vector<std::pair<int, int>> CellListEngine::contact_pairs(const Particles& p) {

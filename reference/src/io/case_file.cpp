@@ -72,6 +72,7 @@ std::vector<Field> schema(Params& P) {
        {"velocity_verlet", "velocity_verlet_predicted", "position_verlet", "symplectic_euler", "rk4", "dopri5", "rkn_sb3a"}},
       {"integrate", "tolerance", &in.tolerance, 0, 1, true, false},
       {"integrate", "skin", &in.skin, 0, inf, true, true},
+      {"integrate", "threads", &in.threads, 1, 1024},
       {"integrate", "max_overlap", &in.max_overlap, 0, 1, true, false},
       {"prepare", "spacing", &pr.spacing, 0, inf, true, true},
       {"prepare", "drag", &pr.drag, 0, inf, true, true},

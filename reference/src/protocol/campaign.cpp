@@ -60,6 +60,7 @@ CampaignReport run_campaign(const Params& P0, std::ostream* log) {
   const nlohmann::json params = params_to_json(P0);
   auto identity = [](nlohmann::json p) {
     p["campaign"].erase("workers");
+    p["integrate"].erase("threads");
     p["output"].erase("dir");
     return p;
   };

@@ -20,7 +20,7 @@ contact::ContactTable contact_table_for(const Params& P) {
 }
 
 EngineConfig engine_config_for(const Params& P) {
-  return EngineConfig{Box{P.scene.Lx, P.scene.Ly}, contact_table_for(P), P.integrate.skin};
+  return EngineConfig{Box{P.scene.Lx, P.scene.Ly}, contact_table_for(P), P.integrate.skin, P.integrate.threads};
 }
 
 System build_stick_slip(const Params& P) {

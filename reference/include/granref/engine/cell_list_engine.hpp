@@ -6,6 +6,12 @@
 // candidates than contacts, never fewer. Each candidate stores the periodic
 // shift found at build time, so the force loop needs no rounding. Pairs are
 // kept sorted by (i, j): forces do not depend on when the list was built.
+//
+// Threads (EngineConfig::threads > 1): the pair forces are computed in
+// parallel into a per-pair buffer, then every particle sums its own pairs'
+// forces in ascending pair order (an incidence list built with the pairs):
+// the same additions in the same order as the serial loop, so the forces and
+// the totals are bitwise those of one thread, for any number of threads.
 #include <cstdint>
 #include <vector>
 
@@ -30,6 +36,8 @@ class CellListEngine final : public Engine {
   bool needs_rebuild(const Particles& p) const;
   void rebuild(const Particles& p);
   void sort_pairs();
+  void build_incidence(std::size_t n);
+  ForceSummary compute_forces_threaded(Particles& p);
 
   Box box_;
   contact::ContactTable table_;
@@ -45,6 +53,11 @@ class CellListEngine final : public Engine {
   // cell binning scratch (kept to avoid allocation)
   std::vector<std::int32_t> cell_head_, cell_next_;
   std::vector<std::size_t> order_;
+  // threaded path: incidence (pairs of each particle, ascending; 2k + 1 when it is the pair's i) and per-pair results
+  int threads_ = 1;
+  std::vector<std::int32_t> inc_start_, inc_pair_;
+  std::vector<double> g_x_, g_y_, g_z_, g_U_, g_P_, g_delta_;
+  std::vector<std::uint8_t> g_state_;  // 0: no contact, 1: contact without force (r = 0), 2: contact
 };
 
 }  // namespace granref

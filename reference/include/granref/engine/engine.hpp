@@ -20,6 +20,7 @@ struct EngineConfig {
   Box box;
   contact::ContactTable table;
   double skin = 0.2;  // used by the cell-list engine only
+  int threads = 1;    // OpenMP threads of the cell-list force loop; forces are bitwise the same for any count
 };
 
 class Engine {

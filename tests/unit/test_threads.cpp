@@ -1,0 +1,66 @@
+// The cell-list engine's threaded force path gives bitwise the forces and
+// totals of one thread, for any number of threads (deterministic reduction:
+// each particle sums its pairs in ascending pair order, as the serial loop
+// does), and so does a trajectory of many steps.
+#include <catch2/catch.hpp>
+
+#include <cstring>
+
+#include "granref/engine/cell_list_engine.hpp"
+#include "granref/integrate/velocity_verlet.hpp"
+#include "granref/io/checkpoint.hpp"
+#include "support/scenes.hpp"
+
+using namespace granref;
+
+namespace {
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+}  // namespace
+
+TEST_CASE("threaded cell-list forces are bitwise those of one thread", "[engine][threads]") {
+  Params P = test::small_cell(160);
+  System base = test::prepared<CellListEngine>(P);
+  // Shear it a little so that contacts open and close and the dashpot works.
+  {
+    CellListEngine e(engine_config_for(P));
+    evaluate_forces(base, e);
+    for (int k = 0; k < 2000; ++k) velocity_verlet_step(base, e, StepConfig{P.integrate.dt, P.integrate.max_overlap});
+  }
+  // Then heat it (speeds ~0.3, overlaps stay ~v/omega = 0.007 d) so that grains travel
+  // beyond skin/2 and the list is rebuilt during the trajectory below.
+  for (std::size_t i = 0; i < base.n_grains; ++i) {
+    base.p.vx[i] += 0.3 * double(int((i * 37) % 11) - 5) / 5.0;
+    base.p.vy[i] += 0.3 * double(int((i * 53) % 7) - 3) / 3.0;
+  }
+  for (int threads : {2, 3, 4}) {
+    System a = base, b = base;
+    EngineConfig ca = engine_config_for(P), cb = ca;
+    cb.threads = threads;
+    CellListEngine ea(ca), eb(cb);
+    const ForceSummary fa = ea.compute_forces(a.p), fb = eb.compute_forces(b.p);
+    INFO("threads = " << threads);
+    CHECK(same_bits(a.p.fx, b.p.fx));
+    CHECK(same_bits(a.p.fy, b.p.fy));
+    CHECK(same_bits(a.p.fz, b.p.fz));
+    CHECK(same_bits(fa.U_elastic, fb.U_elastic));
+    CHECK(same_bits(fa.P_dissipation, fb.P_dissipation));
+    CHECK(same_bits(fa.max_overlap, fb.max_overlap));
+    CHECK(fa.n_contacts == fb.n_contacts);
+    // And over 3000 steps (list rebuilds included): the whole state, bit for bit.
+    evaluate_forces(a, ea);
+    evaluate_forces(b, eb);
+    const StepConfig cfg{P.integrate.dt, P.integrate.max_overlap};
+    for (int k = 0; k < 3000; ++k) { velocity_verlet_step(a, ea, cfg); velocity_verlet_step(b, eb, cfg); }
+    CHECK(ea.n_builds() > 1);
+    CHECK(first_difference(a, b).empty());
+  }
+}
+
+TEST_CASE("the cell-list engine refuses fewer than one thread", "[engine][threads]") {
+  EngineConfig c = engine_config_for(test::small_cell(10));
+  c.threads = 0;
+  CHECK_THROWS_WITH(CellListEngine(c), Catch::Contains("threads must be >= 1"));
+}
