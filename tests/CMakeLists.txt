@@ -97,3 +97,26 @@ add_test(NAME cli_export_lammps_runs
           -DDIR=${CMAKE_CURRENT_BINARY_DIR}/cli-lammps -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/lammps_deck_runs.cmake)
 set_tests_properties(cli_export_lammps_runs PROPERTIES LABELS "cli")
 
+# The paper campaign's committed outputs (validation/campaign/paper, issue 7):
+# the analysis re-run on them reports the numbers of docs/validation.md
+# (expected-analysis.json, within their error bars: check_analysis.py), and
+# one replica re-simulated from its committed start for the first decade of
+# tau reproduces its committed bins digit for digit (engine drift).
+set(PAPER_CAMPAIGN ${PROJECT_SOURCE_DIR}/validation/campaign/paper)
+add_test(NAME campaign_copy COMMAND ${CMAKE_COMMAND} -E copy_directory ${PAPER_CAMPAIGN} ${CMAKE_CURRENT_BINARY_DIR}/campaign-paper)
+set_tests_properties(campaign_copy PROPERTIES FIXTURES_SETUP campaign_paper LABELS "campaign")
+add_test(NAME campaign_analyze COMMAND granref analyze ${CMAKE_CURRENT_BINARY_DIR}/campaign-paper --no-plots)
+set_tests_properties(campaign_analyze PROPERTIES FIXTURES_REQUIRED campaign_paper FIXTURES_SETUP campaign_paper_analysed
+  LABELS "campaign")
+add_test(NAME campaign_analysis_regression
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/campaign/check_analysis.py
+          ${PAPER_CAMPAIGN}/expected-analysis.json ${CMAKE_CURRENT_BINARY_DIR}/campaign-paper/analysis.json)
+set_tests_properties(campaign_analysis_regression PROPERTIES FIXTURES_REQUIRED campaign_paper_analysed LABELS "campaign")
+add_test(NAME campaign_replica_rerun_run
+  COMMAND granref replica ${PAPER_CAMPAIGN}/replicas/s0003-d10-q1.start.ckpt --tau-max 100
+          -o ${CMAKE_CURRENT_BINARY_DIR}/campaign-rerun --prefix s0003-d10-q1)
+set_tests_properties(campaign_replica_rerun_run PROPERTIES FIXTURES_SETUP campaign_rerun LABELS "campaign")
+add_test(NAME campaign_replica_rerun
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/campaign/check_replica_prefix.py
+          ${PAPER_CAMPAIGN}/replicas/s0003-d10-q1.bins.tsv ${CMAKE_CURRENT_BINARY_DIR}/campaign-rerun/s0003-d10-q1.bins.tsv 100)
+set_tests_properties(campaign_replica_rerun PROPERTIES FIXTURES_REQUIRED campaign_rerun LABELS "campaign")

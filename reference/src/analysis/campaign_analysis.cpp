@@ -279,9 +279,18 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
         for (const auto* r : g) alpha += alpha_of_psi1(r->fit.value.psi1) / double(g.size());
         j = collapse_json(g, alpha);
       } else {
-        std::vector<std::string> ids;
-        for (const auto* r : g) ids.push_back(r->id);
-        j = {{"replicas", ids}, {"note", "not every curve has an Eq. 1 fit: no tau_c, no collapse"}};
+        // Not every curve has a fit of its own: a joint fit of the group (psi1, psi2 shared,
+        // A and tau_c per Q) gives each curve its tau_c, as the joint fit over slips does.
+        std::vector<Curve> curves;
+        for (const auto* r : g) curves.push_back(r->curve);
+        const JointFit jq = fit_eq1_joint(curves);
+        std::map<const Replica*, double> tc;
+        std::vector<double> qs;
+        for (std::size_t k = 0; k < g.size(); ++k) { tc[g[k]] = jq.tau_c[k]; qs.push_back(g[k]->Q); }
+        j = collapse_json(g, alpha_of_psi1(jq.psi1), tc);
+        j["joint"] = {{"Q", qs}, {"psi1", jq.psi1}, {"se_psi1", jq.se_psi1}, {"psi2", jq.psi2}, {"se_psi2", jq.se_psi2},
+                      {"A", jq.A}, {"se_A", jq.se_A}, {"tau_c", jq.tau_c}, {"se_tau_c", jq.se_tau_c},
+                      {"converged", jq.converged}, {"rms_log", jq.rms_log}};
       }
       j["slip"] = key.first;
       j["delta"] = key.second;

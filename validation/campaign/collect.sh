@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Copies a campaign folder's compact outputs (what docs/validation.md is made
+# from) into a committed folder: manifest, case, slip catalogue and driven
+# run summary, every replica's log bins and summary; the rattler series of
+# replica s0003-d10-q1, and (folder `paper`) its start checkpoint. Not snapshots, not
+# the other checkpoints, not the driven series.
+#   bash validation/campaign/collect.sh RESULTS_DIR validation/campaign/NAME
+set -euo pipefail
+src=$1 dst=$2
+mkdir -p "$dst/driven" "$dst/replicas"
+cp "$src/manifest.json" "$src/case.toml" "$dst/"
+cp "$src/driven/run.slips.tsv" "$src/driven/run.json" "$dst/driven/"
+for f in "$src"/replicas/*.bins.tsv; do
+  id=$(basename "$f" .bins.tsv)
+  cp "$f" "$src/replicas/$id.json" "$dst/replicas/"
+done
+[ -f "$src/replicas/s0003-d10-q1.rattlers.tsv" ] && cp "$src/replicas/s0003-d10-q1.rattlers.tsv" "$dst/replicas/"
+# The engine-drift test re-simulates the main campaign's replica from its start.
+[ "$(basename "$dst")" = paper ] && cp "$src/replicas/s0003-d10-q1.start.ckpt" "$dst/replicas/"
+echo "collected $(ls "$dst"/replicas/*.bins.tsv | wc -l) replicas into $dst"

@@ -1,0 +1,136 @@
+#!/usr/bin/python3
+"""The paper-against-granref table of docs/validation.md, from an analysed
+campaign folder (manifest.json, analysis.json, replicas/<id>.json).
+
+    /usr/bin/python3 validation/campaign/report.py FOLDER [SIDE_FOLDER ...]
+
+Side folders (sensitivity campaigns) get one summary row each.
+"""
+import json
+import math
+import os
+import statistics
+import sys
+
+PAPER = {"psi1": "1.3 +- 0.1", "psi2": "1.8 +- 0.1", "tau_c": "~7000", "rattlers": "< 10% of grains",
+         "eps_before": "~0.3", "eps_after": "~0", "K_share": "most of K"}
+
+
+def ms(values):
+    v = [x for x in values if x is not None and math.isfinite(x)]
+    if not v:
+        return "-"
+    if len(v) == 1:
+        return f"{v[0]:.3g} (1 replica)"
+    return f"{statistics.mean(v):.3g} +- {statistics.stdev(v) / math.sqrt(len(v)):.2g} (sd {statistics.stdev(v):.2g}, n = {len(v)})"
+
+
+def replica_info(folder, rid):
+    with open(os.path.join(folder, "replicas", rid + ".json")) as f:
+        return json.load(f)
+
+
+def eps(r, reading, window, key="epsilon"):
+    d = r.get("dissipation", {}).get(reading, {}).get(window)
+    return None if d is None else d.get(key)
+
+
+def main(folder, sides):
+    A = json.load(open(os.path.join(folder, "analysis.json")))
+    reps = A["replicas"]
+    main_set = [r for r in reps if r["Q"] == 1.0 and r["delta"] == 10.0]
+    fitted = [r for r in main_set if r.get("used")]
+    fr = [replica_info(folder, r["id"]) for r in main_set]
+    print(f"Replicas: {len(reps)} analysed; {len(main_set)} at Delta = 10, Q = 1 (one per slip), "
+          f"{len(fitted)} of them with a converged Eq. 1 fit.\n")
+    print("| quantity | paper | granref |")
+    print("|---|---|---|")
+    print(f"| psi1 (mean over slips, se) | {PAPER['psi1']} | {ms([r['eq1']['psi1'] for r in fitted])} |")
+    print(f"| psi2 (mean over slips, se) | {PAPER['psi2']} | {ms([r['eq1']['psi2'] for r in fitted])} |")
+    j = A.get("joint", {})
+    if j.get("converged"):
+        print(f"| psi1, psi2 (joint fit over Q = 1) | - | {j['psi1']:.3f} +- {j['se_psi1']:.3f}, {j['psi2']:.3f} +- {j['se_psi2']:.3f} ({j['n_curves']} curves) |")
+    jt = dict(zip(j.get("replicas", []), zip(j.get("tau_c", []), j.get("se_tau_c", []))))
+    if jt:
+        vals = [jt[r["id"]][0] for r in main_set if r["id"] in jt]
+        print(f"| tau_c per slip (joint fit) | {PAPER['tau_c']} | " + ", ".join(
+            f"{r['slip']}: {jt[r['id']][0]:.3g} +- {jt[r['id']][1]:.2g}" for r in main_set if r["id"] in jt)
+            + f"; range {min(vals):.3g} - {max(vals):.3g} |")
+    print(f"| one power law over the fitted range (each replica) | - | {ms([r['power_law']['psi'] for r in main_set if 'power_law' in r])} |")
+    tcs = [r["eq1"]["tau_c"] for r in fitted]
+    if tcs:
+        print(f"| tau_c per slip (own fits) | {PAPER['tau_c']} | " + ", ".join(f"{r['slip']}: {r['eq1']['tau_c']:.3g} +- {r['eq1']['se_tau_c']:.2g}" for r in fitted)
+              + f"; range {min(tcs):.3g} - {max(tcs):.3g} |")
+    c = A.get("collapse", {}).get("across_slips")
+    if c:
+        print(f"| alpha fitted / derived (psi1 + psi1/(1+psi1)) | - | {c['alpha_fitted']:.3f} / {c['alpha_derived']:.3f} |")
+    print(f"| rattler fraction at tau_end | {PAPER['rattlers']} | {ms([100 * x['rattlers']['end_fraction'] for x in fr])} % |")
+    print(f"| rattler fraction, mean over the replica | - | {ms([100 * x['rattlers']['mean_fraction'] for x in fr])} % |")
+    print(f"| share of K carried by rattlers at tau_end | {PAPER['K_share']} | {ms([100 * x['rattlers']['end_K_share'] for x in fr])} % |")
+    # Loss scaling of every Delta = 10, Q = 1 replica (split at its own tau_c, else the joint fit's).
+    dis = [r for r in main_set if "dissipation" in r]
+    for reading, label in [("per_interval", "per interval dtau (3/2 + eps)"), ("per_collision", "per collision (1 + eps)")]:
+        for window, pk in [("before_tau_c", "eps_before"), ("after_tau_c", "eps_after")]:
+            print(f"| eps {window.replace('_', ' ')}, {label} | {PAPER[pk]} | {ms([eps(r, reading, window) for r in dis])} |")
+    print(f"| eps before / after, paper's reading of Fig. 4 (1 + eps per interval) | 0.3 / 0 | "
+          f"{ms([eps(r, 'per_interval', 'before_tau_c', 'epsilon_paper_reading') for r in dis])} / "
+          f"{ms([eps(r, 'per_interval', 'after_tau_c', 'epsilon_paper_reading') for r in dis])} |")
+    for name, key in [("across slips", "across_slips"), ("across Q", "across_Q"), ("across Delta", "across_delta")]:
+        cc = A.get("collapse", {}).get(key)
+        for entry in (cc if isinstance(cc, list) else [cc] if cc else []):
+            items = ", ".join(f"{k} {v:.3g}" for k, v in entry.items()
+                              if isinstance(v, (int, float)) and not isinstance(v, bool))
+            note = entry.get("note", "")
+            print(f"| collapse {name} | collapse | {items}{'; ' + note if note else ''} |")
+    print(f"| slips of the plate during a replica | none (no creep) | {ms([x['plate'] and len(x['plate']['slips_during_replica']) for x in fr])}; "
+          f"last ends at tau = {ms([max([s['t_s'] for s in x['plate']['slips_during_replica']] or [x['replica']['t_s']]) - x['replica']['t_s'] for x in fr])} |")
+    if sides:
+        print("\n| side campaign | replicas | psi1 | psi2 | tau_c | one power law psi | joint psi1, psi2 | rattler fraction at tau_end (%) | rattlers' K share (%) |")
+        print("|---|---|---|---|---|---|---|---|---|")
+        for s in sides:
+            B = json.load(open(os.path.join(s, "analysis.json")))
+            rs = B["replicas"]
+            fit = [r for r in rs if r.get("used")]
+            info = [replica_info(s, r["id"]) for r in rs]
+            print(f"| {os.path.basename(s.rstrip('/'))} | {len(rs)} ({len(fit)} fitted) | {ms([r['eq1']['psi1'] for r in fit])} | "
+                  f"{ms([r['eq1']['psi2'] for r in fit])} | {ms([r['eq1']['tau_c'] for r in fit])} | "
+                  f"{ms([r['power_law']['psi'] for r in rs if 'power_law' in r])} | "
+                  + (f"{B['joint']['psi1']:.2f} +- {B['joint']['se_psi1']:.2f}, {B['joint']['psi2']:.2f} +- {B['joint']['se_psi2']:.2f} | "
+                     if B.get('joint', {}).get('converged') else "- | ") +
+                  f"{ms([100 * x['rattlers']['end_fraction'] for x in info])} | {ms([100 * x['rattlers']['end_K_share'] for x in info])} |")
+
+
+def rattler_rows(path, lo, hi):
+    rows = []
+    header = None
+    for line in open(path):
+        if line.startswith("#"):
+            header = line.lstrip("# ").rstrip("\n").split("\t")
+            continue
+        r = dict(zip(header, map(float, line.split("\t"))))
+        if lo <= r["tau"] <= hi:
+            rows.append(r)
+    return rows
+
+
+def rattler_sensitivity(folders, rid="s0003-d10-q1", lo=500.0, hi=2000.0):
+    """The rattler criterion's effect on one replica (same dynamics at Q = 1):
+    fraction and K share averaged over the classifications with tau in [lo, hi]."""
+    print(f"\n| campaign ({rid}, tau in [{lo:g}, {hi:g}]) | W | persistence | rattler fraction (%) | rattlers' K share (%) | mean Jaccard between windows |")
+    print("|---|---|---|---|---|---|")
+    for f in folders:
+        path = os.path.join(f, "replicas", rid + ".rattlers.tsv")
+        if not os.path.exists(path):
+            continue
+        info = replica_info(f, rid)["parameters"]["rattler"]
+        rows = rattler_rows(path, lo, hi)
+        if not rows:
+            continue
+        mean = lambda k: statistics.mean(r[k] for r in rows)
+        print(f"| {os.path.basename(f.rstrip('/'))} | {info['window']:g} | {info['persistence']:g} | {100 * mean('fraction'):.2f} | "
+              f"{100 * mean('K_share'):.1f} | {mean('jaccard'):.3f} |")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], [s for s in sys.argv[2:] if "rattler" not in os.path.basename(s.rstrip("/"))])
+    rattler_sensitivity([sys.argv[1]] + [s for s in sys.argv[2:] if "rattler" in os.path.basename(s.rstrip("/"))])
