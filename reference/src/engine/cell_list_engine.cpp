@@ -110,10 +110,12 @@ void CellListEngine::build_incidence(std::size_t n) {
   for (std::size_t k = 0; k < np; ++k) { ++inc_start_[std::size_t(pair_i_[k]) + 1]; ++inc_start_[std::size_t(pair_j_[k]) + 1]; }
   for (std::size_t i = 0; i < n; ++i) inc_start_[i + 1] += inc_start_[i];
   inc_pair_.resize(2 * np);
+  inc_sign_.resize(2 * np);
   std::vector<std::int32_t> fill(inc_start_.begin(), inc_start_.end() - 1);
   for (std::size_t k = 0; k < np; ++k) {  // ascending k: each particle's list comes out ascending
-    inc_pair_[std::size_t(fill[std::size_t(pair_i_[k])]++)] = std::int32_t(2 * k + 1);
-    inc_pair_[std::size_t(fill[std::size_t(pair_j_[k])]++)] = std::int32_t(2 * k);
+    const std::size_t a = std::size_t(fill[std::size_t(pair_i_[k])]++), b = std::size_t(fill[std::size_t(pair_j_[k])]++);
+    inc_pair_[a] = std::int32_t(k); inc_sign_[a] = -1.0;  // the pair's i: fx[i] -= g
+    inc_pair_[b] = std::int32_t(k); inc_sign_[b] = 1.0;   // the pair's j: fx[j] += g
   }
 }
 
@@ -208,13 +210,18 @@ ForceSummary CellListEngine::compute_forces(Particles& p) {
 }
 
 // Pass 1 (threads over pairs): each pair's force and terms, as the serial
-// loop computes them. Pass 2 (threads over particles): each particle adds its
-// pairs' forces in ascending pair order, the serial loop's order of the same
-// additions (fx[j] += g for the pair's j, fx[i] -= g for its i). Pass 3
-// (serial, over pairs): U, P, the largest overlap and the count, in pair order.
+// loop computes them, and zeros for a pair out of contact. Pass 2 (threads
+// over particles): each particle adds its pairs' forces in ascending pair
+// order with their signs, the serial loop's additions in the serial loop's
+// order (fx[j] += g for the pair's j, fx[i] -= g, i.e. += (-1) g, for its i).
+// The zeros of pairs out of contact change no bit: a sum that starts at +0
+// is never -0, and a + (+-0) == a for every other a. Pass 3 (serial, over
+// pairs): U, P, the largest overlap and the count in pair order, zeros again
+// changing nothing. No branch on contact in passes 2 and 3 (they would be
+// mispredicted about every other pair).
 ForceSummary CellListEngine::compute_forces_threaded(Particles& p) {
   const std::size_t np = pair_i_.size(), n = p.size();
-  g_x_.resize(np); g_y_.resize(np); g_z_.resize(np); g_U_.resize(np); g_P_.resize(np); g_delta_.resize(np);
+  g_f_.resize(3 * np); g_U_.resize(np); g_P_.resize(np); g_delta_.resize(np);
   g_state_.resize(np);
   const double* x = p.x.data(); const double* y = p.y.data(); const double* z = p.z.data();
   const double* vx = p.vx.data(); const double* vy = p.vy.data(); const double* vz = p.vz.data();
@@ -227,18 +234,21 @@ ForceSummary CellListEngine::compute_forces_threaded(Particles& p) {
     const int i = pair_i_[k], j = pair_j_[k];
     const double dx = x[j] - x[i] + shift_x_[k], dy = y[j] - y[i] + shift_y_[k], dz = z[j] - z[i];
     const double r2 = dx * dx + dy * dy + dz * dz;
-    if (r2 >= d2) { g_state_[k] = 0; continue; }
+    double* g = &g_f_[3 * k];
+    g[0] = g[1] = g[2] = g_U_[k] = g_P_[k] = g_delta_[k] = 0.0;
+    g_state_[k] = 0;
+    if (r2 >= d2) continue;
     const double r = std::sqrt(r2);
     g_delta_[k] = d - r;
-    if (r == 0.0) { g_state_[k] = 1; g_U_[k] = g_P_[k] = 0.0; continue; }
+    g_state_[k] = 1;
+    if (r == 0.0) continue;
     const double inv_r = 1.0 / r;
     const double nx = dx * inv_r, ny = dy * inv_r, nz = dz * inv_r;
     const double v_n = (vx[j] - vx[i]) * nx + (vy[j] - vy[i]) * ny + (vz[j] - vz[i]) * nz;
     const auto c = power ? contact::spring_power_dashpot(d - r, v_n, k_n, pair_eta_[k], exponent, v_ref, clamp)
                          : contact::spring_dashpot(d - r, v_n, k_n, pair_eta_[k], clamp);
-    g_x_[k] = c.f_n * nx; g_y_[k] = c.f_n * ny; g_z_[k] = c.f_n * nz;
+    g[0] = c.f_n * nx; g[1] = c.f_n * ny; g[2] = c.f_n * nz;
     g_U_[k] = c.U; g_P_[k] = c.P;
-    g_state_[k] = 2;
   }
   double* fx = p.fx.data(); double* fy = p.fy.data(); double* fz = p.fz.data();
 #pragma omp parallel for schedule(static) num_threads(threads_)
@@ -246,11 +256,10 @@ ForceSummary CellListEngine::compute_forces_threaded(Particles& p) {
     const std::size_t i = std::size_t(ii);
     double ax = 0.0, ay = 0.0, az = 0.0;
     for (std::int32_t m = inc_start_[i]; m < inc_start_[i + 1]; ++m) {
-      const std::int32_t code = inc_pair_[std::size_t(m)];
-      const std::size_t k = std::size_t(code >> 1);
-      if (g_state_[k] != 2) continue;
-      if (code & 1) { ax -= g_x_[k]; ay -= g_y_[k]; az -= g_z_[k]; }
-      else { ax += g_x_[k]; ay += g_y_[k]; az += g_z_[k]; }
+      const std::size_t k = std::size_t(inc_pair_[std::size_t(m)]);
+      const double sgn = inc_sign_[std::size_t(m)];
+      const double* g = &g_f_[3 * k];
+      ax += sgn * g[0]; ay += sgn * g[1]; az += sgn * g[2];
     }
     fx[i] = ax; fy[i] = ay; fz[i] = az;
   }
@@ -258,10 +267,8 @@ ForceSummary CellListEngine::compute_forces_threaded(Particles& p) {
   double U = 0.0, P = 0.0, max_overlap = 0.0;
   std::size_t n_contacts = 0;
   for (std::size_t k = 0; k < np; ++k) {
-    if (g_state_[k] == 0) continue;
-    ++n_contacts;
+    n_contacts += g_state_[k];
     max_overlap = std::max(max_overlap, g_delta_[k]);
-    if (g_state_[k] == 1) continue;
     U += g_U_[k];
     P += g_P_[k];
   }

@@ -53,11 +53,14 @@ class CellListEngine final : public Engine {
   // cell binning scratch (kept to avoid allocation)
   std::vector<std::int32_t> cell_head_, cell_next_;
   std::vector<std::size_t> order_;
-  // threaded path: incidence (pairs of each particle, ascending; 2k + 1 when it is the pair's i) and per-pair results
+  // threaded path: incidence (pairs of each particle, ascending, with the sign of the pair's force on it)
+  // and per-pair results (zeros for a pair out of contact)
   int threads_ = 1;
   std::vector<std::int32_t> inc_start_, inc_pair_;
-  std::vector<double> g_x_, g_y_, g_z_, g_U_, g_P_, g_delta_;
-  std::vector<std::uint8_t> g_state_;  // 0: no contact, 1: contact without force (r = 0), 2: contact
+  std::vector<double> inc_sign_;
+  std::vector<double> g_f_;  // (fx, fy, fz) of pair k at 3k: one cache line per pair for the gather
+  std::vector<double> g_U_, g_P_, g_delta_;
+  std::vector<std::uint8_t> g_state_;  // 1: in contact (counted), 0: not
 };
 
 }  // namespace granref
