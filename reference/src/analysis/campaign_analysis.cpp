@@ -220,10 +220,17 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
                               {"per_collision", {{"before_tau_c", loss_slope(r, 0, tc, true)},
                                                  {"after_tau_c", loss_slope(r, tc, INFINITY, true)}}}};
         }
-    tab << fmt::format("\njoint fit over {} Q = 1 replicas: psi1 = {:.3f} +- {:.3f}, psi2 = {:.3f} +- {:.3f}\n",
-                       q1.size(), jf.psi1, jf.se_psi1, jf.psi2, jf.se_psi2);
-    tab << fmt::format("mean over the {} replicas with a converged fit: psi1 = {:.3f} (sd {:.3f}), psi2 = {:.3f} (sd {:.3f}); "
-                       "paper 1.3 +- 0.1, 1.8 +- 0.1\n", nf, m1, s1, m2, s2);
+    // A parameter whose standard error exceeds its value is not determined by these curves: say so.
+    auto value = [](double v, double se) {
+      return fmt::format("{:.3f} +- {:.3f}{}", v, se, std::abs(se) > std::abs(v) ? " (not determined)" : "");
+    };
+    tab << fmt::format("\njoint fit over {} Q = 1 replicas{}: psi1 = {}, psi2 = {}\n", q1.size(),
+                       jf.converged ? "" : " (did not converge)", value(jf.psi1, jf.se_psi1), value(jf.psi2, jf.se_psi2));
+    if (nf > 0)
+      tab << fmt::format("mean over the {} replicas with a converged fit: psi1 = {:.3f} (sd {:.3f}), psi2 = {:.3f} (sd {:.3f}); "
+                         "paper 1.3 +- 0.1, 1.8 +- 0.1\n", nf, m1, s1, m2, s2);
+    else
+      tab << "no replica has a converged Eq. 1 fit of its own (the one-power-law exponents are in the table above)\n";
     const double alpha = alpha_of_psi1(jf.psi1);
     // Across slips: one curve per slip (the smallest delta).
     std::map<int, const Replica*> per_slip;
