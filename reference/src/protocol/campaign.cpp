@@ -67,7 +67,13 @@ CampaignReport run_campaign(const Params& P0, std::ostream* log) {
   nlohmann::json manifest;
   if (fs::exists(rep.manifest)) {
     manifest = read_json(rep.manifest);
-    if (identity(manifest.at("parameters")) != identity(params))
+    // The folder's case.toml, read back through the case parser, fills keys a
+    // newer granref added with their defaults, so that an older campaign of the
+    // same case is still recognised (the manifest's JSON alone would not be).
+    const fs::path stored_case = root / "case.toml";
+    const nlohmann::json stored =
+        fs::exists(stored_case) ? params_to_json(load_case(stored_case.string())) : manifest.at("parameters");
+    if (identity(stored) != identity(params))
       throw CaseError(rep.manifest + ": this folder holds a campaign of a different case; "
                       "use another output folder or the same case file");
   } else {
