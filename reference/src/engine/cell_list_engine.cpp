@@ -140,9 +140,8 @@ void CellListEngine::sort_pairs() {
 
 namespace {
 // The force loop over the candidate pairs. The table's constants are copied
-// into locals and the arrays reached through restrict pointers: the force
-// writes can then not alias them, so nothing is reloaded per pair. The dashpot
-// sub-model is a template parameter: no per-pair branch on it.
+// into locals, so nothing is reloaded per pair; the dashpot sub-model is a
+// template parameter: no per-pair branch on it.
 struct PairArrays {
   const std::int32_t* i;
   const std::int32_t* j;

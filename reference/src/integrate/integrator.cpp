@@ -37,12 +37,17 @@ const MethodInfo& method_info(Method m) {
   throw std::logic_error("method_info: unknown method");
 }
 
+std::vector<std::string> method_names() {
+  std::vector<std::string> names;
+  for (const auto& i : methods()) names.emplace_back(i.name);
+  return names;
+}
+
 Method parse_method(const std::string& name) {
-  std::string names;
-  for (const auto& i : methods()) {
+  for (const auto& i : methods())
     if (name == i.name) return i.method;
-    names += (names.empty() ? "" : ", ") + std::string(i.name);
-  }
+  std::string names;
+  for (const auto& n : method_names()) names += (names.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown integrator '" + name + "' (accepted: " + names + ")");
 }
 

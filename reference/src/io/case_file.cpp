@@ -12,6 +12,8 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include "granref/integrate/integrator.hpp"
+
 namespace granref {
 namespace {
 
@@ -68,8 +70,7 @@ std::vector<Field> schema(Params& P) {
       {"drive", "V_d", &dr.V_d, 0, inf, false, true},
       {"integrate", "dt", &in.dt, 0, inf, true, true},
       {"integrate", "engine", &in.engine, 0, 0, false, false, {"cell_list", "reference"}},
-      {"integrate", "method", &in.method, 0, 0, false, false,
-       {"velocity_verlet", "velocity_verlet_predicted", "position_verlet", "symplectic_euler", "rk4", "dopri5", "rkn_sb3a"}},
+      {"integrate", "method", &in.method, 0, 0, false, false, method_names()},
       {"integrate", "tolerance", &in.tolerance, 0, 1, true, false},
       {"integrate", "skin", &in.skin, 0, inf, true, true},
       {"integrate", "threads", &in.threads, 1, 1024},

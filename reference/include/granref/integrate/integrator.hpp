@@ -41,6 +41,8 @@ struct MethodInfo {
 
 const std::vector<MethodInfo>& methods();
 const MethodInfo& method_info(Method m);
+// Every method's name, in the table's order (the accepted values of integrate.method).
+std::vector<std::string> method_names();
 // Throws std::invalid_argument naming the accepted names.
 Method parse_method(const std::string& name);
 
