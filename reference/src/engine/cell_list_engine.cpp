@@ -9,6 +9,19 @@
 #include "granref/contact/spring_dashpot.hpp"
 
 namespace granref {
+namespace {
+// std::round (half away from zero) without a library call: x86-64's baseline
+// instruction set has no rounding instruction, and this runs for every pair
+// the list build examines. Equal to std::round bit for bit (the sign of a zero
+// result included) for |v| < 2^52; beyond, std::round itself.
+inline double round_half_away(double v) {
+  if (!(std::abs(v) < 4503599627370496.0)) return std::round(v);
+  const double t = double(static_cast<long long>(v));  // toward zero, exact
+  const double f = v - t;                               // exact
+  const double r = f >= 0.5 ? t + 1.0 : (f <= -0.5 ? t - 1.0 : t);
+  return std::copysign(r, v);
+}
+}  // namespace
 
 CellListEngine::CellListEngine(const EngineConfig& config)
     : box_(config.box), table_(config.table), skin_(config.skin), r_list_(config.table.d + config.skin),
@@ -55,50 +68,80 @@ void CellListEngine::rebuild(const Particles& p) {
     const int iz = std::min(ncz - 1, int((p.z[i] - zlo) / cz));
     return (iz * ncy + iy) * ncx + ix;
   };
-  cell_head_.assign(std::size_t(ncx) * ncy * ncz, -1);
-  cell_next_.assign(n, -1);
-  for (std::size_t i = n; i-- > 0;) {  // reverse so each cell lists ascending indices
-    const int c = cell_of(i);
-    cell_next_[i] = cell_head_[c];
-    cell_head_[c] = int(i);
+  // Binning by a counting sort: each cell's particles contiguous and ascending.
+  const std::size_t n_cells = std::size_t(ncx) * ncy * ncz;
+  cell_of_.resize(n);
+  cell_start_.assign(n_cells + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    cell_of_[i] = cell_of(i);
+    ++cell_start_[std::size_t(cell_of_[i]) + 1];
+  }
+  for (std::size_t c = 0; c < n_cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  cell_fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  cell_particles_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) cell_particles_[std::size_t(cell_fill_[std::size_t(cell_of_[i])]++)] = std::int32_t(i);
+  // Each cell's neighbour cells (kept while the grid stays the same),
+  // de-duplicated: with fewer than 3 cells along a periodic axis two offsets
+  // wrap onto the same cell.
+  if (grid_ != std::array<int, 3>{ncx, ncy, ncz}) {
+    grid_ = {ncx, ncy, ncz};
+    cell_nbr_.resize(27 * n_cells);
+    cell_nbr_count_.resize(n_cells);
+    for (int iz = 0; iz < ncz; ++iz)
+      for (int iy = 0; iy < ncy; ++iy)
+        for (int ix = 0; ix < ncx; ++ix) {
+          const std::size_t c = std::size_t((iz * ncy + iy) * ncx + ix);
+          std::int32_t* nb = &cell_nbr_[27 * c];
+          int nn = 0;
+          for (int oz = -1; oz <= 1; ++oz) {
+            const int jz = iz + oz;
+            if (jz < 0 || jz >= ncz) continue;
+            for (int oy = -1; oy <= 1; ++oy)
+              for (int ox = -1; ox <= 1; ++ox) {
+                const int jx = (ix + ox + ncx) % ncx, jy = (iy + oy + ncy) % ncy;
+                nb[nn++] = (jz * ncy + jy) * ncx + jx;
+              }
+          }
+          std::sort(nb, nb + nn);
+          cell_nbr_count_[c] = std::int32_t(std::unique(nb, nb + nn) - nb);
+        }
   }
 
+  // Rows in index order: particle a's partners b > a within r_list, sorted by
+  // b, so the list comes out in canonical (i, j) order without a global sort.
   const double r2_list = r_list_ * r_list_;
-  std::array<int, 27> neighbours{};
-  for (int iz = 0; iz < ncz; ++iz)
-    for (int iy = 0; iy < ncy; ++iy)
-      for (int ix = 0; ix < ncx; ++ix) {
-        const int c = (iz * ncy + iy) * ncx + ix;
-        if (cell_head_[c] < 0) continue;
-        // Neighbour cells, de-duplicated: with fewer than 3 cells along a
-        // periodic axis two offsets wrap onto the same cell.
-        int nn = 0;
-        for (int oz = -1; oz <= 1; ++oz) {
-          const int jz = iz + oz;
-          if (jz < 0 || jz >= ncz) continue;
-          for (int oy = -1; oy <= 1; ++oy)
-            for (int ox = -1; ox <= 1; ++ox) {
-              const int jx = (ix + ox + ncx) % ncx, jy = (iy + oy + ncy) % ncy;
-              neighbours[nn++] = (jz * ncy + jy) * ncx + jx;
-            }
-        }
-        std::sort(neighbours.begin(), neighbours.begin() + nn);
-        nn = int(std::unique(neighbours.begin(), neighbours.begin() + nn) - neighbours.begin());
-        for (int a = cell_head_[c]; a >= 0; a = cell_next_[a])
-          for (int k = 0; k < nn; ++k)
-            for (int b = cell_head_[neighbours[k]]; b >= 0; b = cell_next_[b]) {
-              if (b <= a || !table_.interacts_of(p.body[a], p.body[b])) continue;
-              const double raw_x = p.x[b] - p.x[a], raw_y = p.y[b] - p.y[a];
-              const double sx = -box_.Lx * std::round(raw_x / box_.Lx);
-              const double sy = -box_.Ly * std::round(raw_y / box_.Ly);
-              const double dx = raw_x + sx, dy = raw_y + sy, dz = p.z[b] - p.z[a];
-              if (dx * dx + dy * dy + dz * dz >= r2_list) continue;
-              pair_i_.push_back(a); pair_j_.push_back(b);
-              shift_x_.push_back(sx); shift_y_.push_back(sy);
-              pair_eta_.push_back(table_.eta_of(p.body[a], p.body[b]));
-            }
+  const double inv_Lx = 1.0 / box_.Lx, inv_Ly = 1.0 / box_.Ly;
+  std::vector<RowCandidate>& row = row_scratch_;
+  for (std::size_t ua = 0; ua < n; ++ua) {
+    const int a = int(ua);
+    const std::size_t c = std::size_t(cell_of_[ua]);
+    row.clear();
+    for (int k = 0; k < cell_nbr_count_[c]; ++k) {
+      const std::size_t nc = std::size_t(cell_nbr_[27 * c + std::size_t(k)]);
+      for (std::int32_t m = cell_start_[nc]; m < cell_start_[nc + 1]; ++m) {
+        const int b = cell_particles_[std::size_t(m)];
+        if (b <= a || !table_.interacts_of(p.body[a], p.body[b])) continue;
+        const double dz = p.z[b] - p.z[a];
+        if (dz * dz >= r2_list) continue;
+        const double raw_x = p.x[b] - p.x[a], raw_y = p.y[b] - p.y[a];
+        // The nearest image: for a pair within r_list < L/2, raw * (1/L) and
+        // raw / L round to the same integer, the one std::round would give.
+        const double sx = -box_.Lx * round_half_away(raw_x * inv_Lx);
+        const double sy = -box_.Ly * round_half_away(raw_y * inv_Ly);
+        const double dx = raw_x + sx, dy = raw_y + sy;
+        if (dx * dx + dy * dy + dz * dz >= r2_list) continue;
+        row.push_back({b, sx, sy});
       }
-  sort_pairs();
+    }
+    // Insertion sort by j: rows hold a handful of candidates.
+    for (std::size_t u = 1; u < row.size(); ++u)
+      for (std::size_t v = u; v > 0 && row[v - 1].j > row[v].j; --v) std::swap(row[v - 1], row[v]);
+    for (const auto& cand : row) {
+      pair_i_.push_back(a); pair_j_.push_back(cand.j);
+      shift_x_.push_back(cand.sx); shift_y_.push_back(cand.sy);
+      pair_eta_.push_back(table_.eta_of(p.body[a], p.body[std::size_t(cand.j)]));
+    }
+  }
   if (threads_ > 1) build_incidence(n);
   valid_ = true;
   ++n_builds_;
@@ -117,25 +160,6 @@ void CellListEngine::build_incidence(std::size_t n) {
     inc_pair_[a] = std::int32_t(k); inc_sign_[a] = -1.0;  // the pair's i: fx[i] -= g
     inc_pair_[b] = std::int32_t(k); inc_sign_[b] = 1.0;   // the pair's j: fx[j] += g
   }
-}
-
-// Canonical order (i, then j): the force sums then add the same terms in the
-// same order whichever superset of the contacts the list holds (pairs out of
-// contact are skipped, not added as zeros), so forces are a pure function of
-// the state, independent of when the list was built. This is what makes a
-// resumed run bitwise equal to the uninterrupted one.
-void CellListEngine::sort_pairs() {
-  const std::size_t np = pair_i_.size();
-  order_.resize(np);
-  for (std::size_t k = 0; k < np; ++k) order_[k] = k;
-  std::sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) {
-    return pair_i_[a] != pair_i_[b] ? pair_i_[a] < pair_i_[b] : pair_j_[a] < pair_j_[b];
-  });
-  auto permute = [&](auto& v) {
-    auto tmp = v;
-    for (std::size_t k = 0; k < np; ++k) v[k] = tmp[order_[k]];
-  };
-  permute(pair_i_); permute(pair_j_); permute(shift_x_); permute(shift_y_); permute(pair_eta_);
 }
 
 namespace {

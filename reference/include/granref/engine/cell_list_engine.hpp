@@ -35,7 +35,6 @@ class CellListEngine final : public Engine {
  private:
   bool needs_rebuild(const Particles& p) const;
   void rebuild(const Particles& p);
-  void sort_pairs();
   void build_incidence(std::size_t n);
   ForceSummary compute_forces_threaded(Particles& p);
 
@@ -51,8 +50,11 @@ class CellListEngine final : public Engine {
   // positions at the last build
   std::vector<double> x0_, y0_, z0_;
   // cell binning scratch (kept to avoid allocation)
-  std::vector<std::int32_t> cell_head_, cell_next_;
-  std::vector<std::size_t> order_;
+  std::vector<std::int32_t> cell_of_, cell_start_, cell_fill_, cell_particles_;
+  std::array<int, 3> grid_{0, 0, 0};                 // cells along x, y, z of the neighbour table
+  std::vector<std::int32_t> cell_nbr_, cell_nbr_count_;
+  struct RowCandidate { std::int32_t j; double sx, sy; };
+  std::vector<RowCandidate> row_scratch_;
   // threaded path: incidence (pairs of each particle, ascending, with the sign of the pair's force on it)
   // and per-pair results (zeros for a pair out of contact)
   int threads_ = 1;
