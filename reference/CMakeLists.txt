@@ -12,6 +12,7 @@ add_library(granref_lib
   src/scene/plate.cpp
   src/scene/stick_slip.cpp
   src/scene/binary_collision.cpp
+  src/scene/tile.cpp
   src/io/case_file.cpp
   src/io/output.cpp
   src/io/checkpoint.cpp

@@ -22,6 +22,7 @@ add_executable(granref_tests
   toy/test_toy.cpp
   unit/test_integrators.cpp
   unit/test_threads.cpp
+  unit/test_tile.cpp
 )
 target_include_directories(granref_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(granref_tests PRIVATE granref_lib Catch2::Catch2 rapidcheck rapidcheck_catch)

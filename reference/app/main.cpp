@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -17,6 +19,8 @@
 #include "granref/io/lammps_export.hpp"
 #include "granref/engine/cell_list_engine.hpp"
 #include "granref/integrate/velocity_verlet.hpp"
+#include "granref/observe/ledger.hpp"
+#include "granref/scene/tile.hpp"
 #include "granref/scene/stick_slip.hpp"
 #include "granref/io/checkpoint.hpp"
 #include "granref/protocol/campaign.hpp"
@@ -211,23 +215,73 @@ int cmd_export_lammps(const std::string& case_path, const std::string& from, con
   }
 }
 
-// bench: time `steps` velocity-Verlet steps of a checkpoint's state on one engine.
-int cmd_bench(const std::string& ckpt, const std::string& engine_kind, long long steps, int threads) {
-  auto c = granref::read_checkpoint(ckpt);
-  auto config = granref::engine_config_for(c.params);
-  config.threads = threads;
-  auto engine = granref::make_engine(engine_kind, config);
-  const granref::StepConfig cfg{c.params.integrate.dt, c.params.integrate.max_overlap};
-  const auto t0 = std::chrono::steady_clock::now();
-  for (long long k = 0; k < steps; ++k) granref::velocity_verlet_step(c.system, *engine, cfg);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double n = double(c.system.p.size());
-  nlohmann::json j = {{"engine", engine_kind}, {"threads", threads}, {"steps", steps}, {"particles", c.system.p.size()},
-                      {"seconds", wall}, {"seconds_per_particle_step", wall / (double(steps) * n)},
-                      {"contacts", c.system.last.n_contacts}};
-  if (const auto* cl = dynamic_cast<const granref::CellListEngine*>(engine.get()))
-    j.update({{"list_builds", cl->n_builds()}, {"candidates", cl->n_candidates()}});
-  std::cout << j.dump() << "\n";
+// bench: time `steps` velocity-Verlet steps of a checkpoint's state on one
+// engine. With several checkpoints, each runs the same number of
+// particle-steps (the first runs `steps`), in `rounds` interleaved chunks, so
+// that all of them see the same machine: their ratios are then not skewed by
+// the shared machine's speed drifting from one minute to the next.
+int cmd_bench(const std::vector<std::string>& ckpts, const std::string& engine_kind, long long steps, int threads,
+              double skin, int rounds) {
+  struct Job {
+    granref::Checkpoint c;
+    std::unique_ptr<granref::Engine> engine;
+    long long steps = 0, done = 0;
+    double wall = 0.0;
+  };
+  std::vector<Job> jobs;
+  for (const auto& path : ckpts) {
+    Job j{granref::read_checkpoint(path), nullptr};
+    auto config = granref::engine_config_for(j.c.params);
+    config.threads = threads;
+    if (skin > 0.0) config.skin = skin;
+    j.engine = granref::make_engine(engine_kind, config);
+    jobs.push_back(std::move(j));
+  }
+  const double work = double(steps) * double(jobs[0].c.system.p.size());
+  for (auto& j : jobs) j.steps = std::max(1LL, std::llround(work / double(j.c.system.p.size())));
+  for (int r = 0; r < rounds; ++r)
+    for (auto& j : jobs) {
+      const long long until = j.steps * (r + 1) / rounds;
+      const granref::StepConfig cfg{j.c.params.integrate.dt, j.c.params.integrate.max_overlap};
+      const auto t0 = std::chrono::steady_clock::now();
+      for (; j.done < until; ++j.done) granref::velocity_verlet_step(j.c.system, *j.engine, cfg);
+      j.wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    const auto& j = jobs[k];
+    const double n = double(j.c.system.p.size());
+    nlohmann::json out = {{"checkpoint", ckpts[k]}, {"engine", engine_kind}, {"threads", threads},
+                          {"steps", j.steps}, {"rounds", rounds}, {"particles", j.c.system.p.size()},
+                          {"skin", j.c.params.integrate.skin}, {"seconds", j.wall},
+                          {"seconds_per_particle_step", j.wall / (double(j.steps) * n)},
+                          {"contacts", j.c.system.last.n_contacts}};
+    if (skin > 0.0) out["skin"] = skin;
+    if (const auto* cl = dynamic_cast<const granref::CellListEngine*>(j.engine.get()))
+      out.update({{"list_builds", cl->n_builds()}, {"candidates", cl->n_candidates()}});
+    std::cout << out.dump() << "\n";
+  }
+  return 0;
+}
+
+// tile: a checkpoint's state repeated nx x ny times in x and y (a larger box
+// at the same density and pressure, at rest if the source is; scene/tile.hpp);
+// forces evaluated afresh, ledger restarted.
+int cmd_tile(const std::string& from, const std::string& out, int nx, int ny) {
+  auto c = granref::read_checkpoint(from);
+  granref::Params P = granref::tile_params(c.params, nx, ny);
+  try {
+    granref::validate(P, from + " tiled " + std::to_string(nx) + " x " + std::to_string(ny));
+  } catch (const granref::CaseError& e) {
+    std::cerr << "granref: bad tiling: " << e.what() << "\n";
+    return 2;
+  }
+  granref::System s = granref::tile_system(c.system, nx, ny);
+  auto engine = granref::make_engine(P.integrate.engine, granref::engine_config_for(P));
+  granref::evaluate_forces(s, *engine);
+  granref::reset_ledger(s);
+  granref::write_checkpoint(out, s, P, {{"kind", "tile"}, {"from", from}, {"nx", nx}, {"ny", ny}});
+  std::cout << fmt::format("wrote {}: {} grains, {} particles, box {} x {}\n", out, P.scene.N, s.p.size(), P.scene.Lx,
+                           P.scene.Ly);
   return 0;
 }
 
@@ -314,14 +368,28 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   exporter->add_option("-o,--out", export_dir, "output folder");
   exporter->add_option("--steps", export_steps, "steps the deck runs")->check(CLI::Range(0LL, 1000000000LL));
-  std::string bench_ckpt, bench_engine = "cell_list";
+  std::vector<std::string> bench_ckpts;
+  std::string bench_engine = "cell_list";
+  int bench_rounds = 1;
   long long bench_steps = 10000;
   int bench_threads = 1;
-  auto* bench = app.add_subcommand("bench", "time steps of a checkpoint's state on one engine (JSON on stdout)");
-  bench->add_option("checkpoint", bench_ckpt, "e.g. the start.ckpt of export-lammps")->required()->check(CLI::ExistingFile);
+  double bench_skin = 0.0;
+  auto* bench = app.add_subcommand("bench", "time steps of checkpoints' states on one engine (JSON lines on stdout)");
+  bench->add_option("checkpoints", bench_ckpts, "e.g. the start.ckpt of export-lammps; several: timed interleaved")
+      ->required()->check(CLI::ExistingFile);
+  bench->add_option("--rounds", bench_rounds, "interleaved chunks per checkpoint (with several)")->check(CLI::Range(1, 100000));
   bench->add_option("--engine", bench_engine, "cell_list or reference")->check(CLI::IsMember({"cell_list", "reference"}));
   bench->add_option("--steps", bench_steps, "steps to time")->check(CLI::Range(1LL, 1000000000LL));
   bench->add_option("--threads", bench_threads, "OpenMP threads of the cell-list force loop")->check(CLI::Range(1, 1024));
+  bench->add_option("--skin", bench_skin, "Verlet skin in d (default: the checkpoint's integrate.skin)")
+      ->check(CLI::Range(1e-3, 2.0));
+  std::string tile_from, tile_out;
+  int tile_nx = 1, tile_ny = 1;
+  auto* tile = app.add_subcommand("tile", "repeat a checkpoint's state periodically in x and y (a larger scene at rest)");
+  tile->add_option("checkpoint", tile_from, "e.g. the start.ckpt of export-lammps")->required()->check(CLI::ExistingFile);
+  tile->add_option("-o,--out", tile_out, "checkpoint to write")->required();
+  tile->add_option("--nx", tile_nx, "copies along x")->check(CLI::Range(1, 1000));
+  tile->add_option("--ny", tile_ny, "copies along y")->check(CLI::Range(1, 1000));
   auto* defaults = app.add_subcommand("defaults", "print every case-file key with its default and accepted range");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -332,7 +400,8 @@ int main(int argc, char** argv) {
     if (*analyze) return cmd_analyze(analyze_dir, aopt, !no_plots);
     if (*toy) return cmd_toy(toy_spec, toy_out);
     if (*exporter) return cmd_export_lammps(case_path, export_from, export_dir, export_steps);
-    if (*bench) return cmd_bench(bench_ckpt, bench_engine, bench_steps, bench_threads);
+    if (*bench) return cmd_bench(bench_ckpts, bench_engine, bench_steps, bench_threads, bench_skin, bench_rounds);
+    if (*tile) return cmd_tile(tile_from, tile_out, tile_nx, tile_ny);
     if (*defaults) { std::cout << granref::params_to_toml(granref::Params{}); return 0; }
   } catch (const granref::CheckpointError& e) {  // any command that reads a checkpoint: refused, exit 2
     std::cerr << "granref: " << e.what() << "\n";
