@@ -64,3 +64,35 @@ TEST_CASE("the cell-list engine refuses fewer than one thread", "[engine][thread
   c.threads = 0;
   CHECK_THROWS_WITH(CellListEngine(c), Catch::Contains("threads must be >= 1"));
 }
+
+// The skin decides which candidates the list holds and how often it is
+// rebuilt, never the forces: pairs out of contact are skipped and the rest are
+// summed in canonical (i, j) order. So a trajectory is bitwise the same for
+// any skin, which is why the skin could be tuned for speed
+// (docs/performance.md) without a campaign's identity or any result changing.
+TEST_CASE("cell-list trajectories are bitwise independent of the skin", "[engine][skin]") {
+  Params P = test::small_cell(160);
+  System base = test::prepared<CellListEngine>(P);
+  for (std::size_t i = 0; i < base.n_grains; ++i) {  // heated: the lists are rebuilt along the way
+    base.p.vx[i] += 0.3 * double(int((i * 37) % 11) - 5) / 5.0;
+    base.p.vz[i] += 0.3 * double(int((i * 53) % 7) - 3) / 3.0;
+  }
+  const StepConfig cfg{P.integrate.dt, P.integrate.max_overlap};
+  System a = base;
+  EngineConfig ca = engine_config_for(P);
+  ca.skin = 0.2;
+  CellListEngine ea(ca);
+  evaluate_forces(a, ea);
+  for (int k = 0; k < 3000; ++k) velocity_verlet_step(a, ea, cfg);
+  for (double skin : {0.01, 0.05, 0.5}) {
+    System b = base;
+    EngineConfig cb = ca;
+    cb.skin = skin;
+    CellListEngine eb(cb);
+    evaluate_forces(b, eb);
+    for (int k = 0; k < 3000; ++k) velocity_verlet_step(b, eb, cfg);
+    INFO("skin = " << skin << " against 0.2; list builds " << eb.n_builds() << " and " << ea.n_builds());
+    CHECK(eb.n_builds() != ea.n_builds());  // the lists really differed in life
+    CHECK(first_difference(a, b).empty());
+  }
+}

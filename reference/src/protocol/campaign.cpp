@@ -55,12 +55,15 @@ CampaignReport run_campaign(const Params& P0, std::ostream* log) {
   };
 
   // The manifest: refuse a folder that holds another case's campaign. What
-  // identifies a campaign is every parameter but where it runs and how many
-  // workers it uses (neither changes a result).
+  // identifies a campaign is every parameter but where it runs, how many
+  // workers and threads it uses and the cell list's skin (none changes a
+  // result: the skin changes which candidates the list holds, never the
+  // forces, tests/unit/test_threads.cpp).
   const nlohmann::json params = params_to_json(P0);
   auto identity = [](nlohmann::json p) {
     p["campaign"].erase("workers");
     p["integrate"].erase("threads");
+    p["integrate"].erase("skin");
     p["output"].erase("dir");
     return p;
   };

@@ -39,7 +39,8 @@ struct IntegrateParams {
   std::string engine = "cell_list";// "reference" (all pairs) or "cell_list"
   std::string method = "velocity_verlet";  // integrate/integrator.hpp: methods() (decision, docs/accuracy.md)
   double tolerance = 1e-6;         // error tolerance of method = "dopri5" (absolute and relative)
-  double skin = 0.2;               // Verlet skin of the cell-list engine, in d
+  double skin = 0.05;              // Verlet skin of the cell-list engine, in d (tuned: docs/performance.md;
+                                   // results do not depend on it, bit for bit)
   int threads = 1;                 // OpenMP threads of the cell-list force loop (results identical for any count)
   double max_overlap = 0.1;        // instability guard: any overlap above this (in d) stops the run
 };
