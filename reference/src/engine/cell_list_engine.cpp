@@ -162,64 +162,117 @@ void CellListEngine::build_incidence(std::size_t n) {
   }
 }
 
-namespace {
-// The force loop over the candidate pairs. The table's constants are copied
-// into locals, so nothing is reloaded per pair; the dashpot sub-model is a
-// template parameter: no per-pair branch on it.
-struct PairArrays {
-  const std::int32_t* i;
-  const std::int32_t* j;
-  const double* shift_x;
-  const double* shift_y;
-  const double* eta;
+namespace detail {
+// What the force loops read: the particle arrays, the candidate pairs and the
+// contact constants, copied into locals once per evaluation (nothing is
+// reloaded per pair).
+struct PairData {
+  const double *x, *y, *z, *vx, *vy, *vz;
+  const std::int32_t *i, *j;
+  const double *shift_x, *shift_y, *eta;
+  double d, d2, k_n, exponent, v_ref;
+  bool clamp;
   std::size_t n;
 };
+}  // namespace detail
+
+namespace {
+using detail::PairData;
+
+// Candidate k = (i, j)'s separation (x_j - x_i with the stored periodic shift) and r^2.
+struct Separation {
+  int i, j;
+  double dx, dy, dz, r2;
+};
+inline Separation separation(const PairData& a, std::size_t k) {
+  const int i = a.i[k], j = a.j[k];
+  const double dx = a.x[j] - a.x[i] + a.shift_x[k];
+  const double dy = a.y[j] - a.y[i] + a.shift_y[k];
+  const double dz = a.z[j] - a.z[i];
+  return {i, j, dx, dy, dz, dx * dx + dy * dy + dz * dz};
+}
+
+// The terms of a candidate in contact (r^2 < d^2), shared by the serial and
+// the threaded loop (the same arithmetic in both is what makes them bitwise
+// equal): delta = d - r, the force g on j (-g on i), the law's U and P
+// (spring_dashpot.hpp). Force, U and P are zero at r == 0, where the normal
+// is undefined (counted as a contact, no force). The dashpot sub-model is a
+// template parameter: no per-pair branch on it.
+struct ContactTerm {
+  double delta, gx, gy, gz, U, P;
+};
 template <bool kPowerDashpot>
-ForceSummary force_loop(Particles& p, const PairArrays& pairs, const contact::ContactTable& table) {
-  const double* x = p.x.data();
-  const double* y = p.y.data();
-  const double* z = p.z.data();
-  const double* vx = p.vx.data();
-  const double* vy = p.vy.data();
-  const double* vz = p.vz.data();
+inline ContactTerm contact_term(const PairData& a, std::size_t k, const Separation& s) {
+  const double r = std::sqrt(s.r2);
+  const double delta = a.d - r;
+  if (r == 0.0) return {delta, 0.0, 0.0, 0.0, 0.0, 0.0};
+  const int i = s.i, j = s.j;
+  const double inv_r = 1.0 / r;
+  const double nx = s.dx * inv_r, ny = s.dy * inv_r, nz = s.dz * inv_r;
+  const double v_n = (a.vx[j] - a.vx[i]) * nx + (a.vy[j] - a.vy[i]) * ny + (a.vz[j] - a.vz[i]) * nz;
+  const auto c = kPowerDashpot ? contact::spring_power_dashpot(delta, v_n, a.k_n, a.eta[k], a.exponent, a.v_ref, a.clamp)
+                               : contact::spring_dashpot(delta, v_n, a.k_n, a.eta[k], a.clamp);
+  return {delta, c.f_n * nx, c.f_n * ny, c.f_n * nz, c.U, c.P};
+}
+
+// The serial loop: each contact's force added to j and subtracted from i in
+// pair order. (A contact at r == 0 adds zeros, which change no bit: the sums
+// start at +0 and are never -0, and a + (+-0) == a for every other a.)
+template <bool kPowerDashpot>
+ForceSummary force_loop(Particles& p, const PairData a) {  // by value: a local, which the force stores cannot alias
   double* fx = p.fx.data();
   double* fy = p.fy.data();
   double* fz = p.fz.data();
-  const double d = table.d, d2 = d * d, k_n = table.k_n, exponent = table.dashpot_exponent, v_ref = table.v_ref;
-  const bool clamp = table.clamp;
-  ForceSummary sum;
   double U = 0.0, P = 0.0, max_overlap = 0.0;
   std::size_t n_contacts = 0;
-  for (std::size_t k = 0; k < pairs.n; ++k) {
-    const int i = pairs.i[k], j = pairs.j[k];
-    const double dx = x[j] - x[i] + pairs.shift_x[k];
-    const double dy = y[j] - y[i] + pairs.shift_y[k];
-    const double dz = z[j] - z[i];
-    const double r2 = dx * dx + dy * dy + dz * dz;
-    if (r2 >= d2) continue;
-    const double r = std::sqrt(r2);
-    const double delta = d - r;
+  for (std::size_t k = 0; k < a.n; ++k) {
+    const Separation s = separation(a, k);
+    if (s.r2 >= a.d2) continue;
+    const ContactTerm t = contact_term<kPowerDashpot>(a, k, s);
     ++n_contacts;
-    max_overlap = std::max(max_overlap, delta);
-    if (r == 0.0) continue;
-    const double inv_r = 1.0 / r;
-    const double nx = dx * inv_r, ny = dy * inv_r, nz = dz * inv_r;
-    const double v_n = (vx[j] - vx[i]) * nx + (vy[j] - vy[i]) * ny + (vz[j] - vz[i]) * nz;
-    const auto c = kPowerDashpot ? contact::spring_power_dashpot(delta, v_n, k_n, pairs.eta[k], exponent, v_ref, clamp)
-                                 : contact::spring_dashpot(delta, v_n, k_n, pairs.eta[k], clamp);
-    const double gx = c.f_n * nx, gy = c.f_n * ny, gz = c.f_n * nz;
-    fx[j] += gx; fy[j] += gy; fz[j] += gz;
-    fx[i] -= gx; fy[i] -= gy; fz[i] -= gz;
-    U += c.U;
-    P += c.P;
+    max_overlap = std::max(max_overlap, t.delta);
+    const int i = s.i, j = s.j;
+    fx[j] += t.gx; fy[j] += t.gy; fz[j] += t.gz;
+    fx[i] -= t.gx; fy[i] -= t.gy; fz[i] -= t.gz;
+    U += t.U;
+    P += t.P;
   }
+  ForceSummary sum;
   sum.U_elastic = U;
   sum.P_dissipation = P;
   sum.max_overlap = max_overlap;
   sum.n_contacts = n_contacts;
   return sum;
 }
+
+// Pass 1 of the threaded path: every candidate's terms into per-pair
+// buffers, zeros for a candidate out of contact.
+template <bool kPowerDashpot>
+void pair_terms_parallel(const PairData& a, int threads, double* g_f, double* g_U, double* g_P, double* g_delta,
+                         std::uint8_t* g_state) {
+  const long long np = (long long)a.n;
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (long long kk = 0; kk < np; ++kk) {
+    const std::size_t k = std::size_t(kk);
+    const Separation s = separation(a, k);
+    ContactTerm t{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    g_state[k] = 0;
+    if (s.r2 < a.d2) {
+      t = contact_term<kPowerDashpot>(a, k, s);
+      g_state[k] = 1;
+    }
+    g_f[3 * k] = t.gx; g_f[3 * k + 1] = t.gy; g_f[3 * k + 2] = t.gz;
+    g_U[k] = t.U; g_P[k] = t.P; g_delta[k] = t.delta;
+  }
+}
 }  // namespace
+
+detail::PairData CellListEngine::pair_data(const Particles& p) const {
+  return PairData{p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(),
+                  pair_i_.data(), pair_j_.data(), shift_x_.data(), shift_y_.data(), pair_eta_.data(),
+                  table_.d, table_.d * table_.d, table_.k_n, table_.dashpot_exponent, table_.v_ref, table_.clamp,
+                  pair_i_.size()};
+}
 
 ForceSummary CellListEngine::compute_forces(Particles& p) {
   if (needs_rebuild(p)) rebuild(p);
@@ -227,53 +280,30 @@ ForceSummary CellListEngine::compute_forces(Particles& p) {
   std::fill(p.fx.begin(), p.fx.end(), 0.0);
   std::fill(p.fy.begin(), p.fy.end(), 0.0);
   std::fill(p.fz.begin(), p.fz.end(), 0.0);
-  const PairArrays pairs{pair_i_.data(), pair_j_.data(), shift_x_.data(), shift_y_.data(), pair_eta_.data(),
-                         pair_i_.size()};
-  return table_.dashpot_exponent == 0.0 ? force_loop<false>(p, pairs, table_) : force_loop<true>(p, pairs, table_);
+  const PairData a = pair_data(p);
+  return table_.dashpot_exponent == 0.0 ? force_loop<false>(p, a) : force_loop<true>(p, a);
 }
 
-// Pass 1 (threads over pairs): each pair's force and terms, as the serial
-// loop computes them, and zeros for a pair out of contact. Pass 2 (threads
-// over particles): each particle adds its pairs' forces in ascending pair
-// order with their signs, the serial loop's additions in the serial loop's
-// order (fx[j] += g for the pair's j, fx[i] -= g, i.e. += (-1) g, for its i).
-// The zeros of pairs out of contact change no bit: a sum that starts at +0
-// is never -0, and a + (+-0) == a for every other a. Pass 3 (serial, over
-// pairs): U, P, the largest overlap and the count in pair order, zeros again
-// changing nothing. No branch on contact in passes 2 and 3 (they would be
-// mispredicted about every other pair).
+// Pass 1 (threads over pairs): each candidate's terms (contact_term, as the
+// serial loop computes them), zeros for a candidate out of contact. Pass 2
+// (threads over particles): each particle adds its pairs' forces in ascending
+// pair order with their signs, the serial loop's additions in the serial
+// loop's order (fx[j] += g for the pair's j, fx[i] -= g, i.e. += (-1) g, for
+// its i). The zeros of pairs out of contact change no bit (as in the serial
+// loop). Pass 3 (serial, over pairs): U, P, the largest overlap and the count
+// in pair order, zeros again changing nothing. No branch on contact in passes
+// 2 and 3 (they would be mispredicted about every other pair).
 ForceSummary CellListEngine::compute_forces_threaded(Particles& p) {
   const std::size_t np = pair_i_.size(), n = p.size();
   g_f_.resize(3 * np); g_U_.resize(np); g_P_.resize(np); g_delta_.resize(np);
   g_state_.resize(np);
-  const double* x = p.x.data(); const double* y = p.y.data(); const double* z = p.z.data();
-  const double* vx = p.vx.data(); const double* vy = p.vy.data(); const double* vz = p.vz.data();
-  const double d = table_.d, d2 = d * d, k_n = table_.k_n, exponent = table_.dashpot_exponent, v_ref = table_.v_ref;
-  const bool clamp = table_.clamp, power = exponent != 0.0;
-  const long long np_ll = (long long)np, n_ll = (long long)n;
-#pragma omp parallel for schedule(static) num_threads(threads_)
-  for (long long kk = 0; kk < np_ll; ++kk) {
-    const std::size_t k = std::size_t(kk);
-    const int i = pair_i_[k], j = pair_j_[k];
-    const double dx = x[j] - x[i] + shift_x_[k], dy = y[j] - y[i] + shift_y_[k], dz = z[j] - z[i];
-    const double r2 = dx * dx + dy * dy + dz * dz;
-    double* g = &g_f_[3 * k];
-    g[0] = g[1] = g[2] = g_U_[k] = g_P_[k] = g_delta_[k] = 0.0;
-    g_state_[k] = 0;
-    if (r2 >= d2) continue;
-    const double r = std::sqrt(r2);
-    g_delta_[k] = d - r;
-    g_state_[k] = 1;
-    if (r == 0.0) continue;
-    const double inv_r = 1.0 / r;
-    const double nx = dx * inv_r, ny = dy * inv_r, nz = dz * inv_r;
-    const double v_n = (vx[j] - vx[i]) * nx + (vy[j] - vy[i]) * ny + (vz[j] - vz[i]) * nz;
-    const auto c = power ? contact::spring_power_dashpot(d - r, v_n, k_n, pair_eta_[k], exponent, v_ref, clamp)
-                         : contact::spring_dashpot(d - r, v_n, k_n, pair_eta_[k], clamp);
-    g[0] = c.f_n * nx; g[1] = c.f_n * ny; g[2] = c.f_n * nz;
-    g_U_[k] = c.U; g_P_[k] = c.P;
-  }
+  const PairData a = pair_data(p);
+  if (table_.dashpot_exponent == 0.0)
+    pair_terms_parallel<false>(a, threads_, g_f_.data(), g_U_.data(), g_P_.data(), g_delta_.data(), g_state_.data());
+  else
+    pair_terms_parallel<true>(a, threads_, g_f_.data(), g_U_.data(), g_P_.data(), g_delta_.data(), g_state_.data());
   double* fx = p.fx.data(); double* fy = p.fy.data(); double* fz = p.fz.data();
+  const long long n_ll = (long long)n;
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (long long ii = 0; ii < n_ll; ++ii) {
     const std::size_t i = std::size_t(ii);

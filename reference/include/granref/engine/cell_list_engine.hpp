@@ -18,6 +18,7 @@
 #include "granref/engine/engine.hpp"
 
 namespace granref {
+namespace detail { struct PairData; }  // what the force loops read (cell_list_engine.cpp)
 
 class CellListEngine final : public Engine {
  public:
@@ -37,6 +38,7 @@ class CellListEngine final : public Engine {
   void rebuild(const Particles& p);
   void build_incidence(std::size_t n);
   ForceSummary compute_forces_threaded(Particles& p);
+  detail::PairData pair_data(const Particles& p) const;
 
   Box box_;
   contact::ContactTable table_;
