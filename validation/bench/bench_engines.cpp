@@ -2,6 +2,7 @@
 // + 200 plate grains), single-threaded, one velocity-Verlet step per iteration,
 // starting from the prepared packing being driven at V_d.
 // Run: ./build/release/validation/bench/bench_engines --benchmark_min_time=2
+// (--benchmark_filter=BM_rebuild_and_forces|BM_forces: the list build alone)
 #include <benchmark/benchmark.h>
 
 #include "granref/engine/cell_list_engine.hpp"
@@ -38,8 +39,33 @@ void BM_step(benchmark::State& state) {
   state.counters["time_per_particle_step"] =
       benchmark::Counter(particle_steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
+
+// One build of the cell list (binning, candidate pairs in canonical order)
+// plus the force evaluation that follows it, on the same scene; BM_forces is
+// that evaluation alone, so a build costs the difference. Argument: the skin
+// in hundredths of d.
+EngineConfig config_with_skin(const benchmark::State& state) {
+  EngineConfig c = engine_config_for(Params{});
+  c.skin = 0.01 * double(state.range(0));
+  return c;
+}
+void BM_rebuild_and_forces(benchmark::State& state) {
+  System s = prepared_paper_scene();
+  CellListEngine engine(config_with_skin(state));
+  for (auto _ : state) {
+    engine.invalidate();
+    benchmark::DoNotOptimize(engine.compute_forces(s.p));
+  }
+}
+void BM_forces(benchmark::State& state) {
+  System s = prepared_paper_scene();
+  CellListEngine engine(config_with_skin(state));
+  for (auto _ : state) benchmark::DoNotOptimize(engine.compute_forces(s.p));
+}
 }  // namespace
 
 BENCHMARK_TEMPLATE(BM_step, ReferenceEngine)->Unit(benchmark::kMicrosecond);
 BENCHMARK_TEMPLATE(BM_step, CellListEngine)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_rebuild_and_forces)->Arg(5)->Arg(20)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_forces)->Arg(5)->Arg(20)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

@@ -1,15 +1,22 @@
 #!/usr/bin/python3
 """O(N) check: granref's time per particle-step at N = 1000, 8000, 64000 grains.
 
-    /usr/bin/python3 validation/bench/scaling.py [--granref build/release/reference/granref] [--reps 3]
+    /usr/bin/python3 validation/bench/scaling.py [--granref build/release/reference/granref]
+        [--reps 3] [--skins 0.05,0.2] [--particle-steps 7.2e7] [--rounds 30] [--out build/scaling]
 
-The paper's scene and its lateral scalings (validation/cases/scaling-n*.toml:
-same density and pressure). Each scene is prepared once (`granref
-export-lammps ... --steps 0`, which writes start.ckpt), then `granref bench`
-runs each size in turn, round-robin over the repetitions, for about 2 s of
-wall time each. The reference engine (O(N^2)) is timed at N = 1000 and 8000
-(a few steps); at 64000 it would need ~3 ms per particle-step and is left out.
-Prints each run and the median per size; writes build/scaling/scaling.json.
+Scenes: the paper's (N = 1000, 20 x 5) and validation/cases/scaling-n8000.toml
+(80 x 10, same density, pressure and mass per plate grain), each prepared once
+(`granref export-lammps ... --steps 0`, which writes start.ckpt); N = 64000
+(160 x 40) is the N = 8000 state tiled 2 x 4 (`granref tile`; a tile of a
+packing at rest is at rest; preparing it directly did not come to rest in an
+hour here). Each repetition times the three in ONE `granref bench` call,
+interleaved in `rounds` chunks of equal particle-steps, so that they share
+the machine's speed (which drifts by ~40% within minutes here), once per skin
+(results do not depend on the skin, tests/unit/test_threads.cpp). The
+reference engine (O(N^2)) is timed at N = 1000 and 8000 for a few steps; at
+64000 it would need ~25 s per step and is left out.
+Prints every run, the ratios t(N) / t(1000) and their medians per skin;
+writes OUT/scaling.json.
 """
 import argparse
 import json
@@ -18,51 +25,72 @@ import statistics
 import subprocess
 import time
 
-SIZES = [(1000, ""), (8000, "validation/cases/scaling-n8000.toml"), (64000, "validation/cases/scaling-n64000.toml")]
+CASES = {1000: "", 8000: "validation/cases/scaling-n8000.toml"}
 
 
-def bench(binary, ckpt, steps, engine="cell_list"):
-    out = subprocess.run([binary, "bench", ckpt, "--steps", str(steps), "--engine", engine],
-                         check=True, capture_output=True, text=True).stdout
-    return json.loads(out)
+def bench(binary, ckpts, particle_steps, rounds=1, engine="cell_list", skin=None):
+    """Per-particle-step seconds of each checkpoint, timed interleaved in one call."""
+    particles = json.loads(subprocess.run([binary, "bench", ckpts[0], "--steps", "1"], check=True,
+                                          capture_output=True, text=True).stdout)["particles"]
+    cmd = [binary, "bench", *ckpts, "--steps", str(max(1, int(particle_steps / particles))),
+           "--rounds", str(rounds), "--engine", engine] + (["--skin", skin] if skin else [])
+    out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+    return [json.loads(line) for line in out.splitlines()]
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--granref", default="build/release/reference/granref")
     ap.add_argument("--reps", type=int, default=3)
+    ap.add_argument("--skins", default="0.05,0.2")
+    ap.add_argument("--particle-steps", type=float, default=7.2e7, help="per scene and repetition")
+    ap.add_argument("--rounds", type=int, default=30)
     ap.add_argument("--out", default="build/scaling")
     a = ap.parse_args()
     ckpts = {}
-    for n, case in SIZES:
+    for n, case in CASES.items():
         d = os.path.join(a.out, "n%d" % n)
-        ckpt = os.path.join(d, "start.ckpt")
-        if not os.path.exists(ckpt):
+        ckpts[n] = os.path.join(d, "start.ckpt")
+        if not os.path.exists(ckpts[n]):
             t0 = time.time()
             subprocess.run([a.granref, "export-lammps"] + ([case] if case else []) + ["-o", d, "--steps", "0"],
                            check=True, stdout=subprocess.DEVNULL)
             print("prepared N = %d in %.0f s" % (n, time.time() - t0), flush=True)
-        ckpts[n] = ckpt
-    per = {n: [] for n, _ in SIZES}
+    ckpts[64000] = os.path.join(a.out, "n64000", "start.ckpt")
+    if not os.path.exists(ckpts[64000]):
+        os.makedirs(os.path.dirname(ckpts[64000]), exist_ok=True)
+        subprocess.run([a.granref, "tile", ckpts[8000], "--nx", "2", "--ny", "4", "-o", ckpts[64000]],
+                       check=True, stdout=subprocess.DEVNULL)
+    sizes = sorted(ckpts)
+    skins = [s for s in a.skins.split(",") if s]
+    runs = []
     for rep in range(a.reps):
-        for n, _ in SIZES:
-            particles = bench(a.granref, ckpts[n], 10)["particles"]
-            steps = max(10, int(2.0 / (particles * 30e-9)))
-            r = bench(a.granref, ckpts[n], steps)
-            per[n].append(r["seconds_per_particle_step"])
-            print("rep %d N = %d (%d particles, %d steps): %.4g ns per particle-step"
-                  % (rep, n, r["particles"], steps, 1e9 * r["seconds_per_particle_step"]), flush=True)
+        for skin in skins:
+            r = bench(a.granref, [ckpts[n] for n in sizes], a.particle_steps, a.rounds, skin=skin)
+            t = {n: x["seconds_per_particle_step"] for n, x in zip(sizes, r)}
+            runs.append({"rep": rep, "skin": skin, "seconds_per_particle_step": t,
+                         "candidates": {n: x["candidates"] for n, x in zip(sizes, r)},
+                         "list_builds": {n: x["list_builds"] for n, x in zip(sizes, r)},
+                         "ratio": {n: t[n] / t[1000] for n in sizes}})
+            print("rep %d skin %s: %s ns per particle-step; ratios to N = 1000: %s" % (
+                rep, skin, ", ".join("N = %d %.2f" % (n, 1e9 * t[n]) for n in sizes),
+                ", ".join("%.3f" % (t[n] / t[1000]) for n in sizes[1:])), flush=True)
+    medians = {skin: {n: statistics.median(r["ratio"][n] for r in runs if r["skin"] == skin) for n in sizes}
+               for skin in skins}
+    for skin in skins:
+        print("skin %s: median t(N) / t(1000): %s" % (
+            skin, ", ".join("N = %d %.3f" % (n, medians[skin][n]) for n in sizes[1:])))
     ref = {}
     for n, steps in ((1000, 200), (8000, 5)):
-        ref[n] = bench(a.granref, ckpts[n], steps, "reference")["seconds_per_particle_step"]
+        particles = bench(a.granref, [ckpts[n]], 1)[0]["particles"]
+        ref[n] = bench(a.granref, [ckpts[n]], steps * particles, engine="reference")[0]["seconds_per_particle_step"]
         print("reference engine N = %d: %.4g us per particle-step" % (n, 1e6 * ref[n]), flush=True)
-    med = {n: statistics.median(v) for n, v in per.items()}
-    base = med[1000]
-    for n, _ in SIZES:
-        print("N = %d: median %.4g ns per particle-step, %.2f x N = 1000" % (n, 1e9 * med[n], med[n] / base))
-    res = {"date": time.strftime("%Y-%m-%d %H:%M"), "cell_list": per, "median": med, "reference": ref}
-    with open(os.path.join(a.out, "scaling.json"), "w") as f:
+    res = {"date": time.strftime("%Y-%m-%d %H:%M"), "runs": runs, "median_ratio": medians, "reference": ref}
+    path = os.path.join(a.out, "scaling.json")
+    with open(path + ".partial", "w") as f:
         json.dump(res, f, indent=2)
+    os.replace(path + ".partial", path)
+    print("wrote", path)
 
 
 if __name__ == "__main__":
