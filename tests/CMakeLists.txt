@@ -121,3 +121,8 @@ add_test(NAME campaign_replica_rerun
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/campaign/check_replica_prefix.py
           ${PAPER_CAMPAIGN}/replicas/s0003-d10-q1.bins.tsv ${CMAKE_CURRENT_BINARY_DIR}/campaign-rerun/s0003-d10-q1.bins.tsv 100)
 set_tests_properties(campaign_replica_rerun PROPERTIES FIXTURES_REQUIRED campaign_rerun LABELS "campaign")
+# granref tile and the interleaved granref bench of two checkpoints (the scaling harness's tools).
+add_test(NAME cli_tile_and_bench
+  COMMAND ${CMAKE_COMMAND} -DGRANREF=$<TARGET_FILE:granref> -DCASE=${CASES}/tiny.toml
+          -DDIR=${CMAKE_CURRENT_BINARY_DIR}/cli-tile -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/tile_and_bench.cmake)
+set_tests_properties(cli_tile_and_bench PROPERTIES LABELS "cli")
