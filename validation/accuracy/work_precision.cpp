@@ -71,24 +71,10 @@ CollisionResult collide(Method m, BinaryCollisionSpec spec, double dt, double to
   System s = binary_collision(spec);
   auto engine = make_engine("reference", EngineConfig{s.box, s.contact, 0.2});
   auto integ = make_integrator(m, StepConfig{dt, 0.5 * spec.d}, tol);
-  auto gap_and_vn = [&](double& gap) {
-    const double nx = s.p.x[1] - s.p.x[0], ny = s.p.y[1] - s.p.y[0], nz = s.p.z[1] - s.p.z[0];
-    const double r = std::sqrt(nx * nx + ny * ny + nz * nz);
-    gap = r - spec.d;
-    return ((s.p.vx[1] - s.p.vx[0]) * nx + (s.p.vy[1] - s.p.vy[0]) * ny + (s.p.vz[1] - s.p.vz[0]) * nz) / r;
-  };
-  double gap;
-  const double before = gap_and_vn(gap);
-  bool touched = false;
   CollisionResult out;
   try {
-    for (long long k = 0; k < 100000000; ++k) {
-      integ->step(s, *engine);
-      const double vn = gap_and_vn(gap);
-      if (gap < 0) touched = true;
-      if (touched && gap > 0) { out.e = -vn / before; break; }
-    }
-  } catch (const InstabilityError& e) {
+    out.e = measure_restitution(s, [&](System& sys) { integ->step(sys, *engine); }, spec.d, 100000000);
+  } catch (const std::runtime_error& e) {  // the guard (InstabilityError), or a collision that never ends
     out.failure = e.what();
   }
   if (evals) *evals += integ->force_evaluations;

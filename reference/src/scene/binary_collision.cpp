@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 
 #include "granref/engine/engine.hpp"
@@ -36,23 +37,31 @@ System binary_collision(const BinaryCollisionSpec& sp) {
   return s;
 }
 
-double measure_restitution(System& s, Engine& engine, double dt, long long max_steps) {
-  const StepConfig cfg{dt, 0.5 * s.contact.d};
-  auto v_n = [&] {
+double measure_restitution(System& s, const std::function<void(System&)>& step, double d, long long max_steps) {
+  // Gap and normal speed along the current line of centres.
+  auto gap_and_vn = [&](double& gap) {
     const double nx = s.p.x[1] - s.p.x[0], ny = s.p.y[1] - s.p.y[0], nz = s.p.z[1] - s.p.z[0];
     const double r = std::sqrt(nx * nx + ny * ny + nz * nz);
+    gap = r - d;
     return ((s.p.vx[1] - s.p.vx[0]) * nx + (s.p.vy[1] - s.p.vy[0]) * ny + (s.p.vz[1] - s.p.vz[0]) * nz) / r;
   };
-  const double before = v_n();
+  double gap = 0.0;
+  const double before = gap_and_vn(gap);
   if (!(before < 0.0)) throw std::invalid_argument("measure_restitution: spheres are not approaching");
-  evaluate_forces(s, engine);
   bool touched = false;
   for (long long k = 0; k < max_steps; ++k) {
-    velocity_verlet_step(s, engine, cfg);
-    if (s.last.n_contacts > 0) touched = true;
-    if (touched && s.last.n_contacts == 0) return -v_n() / before;  // separated: velocities final
+    step(s);
+    const double vn = gap_and_vn(gap);
+    if (gap < 0.0) touched = true;
+    if (touched && gap > 0.0) return -vn / before;  // separated: velocities final
   }
   throw std::runtime_error("measure_restitution: the collision did not end");
+}
+
+double measure_restitution(System& s, Engine& engine, double dt, long long max_steps) {
+  const StepConfig cfg{dt, 0.5 * s.contact.d};
+  evaluate_forces(s, engine);
+  return measure_restitution(s, [&](System& sys) { velocity_verlet_step(sys, engine, cfg); }, s.contact.d, max_steps);
 }
 
 PhaseAveragedRestitution phase_averaged_restitution(BinaryCollisionSpec spec, double dt, int n_phases,

@@ -4,6 +4,7 @@
 // fixed plate grain (m_eff = m). Used to measure restitution against the
 // analytic e. Box large enough that no periodic image is ever near.
 #include <array>
+#include <functional>
 #include <string>
 
 #include "granref/core/system.hpp"
@@ -21,8 +22,15 @@ struct BinaryCollisionSpec {
 
 System binary_collision(const BinaryCollisionSpec& spec);
 
-// Runs the collision until the spheres separate; returns the measured
-// restitution -v_n(after)/v_n(before) along the initial line of centres.
+// Runs the collision, one `step` at a time, until the spheres (diameter d)
+// have touched and separated again, judged from their positions (so any
+// integrator's step will do, also one whose stored forces are a stage's);
+// returns the measured restitution -v_n(after)/v_n(before), each along the
+// line of centres of its moment. Lets the step's exceptions (the instability
+// guard's) through; throws std::runtime_error if not over within max_steps.
+double measure_restitution(System& s, const std::function<void(System&)>& step, double d,
+                           long long max_steps = 10000000);
+// The same with velocity-Verlet steps of dt on engine.
 class Engine;
 double measure_restitution(System& s, Engine& engine, double dt, long long max_steps = 10000000);
 
