@@ -109,6 +109,11 @@ void CellListEngine::rebuild(const Particles& p) {
 
   // Rows in index order: particle a's partners b > a within r_list, sorted by
   // b, so the list comes out in canonical (i, j) order without a global sort.
+  // Canonical order is what makes the forces a pure function of the state:
+  // the force sums add the same terms in the same order whichever superset of
+  // the contacts the list holds (pairs out of contact are skipped, not added
+  // as zeros), so they do not depend on when the list was built or on the
+  // skin, and a resumed run is bitwise the uninterrupted one.
   const double r2_list = r_list_ * r_list_;
   const double inv_Lx = 1.0 / box_.Lx, inv_Ly = 1.0 / box_.Ly;
   std::vector<RowCandidate>& row = row_scratch_;

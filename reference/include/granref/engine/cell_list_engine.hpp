@@ -5,7 +5,8 @@
 // have come into contact unseen: each moved < skin/2). The list may hold more
 // candidates than contacts, never fewer. Each candidate stores the periodic
 // shift found at build time, so the force loop needs no rounding. Pairs are
-// kept sorted by (i, j): forces do not depend on when the list was built.
+// kept sorted by (i, j): forces do not depend on when the list was built, nor
+// on the skin (tests/unit/test_threads.cpp), which is tuned for speed alone.
 //
 // Threads (EngineConfig::threads > 1): the pair forces are computed in
 // parallel into a per-pair buffer, then every particle sums its own pairs'
