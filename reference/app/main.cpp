@@ -225,6 +225,7 @@ int cmd_bench(const std::vector<std::string>& ckpts, const std::string& engine_k
   struct Job {
     granref::Checkpoint c;
     std::unique_ptr<granref::Engine> engine;
+    double skin = 0.0;
     long long steps = 0, done = 0;
     double wall = 0.0;
   };
@@ -234,6 +235,7 @@ int cmd_bench(const std::vector<std::string>& ckpts, const std::string& engine_k
     auto config = granref::engine_config_for(j.c.params);
     config.threads = threads;
     if (skin > 0.0) config.skin = skin;
+    j.skin = config.skin;
     j.engine = granref::make_engine(engine_kind, config);
     jobs.push_back(std::move(j));
   }
@@ -252,10 +254,9 @@ int cmd_bench(const std::vector<std::string>& ckpts, const std::string& engine_k
     const double n = double(j.c.system.p.size());
     nlohmann::json out = {{"checkpoint", ckpts[k]}, {"engine", engine_kind}, {"threads", threads},
                           {"steps", j.steps}, {"rounds", rounds}, {"particles", j.c.system.p.size()},
-                          {"skin", j.c.params.integrate.skin}, {"seconds", j.wall},
+                          {"skin", j.skin}, {"seconds", j.wall},
                           {"seconds_per_particle_step", j.wall / (double(j.steps) * n)},
                           {"contacts", j.c.system.last.n_contacts}};
-    if (skin > 0.0) out["skin"] = skin;
     if (const auto* cl = dynamic_cast<const granref::CellListEngine*>(j.engine.get()))
       out.update({{"list_builds", cl->n_builds()}, {"candidates", cl->n_candidates()}});
     std::cout << out.dump() << "\n";
@@ -268,10 +269,13 @@ int cmd_bench(const std::vector<std::string>& ckpts, const std::string& engine_k
 // forces evaluated afresh, ledger restarted.
 int cmd_tile(const std::string& from, const std::string& out, int nx, int ny) {
   auto c = granref::read_checkpoint(from);
-  granref::Params P = granref::tile_params(c.params, nx, ny);
+  granref::Params P;
   try {
-    granref::validate(P, from + " tiled " + std::to_string(nx) + " x " + std::to_string(ny));
-  } catch (const granref::CaseError& e) {
+    // Read back through the case parser: every key's range applies to the tile
+    // too (scene.N <= 1e7), not only the cross-field checks of validate().
+    P = granref::parse_case(granref::params_to_toml(granref::tile_params(c.params, nx, ny)),
+                            from + " tiled " + std::to_string(nx) + " x " + std::to_string(ny));
+  } catch (const std::exception& e) {  // CaseError, or a tiling beyond the int range of N (invalid_argument)
     std::cerr << "granref: bad tiling: " << e.what() << "\n";
     return 2;
   }

@@ -1,6 +1,6 @@
 # granref tile doubles a prepared state, and granref bench times the original
 # and the tile interleaved, one JSON line each (issue 6's scaling harness);
-# a tiling with no copies is refused with a non-zero exit.
+# a tiling with no copies, or beyond scene.N's range, is refused.
 # cmake -DGRANREF=... -DCASE=... -DDIR=... -P tile_and_bench.cmake
 file(REMOVE_RECURSE ${DIR})
 execute_process(COMMAND ${GRANREF} export-lammps ${CASE} -o ${DIR} --steps 0 RESULT_VARIABLE rc ERROR_VARIABLE err)
@@ -21,5 +21,11 @@ execute_process(COMMAND ${GRANREF} tile ${DIR}/start.ckpt --nx 0 -o ${DIR}/none.
                 OUTPUT_QUIET ERROR_VARIABLE err)
 if(rc EQUAL 0 OR NOT err MATCHES "nx")
   message(FATAL_ERROR "granref tile --nx 0 was not refused (${rc}): ${err}")
+endif()
+# A tile beyond a key's range (scene.N <= 1e7: 60 x 1e6 grains) is refused before any allocation.
+execute_process(COMMAND ${GRANREF} tile ${DIR}/start.ckpt --nx 1000 --ny 1000 -o ${DIR}/huge.ckpt RESULT_VARIABLE rc
+                OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "scene.N. = 60000000 is out of range")
+  message(FATAL_ERROR "granref tile to 6e7 grains was not refused with exit 2 (${rc}): ${err}")
 endif()
 message(STATUS "tile and bench ran")

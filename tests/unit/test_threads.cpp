@@ -18,6 +18,14 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+// Heats the grains (speeds ~0.3 along x and along `v2`, overlaps stay ~v/omega =
+// 0.007 d) so that they travel beyond skin/2 and the lists are rebuilt.
+void heat(System& s, std::vector<double>& v2) {
+  for (std::size_t i = 0; i < s.n_grains; ++i) {
+    s.p.vx[i] += 0.3 * double(int((i * 37) % 11) - 5) / 5.0;
+    v2[i] += 0.3 * double(int((i * 53) % 7) - 3) / 3.0;
+  }
+}
 }  // namespace
 
 TEST_CASE("threaded cell-list forces are bitwise those of one thread", "[engine][threads]") {
@@ -29,12 +37,8 @@ TEST_CASE("threaded cell-list forces are bitwise those of one thread", "[engine]
     evaluate_forces(base, e);
     for (int k = 0; k < 2000; ++k) velocity_verlet_step(base, e, StepConfig{P.integrate.dt, P.integrate.max_overlap});
   }
-  // Then heat it (speeds ~0.3, overlaps stay ~v/omega = 0.007 d) so that grains travel
-  // beyond skin/2 and the list is rebuilt during the trajectory below.
-  for (std::size_t i = 0; i < base.n_grains; ++i) {
-    base.p.vx[i] += 0.3 * double(int((i * 37) % 11) - 5) / 5.0;
-    base.p.vy[i] += 0.3 * double(int((i * 53) % 7) - 3) / 3.0;
-  }
+  // Then heat it: the list is rebuilt during the trajectory below.
+  heat(base, base.p.vy);
   for (int threads : {2, 3, 4}) {
     System a = base, b = base;
     EngineConfig ca = engine_config_for(P), cb = ca;
@@ -73,10 +77,7 @@ TEST_CASE("the cell-list engine refuses fewer than one thread", "[engine][thread
 TEST_CASE("cell-list trajectories are bitwise independent of the skin", "[engine][skin]") {
   Params P = test::small_cell(160);
   System base = test::prepared<CellListEngine>(P);
-  for (std::size_t i = 0; i < base.n_grains; ++i) {  // heated: the lists are rebuilt along the way
-    base.p.vx[i] += 0.3 * double(int((i * 37) % 11) - 5) / 5.0;
-    base.p.vz[i] += 0.3 * double(int((i * 53) % 7) - 3) / 3.0;
-  }
+  heat(base, base.p.vz);  // the lists are rebuilt along the way
   const StepConfig cfg{P.integrate.dt, P.integrate.max_overlap};
   System a = base;
   EngineConfig ca = engine_config_for(P);

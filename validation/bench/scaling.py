@@ -2,7 +2,7 @@
 """O(N) check: granref's time per particle-step at N = 1000, 8000, 64000 grains.
 
     /usr/bin/python3 validation/bench/scaling.py [--granref build/release/reference/granref]
-        [--reps 3] [--skins 0.05,0.2] [--particle-steps 7.2e7] [--rounds 30] [--out build/scaling]
+        [--reps 3] [--skins 0.05,0.2] [--steps 60000] [--rounds 30] [--out build/scaling]
 
 Scenes: the paper's (N = 1000, 20 x 5) and validation/cases/scaling-n8000.toml
 (80 x 10, same density, pressure and mass per plate grain), each prepared once
@@ -10,7 +10,8 @@ Scenes: the paper's (N = 1000, 20 x 5) and validation/cases/scaling-n8000.toml
 (160 x 40) is the N = 8000 state tiled 2 x 4 (`granref tile`; a tile of a
 packing at rest is at rest; preparing it directly did not come to rest in an
 hour here). Each repetition times the three in ONE `granref bench` call,
-interleaved in `rounds` chunks of equal particle-steps, so that they share
+interleaved in `rounds` chunks, N = 1000 for `steps` steps and the others
+for the same number of particle-steps, so that they share
 the machine's speed (which drifts by ~40% within minutes here), once per skin
 (results do not depend on the skin, tests/unit/test_threads.cpp). The
 reference engine (O(N^2)) is timed at N = 1000 and 8000 for a few steps; at
@@ -28,12 +29,10 @@ import time
 CASES = {1000: "", 8000: "validation/cases/scaling-n8000.toml"}
 
 
-def bench(binary, ckpts, particle_steps, rounds=1, engine="cell_list", skin=None):
-    """Per-particle-step seconds of each checkpoint, timed interleaved in one call."""
-    particles = json.loads(subprocess.run([binary, "bench", ckpts[0], "--steps", "1"], check=True,
-                                          capture_output=True, text=True).stdout)["particles"]
-    cmd = [binary, "bench", *ckpts, "--steps", str(max(1, int(particle_steps / particles))),
-           "--rounds", str(rounds), "--engine", engine] + (["--skin", skin] if skin else [])
+def bench(binary, ckpts, steps, rounds=1, engine="cell_list", skin=None):
+    """granref bench's JSON of each checkpoint, timed interleaved in one call (the first runs `steps`)."""
+    cmd = [binary, "bench", *ckpts, "--steps", str(steps), "--rounds", str(rounds), "--engine", engine] + (
+        ["--skin", skin] if skin else [])
     out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
     return [json.loads(line) for line in out.splitlines()]
 
@@ -43,7 +42,7 @@ def main():
     ap.add_argument("--granref", default="build/release/reference/granref")
     ap.add_argument("--reps", type=int, default=3)
     ap.add_argument("--skins", default="0.05,0.2")
-    ap.add_argument("--particle-steps", type=float, default=7.2e7, help="per scene and repetition")
+    ap.add_argument("--steps", type=int, default=60000, help="steps of N = 1000 per repetition")
     ap.add_argument("--rounds", type=int, default=30)
     ap.add_argument("--out", default="build/scaling")
     a = ap.parse_args()
@@ -66,7 +65,7 @@ def main():
     runs = []
     for rep in range(a.reps):
         for skin in skins:
-            r = bench(a.granref, [ckpts[n] for n in sizes], a.particle_steps, a.rounds, skin=skin)
+            r = bench(a.granref, [ckpts[n] for n in sizes], a.steps, a.rounds, skin=skin)
             t = {n: x["seconds_per_particle_step"] for n, x in zip(sizes, r)}
             runs.append({"rep": rep, "skin": skin, "seconds_per_particle_step": t,
                          "candidates": {n: x["candidates"] for n, x in zip(sizes, r)},
@@ -82,8 +81,7 @@ def main():
             skin, ", ".join("N = %d %.3f" % (n, medians[skin][n]) for n in sizes[1:])))
     ref = {}
     for n, steps in ((1000, 200), (8000, 5)):
-        particles = bench(a.granref, [ckpts[n]], 1)[0]["particles"]
-        ref[n] = bench(a.granref, [ckpts[n]], steps * particles, engine="reference")[0]["seconds_per_particle_step"]
+        ref[n] = bench(a.granref, [ckpts[n]], steps, engine="reference")[0]["seconds_per_particle_step"]
         print("reference engine N = %d: %.4g us per particle-step" % (n, 1e6 * ref[n]), flush=True)
     res = {"date": time.strftime("%Y-%m-%d %H:%M"), "runs": runs, "median_ratio": medians, "reference": ref}
     path = os.path.join(a.out, "scaling.json")

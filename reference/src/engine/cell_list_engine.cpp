@@ -224,7 +224,7 @@ inline ContactTerm contact_term(const PairData& a, std::size_t k, const Separati
 // pair order. (A contact at r == 0 adds zeros, which change no bit: the sums
 // start at +0 and are never -0, and a + (+-0) == a for every other a.)
 template <bool kPowerDashpot>
-ForceSummary force_loop(Particles& p, const PairData a) {  // by value: a local, which the force stores cannot alias
+ForceSummary force_loop(Particles& p, const PairData& a) {
   double* fx = p.fx.data();
   double* fy = p.fy.data();
   double* fz = p.fz.data();
@@ -337,12 +337,10 @@ ForceSummary CellListEngine::compute_forces_threaded(Particles& p) {
 std::vector<std::pair<int, int>> CellListEngine::contact_pairs(const Particles& p) {
   if (needs_rebuild(p)) rebuild(p);
   std::vector<std::pair<int, int>> out;
-  const double d2 = table_.d * table_.d;
-  for (std::size_t k = 0; k < pair_i_.size(); ++k) {
-    const int i = pair_i_[k], j = pair_j_[k];
-    const double dx = p.x[j] - p.x[i] + shift_x_[k], dy = p.y[j] - p.y[i] + shift_y_[k];
-    const double dz = p.z[j] - p.z[i];
-    if (dx * dx + dy * dy + dz * dz < d2) out.emplace_back(i, j);
+  const PairData a = pair_data(p);
+  for (std::size_t k = 0; k < a.n; ++k) {
+    const Separation s = separation(a, k);
+    if (s.r2 < a.d2) out.emplace_back(s.i, s.j);
   }
   return out;  // ascending already: the list is kept in canonical (i, j) order
 }

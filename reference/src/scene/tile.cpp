@@ -1,6 +1,8 @@
 #include "granref/scene/tile.hpp"
 
+#include <limits>
 #include <stdexcept>
+#include <string>
 #include <tuple>
 
 namespace granref {
@@ -43,8 +45,11 @@ System tile_system(const System& s, int nx, int ny) {
 
 Params tile_params(const Params& P, int nx, int ny) {
   if (nx < 1 || ny < 1) throw std::invalid_argument("tile: nx and ny must be >= 1");
+  const long long N = static_cast<long long>(P.scene.N) * nx * ny;
+  if (N > std::numeric_limits<int>::max())
+    throw std::invalid_argument("tile: scene.N = " + std::to_string(N) + " grains after tiling exceeds the int range");
   Params T = P;
-  T.scene.N = P.scene.N * nx * ny;
+  T.scene.N = int(N);
   T.scene.Lx = P.scene.Lx * nx;
   T.scene.Ly = P.scene.Ly * ny;
   T.scene.top_plate_mass = P.scene.top_plate_mass * nx * ny;

@@ -13,6 +13,7 @@
 // forces in ascending pair order (an incidence list built with the pairs):
 // the same additions in the same order as the serial loop, so the forces and
 // the totals are bitwise those of one thread, for any number of threads.
+#include <array>
 #include <cstdint>
 #include <vector>
 
