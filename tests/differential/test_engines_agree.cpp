@@ -59,22 +59,41 @@ Config random_config() {
       c.p.add(x, y, z, b);
     }
     c.p.vx.back() = *in(-1, 1); c.p.vy.back() = *in(-1, 1); c.p.vz.back() = *in(-1, 1);
+    if (c.p.body.back() == Body::grain) {  // plates do not spin
+      c.p.wx.back() = *in(-2, 2); c.p.wy.back() = *in(-2, 2); c.p.wz.back() = *in(-2, 2);
+    }
   }
   return c;
+}
+
+// A history for some nearby pairs (in contact or not: the engines must keep
+// exactly those of pairs in contact), |xi| up to 0.02 d, ascending keys.
+ContactHistory random_history(std::size_t n) {
+  ContactHistory h;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < std::min(n, i + 40); ++j)
+      if (*rc::gen::inRange(0, 3) == 0)
+        h.push_back(pair_key(std::uint32_t(i), std::uint32_t(j)), *in(-0.02, 0.02), *in(-0.02, 0.02), *in(-0.02, 0.02));
+  return h;
 }
 
 }  // namespace
 
 TEST_CASE("cell list matches reference on random configurations", "[engines]") {
-  rc::prop("forces, contacts, third law", [] {
+  rc::prop("forces, torques, histories, contacts, third law", [] {
     Config c = random_config();
-    const auto table = contact::ContactTable::make(1.0, 1000.0, 0.88, *rc::gen::arbitrary<bool>(), {1.0, 0.0, 0.01});
+    auto table = contact::ContactTable::make(1.0, 1000.0, 0.88, *rc::gen::arbitrary<bool>(), {1.0, 0.0, 0.01});
+    const double mu = *rc::gen::element(0.0, 0.3, 0.5, 1.0);
+    table.with_friction(mu, 2.0 / 7.0, *rc::gen::element(0.0, 5.0));
     const EngineConfig cfg{c.box, table, c.skin};
     ReferenceEngine ref(cfg);
     CellListEngine cell(cfg);
     Particles a = c.p, b = c.p;
-    const ForceSummary sa = ref.compute_forces(a);
-    const ForceSummary sb = cell.compute_forces(b);
+    const ContactHistory history = random_history(c.p.size());
+    const double dt = *rc::gen::element(0.0, 5e-3);
+    ContactHistory next_a, next_b;
+    const ForceSummary sa = ref.compute_forces(a, history, next_a, dt);
+    const ForceSummary sb = cell.compute_forces(b, history, next_b, dt);
 
     RC_ASSERT(ref.contact_pairs(a) == cell.contact_pairs(b));  // never misses (nor invents) a contact
     RC_ASSERT(cell.n_candidates() >= sb.n_contacts);
@@ -96,6 +115,26 @@ TEST_CASE("cell list matches reference on random configurations", "[engines]") {
     // most like the number of terms summed (2 per contact) times eps F_max.
     const double third_tol = 4.0 * double(sb.n_contacts + 1) * test::eps * std::max(f_max, 1.0);
     for (double s : sum) RC_ASSERT(std::abs(s) <= third_tol);
+    // Torques: sums of the same tangential terms, R |F_t| <= F_max / 2 each.
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      RC_ASSERT(std::abs(a.tx[i] - b.tx[i]) <= tol);
+      RC_ASSERT(std::abs(a.ty[i] - b.ty[i]) <= tol);
+      RC_ASSERT(std::abs(a.tz[i] - b.tz[i]) <= tol);
+    }
+    // The same histories kept, for the same pairs: one per contact with friction, none without.
+    RC_ASSERT(next_a.pair == next_b.pair);
+    // (a contact at r = 0 has no normal, hence no force and no history)
+    std::size_t with_normal = 0;
+    for (const auto& [i, j] : ref.contact_pairs(a)) {
+      double dx = a.x[j] - a.x[i], dy = a.y[j] - a.y[i];
+      dx -= c.box.Lx * std::round(dx / c.box.Lx);
+      dy -= c.box.Ly * std::round(dy / c.box.Ly);
+      with_normal += (dx * dx + dy * dy + (a.z[j] - a.z[i]) * (a.z[j] - a.z[i])) > 0.0;
+    }
+    RC_ASSERT(next_a.size() == (mu > 0 ? with_normal : 0u));
+    for (std::size_t k = 0; k < next_a.xi.size(); ++k) RC_ASSERT(std::abs(next_a.xi[k] - next_b.xi[k]) <= 1e-15);
+    RC_ASSERT(sa.n_sliding == sb.n_sliding);
+    RC_ASSERT(std::abs(sa.U_tangential - sb.U_tangential) <= 1e-12 * std::max(1.0, sa.U_tangential));
     RC_ASSERT(std::abs(sa.U_elastic - sb.U_elastic) <= 1e-12 * std::max(1.0, sa.U_elastic));
     RC_ASSERT(std::abs(sa.P_dissipation - sb.P_dissipation) <= 1e-12 * std::max(1.0, sa.P_dissipation));
     RC_ASSERT(sa.max_overlap == sb.max_overlap);
@@ -121,12 +160,11 @@ double max_deviation(const System& a, const System& b) {
 // the test's INFO), and both must stay far below the grain size.
 void compare_trajectories(const Params& P, long long n_steps, double agitation) {
   System s0 = test::prepared<CellListEngine>(P);
-  // Stir: random grain velocities of rms `agitation`, so that contacts form
-  // and break and grains cross cells within the window (a jammed cell barely moves).
-  Rng rng(P.scene.seed, 77);
-  for (std::size_t i = 0; i < s0.n_grains; ++i) {
-    s0.p.vx[i] = agitation * rng.normal(); s0.p.vy[i] = agitation * rng.normal(); s0.p.vz[i] = agitation * rng.normal();
-  }
+  // Stir: random grain velocities of rms `agitation` (and spins of rms 2
+  // agitation / d with friction), so that contacts form, slide and break and
+  // grains cross cells within the window (a jammed cell barely moves).
+  test::stir(s0, P.scene.seed, 77, agitation, P.contact.mu > 0 ? 2.0 * agitation : 0.0);
+  Rng rng(P.scene.seed, 79);
   System a = s0, b = s0, c = s0;
   for (std::size_t i = 0; i < c.n_grains; ++i) c.p.x[i] = std::nextafter(c.p.x[i], 1e300);
   ReferenceEngine ra(engine_config_for(P)), rc_(engine_config_for(P));
@@ -162,6 +200,13 @@ void compare_trajectories(const Params& P, long long n_steps, double agitation) 
 TEST_CASE("engines agree over 1e4 steps of a small stick-slip cell", "[engines]") {
   Params P = test::small_cell(160);
   P.integrate.skin = 0.02;  // small skin: frequent rebuilds
+  compare_trajectories(P, 10000, 0.005);
+}
+
+TEST_CASE("engines agree over 1e4 steps of a small frictional stick-slip cell", "[engines]") {
+  Params P = test::small_cell(160);
+  P.contact.mu = 0.5;
+  P.integrate.skin = 0.02;
   compare_trajectories(P, 10000, 0.005);
 }
 

@@ -2,6 +2,7 @@
 // engines, and the driven run's outputs byte for byte); a truncated,
 // corrupted, foreign or wrong-version file is refused whole.
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 #include <rapidcheck/catch.h>
 
 #include <boost/crc.hpp>
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unistd.h>
 
 #include "granref/core/random.hpp"
 #include "granref/integrate/velocity_verlet.hpp"
@@ -38,16 +40,14 @@ void reseal(std::string& b) {
 
 TEMPLATE_LIST_TEST_CASE("resuming from a checkpoint reproduces the uninterrupted run bitwise", "[checkpoint]",
                         test::EngineTypes) {
-  const Params P = test::small_cell(120);
+  Params P = test::small_cell(120);
+  P.contact.mu = GENERATE(0.0, 0.5);  // with friction the histories and spins are state too
   System start = test::prepared<TestType>(P);
   // Stirred (rms grain speed 0.3): grains cross cells and the neighbour list is
   // rebuilt often, so the list the resumed engine builds at step n differs
   // from the one the uninterrupted engine holds there. Without a canonical
   // pair order this test fails on the cell-list engine.
-  Rng rng(P.scene.seed, 78);
-  for (std::size_t i = 0; i < start.n_grains; ++i) {
-    start.p.vx[i] = 0.3 * rng.normal(); start.p.vy[i] = 0.3 * rng.normal(); start.p.vz[i] = 0.3 * rng.normal();
-  }
+  test::stir(start, P.scene.seed, 78, 0.3, P.contact.mu > 0 ? 0.6 : 0.0);
   const long long n = 1500;
 
   System straight = start;
@@ -59,6 +59,7 @@ TEMPLATE_LIST_TEST_CASE("resuming from a checkpoint reproduces the uninterrupted
   run_steps(first, e2, P, n);
   Checkpoint c = parse_checkpoint(checkpoint_bytes(first, P, {{"kind", "test"}}), "memory");
   CHECK(first_difference(first, c.system).empty());  // the file holds the whole state
+  if (P.contact.mu > 0) CHECK(c.system.history.size() > 50);  // ... histories included
   TestType e3(engine_config_for(c.params));           // a fresh engine: its list is built at step n
   run_steps(c.system, e3, c.params, n);
 
@@ -72,11 +73,12 @@ TEMPLATE_LIST_TEST_CASE("resuming from a checkpoint reproduces the uninterrupted
 TEST_CASE("a killed driven run resumed from its rolling checkpoint writes the uninterrupted outputs byte for byte",
           "[checkpoint][drive]") {
   Params P = test::small_cell(80);
+  P.contact.mu = GENERATE(0.0, 0.5);
   P.run.t_max = 30.0;
   P.run.stop_after_slips = 0;
   P.run.checkpoint_every = 8.0;
   P.run.dump_every = 5.0;
-  const fs::path root = fs::temp_directory_path() / "granref-test-resume";
+  const fs::path root = fs::temp_directory_path() / fmt::format("granref-test-resume-{}-mu{}", ::getpid(), P.contact.mu);
   fs::remove_all(root);
   P.output.dir = (root / "straight").string();
   const DriveReport a = run_driven(P);
@@ -124,7 +126,11 @@ TEST_CASE("damaged checkpoints are refused with a reason", "[checkpoint]") {
     std::string b = good;
     const std::uint32_t v = kCheckpointVersion + 1;
     std::memcpy(&b[16], &v, 4);
-    CHECK_THAT(refused(b), Catch::Contains("format version 2"));
+    CHECK_THAT(refused(b), Catch::Contains(fmt::format("format version {} (this granref reads versions 1 to {})", v,
+                                                       kCheckpointVersion)));
+    const std::uint32_t zero = 0;
+    std::memcpy(&b[16], &zero, 4);
+    CHECK_THAT(refused(b), Catch::Contains("format version 0"));
   }
   SECTION("not a checkpoint") {
     CHECK_THAT(refused(std::string(good.size(), 'x')), Catch::Contains("wrong magic"));

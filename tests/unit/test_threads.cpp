@@ -30,6 +30,7 @@ void heat(System& s, std::vector<double>& v2) {
 
 TEST_CASE("threaded cell-list forces are bitwise those of one thread", "[engine][threads]") {
   Params P = test::small_cell(160);
+  P.contact.mu = GENERATE(0.0, 0.5);  // with friction: torques and histories too
   System base = test::prepared<CellListEngine>(P);
   // Shear it a little so that contacts open and close and the dashpot works.
   {
@@ -44,8 +45,19 @@ TEST_CASE("threaded cell-list forces are bitwise those of one thread", "[engine]
     EngineConfig ca = engine_config_for(P), cb = ca;
     cb.threads = threads;
     CellListEngine ea(ca), eb(cb);
-    const ForceSummary fa = ea.compute_forces(a.p), fb = eb.compute_forces(b.p);
-    INFO("threads = " << threads);
+    ContactHistory ha, hb;
+    const ForceSummary fa = ea.compute_forces(a.p, a.history, ha, P.integrate.dt);
+    const ForceSummary fb = eb.compute_forces(b.p, b.history, hb, P.integrate.dt);
+    INFO("threads = " << threads << ", mu = " << P.contact.mu);
+    CHECK(same_bits(a.p.tx, b.p.tx));
+    CHECK(same_bits(a.p.ty, b.p.ty));
+    CHECK(same_bits(a.p.tz, b.p.tz));
+    CHECK(ha.pair == hb.pair);
+    CHECK(same_bits(ha.xi, hb.xi));
+    CHECK(same_bits(fa.U_tangential, fb.U_tangential));
+    CHECK(same_bits(fa.E_slide, fb.E_slide));
+    CHECK(fa.n_sliding == fb.n_sliding);
+    if (P.contact.mu > 0) CHECK(ha.size() == fa.n_contacts);
     CHECK(same_bits(a.p.fx, b.p.fx));
     CHECK(same_bits(a.p.fy, b.p.fy));
     CHECK(same_bits(a.p.fz, b.p.fz));
@@ -76,6 +88,7 @@ TEST_CASE("the cell-list engine refuses fewer than one thread", "[engine][thread
 // (docs/performance.md) without a campaign's identity or any result changing.
 TEST_CASE("cell-list trajectories are bitwise independent of the skin", "[engine][skin]") {
   Params P = test::small_cell(160);
+  P.contact.mu = GENERATE(0.0, 0.5);
   System base = test::prepared<CellListEngine>(P);
   heat(base, base.p.vz);  // the lists are rebuilt along the way
   const StepConfig cfg{P.integrate.dt, P.integrate.max_overlap};
@@ -92,7 +105,7 @@ TEST_CASE("cell-list trajectories are bitwise independent of the skin", "[engine
     CellListEngine eb(cb);
     evaluate_forces(b, eb);
     for (int k = 0; k < 3000; ++k) velocity_verlet_step(b, eb, cfg);
-    INFO("skin = " << skin << " against 0.2; list builds " << eb.n_builds() << " and " << ea.n_builds());
+    INFO("mu = " << P.contact.mu << ", skin = " << skin << " against 0.2; list builds " << eb.n_builds() << " and " << ea.n_builds());
     CHECK(eb.n_builds() != ea.n_builds());  // the lists really differed in life
     CHECK(first_difference(a, b).empty());
   }

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "granref/contact/spring_dashpot.hpp"
+#include "granref/contact/contact_law.hpp"
 
 namespace granref {
 namespace {
@@ -47,7 +47,7 @@ bool CellListEngine::needs_rebuild(const Particles& p) const {
 void CellListEngine::rebuild(const Particles& p) {
   const std::size_t n = p.size();
   x0_ = p.x; y0_ = p.y; z0_ = p.z;
-  pair_i_.clear(); pair_j_.clear(); shift_x_.clear(); shift_y_.clear(); pair_eta_.clear();
+  pair_i_.clear(); pair_j_.clear(); shift_x_.clear(); shift_y_.clear(); pair_eta_.clear(); pair_m_eff_.clear();
   if (n == 0) { valid_ = true; ++n_builds_; return; }
 
   // Cells: at least r_list wide, periodic in x and y, open in z.
@@ -145,6 +145,7 @@ void CellListEngine::rebuild(const Particles& p) {
       pair_i_.push_back(a); pair_j_.push_back(cand.j);
       shift_x_.push_back(cand.sx); shift_y_.push_back(cand.sy);
       pair_eta_.push_back(table_.eta_of(p.body[a], p.body[std::size_t(cand.j)]));
+      pair_m_eff_.push_back(table_.m_eff_of(p.body[a], p.body[std::size_t(cand.j)]));
     }
   }
   if (threads_ > 1) build_incidence(n);
@@ -172,11 +173,10 @@ namespace detail {
 // contact constants, copied into locals once per evaluation (nothing is
 // reloaded per pair).
 struct PairData {
-  const double *x, *y, *z, *vx, *vy, *vz;
+  const double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz;
   const std::int32_t *i, *j;
-  const double *shift_x, *shift_y, *eta;
-  double d, d2, k_n, exponent, v_ref;
-  bool clamp;
+  const double *shift_x, *shift_y, *eta, *m_eff;
+  double d2;
   std::size_t n;
 };
 }  // namespace detail
@@ -199,94 +199,144 @@ inline Separation separation(const PairData& a, std::size_t k) {
 
 // The terms of a candidate in contact (r^2 < d^2), shared by the serial and
 // the threaded loop (the same arithmetic in both is what makes them bitwise
-// equal): delta = d - r, the force g on j (-g on i), the law's U and P
-// (spring_dashpot.hpp). Force, U and P are zero at r == 0, where the normal
-// is undefined (counted as a contact, no force). The dashpot sub-model is a
-// template parameter: no per-pair branch on it.
+// equal): delta = d - r and the contact law's result (contact_law.hpp) for
+// the pair's geometry. At r == 0 the normal is undefined: the pair counts as
+// a contact with no force (c is zero, normal = false) and keeps no history.
 struct ContactTerm {
-  double delta, gx, gy, gz, U, P;
+  double delta;
+  bool normal;
+  contact::PairForce c;
 };
-template <bool kPowerDashpot>
-inline ContactTerm contact_term(const PairData& a, std::size_t k, const Separation& s) {
+template <bool kPowerDashpot, bool kFriction>
+inline ContactTerm contact_term(const PairData& a, const contact::ContactTable& law, std::size_t k, const Separation& s,
+                                const double* xi_old, double dt) {
   const double r = std::sqrt(s.r2);
-  const double delta = a.d - r;
-  if (r == 0.0) return {delta, 0.0, 0.0, 0.0, 0.0, 0.0};
+  ContactTerm t{law.d - r, r != 0.0, {}};
+  if (!t.normal) return t;
   const int i = s.i, j = s.j;
   const double inv_r = 1.0 / r;
-  const double nx = s.dx * inv_r, ny = s.dy * inv_r, nz = s.dz * inv_r;
-  const double v_n = (a.vx[j] - a.vx[i]) * nx + (a.vy[j] - a.vy[i]) * ny + (a.vz[j] - a.vz[i]) * nz;
-  const auto c = kPowerDashpot ? contact::spring_power_dashpot(delta, v_n, a.k_n, a.eta[k], a.exponent, a.v_ref, a.clamp)
-                               : contact::spring_dashpot(delta, v_n, a.k_n, a.eta[k], a.clamp);
-  return {delta, c.f_n * nx, c.f_n * ny, c.f_n * nz, c.U, c.P};
+  contact::PairKinematics kin;
+  kin.n[0] = s.dx * inv_r; kin.n[1] = s.dy * inv_r; kin.n[2] = s.dz * inv_r;
+  kin.delta = t.delta;
+  kin.dv[0] = a.vx[j] - a.vx[i]; kin.dv[1] = a.vy[j] - a.vy[i]; kin.dv[2] = a.vz[j] - a.vz[i];
+  kin.v_n = kin.dv[0] * kin.n[0] + kin.dv[1] * kin.n[1] + kin.dv[2] * kin.n[2];
+  if constexpr (kFriction) {
+    const double w_i[3] = {a.wx[i], a.wy[i], a.wz[i]}, w_j[3] = {a.wx[j], a.wy[j], a.wz[j]};
+    t.c = contact::pair_force<kPowerDashpot, true>(law, kin, a.eta[k], a.m_eff[k], w_i, w_j, xi_old, dt);
+  } else {
+    t.c = contact::pair_force<kPowerDashpot, false>(law, kin, a.eta[k], 0.0, nullptr, nullptr, nullptr, 0.0);
+  }
+  return t;
 }
+
+std::uint64_t key_of(const Separation& s) { return pair_key(std::uint32_t(s.i), std::uint32_t(s.j)); }
 
 // The serial loop: each contact's force added to j and subtracted from i in
 // pair order. (A contact at r == 0 adds zeros, which change no bit: the sums
-// start at +0 and are never -0, and a + (+-0) == a for every other a.)
-template <bool kPowerDashpot>
-ForceSummary force_loop(Particles& p, const PairData& a) {
+// start at +0 and are never -0, and a + (+-0) == a for every other a.) With
+// friction the torques likewise, and each contact's new history appended in
+// pair order (ascending keys).
+template <bool kPowerDashpot, bool kFriction>
+ForceSummary force_loop(Particles& p, const PairData& a, const contact::ContactTable& law_in,
+                        const ContactHistory& history, ContactHistory& next, double dt) {
+  const contact::ContactTable law = law_in;  // a local copy: the stores into p.f cannot alias it
   double* fx = p.fx.data();
   double* fy = p.fy.data();
   double* fz = p.fz.data();
-  double U = 0.0, P = 0.0, max_overlap = 0.0;
-  std::size_t n_contacts = 0;
+  double* tx = p.tx.data();
+  double* ty = p.ty.data();
+  double* tz = p.tz.data();
+  HistoryCursor cursor(history);
+  double U = 0.0, P = 0.0, max_overlap = 0.0, U_t = 0.0, P_t = 0.0, E_slide = 0.0;
+  std::size_t n_contacts = 0, n_sliding = 0;
   for (std::size_t k = 0; k < a.n; ++k) {
     const Separation s = separation(a, k);
     if (s.r2 >= a.d2) continue;
-    const ContactTerm t = contact_term<kPowerDashpot>(a, k, s);
+    const double* xi_old = kFriction ? cursor.find(key_of(s)) : nullptr;
+    const ContactTerm t = contact_term<kPowerDashpot, kFriction>(a, law, k, s, xi_old, dt);
     ++n_contacts;
     max_overlap = std::max(max_overlap, t.delta);
     const int i = s.i, j = s.j;
-    fx[j] += t.gx; fy[j] += t.gy; fz[j] += t.gz;
-    fx[i] -= t.gx; fy[i] -= t.gy; fz[i] -= t.gz;
-    U += t.U;
-    P += t.P;
+    const contact::PairForce& c = t.c;
+    fx[j] += c.f[0]; fy[j] += c.f[1]; fz[j] += c.f[2];
+    fx[i] -= c.f[0]; fy[i] -= c.f[1]; fz[i] -= c.f[2];
+    U += c.U_n;
+    P += c.P_n;
+    if constexpr (kFriction) {
+      tx[i] += c.torque_i[0]; ty[i] += c.torque_i[1]; tz[i] += c.torque_i[2];
+      tx[j] += c.torque_j[0]; ty[j] += c.torque_j[1]; tz[j] += c.torque_j[2];
+      U_t += c.U_t; P_t += c.P_t; E_slide += c.E_slide; n_sliding += c.sliding;
+      if (t.normal) next.push_back(key_of(s), c.xi[0], c.xi[1], c.xi[2]);
+    }
   }
   ForceSummary sum;
   sum.U_elastic = U;
   sum.P_dissipation = P;
   sum.max_overlap = max_overlap;
   sum.n_contacts = n_contacts;
+  sum.U_tangential = U_t; sum.P_tangential = P_t; sum.E_slide = E_slide; sum.n_sliding = n_sliding;
   return sum;
 }
 
 // Pass 1 of the threaded path: every candidate's terms into per-pair
-// buffers, zeros for a candidate out of contact.
-template <bool kPowerDashpot>
-void pair_terms_parallel(const PairData& a, int threads, double* g_f, double* g_U, double* g_P, double* g_delta,
-                         std::uint8_t* g_state) {
+// buffers, zeros for a candidate out of contact. hist[k]: candidate k's
+// history (nullptr: none), found by a serial walk before.
+template <bool kPowerDashpot, bool kFriction>
+void pair_terms_parallel(const PairData& a, const contact::ContactTable& law_in, int threads, const double* const* hist,
+                         double dt, detail::PairBuffers& g) {
+  const contact::ContactTable law = law_in;
   const long long np = (long long)a.n;
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (long long kk = 0; kk < np; ++kk) {
     const std::size_t k = std::size_t(kk);
     const Separation s = separation(a, k);
-    ContactTerm t{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    g_state[k] = 0;
+    ContactTerm t{0.0, false, {}};
+    g.state[k] = 0;
     if (s.r2 < a.d2) {
-      t = contact_term<kPowerDashpot>(a, k, s);
-      g_state[k] = 1;
+      t = contact_term<kPowerDashpot, kFriction>(a, law, k, s, kFriction ? hist[k] : nullptr, dt);
+      g.state[k] = t.normal ? 1 : 2;
     }
-    g_f[3 * k] = t.gx; g_f[3 * k + 1] = t.gy; g_f[3 * k + 2] = t.gz;
-    g_U[k] = t.U; g_P[k] = t.P; g_delta[k] = t.delta;
+    const contact::PairForce& c = t.c;
+    g.f[3 * k] = c.f[0]; g.f[3 * k + 1] = c.f[1]; g.f[3 * k + 2] = c.f[2];
+    g.U[k] = c.U_n; g.P[k] = c.P_n; g.delta[k] = t.delta;
+    if constexpr (kFriction) {
+      for (int q = 0; q < 3; ++q) {
+        g.torque_i[3 * k + q] = c.torque_i[q];
+        g.torque_j[3 * k + q] = c.torque_j[q];
+        g.xi[3 * k + q] = c.xi[q];
+      }
+      g.U_t[k] = c.U_t; g.P_t[k] = c.P_t; g.E_slide[k] = c.E_slide; g.sliding[k] = c.sliding;
+    }
   }
 }
 }  // namespace
 
 detail::PairData CellListEngine::pair_data(const Particles& p) const {
   return PairData{p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(),
+                  p.wx.data(), p.wy.data(), p.wz.data(),
                   pair_i_.data(), pair_j_.data(), shift_x_.data(), shift_y_.data(), pair_eta_.data(),
-                  table_.d, table_.d * table_.d, table_.k_n, table_.dashpot_exponent, table_.v_ref, table_.clamp,
-                  pair_i_.size()};
+                  pair_m_eff_.data(), table_.d * table_.d, pair_i_.size()};
 }
 
-ForceSummary CellListEngine::compute_forces(Particles& p) {
+ForceSummary CellListEngine::compute_forces(Particles& p, const ContactHistory& history, ContactHistory& next,
+                                            double dt_history) {
   if (needs_rebuild(p)) rebuild(p);
-  if (threads_ > 1) return compute_forces_threaded(p);
+  next.clear();
+  const bool friction = table_.friction();
+  if (threads_ > 1) return compute_forces_threaded(p, history, next, dt_history);
   std::fill(p.fx.begin(), p.fx.end(), 0.0);
   std::fill(p.fy.begin(), p.fy.end(), 0.0);
   std::fill(p.fz.begin(), p.fz.end(), 0.0);
   const PairData a = pair_data(p);
-  return table_.dashpot_exponent == 0.0 ? force_loop<false>(p, a) : force_loop<true>(p, a);
+  const bool power = table_.dashpot_exponent != 0.0;
+  if (!friction)
+    return power ? force_loop<true, false>(p, a, table_, history, next, dt_history)
+                 : force_loop<false, false>(p, a, table_, history, next, dt_history);
+  std::fill(p.tx.begin(), p.tx.end(), 0.0);
+  std::fill(p.ty.begin(), p.ty.end(), 0.0);
+  std::fill(p.tz.begin(), p.tz.end(), 0.0);
+  return power ? force_loop<true, true>(p, a, table_, history, next, dt_history)
+               : force_loop<false, true>(p, a, table_, history, next, dt_history);
 }
 
 // Pass 1 (threads over pairs): each candidate's terms (contact_term, as the
@@ -294,20 +344,37 @@ ForceSummary CellListEngine::compute_forces(Particles& p) {
 // (threads over particles): each particle adds its pairs' forces in ascending
 // pair order with their signs, the serial loop's additions in the serial
 // loop's order (fx[j] += g for the pair's j, fx[i] -= g, i.e. += (-1) g, for
-// its i). The zeros of pairs out of contact change no bit (as in the serial
-// loop). Pass 3 (serial, over pairs): U, P, the largest overlap and the count
-// in pair order, zeros again changing nothing. No branch on contact in passes
-// 2 and 3 (they would be mispredicted about every other pair).
-ForceSummary CellListEngine::compute_forces_threaded(Particles& p) {
+// its i), and likewise the torques (the pair's torque_i or torque_j). The
+// zeros of pairs out of contact change no bit (as in the serial loop). Pass
+// 3 (serial, over pairs): U, P, the largest overlap, the counts and the new
+// histories in pair order, zeros again changing nothing. No branch on
+// contact in pass 2 (it would be mispredicted about every other pair).
+ForceSummary CellListEngine::compute_forces_threaded(Particles& p, const ContactHistory& history, ContactHistory& next,
+                                                     double dt) {
   const std::size_t np = pair_i_.size(), n = p.size();
-  g_f_.resize(3 * np); g_U_.resize(np); g_P_.resize(np); g_delta_.resize(np);
-  g_state_.resize(np);
+  const bool friction = table_.friction();
+  detail::PairBuffers& g = buffers_;
+  g.resize(np, friction);
   const PairData a = pair_data(p);
-  if (table_.dashpot_exponent == 0.0)
-    pair_terms_parallel<false>(a, threads_, g_f_.data(), g_U_.data(), g_P_.data(), g_delta_.data(), g_state_.data());
-  else
-    pair_terms_parallel<true>(a, threads_, g_f_.data(), g_U_.data(), g_P_.data(), g_delta_.data(), g_state_.data());
+  if (friction) {  // each candidate's history, by one walk in pair order
+    hist_of_pair_.assign(np, nullptr);
+    HistoryCursor cursor(history);
+    for (std::size_t k = 0; k < np; ++k) {
+      const Separation s = separation(a, k);
+      if (s.r2 < a.d2) hist_of_pair_[k] = cursor.find(key_of(s));
+    }
+  }
+  const bool power = table_.dashpot_exponent != 0.0;
+  const double* const* hist = hist_of_pair_.data();
+  if (!friction) {
+    if (power) pair_terms_parallel<true, false>(a, table_, threads_, hist, dt, g);
+    else pair_terms_parallel<false, false>(a, table_, threads_, hist, dt, g);
+  } else {
+    if (power) pair_terms_parallel<true, true>(a, table_, threads_, hist, dt, g);
+    else pair_terms_parallel<false, true>(a, table_, threads_, hist, dt, g);
+  }
   double* fx = p.fx.data(); double* fy = p.fy.data(); double* fz = p.fz.data();
+  double* tx = p.tx.data(); double* ty = p.ty.data(); double* tz = p.tz.data();
   const long long n_ll = (long long)n;
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (long long ii = 0; ii < n_ll; ++ii) {
@@ -316,21 +383,39 @@ ForceSummary CellListEngine::compute_forces_threaded(Particles& p) {
     for (std::int32_t m = inc_start_[i]; m < inc_start_[i + 1]; ++m) {
       const std::size_t k = std::size_t(inc_pair_[std::size_t(m)]);
       const double sgn = inc_sign_[std::size_t(m)];
-      const double* g = &g_f_[3 * k];
-      ax += sgn * g[0]; ay += sgn * g[1]; az += sgn * g[2];
+      const double* f = &g.f[3 * k];
+      ax += sgn * f[0]; ay += sgn * f[1]; az += sgn * f[2];
     }
     fx[i] = ax; fy[i] = ay; fz[i] = az;
+    if (friction) {
+      double bx = 0.0, by = 0.0, bz = 0.0;
+      for (std::int32_t m = inc_start_[i]; m < inc_start_[i + 1]; ++m) {
+        const std::size_t k = std::size_t(inc_pair_[std::size_t(m)]);
+        const double* t = inc_sign_[std::size_t(m)] < 0.0 ? &g.torque_i[3 * k] : &g.torque_j[3 * k];
+        bx += t[0]; by += t[1]; bz += t[2];
+      }
+      tx[i] = bx; ty[i] = by; tz[i] = bz;
+    }
   }
   ForceSummary sum;
   double U = 0.0, P = 0.0, max_overlap = 0.0;
   std::size_t n_contacts = 0;
   for (std::size_t k = 0; k < np; ++k) {
-    n_contacts += g_state_[k];
-    max_overlap = std::max(max_overlap, g_delta_[k]);
-    U += g_U_[k];
-    P += g_P_[k];
+    n_contacts += g.state[k] != 0;
+    max_overlap = std::max(max_overlap, g.delta[k]);
+    U += g.U[k];
+    P += g.P[k];
   }
   sum.U_elastic = U; sum.P_dissipation = P; sum.max_overlap = max_overlap; sum.n_contacts = n_contacts;
+  if (friction) {
+    for (std::size_t k = 0; k < np; ++k) {
+      if (g.state[k] != 1) continue;
+      sum.U_tangential += g.U_t[k]; sum.P_tangential += g.P_t[k]; sum.E_slide += g.E_slide[k];
+      sum.n_sliding += g.sliding[k];
+      next.push_back(pair_key(std::uint32_t(pair_i_[k]), std::uint32_t(pair_j_[k])), g.xi[3 * k], g.xi[3 * k + 1],
+                     g.xi[3 * k + 2]);
+    }
+  }
   return sum;
 }
 

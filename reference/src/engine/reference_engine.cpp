@@ -3,28 +3,29 @@
 #include <algorithm>
 #include <cmath>
 
-#include "granref/contact/spring_dashpot.hpp"
+#include "granref/contact/contact_law.hpp"
 
 namespace granref {
+namespace {
 
-// For every pair i < j of interacting particles: separation by the minimum
-// image in x and y (positions are unwrapped), and if the spheres overlap, the
-// contact law applied along the line of centres.
-ForceSummary ReferenceEngine::compute_forces(Particles& p) {
+// For every pair i < j of interacting particles, in ascending order:
+// separation by the minimum image in x and y (positions are unwrapped), and
+// if the spheres overlap, the contact law (contact_law.hpp).
+template <bool kPowerDashpot, bool kFriction>
+ForceSummary all_pairs(Particles& p, const Box& box, const contact::ContactTable& law, const ContactHistory& history,
+                       ContactHistory& next, double dt_history) {
   const std::size_t n = p.size();
-  std::fill(p.fx.begin(), p.fx.end(), 0.0);
-  std::fill(p.fy.begin(), p.fy.end(), 0.0);
-  std::fill(p.fz.begin(), p.fz.end(), 0.0);
   ForceSummary sum;
-  const double d = table_.d;
+  HistoryCursor cursor(history);
+  const double d = law.d;
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
-      if (!table_.interacts_of(p.body[i], p.body[j])) continue;
+      if (!law.interacts_of(p.body[i], p.body[j])) continue;
       double dx = p.x[j] - p.x[i];
       double dy = p.y[j] - p.y[i];
       const double dz = p.z[j] - p.z[i];
-      dx -= box_.Lx * std::round(dx / box_.Lx);
-      dy -= box_.Ly * std::round(dy / box_.Ly);
+      dx -= box.Lx * std::round(dx / box.Lx);
+      dy -= box.Ly * std::round(dy / box.Ly);
       const double r2 = dx * dx + dy * dy + dz * dz;
       if (r2 >= d * d) continue;
       const double r = std::sqrt(r2);
@@ -32,16 +33,51 @@ ForceSummary ReferenceEngine::compute_forces(Particles& p) {
       sum.n_contacts += 1;
       sum.max_overlap = std::max(sum.max_overlap, delta);
       if (r == 0.0) continue;  // coincident centres: no normal; max_overlap = d trips the guard
-      const double nx = dx / r, ny = dy / r, nz = dz / r;
-      const double v_n = (p.vx[j] - p.vx[i]) * nx + (p.vy[j] - p.vy[i]) * ny + (p.vz[j] - p.vz[i]) * nz;
-      const auto c = table_.evaluate(delta, v_n, table_.eta_of(p.body[i], p.body[j]));
-      p.fx[j] += c.f_n * nx; p.fy[j] += c.f_n * ny; p.fz[j] += c.f_n * nz;
-      p.fx[i] -= c.f_n * nx; p.fy[i] -= c.f_n * ny; p.fz[i] -= c.f_n * nz;
-      sum.U_elastic += c.U;
-      sum.P_dissipation += c.P;
+      contact::PairKinematics k;
+      k.n[0] = dx / r; k.n[1] = dy / r; k.n[2] = dz / r;
+      k.delta = delta;
+      k.dv[0] = p.vx[j] - p.vx[i]; k.dv[1] = p.vy[j] - p.vy[i]; k.dv[2] = p.vz[j] - p.vz[i];
+      k.v_n = k.dv[0] * k.n[0] + k.dv[1] * k.n[1] + k.dv[2] * k.n[2];
+      const std::uint64_t key = pair_key(std::uint32_t(i), std::uint32_t(j));
+      const double w_i[3] = {p.wx[i], p.wy[i], p.wz[i]}, w_j[3] = {p.wx[j], p.wy[j], p.wz[j]};
+      const contact::PairForce c = contact::pair_force<kPowerDashpot, kFriction>(
+          law, k, law.eta_of(p.body[i], p.body[j]), law.m_eff_of(p.body[i], p.body[j]), w_i, w_j,
+          kFriction ? cursor.find(key) : nullptr, dt_history);
+      p.fx[j] += c.f[0]; p.fy[j] += c.f[1]; p.fz[j] += c.f[2];
+      p.fx[i] -= c.f[0]; p.fy[i] -= c.f[1]; p.fz[i] -= c.f[2];
+      sum.U_elastic += c.U_n;
+      sum.P_dissipation += c.P_n;
+      if constexpr (kFriction) {
+        p.tx[i] += c.torque_i[0]; p.ty[i] += c.torque_i[1]; p.tz[i] += c.torque_i[2];
+        p.tx[j] += c.torque_j[0]; p.ty[j] += c.torque_j[1]; p.tz[j] += c.torque_j[2];
+        sum.U_tangential += c.U_t;
+        sum.P_tangential += c.P_t;
+        sum.E_slide += c.E_slide;
+        sum.n_sliding += c.sliding;
+        next.push_back(key, c.xi[0], c.xi[1], c.xi[2]);
+      }
     }
   }
   return sum;
+}
+
+}  // namespace
+
+ForceSummary ReferenceEngine::compute_forces(Particles& p, const ContactHistory& history, ContactHistory& next,
+                                             double dt_history) {
+  std::fill(p.fx.begin(), p.fx.end(), 0.0);
+  std::fill(p.fy.begin(), p.fy.end(), 0.0);
+  std::fill(p.fz.begin(), p.fz.end(), 0.0);
+  next.clear();
+  const bool power = table_.dashpot_exponent != 0.0;
+  if (!table_.friction())
+    return power ? all_pairs<true, false>(p, box_, table_, history, next, dt_history)
+                 : all_pairs<false, false>(p, box_, table_, history, next, dt_history);
+  std::fill(p.tx.begin(), p.tx.end(), 0.0);
+  std::fill(p.ty.begin(), p.ty.end(), 0.0);
+  std::fill(p.tz.begin(), p.tz.end(), 0.0);
+  return power ? all_pairs<true, true>(p, box_, table_, history, next, dt_history)
+               : all_pairs<false, true>(p, box_, table_, history, next, dt_history);
 }
 
 std::vector<std::pair<int, int>> ReferenceEngine::contact_pairs(const Particles& p) {

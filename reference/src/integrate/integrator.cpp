@@ -66,6 +66,14 @@ void Integrator::synchronize(System& s, Engine& engine) {
 
 void Integrator::advance_clock(System& s) { granref::advance_clock(s, config_.dt); }
 
+void Integrator::require_frictionless(const System& s) const {
+  if (!s.contact.friction()) return;
+  throw std::invalid_argument(std::string("integrate.method = \"") + info().name +
+                              "\" cannot run with friction (contact.mu > 0): it evaluates forces at trial states "
+                              "or does not integrate rotation, and a contact history must advance once per "
+                              "accepted step; accepted with friction: velocity_verlet");
+}
+
 namespace {
 
 class VelocityVerlet final : public Integrator {
@@ -84,6 +92,7 @@ class VelocityVerletPredicted final : public Integrator {
   explicit VelocityVerletPredicted(const StepConfig& c) : Integrator(c) {}
   const MethodInfo& info() const override { return method_info(Method::velocity_verlet_predicted); }
   void step(System& s, Engine& engine) override {
+    require_frictionless(s);
     ensure_current(s, engine);
     const double dt = config_.dt;
     kick(s, 0.5 * dt);
@@ -103,6 +112,7 @@ class VelocityVerletPredicted final : public Integrator {
     kick(s, 0.5 * dt);
     sync_top_plate(s);
     s.D += dt * s.last.P_dissipation;
+    s.D_normal += dt * s.last.P_dissipation;
     advance_clock(s);
     check_stability(s, config_);
   }
@@ -116,6 +126,7 @@ class PositionVerlet final : public Integrator {
   explicit PositionVerlet(const StepConfig& c) : Integrator(c) {}
   const MethodInfo& info() const override { return method_info(Method::position_verlet); }
   void step(System& s, Engine& engine) override {
+    require_frictionless(s);
     const double dt = config_.dt;
     drift(s, 0.5 * dt);
     evaluate(s, engine);  // at x(t+dt/2) with v(t)
@@ -125,6 +136,7 @@ class PositionVerlet final : public Integrator {
     sync_top_plate(s);
     mark_stale();
     s.D += dt * P;
+    s.D_normal += dt * P;
     advance_clock(s);
     check_stability(s, config_);
   }
@@ -135,9 +147,11 @@ class SymplecticEuler final : public Integrator {
   explicit SymplecticEuler(const StepConfig& c) : Integrator(c) {}
   const MethodInfo& info() const override { return method_info(Method::symplectic_euler); }
   void step(System& s, Engine& engine) override {
+    require_frictionless(s);
     ensure_current(s, engine);
     const double dt = config_.dt;
     s.D += dt * s.last.P_dissipation;  // left rectangle: P(x(t), v(t))
+    s.D_normal += dt * s.last.P_dissipation;
     kick(s, dt);
     drift(s, dt);
     evaluate(s, engine);  // F(x(t+dt), v(t+dt)): the next step's kick, and current

@@ -69,7 +69,9 @@ class FlatStepper : public Integrator {
  protected:
   using Integrator::Integrator;
   void finish(System& s, const FlatView& view, const State& y) {
+    const double D_before = s.D;
     view.unpack(y, s);
+    s.D_normal += s.D - D_before;
     sync_top_plate(s);
     mark_stale();
     advance_clock(s);
@@ -82,6 +84,7 @@ class Rk4 final : public FlatStepper {
   explicit Rk4(const StepConfig& c) : FlatStepper(c) {}
   const MethodInfo& info() const override { return method_info(Method::rk4); }
   void step(System& s, Engine& engine) override {
+    require_frictionless(s);
     view_.n = s.n_grains;
     view_.pack(s, y_);
     auto sys = [&](const State& y, State& dydt, double) { view_.rhs(y, dydt, s, engine); ++force_evaluations; };
@@ -102,6 +105,7 @@ class Dopri5 final : public FlatStepper {
         stepper_(odeint::make_controlled(tolerance, tolerance, odeint::runge_kutta_dopri5<State>())), h_(c.dt) {}
   const MethodInfo& info() const override { return method_info(Method::dopri5); }
   void step(System& s, Engine& engine) override {
+    require_frictionless(s);
     view_.n = s.n_grains;
     view_.pack(s, y_);
     auto sys = [&](const State& y, State& dydt, double) { view_.rhs(y, dydt, s, engine); ++force_evaluations; };
@@ -147,6 +151,7 @@ class RknSb3a final : public Integrator {
   explicit RknSb3a(const StepConfig& c) : Integrator(c) {}
   const MethodInfo& info() const override { return method_info(Method::rkn_sb3a); }
   void step(System& s, Engine& engine) override {
+    require_frictionless(s);
     const std::size_t n = s.n_grains;
     pack(s, q_, p_);
     const State* p_latest = &p_;
@@ -177,6 +182,7 @@ class RknSb3a final : public Integrator {
     // The last stage has b = 0: its evaluation is at the final q with the final p, so the forces are current.
     sync_top_plate(s);
     s.D += config_.dt * D_rate;
+    s.D_normal += config_.dt * D_rate;
     s.W_drive += config_.dt * W_rate;
     advance_clock(s);
     check_stability(s, config_);

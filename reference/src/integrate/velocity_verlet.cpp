@@ -26,13 +26,19 @@ static void assemble_top_plate_force(System& s) {
   if (!T.present) return;
   double fx = 0.0, fz = 0.0;
   for (std::size_t i = T.begin; i < T.end; ++i) { fx += s.p.fx[i]; fz += s.p.fz[i]; }
+  T.FX_contact = fx;
+  T.FZ_contact = fz;
   T.FX = fx - s.k_m * (T.X - s.X_end);
   T.FZ = fz - s.pressure_force;
 }
 
-void evaluate_forces(System& s, Engine& engine) {
+void evaluate_forces(System& s, Engine& engine, double dt_history) {
   sync_top_plate(s);
-  s.last = engine.compute_forces(s.p);
+  // The trial histories of this evaluation; kept as the state's only when the
+  // history advances (one accepted step), else dropped (an observation).
+  thread_local ContactHistory next;
+  s.last = engine.compute_forces(s.p, s.history, next, dt_history);
+  if (dt_history > 0.0) std::swap(s.history, next);
   if (s.external_forces) s.external_forces(s);
   assemble_top_plate_force(s);
 }
@@ -44,6 +50,14 @@ void kick(System& s, double h) {
     p.vx[i] += c * p.fx[i];
     p.vy[i] += c * p.fy[i];
     p.vz[i] += c * p.fz[i];
+  }
+  if (s.contact.friction()) {  // solid spheres: w += h tau / I (nve/sphere in LAMMPS)
+    const double c_rot = h / sphere_inertia(s.m, s.contact.d);
+    for (std::size_t i = 0; i < s.n_grains; ++i) {
+      p.wx[i] += c_rot * p.tx[i];
+      p.wy[i] += c_rot * p.ty[i];
+      p.wz[i] += c_rot * p.tz[i];
+    }
   }
   if (s.top.present) {
     s.top.VX += h / s.top.M * s.top.FX;
@@ -81,13 +95,35 @@ void advance_clock(System& s, double dt) {
   s.t = s.t_origin + double(s.step - s.step_origin) * dt;
 }
 
+double contact_power(const System& s) {
+  const Particles& p = s.p;
+  double P = 0.0;
+  for (std::size_t i = 0; i < s.n_grains; ++i) P += p.fx[i] * p.vx[i] + p.fy[i] * p.vy[i] + p.fz[i] * p.vz[i];
+  if (s.contact.friction())
+    for (std::size_t i = 0; i < s.n_grains; ++i) P += p.tx[i] * p.wx[i] + p.ty[i] * p.wy[i] + p.tz[i] * p.wz[i];
+  if (s.top.present) P += s.top.FX_contact * s.top.VX + s.top.FZ_contact * s.top.VZ;
+  return P;
+}
+
+void accumulate_dissipation_rates(System& s, double dt) {
+  s.D_normal += dt * s.last.P_dissipation;
+  s.D_tangential += dt * s.last.P_tangential;
+  s.D_slide += s.last.E_slide;
+}
+
 void velocity_verlet_step(System& s, Engine& engine, const StepConfig& config) {
   const double dt = config.dt;
+  const double U0 = s.last.U_elastic + s.last.U_tangential;
   kick(s, 0.5 * dt);
+  const double P0 = contact_power(s);  // F(t) . v(t + dt/2)
   drift(s, dt);
-  evaluate_forces(s, engine);  // members get the half-step plate velocity for their dashpots
+  evaluate_forces(s, engine, dt);  // members get the half-step plate velocity for their dashpots
+  const double P1 = contact_power(s);  // F(t + dt) . v(t + dt/2)
   kick(s, 0.5 * dt);
-  s.D += dt * s.last.P_dissipation;
+  // The contacts' work over the step's displacement x(t+dt) - x(t) = v(t+dt/2) dt
+  // by the trapezoid (F(t) + F(t+dt))/2, less what their elastic energy gained.
+  s.D += -0.5 * dt * (P0 + P1) - (s.last.U_elastic + s.last.U_tangential - U0);
+  accumulate_dissipation_rates(s, dt);
   advance_clock(s, dt);
   check_stability(s, config);
 }
@@ -96,12 +132,14 @@ void check_stability(const System& s, const StepConfig& config) {
   const Particles& p = s.p;
   double sum = s.last.U_elastic + s.last.P_dissipation + s.top.X + s.top.Z + s.top.VX + s.top.VZ;
   for (std::size_t i = 0; i < s.n_grains; ++i) sum += p.x[i] + p.y[i] + p.z[i] + p.vx[i] + p.vy[i] + p.vz[i];
+  if (s.contact.friction())
+    for (std::size_t i = 0; i < s.n_grains; ++i) sum += p.wx[i] + p.wy[i] + p.wz[i];
   const bool finite = std::isfinite(sum);
   const bool overlap_ok = s.last.max_overlap <= config.max_overlap;
   if (finite && overlap_ok) return;
 
   const auto& tab = s.contact;
-  const double t_c = contact::contact_time(tab.k_n, tab.eta[0][0], tab.m_eff[0][0]);
+  const double t_c = contact::contact_time(tab.k_n, tab.eta_grain_grain(), tab.m_eff_grain_grain());
   std::ostringstream msg;
   msg << "unstable at step " << s.step << " (t = " << s.t << "): ";
   if (!finite)

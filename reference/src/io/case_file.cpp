@@ -66,6 +66,10 @@ std::vector<Field> schema(Params& P) {
       {"contact", "k_n", &c.k_n, 0, inf, true, true},
       {"contact", "e", &c.e, 0, 1, true, false},
       {"contact", "clamp", &c.clamp},
+      {"contact", "damping", &c.damping, 0, 0, false, false, {"restitution", "mass_velocity"}},
+      {"contact", "mu", &c.mu, 0, 10},
+      {"contact", "kt_over_kn", &c.kt_over_kn, 0, 10, true, false},
+      {"contact", "gamma_t", &c.gamma_t, 0, inf, false, true},
       {"drive", "k_m", &dr.k_m, 0, inf, false, true},
       {"drive", "V_d", &dr.V_d, 0, inf, false, true},
       {"integrate", "dt", &in.dt, 0, inf, true, true},
@@ -231,6 +235,10 @@ void validate(const Params& P, const std::string& src) {
                           P.rattler.sample_every));
   if (P.run.sample_every < P.integrate.dt)
     fail(src, fmt::format("run.sample_every = {} must be at least integrate.dt = {}", P.run.sample_every, P.integrate.dt));
+  if (P.contact.mu > 0 && P.integrate.method != "velocity_verlet")
+    fail(src, fmt::format("integrate.method = \"{}\" cannot run with contact.mu = {} > 0 (contact histories advance "
+                          "once per accepted step and rotation is integrated by velocity Verlet only): accepted with "
+                          "friction \"velocity_verlet\"", P.integrate.method, P.contact.mu));
 }
 
 Params parse_case(const std::string& text, const std::string& src) {

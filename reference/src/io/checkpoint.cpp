@@ -35,22 +35,38 @@ std::uint32_t crc32(const char* data, std::size_t n) {
 
 // The arrays, in file order. One table so writer and reader cannot disagree.
 // S is System (the reader fills the arrays) or const System (writer, comparison).
+// Version 1 (frictionless) had no rotation, torques or histories.
 template <class S>
 struct ArraySpec {
   template <class T>
   using Ptr = std::conditional_t<std::is_const_v<S>, const std::vector<T>*, std::vector<T>*>;
   const char* name;
-  Ptr<double> f64;
-  Ptr<Body> u8;
+  Ptr<double> f64 = nullptr;
+  Ptr<Body> u8 = nullptr;
+  Ptr<std::uint64_t> u64 = nullptr;
+  const char* type() const { return f64 ? "f64" : u8 ? "u8" : "u64"; }
+  std::size_t count() const { return f64 ? f64->size() : u8 ? u8->size() : u64->size(); }
+  std::size_t element_bytes() const { return f64 ? 8 : u8 ? 1 : 8; }
+  void* data() const {
+    return f64 ? (void*)f64->data() : u8 ? (void*)u8->data() : (void*)u64->data();
+  }
 };
 template <class S>
-std::vector<ArraySpec<S>> arrays_of(S& s) {
+std::vector<ArraySpec<S>> arrays_of(S& s, std::uint32_t version = kCheckpointVersion) {
   auto& p = s.p;
-  return {{"x", &p.x, nullptr},   {"y", &p.y, nullptr},   {"z", &p.z, nullptr},
-          {"vx", &p.vx, nullptr}, {"vy", &p.vy, nullptr}, {"vz", &p.vz, nullptr},
-          {"fx", &p.fx, nullptr}, {"fy", &p.fy, nullptr}, {"fz", &p.fz, nullptr},
-          {"body", nullptr, &p.body},
-          {"top_ox", &s.top.ox, nullptr}, {"top_oy", &s.top.oy, nullptr}, {"top_oz", &s.top.oz, nullptr}};
+  using A = ArraySpec<S>;
+  std::vector<A> a = {A{"x", &p.x}, A{"y", &p.y}, A{"z", &p.z}, A{"vx", &p.vx}, A{"vy", &p.vy}, A{"vz", &p.vz},
+                      A{"fx", &p.fx}, A{"fy", &p.fy}, A{"fz", &p.fz}};
+  if (version >= 2)
+    for (A r : {A{"wx", &p.wx}, A{"wy", &p.wy}, A{"wz", &p.wz}, A{"tx", &p.tx}, A{"ty", &p.ty}, A{"tz", &p.tz}})
+      a.push_back(r);
+  a.push_back(A{"body", nullptr, &p.body});
+  for (A r : {A{"top_ox", &s.top.ox}, A{"top_oy", &s.top.oy}, A{"top_oz", &s.top.oz}}) a.push_back(r);
+  if (version >= 2) {
+    a.push_back(A{"history_pair", nullptr, nullptr, &s.history.pair});
+    a.push_back(A{"history_xi", &s.history.xi});
+  }
+  return a;
 }
 
 nlohmann::json scalars_of(const System& s) {
@@ -58,14 +74,19 @@ nlohmann::json scalars_of(const System& s) {
   return {{"Lx", s.box.Lx}, {"Ly", s.box.Ly}, {"n_particles", s.p.size()}, {"n_grains", s.n_grains},
           {"bottom_begin", s.bottom_begin}, {"bottom_end", s.bottom_end},
           {"top", {{"present", T.present}, {"M", T.M}, {"X", T.X}, {"Z", T.Z}, {"VX", T.VX}, {"VZ", T.VZ},
-                   {"FX", T.FX}, {"FZ", T.FZ}, {"begin", T.begin}, {"end", T.end}}},
+                   {"FX", T.FX}, {"FZ", T.FZ}, {"FX_contact", T.FX_contact}, {"FZ_contact", T.FZ_contact},
+                   {"begin", T.begin}, {"end", T.end}}},
           {"m", s.m}, {"pressure_force", s.pressure_force}, {"k_m", s.k_m}, {"V_d", s.V_d}, {"X_end", s.X_end},
           {"t", s.t}, {"step", s.step}, {"t_origin", s.t_origin}, {"step_origin", s.step_origin},
-          {"D", s.D}, {"W_drive", s.W_drive}, {"E0", s.E0},
+          {"D", s.D}, {"D_normal", s.D_normal}, {"D_tangential", s.D_tangential}, {"D_slide", s.D_slide},
+          {"W_drive", s.W_drive}, {"E0", s.E0}, {"n_history", s.history.size()},
           {"last", {{"U_elastic", s.last.U_elastic}, {"P_dissipation", s.last.P_dissipation},
-                    {"max_overlap", s.last.max_overlap}, {"n_contacts", s.last.n_contacts}}}};
+                    {"max_overlap", s.last.max_overlap}, {"n_contacts", s.last.n_contacts},
+                    {"U_tangential", s.last.U_tangential}, {"P_tangential", s.last.P_tangential},
+                    {"E_slide", s.last.E_slide}, {"n_sliding", s.last.n_sliding}}}};
 }
 
+// Version 1 headers lack the friction scalars: they are zero there.
 void restore_scalars(System& s, const nlohmann::json& j) {
   TopPlate& T = s.top;
   const auto& t = j.at("top");
@@ -73,12 +94,17 @@ void restore_scalars(System& s, const nlohmann::json& j) {
   s.n_grains = j.at("n_grains"); s.bottom_begin = j.at("bottom_begin"); s.bottom_end = j.at("bottom_end");
   T.present = t.at("present"); T.M = t.at("M"); T.X = t.at("X"); T.Z = t.at("Z"); T.VX = t.at("VX");
   T.VZ = t.at("VZ"); T.FX = t.at("FX"); T.FZ = t.at("FZ"); T.begin = t.at("begin"); T.end = t.at("end");
+  T.FX_contact = t.value("FX_contact", 0.0); T.FZ_contact = t.value("FZ_contact", 0.0);
   s.m = j.at("m"); s.pressure_force = j.at("pressure_force"); s.k_m = j.at("k_m"); s.V_d = j.at("V_d");
   s.X_end = j.at("X_end"); s.t = j.at("t"); s.step = j.at("step"); s.t_origin = j.at("t_origin");
   s.step_origin = j.at("step_origin"); s.D = j.at("D"); s.W_drive = j.at("W_drive"); s.E0 = j.at("E0");
+  s.D_normal = j.value("D_normal", s.D); s.D_tangential = j.value("D_tangential", 0.0);
+  s.D_slide = j.value("D_slide", 0.0);
   const auto& l = j.at("last");
   s.last.U_elastic = l.at("U_elastic"); s.last.P_dissipation = l.at("P_dissipation");
   s.last.max_overlap = l.at("max_overlap"); s.last.n_contacts = l.at("n_contacts");
+  s.last.U_tangential = l.value("U_tangential", 0.0); s.last.P_tangential = l.value("P_tangential", 0.0);
+  s.last.E_slide = l.value("E_slide", 0.0); s.last.n_sliding = l.value("n_sliding", std::size_t(0));
 }
 
 [[noreturn]] void refuse(const std::string& source, const std::string& why) {
@@ -98,19 +124,15 @@ std::string checkpoint_bytes(const System& s, const Params& P, const nlohmann::j
   // by scene.seed (in the parameters) and were only used to build the scene.
   h["rng"] = {{"generator", "Philox4x64 (Random123)"}, {"key", P.scene.seed}, {"draws_after_build", 0}};
   h["arrays"] = nlohmann::json::array();
-  for (const auto& a : arrays_of(s))
-    h["arrays"].push_back({{"name", a.name}, {"type", a.f64 ? "f64" : "u8"},
-                           {"count", a.f64 ? a.f64->size() : a.u8->size()}});
+  for (const auto& a : arrays_of(s)) h["arrays"].push_back({{"name", a.name}, {"type", a.type()}, {"count", a.count()}});
   const std::string header = h.dump();
 
   std::string out(kMagic, sizeof kMagic);
   put(out, kCheckpointVersion);
   put(out, std::uint64_t(header.size()));
   out += header;
-  for (const auto& a : arrays_of(s)) {
-    if (a.f64) put_array(out, *a.f64);
-    else put_array(out, *a.u8);
-  }
+  for (const auto& a : arrays_of(s))
+    if (a.count()) out.append(static_cast<const char*>(a.data()), a.count() * a.element_bytes());
   put(out, std::uint64_t(out.size()));
   put(out, crc32(out.data(), out.size()));
   return out;
@@ -126,8 +148,8 @@ Checkpoint parse_checkpoint(const std::string& b, const std::string& src) {
   if (std::memcmp(b.data(), kMagic, sizeof kMagic) != 0) refuse(src, "wrong magic bytes (not a checkpoint)");
   std::uint32_t version;
   std::memcpy(&version, b.data() + sizeof kMagic, 4);
-  if (version != kCheckpointVersion)
-    refuse(src, fmt::format("format version {} (this granref reads version {} only)", version, kCheckpointVersion));
+  if (version < 1 || version > kCheckpointVersion)
+    refuse(src, fmt::format("format version {} (this granref reads versions 1 to {})", version, kCheckpointVersion));
   std::uint64_t total;
   std::memcpy(&total, b.data() + b.size() - 12, 8);
   if (total != b.size() - 12)
@@ -148,32 +170,45 @@ Checkpoint parse_checkpoint(const std::string& b, const std::string& src) {
     restore_scalars(s, c.header.at("system"));
     const std::size_t n = c.header.at("system").at("n_particles");
     const std::size_t n_top = s.top.end - s.top.begin;
+    const std::size_t n_hist = c.header.at("system").value("n_history", std::size_t(0));
     std::size_t at = fixed + hdr_bytes;
     const auto& listed = c.header.at("arrays");
-    auto specs = arrays_of(s);
+    auto specs = arrays_of(s, version);
     if (listed.size() != specs.size()) refuse(src, "unexpected list of arrays");
     for (std::size_t k = 0; k < specs.size(); ++k) {
       const auto& a = specs[k];
       const std::size_t count = listed[k].at("count");
-      const std::size_t expect = std::string(a.name).rfind("top_", 0) == 0 ? n_top : n;
-      if (listed[k].at("name") != a.name || count != expect)
+      const std::string name = a.name;
+      const std::size_t expect = name.rfind("top_", 0) == 0 ? n_top
+                                 : name == "history_pair" ? n_hist
+                                 : name == "history_xi"   ? 3 * n_hist
+                                                          : n;
+      if (listed[k].at("name") != a.name || listed[k].at("type") != a.type() || count != expect)
         refuse(src, fmt::format("array '{}' has {} entries, expected {}", a.name, count, expect));
-      const std::size_t bytes = count * (a.f64 ? sizeof(double) : sizeof(Body));
+      const std::size_t bytes = count * a.element_bytes();
       if (at + bytes > total) refuse(src, "arrays run past the end of the file");
-      if (a.f64) {
-        a.f64->resize(count);
-        if (bytes) std::memcpy(a.f64->data(), b.data() + at, bytes);
-      } else {
-        a.u8->resize(count);
-        if (bytes) std::memcpy(a.u8->data(), b.data() + at, bytes);
+      if (a.f64) a.f64->resize(count);
+      else if (a.u8) a.u8->resize(count);
+      else a.u64->resize(count);
+      if (bytes) std::memcpy(a.data(), b.data() + at, bytes);
+      if (a.u8)
         for (Body body : *a.u8)
           if (std::uint8_t(body) >= n_body_kinds) refuse(src, "invalid body kind");
-      }
       at += bytes;
+    }
+    if (version < 2) {  // frictionless: no rotation, no torques, no histories
+      for (auto* v : {&s.p.wx, &s.p.wy, &s.p.wz, &s.p.tx, &s.p.ty, &s.p.tz}) v->assign(n, 0.0);
+      s.history.clear();
     }
     if (at != total) refuse(src, "bytes left over after the arrays");
     if (s.n_grains > n || s.bottom_end > n || s.top.end > n || s.top.begin > s.top.end)
       refuse(src, "particle ranges exceed the particle count");
+    for (std::size_t k = 0; k < s.history.size(); ++k) {
+      const std::uint64_t key = s.history.pair[k];
+      if ((key >> 32) >= (key & 0xffffffffu) || (key & 0xffffffffu) >= n || (k > 0 && s.history.pair[k - 1] >= key))
+        refuse(src, "contact history keys are not ascending pairs i < j of particles");
+    }
+    if (version < 2 && c.params.contact.mu > 0) refuse(src, "a version 1 checkpoint cannot hold friction");
     s.contact = contact_table_for(c.params);
     c.protocol = c.header.at("protocol");
   } catch (const nlohmann::json::exception& e) {
@@ -197,10 +232,9 @@ std::string first_difference(const System& a, const System& b) {
   if (sa != sb) return "scalars differ: " + sa + " vs " + sb;
   auto A = arrays_of(a), B = arrays_of(b);
   for (std::size_t k = 0; k < A.size(); ++k) {
-    const bool same = A[k].f64 ? (A[k].f64->size() == B[k].f64->size() &&
-                                  (A[k].f64->empty() ||
-                                   std::memcmp(A[k].f64->data(), B[k].f64->data(), A[k].f64->size() * 8) == 0))
-                               : (*A[k].u8 == *B[k].u8);
+    const bool same = A[k].count() == B[k].count() &&
+                      (A[k].count() == 0 ||
+                       std::memcmp(A[k].data(), B[k].data(), A[k].count() * A[k].element_bytes()) == 0);
     if (!same) return std::string("array '") + A[k].name + "' differs";
   }
   return "";

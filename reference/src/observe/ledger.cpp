@@ -9,9 +9,17 @@ double kinetic_energy_grains(const System& s) {
   return 0.5 * s.m * k;
 }
 
+double rotational_energy_grains(const System& s) {
+  double k = 0.0;
+  for (std::size_t i = 0; i < s.n_grains; ++i)
+    k += s.p.wx[i] * s.p.wx[i] + s.p.wy[i] * s.p.wy[i] + s.p.wz[i] * s.p.wz[i];
+  return 0.5 * sphere_inertia(s.m, s.contact.d) * k;
+}
+
 Ledger ledger(const System& s) {
   Ledger l;
   l.K_grains = kinetic_energy_grains(s);
+  l.K_rot = rotational_energy_grains(s);
   if (s.top.present) {
     l.K_plate = 0.5 * s.top.M * (s.top.VX * s.top.VX + s.top.VZ * s.top.VZ);
     const double stretch = s.top.X - s.X_end;
@@ -19,15 +27,19 @@ Ledger ledger(const System& s) {
     l.U_pressure = s.pressure_force * s.top.Z;
   }
   l.U_elastic = s.last.U_elastic;
+  l.U_t = s.last.U_tangential;
   l.D = s.D;
+  l.D_n = s.D_normal;
+  l.D_t = s.D_tangential;
+  l.D_slide = s.D_slide;
   l.W_drive = s.W_drive;
-  l.E_total = l.K_grains + l.K_plate + l.U_elastic + l.U_spring + l.U_pressure + l.D - l.W_drive;
+  l.E_total = l.K_grains + l.K_rot + l.K_plate + l.U_elastic + l.U_t + l.U_spring + l.U_pressure + l.D - l.W_drive;
   l.residual = l.E_total - s.E0;
   return l;
 }
 
 void reset_ledger(System& s) {
-  s.D = 0.0;
+  s.D = s.D_normal = s.D_tangential = s.D_slide = 0.0;
   s.W_drive = 0.0;
   s.E0 = 0.0;
   s.E0 = ledger(s).E_total;

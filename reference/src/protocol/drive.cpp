@@ -19,7 +19,8 @@ namespace {
 
 const std::vector<std::string> kSeriesColumns = {
     "t", "X", "VX", "Z", "VZ", "X_end", "F_spring", "K_grains", "K_plate", "U_elastic", "U_spring",
-    "U_pressure", "D", "W_drive", "E_total", "residual", "n_contacts", "max_overlap"};
+    "U_pressure", "D", "W_drive", "E_total", "residual", "n_contacts", "max_overlap",
+    "K_rot", "U_t", "D_n", "D_t", "D_slide", "n_sliding"};
 const std::vector<std::string> kSlipColumns = {"index", "t_start", "t_s", "duration", "S",
                                                "stress_drop", "F_before", "F_after"};
 
@@ -40,8 +41,9 @@ Writers fresh_writers(const Params& P) {
       stem + ".series.tsv",
       std::vector<std::string>{"granref " GRANREF_VERSION " run: driven stick-slip; parameters in " + P.output.prefix +
                                    ".json",
-                               "energies in k_m d^2; E_total = K_grains + K_plate + U_elastic + U_spring + "
-                               "U_pressure + D - W_drive; residual = E_total - E0"},
+                               "energies in k_m d^2; E_total = K_grains + K_rot + K_plate + U_elastic + U_t + "
+                               "U_spring + U_pressure + D - W_drive; residual = E_total - E0; D = D_n + D_t + "
+                               "D_slide to first order in dt"},
       kSeriesColumns);
   w.slips = std::make_unique<TsvWriter>(
       stem + ".slips.tsv", std::vector<std::string>{"granref " GRANREF_VERSION " slip catalogue; S = plate displacement"},
@@ -92,7 +94,8 @@ DriveReport drive_loop(const Params& P, System& s, Engine& engine, SlipDetector&
     const Ledger l = ledger(s);
     w.series->row({s.t, s.top.X, s.top.VX, s.top.Z, s.top.VZ, s.X_end, spring_force(), l.K_grains, l.K_plate,
                    l.U_elastic, l.U_spring, l.U_pressure, l.D, l.W_drive, l.E_total, l.residual,
-                   double(s.last.n_contacts), s.last.max_overlap});
+                   double(s.last.n_contacts), s.last.max_overlap, l.K_rot, l.U_t, l.D_n, l.D_t, l.D_slide,
+                   double(s.last.n_sliding)});
   };
   auto steps_of = [&](double time) { return std::max<long long>(1, std::llround(time / cfg.dt)); };
   const long long sample_steps = steps_of(P.run.sample_every);

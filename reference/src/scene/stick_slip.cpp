@@ -16,7 +16,9 @@ namespace granref {
 contact::ContactTable contact_table_for(const Params& P) {
   // inverse masses by body kind: grain 1/m, bottom plate 0 (fixed), top plate 1/M
   return contact::ContactTable::make(P.scene.d, P.contact.k_n, P.contact.e, P.contact.clamp,
-                                     {1.0 / P.scene.m, 0.0, 1.0 / P.scene.top_plate_mass});
+                                     {1.0 / P.scene.m, 0.0, 1.0 / P.scene.top_plate_mass},
+                                     contact::parse_damping(P.contact.damping))
+      .with_friction(P.contact.mu, P.contact.kt_over_kn, P.contact.gamma_t);
 }
 
 EngineConfig engine_config_for(const Params& P) {
@@ -95,6 +97,8 @@ PrepareReport prepare_packing(System& s, Engine& engine, const Params& P,
   while (s.t - t0 < P.prepare.t_max) {
     velocity_verlet_step(s, engine, cfg);
     for (std::size_t i = 0; i < s.n_grains; ++i) { s.p.vx[i] *= damp; s.p.vy[i] *= damp; s.p.vz[i] *= damp; }
+    if (s.contact.friction())
+      for (std::size_t i = 0; i < s.n_grains; ++i) { s.p.wx[i] *= damp; s.p.wy[i] *= damp; s.p.wz[i] *= damp; }
     s.top.VX *= damp;
     s.top.VZ *= damp;
     if (s.step % check_every != 0) continue;

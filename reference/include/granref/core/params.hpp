@@ -9,6 +9,10 @@
 
 namespace granref {
 
+// The cell-list engine's Verlet skin, in d (tuned: docs/performance.md; results
+// do not depend on it, bit for bit).
+inline constexpr double default_skin = 0.05;
+
 struct SceneParams {
   int N = 1000;                    // mobile grains (paper)
   double Lx = 20.0;                // periodic box length in x (paper)
@@ -27,6 +31,11 @@ struct ContactParams {
   double k_n = 1000.0;             // normal stiffness (decision, MODEL.md)
   double e = 0.88;                 // restitution (paper)
   bool clamp = false;              // forbid attractive normal force (then e_realised > e)
+  std::string damping = "restitution";  // eta per pair from e ("restitution") or one gamma_n ("mass_velocity",
+                                   // LAMMPS gran/hooke's convention): contact/contact_table.hpp
+  double mu = 0.0;                 // Coulomb coefficient; 0 is frictionless (docs/model.md "Friction")
+  double kt_over_kn = 2.0 / 7.0;   // shear stiffness k_t / k_n (Silbert)
+  double gamma_t = 0.0;            // tangential damping per unit reduced mass (Silbert: 0)
 };
 
 struct DriveParams {
@@ -39,8 +48,7 @@ struct IntegrateParams {
   std::string engine = "cell_list";// "reference" (all pairs) or "cell_list"
   std::string method = "velocity_verlet";  // integrate/integrator.hpp: methods() (decision, docs/accuracy.md)
   double tolerance = 1e-6;         // error tolerance of method = "dopri5" (absolute and relative)
-  double skin = 0.05;              // Verlet skin of the cell-list engine, in d (tuned: docs/performance.md;
-                                   // results do not depend on it, bit for bit)
+  double skin = default_skin;      // Verlet skin of the cell-list engine
   int threads = 1;                 // OpenMP threads of the cell-list force loop (results identical for any count)
   double max_overlap = 0.1;        // instability guard: any overlap above this (in d) stops the run
 };

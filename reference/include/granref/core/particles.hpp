@@ -23,6 +23,11 @@ struct Particles {
   std::vector<double> x, y, z;     // positions (unwrapped in x, y)
   std::vector<double> vx, vy, vz;  // velocities
   std::vector<double> fx, fy, fz;  // contact forces from the last evaluation
+  // Rotation (docs/model.md "Rotation"): angular velocities and the contact
+  // torques of the last evaluation. Only grains rotate; plate members keep
+  // w = 0. Without friction nothing writes them and they stay zero.
+  std::vector<double> wx, wy, wz;
+  std::vector<double> tx, ty, tz;
   std::vector<Body> body;
 
   std::size_t size() const { return x.size(); }
@@ -30,8 +35,13 @@ struct Particles {
     x.push_back(x0); y.push_back(y0); z.push_back(z0);
     vx.push_back(0); vy.push_back(0); vz.push_back(0);
     fx.push_back(0); fy.push_back(0); fz.push_back(0);
+    wx.push_back(0); wy.push_back(0); wz.push_back(0);
+    tx.push_back(0); ty.push_back(0); tz.push_back(0);
     body.push_back(b);
   }
 };
+
+// Moment of inertia of a solid sphere of mass m and diameter d: (2/5) m (d/2)^2.
+constexpr double sphere_inertia(double m, double d) { return 0.1 * m * d * d; }
 
 }  // namespace granref

@@ -8,6 +8,7 @@
 
 #include "granref/contact/contact_table.hpp"
 #include "granref/core/box.hpp"
+#include "granref/core/contact_history.hpp"
 #include "granref/core/particles.hpp"
 
 namespace granref {
@@ -15,9 +16,16 @@ namespace granref {
 // Totals of one force evaluation, returned by every engine.
 struct ForceSummary {
   double U_elastic = 0.0;     // sum over contacts of k_n delta^2 / 2
-  double P_dissipation = 0.0; // sum over contacts of the dashpot dissipation rate
+  double P_dissipation = 0.0; // sum over contacts of the normal dashpot's dissipation rate
   double max_overlap = 0.0;   // largest delta (0 if no contact)
   std::size_t n_contacts = 0;
+  // Friction (zero without): sum of k_t |xi|^2 / 2, of the tangential
+  // dashpot's rate, of the spring energy the Coulomb cut removed in this
+  // evaluation, and the number of contacts at the Coulomb limit.
+  double U_tangential = 0.0;
+  double P_tangential = 0.0;
+  double E_slide = 0.0;
+  std::size_t n_sliding = 0;
 };
 
 // The top plate: a rigid body translating in x and z (y held). Its member
@@ -27,6 +35,7 @@ struct TopPlate {
   double M = 0.0;
   double X = 0.0, Z = 0.0, VX = 0.0, VZ = 0.0;
   double FX = 0.0, FZ = 0.0;  // total force: contacts + spring + pressure
+  double FX_contact = 0.0, FZ_contact = 0.0;  // the contacts' part of it
   std::size_t begin = 0, end = 0;  // member particle range
   std::vector<double> ox, oy, oz;
 };
@@ -48,7 +57,14 @@ struct System {
   long long step = 0;
   double t_origin = 0.0;      // t = t_origin + (step - step_origin) dt
   long long step_origin = 0;
-  double D = 0.0;        // cumulative dashpot dissipation
+  // The contact history (tangential springs) of the state: the histories
+  // that produced p.f. Empty without friction.
+  ContactHistory history;
+
+  double D = 0.0;        // cumulative dissipation by the contacts (observe/ledger.hpp)
+  double D_normal = 0.0;      // ... its parts by mechanism: normal dashpot,
+  double D_tangential = 0.0;  // tangential dashpot,
+  double D_slide = 0.0;       // Coulomb sliding
   double W_drive = 0.0;  // cumulative work of the moving spring end
   double E0 = 0.0;       // ledger total at its last reset
   ForceSummary last;     // of the latest force evaluation (positions of time t)

@@ -20,14 +20,32 @@
 #include "granref/engine/engine.hpp"
 
 namespace granref {
-namespace detail { struct PairData; }  // what the force loops read (cell_list_engine.cpp)
+namespace detail {
+struct PairData;  // what the force loops read (cell_list_engine.cpp)
+// The threaded path's per-pair results (zeros for a pair out of contact).
+struct PairBuffers {
+  std::vector<double> f;  // (fx, fy, fz) of pair k at 3k: one cache line per pair for the gather
+  std::vector<double> U, P, delta;
+  std::vector<std::uint8_t> state;  // 0: not in contact, 1: in contact, 2: in contact at r = 0 (no force)
+  std::vector<double> torque_i, torque_j, xi, U_t, P_t, E_slide;  // with friction only
+  std::vector<std::uint8_t> sliding;
+  void resize(std::size_t np, bool friction) {
+    f.resize(3 * np); U.resize(np); P.resize(np); delta.resize(np); state.resize(np);
+    if (!friction) return;
+    torque_i.resize(3 * np); torque_j.resize(3 * np); xi.resize(3 * np);
+    U_t.resize(np); P_t.resize(np); E_slide.resize(np); sliding.resize(np);
+  }
+};
+}  // namespace detail
 
 class CellListEngine final : public Engine {
  public:
   explicit CellListEngine(const EngineConfig& config);
   static constexpr const char* kind = "cell_list";  // make_engine() key
   const char* name() const override { return kind; }
-  ForceSummary compute_forces(Particles& p) override;
+  using Engine::compute_forces;
+  ForceSummary compute_forces(Particles& p, const ContactHistory& history, ContactHistory& next,
+                              double dt_history) override;
   std::vector<std::pair<int, int>> contact_pairs(const Particles& p) override;
 
   std::size_t n_candidates() const { return pair_i_.size(); }
@@ -39,7 +57,7 @@ class CellListEngine final : public Engine {
   bool needs_rebuild(const Particles& p) const;
   void rebuild(const Particles& p);
   void build_incidence(std::size_t n);
-  ForceSummary compute_forces_threaded(Particles& p);
+  ForceSummary compute_forces_threaded(Particles& p, const ContactHistory& history, ContactHistory& next, double dt);
   detail::PairData pair_data(const Particles& p) const;
 
   Box box_;
@@ -50,7 +68,7 @@ class CellListEngine final : public Engine {
   long long n_builds_ = 0;
   // candidate pairs (structure of arrays)
   std::vector<std::int32_t> pair_i_, pair_j_;
-  std::vector<double> shift_x_, shift_y_, pair_eta_;
+  std::vector<double> shift_x_, shift_y_, pair_eta_, pair_m_eff_;
   // positions at the last build
   std::vector<double> x0_, y0_, z0_;
   // cell binning scratch (kept to avoid allocation)
@@ -64,9 +82,8 @@ class CellListEngine final : public Engine {
   int threads_ = 1;
   std::vector<std::int32_t> inc_start_, inc_pair_;
   std::vector<double> inc_sign_;
-  std::vector<double> g_f_;  // (fx, fy, fz) of pair k at 3k: one cache line per pair for the gather
-  std::vector<double> g_U_, g_P_, g_delta_;
-  std::vector<std::uint8_t> g_state_;  // 1: in contact (counted), 0: not
+  detail::PairBuffers buffers_;
+  std::vector<const double*> hist_of_pair_;  // with friction: each candidate's history in the evaluated state
 };
 
 }  // namespace granref

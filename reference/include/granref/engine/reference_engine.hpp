@@ -11,7 +11,9 @@ class ReferenceEngine final : public Engine {
   explicit ReferenceEngine(const EngineConfig& config) : box_(config.box), table_(config.table) {}
   static constexpr const char* kind = "reference";  // make_engine() key
   const char* name() const override { return kind; }
-  ForceSummary compute_forces(Particles& p) override;
+  using Engine::compute_forces;
+  ForceSummary compute_forces(Particles& p, const ContactHistory& history, ContactHistory& next,
+                              double dt_history) override;
   std::vector<std::pair<int, int>> contact_pairs(const Particles& p) override;
 
  private:

@@ -2,17 +2,26 @@
 // Velocity Verlet for the grains and the rigid top plate, with the dashpot
 // evaluated from the half-step velocity (as LAMMPS and most DEM codes do):
 //
-//   v(t+dt/2) = v(t) + F(t)/m dt/2
+//   v(t+dt/2) = v(t) + F(t)/m dt/2            w(t+dt/2) = w(t) + tau(t)/I dt/2
 //   x(t+dt)   = x(t) + v(t+dt/2) dt
-//   F(t+dt)   = F(x(t+dt), v(t+dt/2))
-//   v(t+dt)   = v(t+dt/2) + F(t+dt)/m dt/2
+//   F(t+dt)   = F(x(t+dt), v(t+dt/2), w(t+dt/2), xi(t) + v_t dt)
+//   v(t+dt)   = v(t+dt/2) + F(t+dt)/m dt/2    w(t+dt)   = w(t+dt/2) + tau(t+dt)/I dt/2
 //
+// (the rotation only with friction; spheres carry no orientation). The
+// contact histories advance once per step, in the evaluation at x(t+dt).
 // Second order for velocity-independent forces; with the dashpot the lagged
 // velocity makes it first order (restitution error O(dt), docs/design.md).
-// Alongside, it accumulates the ledger's two path integrals:
-//   D       += dt * P(x(t+dt), v(t+dt/2))        (dashpot dissipation, O(dt))
-//   W_drive += dt * V_d * k_m * <X_end - X>      (trapezoid, O(dt^2))
-// and after each force evaluation it runs the instability guard.
+// Alongside, it accumulates the ledger's path integrals, each force's work
+// by the trapezoid over the step's actual displacement v(t+dt/2) dt:
+//   D       += -(F(t) + F(t+dt))/2 . v(t+dt/2) dt - [U(t+dt) - U(t)]
+//              (contacts: their work, torques on spins included, less their
+//              elastic energy's gain, U = U_n + U_t)
+//   W_drive += dt * V_d * k_m * <X_end - X>    (trapezoid over the drift)
+// With these the books close at second order: K(t+dt) - K(t) equals the
+// trapezoid of the total force's work over the step up to the telescoping
+// dt^2 |F|^2/(8m) (docs/model.md "Energy ledger"). D's parts by mechanism
+// (normal dashpot, tangential dashpot, sliding) are accumulated from the
+// evaluation's rates, at first order. After each step it runs the guard.
 #include <stdexcept>
 #include <string>
 
@@ -37,8 +46,15 @@ class InstabilityError : public std::runtime_error {
 
 // Places the top plate's members at the plate's position and velocity.
 void sync_top_plate(System& s);
-// Evaluates the forces of the current state (no time step) and the plate's total force.
-void evaluate_forces(System& s, Engine& engine);
+// Evaluates the forces of the current state and the plate's total force.
+// dt_history > 0: the contact histories advance by it and become the state's
+// (once per accepted step); 0: an observation, the history is not advanced.
+void evaluate_forces(System& s, Engine& engine, double dt_history = 0.0);
+// Power of the contact forces (and torques) of the last evaluation at the
+// current velocities: sum F.v over grains and the top plate, + tau.w.
+double contact_power(const System& s);
+// D_normal += dt P_n, D_tangential += dt P_t, D_slide += E_slide (s.last).
+void accumulate_dissipation_rates(System& s, double dt);
 // v += h F/m for the grains and the top plate (the forces of the last evaluation).
 void kick(System& s, double h);
 // x += h v for the grains, the top plate and the spring end; W_drive by the

@@ -8,8 +8,10 @@
 //   header     JSON      granref version, parameters (as the case-file TOML),
 //                        every scalar of the System, the protocol's own state,
 //                        and the list of arrays that follow (name, type, count)
-//   arrays     raw       particle positions, velocities, forces (f64), bodies
-//                        (u8), the top plate's member offsets (f64)
+//   arrays     raw       particle positions, velocities, forces, angular
+//                        velocities, torques (f64), bodies (u8), the top plate's
+//                        member offsets (f64), the contact histories: pair keys
+//                        (u64) and xi (f64, 3 per pair)
 //   total      u64       number of bytes before this field
 //   crc32      u32       CRC-32 of every byte before this field
 // Forces are part of the state: velocity Verlet carries f(t) into the next
@@ -28,7 +30,9 @@
 
 namespace granref {
 
-constexpr std::uint32_t kCheckpointVersion = 1;
+// Version 2 added rotation (w, torques) and the contact histories; version 1
+// files (frictionless) still load, with those zero or empty.
+constexpr std::uint32_t kCheckpointVersion = 2;
 
 class CheckpointError : public std::runtime_error {
  public:

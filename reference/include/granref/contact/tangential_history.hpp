@@ -1,0 +1,95 @@
+#pragma once
+// The tangential sub-model `history`: Silbert's shear spring with a Coulomb
+// limit, as LAMMPS `pair_style gran/hooke/history` implements it, written in
+// granref's own conventions (docs/model.md "Friction").
+//
+//   n        unit normal from i to j
+//   R_i, R_j radii (d/2 for every sphere here)
+//   v_t      tangential velocity of j's surface relative to i's at the contact:
+//            v_t = (v_j - v_i) - ((v_j - v_i).n) n - (R_i w_i + R_j w_j) x n
+//   xi       shear displacement of j relative to i, the contact's history:
+//            xi <- xi + v_t dt, then projected on the tangent plane of the
+//            current n (xi <- xi - (xi.n) n), as gran/hooke/history does
+//            (pair granular instead rotates xi and keeps |xi|; the two differ
+//            by O(|xi| theta^2) per step, theta the normal's turn in one step)
+//   F_t      tangential force on j: F_t = -k_t xi - m_eff gamma_t v_t; on i: -F_t
+//   Coulomb  if |F_t| > mu |f_n| (f_n the whole normal force, dashpot included):
+//            F_t <- F_t mu |f_n| / |F_t| and xi is reset so that the law gives
+//            that force: xi <- (mu |f_n|/|F_t|)(xi + m_eff gamma_t v_t/k_t) - m_eff gamma_t v_t/k_t
+//   torques  on i: -R_i n x F_t, on j: -R_j n x F_t (the force on each sphere,
+//            applied at its contact point R n from its centre: R_i n for i,
+//            -R_j n for j); they turn a sliding sphere toward rolling
+//   energies U_t = k_t |xi|^2 / 2 (after the update); P_t = m_eff gamma_t |v_t|^2
+//            (scaled like F_t when sliding), the dashpot's dissipation rate;
+//            E_slide = k_t (|xi_p|^2 - |xi|^2) / 2, xi_p the projected trial:
+//            the spring energy the Coulomb cut removed in this evaluation
+//
+// Units: k_t in k_m/d, gamma_t in 1/time (per unit reduced mass, as LAMMPS),
+// xi in d. Valid while the contact turns little per step (theta << 1) and
+// overlaps stay small. dt = 0 evaluates the forces of a state without
+// advancing its history (an observation).
+#include <cmath>
+
+namespace granref::contact {
+
+struct TangentialParams {
+  double mu = 0.0;       // Coulomb coefficient; 0: no tangential force (sub-model `none`)
+  double k_t = 0.0;      // shear stiffness
+  double gamma_t = 0.0;  // shear damping per unit reduced mass
+};
+
+struct TangentialResult {
+  double Fx, Fy, Fz;     // force on j
+  double xi[3];          // the contact's history after this evaluation
+  double U_t, P_t, E_slide;
+  bool sliding;
+};
+
+// n: unit normal i -> j; dv: v_j - v_i; wsum: R_i w_i + R_j w_j; f_n: the
+// normal force (positive repulsive); xi_old: the history, nullptr for a new contact.
+inline TangentialResult tangential_history(const TangentialParams& t, const double n[3], const double dv[3],
+                                           double v_n, const double wsum[3], double f_n, double m_eff,
+                                           const double* xi_old, double dt) {
+  TangentialResult r;
+  // v_t = dv - v_n n - wsum x n
+  const double vtx = dv[0] - v_n * n[0] - (wsum[1] * n[2] - wsum[2] * n[1]);
+  const double vty = dv[1] - v_n * n[1] - (wsum[2] * n[0] - wsum[0] * n[2]);
+  const double vtz = dv[2] - v_n * n[2] - (wsum[0] * n[1] - wsum[1] * n[0]);
+  double x = (xi_old ? xi_old[0] : 0.0) + vtx * dt;
+  double y = (xi_old ? xi_old[1] : 0.0) + vty * dt;
+  double z = (xi_old ? xi_old[2] : 0.0) + vtz * dt;
+  const double trial2 = x * x + y * y + z * z;
+  const double xn = x * n[0] + y * n[1] + z * n[2];
+  x -= xn * n[0]; y -= xn * n[1]; z -= xn * n[2];
+  const double g = m_eff * t.gamma_t;
+  r.Fx = -(t.k_t * x + g * vtx);
+  r.Fy = -(t.k_t * y + g * vty);
+  r.Fz = -(t.k_t * z + g * vtz);
+  const double F = std::sqrt(r.Fx * r.Fx + r.Fy * r.Fy + r.Fz * r.Fz);
+  const double limit = t.mu * std::abs(f_n);
+  double scale = 1.0;
+  r.sliding = F > limit;
+  if (r.sliding) {
+    const double proj2 = x * x + y * y + z * z;
+    if (trial2 != 0.0) {
+      scale = limit / F;
+      const double c = g / t.k_t;
+      x = scale * (x + c * vtx) - c * vtx;
+      y = scale * (y + c * vty) - c * vty;
+      z = scale * (z + c * vtz) - c * vtz;
+      r.Fx *= scale; r.Fy *= scale; r.Fz *= scale;
+    } else {  // no displacement yet and still over the limit (only the dashpot): no force
+      scale = 0.0;
+      r.Fx = r.Fy = r.Fz = 0.0;
+    }
+    r.E_slide = 0.5 * t.k_t * (proj2 - (x * x + y * y + z * z));
+  } else {
+    r.E_slide = 0.0;
+  }
+  r.xi[0] = x; r.xi[1] = y; r.xi[2] = z;
+  r.U_t = 0.5 * t.k_t * (x * x + y * y + z * z);
+  r.P_t = scale * g * (vtx * vtx + vty * vty + vtz * vtz);
+  return r;
+}
+
+}  // namespace granref::contact
