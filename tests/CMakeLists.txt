@@ -20,6 +20,7 @@ add_executable(granref_tests
   analysis/test_fits.cpp
   unit/test_tsv_reader.cpp
   toy/test_toy.cpp
+  unit/test_friction.cpp
   unit/test_integrators.cpp
   unit/test_threads.cpp
   unit/test_tile.cpp

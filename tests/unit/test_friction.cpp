@@ -1,0 +1,176 @@
+// The tangential sub-model `history` against analytic single contacts, on both
+// engines: the Coulomb limit under a ramped shear (exact), the history's sign
+// for translation and for spin, an oblique impact in the gross-sliding regime
+// (Delta v_t = -mu Delta v_n, Delta w = (5/2) mu Delta v_n / R), the sticking
+// tangential oscillation's period (2 pi sqrt(m/k_n) for k_t = 2/7 k_n).
+// Each derivation is beside its test.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <vector>
+
+#include "granref/integrate/integrator.hpp"
+#include "granref/io/case_file.hpp"
+#include "granref/scene/binary_collision.hpp"
+#include "support/engines.hpp"
+#include "support/tolerances.hpp"
+
+using namespace granref;
+
+namespace {
+
+constexpr double kMu = 0.5, kE = 0.88;
+
+// A grain (0) below a fixed sphere (1, a bottom-plate grain: infinite mass, no
+// spin) along +z, surfaces `gap` apart, with friction mu and k_t = 2/7 k_n.
+System grain_under_fixed(double k_n, double gap, bool clamp = false) {
+  BinaryCollisionSpec spec;
+  spec.k_n = k_n; spec.e = kE; spec.clamp = clamp; spec.against_plate = true;
+  spec.direction = {0.0, 0.0, 1.0};
+  spec.gap = gap;
+  spec.speed = 0.0;
+  System s = binary_collision(spec);
+  s.contact.with_friction(kMu, 2.0 / 7.0, 0.0);
+  return s;
+}
+
+template <class E>
+E engine_for(const System& s) {
+  return E(EngineConfig{s.box, s.contact, 0.05});
+}
+
+}  // namespace
+
+TEMPLATE_LIST_TEST_CASE("a ramped shear sticks until mu f_n, then slides at mu f_n", "[friction]", test::EngineTypes) {
+  // Grain 0 pressed into the fixed sphere (overlap delta, at rest normally:
+  // f_n = k_n delta), its surface moved tangentially at u by translation or
+  // by spin; positions held, so the history is the only thing that changes:
+  // xi_k = u k dt exactly and F_t = -min(k_t |xi|, mu f_n) along xi.
+  const double k_n = 1000.0, delta = 0.01, dt = 1e-3, u = 0.047;  // no step lands on the limit exactly
+  System s = grain_under_fixed(k_n, -delta);
+  const bool by_spin = GENERATE(false, true);
+  // Surface of 0 moving at +u along x relative to 1's: j = 1 sees v_t = -u x.
+  // By translation: v_0 = +u x. By spin: v_t = -(R w_0) x n with n = +z, so
+  // w_0 = -(u / R) y gives (R w_0) x n = -u (y x z) = -u x and v_t = +u x for j...
+  // relative to i = 0 the same as v_j - v_i = -u x: both set xi of j along -x.
+  const double R = 0.5 * s.contact.d;
+  if (by_spin) s.p.wy[0] = u / R;  // (R w) x n = u (y x z) = u x, so v_t = -u x
+  else s.p.vx[0] = u;              // v_j - v_i = -u x
+  auto engine = engine_for<TestType>(s);
+  const double k_t = s.contact.tangential.k_t, limit = kMu * k_n * delta;
+  ContactHistory h, next;
+  int stuck = 0, slid = 0;
+  for (int k = 1; k <= 500; ++k) {
+    const ForceSummary sum = engine.compute_forces(s.p, h, next, dt);
+    std::swap(h, next);
+    const double spring = k_t * u * k * dt;
+    const double expect = std::min(spring, limit);
+    // force on j = 1 along +x (opposing its -x displacement); on i = 0 along -x
+    INFO("step " << k << (by_spin ? " (spin)" : " (translation)"));
+    REQUIRE(s.p.fx[1] == Approx(expect).epsilon(1e-12));
+    REQUIRE(s.p.fx[0] == Approx(-expect).epsilon(1e-12));
+    REQUIRE(s.p.fz[1] == Approx(k_n * delta).epsilon(1e-12));
+    // torque on 0: its force -expect x at its contact point R z: R z x (-expect x) = -R expect y
+    REQUIRE(s.p.ty[0] == Approx(-R * expect).epsilon(1e-12));
+    REQUIRE(sum.n_sliding == (spring > limit ? 1u : 0u));
+    (spring > limit ? slid : stuck) += 1;
+    if (spring <= limit) REQUIRE(sum.U_tangential == Approx(0.5 * spring * spring / k_t).epsilon(1e-12));
+  }
+  CHECK(stuck > 50);
+  CHECK(slid > 50);
+}
+
+TEMPLATE_LIST_TEST_CASE("an oblique impact in the gross-sliding regime", "[friction]", test::EngineTypes) {
+  // A sphere hitting a fixed sphere with v_t0 / v_n0 >= 3.5 mu (1 + e) slides
+  // throughout (its contact point's slip, reduced by mu J_n (1/m + R^2/I) =
+  // 3.5 mu J_n / m, never reaches zero), so with J_n the normal impulse:
+  //   Delta v_t = -mu J_n / m,  Delta w = R mu J_n / I = (5/2) mu J_n / (m R).
+  // Clamped normal force (f_n >= 0) so that int |f_n| = J_n. Deviations, as
+  // fractions of mu J_n: the normal's turn during contact, at most
+  // theta = v_t0 t_c / d; the initial sticking while the spring loads,
+  // t_s ~ mu eta v_n0 / (k_t v_t0 - mu k_n v_n0), worth mu eta v_n0 t_s / J_n;
+  // and one step's impulse mu f_max dt / J_n ~ (pi/2) dt / t_c.
+  const double k_n = 1e8, v_n0 = 1.0, v_t0 = 5.0;
+  REQUIRE(v_t0 / v_n0 > 3.5 * kMu * (1 + kE));
+  System s = grain_under_fixed(k_n, 1e-5, true);
+  const double m = s.m, R = 0.5 * s.contact.d, eta = s.contact.eta_of(Body::grain, Body::bottom_plate);
+  const double t_c = contact::contact_time(k_n, eta, m), dt = t_c / 2000;
+  s.p.vz[0] = v_n0;
+  s.p.vx[0] = v_t0;
+  auto engine = engine_for<TestType>(s);
+  const StepConfig cfg{dt, 0.5};
+  evaluate_forces(s, engine);
+  bool touched = false;
+  for (long long k = 0; k < 1000000; ++k) {
+    velocity_verlet_step(s, engine, cfg);
+    if (s.last.n_contacts) touched = true;
+    if (touched && !s.last.n_contacts) break;
+  }
+  REQUIRE(touched);
+  const double J_n = m * (v_n0 - s.p.vz[0]);  // impulse of the fixed sphere on the grain, along -z
+  const double dvt = s.p.vx[0] - v_t0, dw = s.p.wy[0];
+  const double theta = v_t0 * t_c / s.contact.d;
+  const double k_t = s.contact.tangential.k_t;
+  const double t_s = kMu * eta * v_n0 / (k_t * v_t0 - kMu * k_n * v_n0);
+  const double tol = theta + kMu * eta * v_n0 * t_s / J_n + 0.5 * M_PI * dt / t_c;
+  INFO("J_n = " << J_n << ", dv_t = " << dvt << ", dw = " << dw << ", tolerance " << tol);
+  REQUIRE(J_n > m * v_n0);  // it rebounded
+  CHECK(std::abs(dvt / (-kMu * J_n / m) - 1.0) <= tol);
+  // friction at the top of the grain points -x: its torque R z x (-F x) = -R F y
+  CHECK(std::abs(dw / (-2.5 * kMu * J_n / (m * R)) - 1.0) <= tol);
+}
+
+TEMPLATE_LIST_TEST_CASE("the sticking tangential oscillation has the normal one's period", "[friction]",
+                        test::EngineTypes) {
+  // A grain pressed against the fixed sphere by a body force g (overlap
+  // m g / k_n, at rest normally), its surface given a small tangential speed
+  // u0 (k_t u0 / omega < mu m g: it sticks). Translation and spin are
+  // coupled by the spring: the contact point's inertia is m_t with
+  // 1/m_t = 1/m + R^2/I = 3.5/m, so omega_t^2 = k_t / m_t = k_n / m for k_t = 2/7 k_n.
+  // Velocity Verlet's period of that oscillator is exactly
+  // T_VV = 2 pi dt / (2 asin(omega dt / 2)). Beyond it: the normal force's
+  // geometric stiffness (the line of centres turns as the grain moves), f_n/d
+  // against k_t/m_t ~ k_n: omega^2 moves by at most f_n / (k_n d) relative, the
+  // period by half of that; zero crossings by linear interpolation are exact
+  // to O((omega dt)^3) per crossing, averaged over 40 half-periods.
+  const double k_n = 1000.0, g = 0.1, u0 = 0.002, dt = 5e-3;
+  System s = grain_under_fixed(k_n, -g / k_n);
+  s.external_forces = [g](System& sys) { sys.p.fz[0] += sys.m * g; };  // toward the fixed sphere above
+  s.p.vx[0] = u0;
+  const double R = 0.5 * s.contact.d, omega = std::sqrt(k_n / s.m);
+  REQUIRE(s.contact.tangential.k_t * u0 / omega < kMu * s.m * g);
+  auto engine = engine_for<TestType>(s);
+  const StepConfig cfg{dt, 0.5};
+  evaluate_forces(s, engine);
+  // surface velocity of the grain at the contact (top, +z): v_x + (w x R z)_x = v_x + R w_y
+  auto slip = [&] { return s.p.vx[0] + R * s.p.wy[0]; };
+  std::vector<double> crossings;
+  double prev = slip();
+  for (int k = 1; k <= 20000 && crossings.size() < 41; ++k) {
+    velocity_verlet_step(s, engine, cfg);
+    REQUIRE(s.last.n_sliding == 0);
+    const double now = slip();
+    if ((prev > 0) != (now > 0)) crossings.push_back(s.t - dt * now / (now - prev));
+    prev = now;
+  }
+  REQUIRE(crossings.size() == 41);
+  const double T = 2.0 * (crossings.back() - crossings.front()) / 40.0;
+  const double T_vv = 2.0 * M_PI * dt / (2.0 * std::asin(0.5 * omega * dt));
+  const double wdt = omega * dt;
+  INFO("period " << T << " against velocity Verlet's " << T_vv << " (continuous " << 2 * M_PI / omega << ")");
+  CHECK(std::abs(T / T_vv - 1.0) <= 0.5 * s.m * g / (k_n * s.contact.d) + wdt * wdt * wdt / 40.0);
+}
+
+TEST_CASE("methods other than velocity Verlet are refused with friction", "[friction]") {
+  System s = grain_under_fixed(1000.0, 0.1);
+  ReferenceEngine engine(EngineConfig{s.box, s.contact, 0.05});
+  for (const auto& m : methods()) {
+    if (m.method == Method::velocity_verlet) continue;
+    auto integ = make_integrator(m.method, StepConfig{1e-3, 0.5});
+    INFO(m.name);
+    CHECK_THROWS_WITH(integ->step(s, engine), Catch::Contains("cannot run with friction") &&
+                                                  Catch::Contains("accepted with friction: velocity_verlet"));
+  }
+  CHECK_THROWS_WITH(parse_case("[contact]\nmu = 0.5\n[integrate]\nmethod = \"rk4\"\n", "case"),
+                    Catch::Contains("integrate.method = \"rk4\" cannot run with contact.mu = 0.5"));
+}
