@@ -19,6 +19,7 @@ add_library(granref_lib
   src/io/tsv_reader.cpp
   src/io/lammps_export.cpp
   src/protocol/drive.cpp
+  src/protocol/forces.cpp
   src/protocol/metadata.cpp
   src/protocol/replica.cpp
   src/protocol/campaign.cpp

@@ -127,3 +127,13 @@ add_test(NAME cli_tile_and_bench
   COMMAND ${CMAKE_COMMAND} -DGRANREF=$<TARGET_FILE:granref> -DCASE=${CASES}/tiny.toml
           -DDIR=${CMAKE_CURRENT_BINARY_DIR}/cli-tile -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/tile_and_bench.cmake)
 set_tests_properties(cli_tile_and_bench PROPERTIES LABELS "cli")
+# granref and LAMMPS, force by force over 40 steps: with friction (gran/hooke/history,
+# LAMMPS' damping convention, tangential dashpot on) and without (gran/hooke).
+foreach(kind tiny_friction tiny_lammps_damping)
+  add_test(NAME cli_lammps_forces_agree_${kind}
+    COMMAND ${CMAKE_COMMAND} -DGRANREF=$<TARGET_FILE:granref> -DCASE=${CASES}/${kind}.toml
+            -DDIR=${CMAKE_CURRENT_BINARY_DIR}/cli-lammps-forces-${kind}
+            -DCOMPARE=${PROJECT_SOURCE_DIR}/validation/lammps/compare_forces.py
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/lammps_forces_agree.cmake)
+  set_tests_properties(cli_lammps_forces_agree_${kind} PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "agree on 3 frames")
+endforeach()

@@ -17,6 +17,8 @@
 #include "granref/io/case_file.hpp"
 #include "granref/io/output.hpp"
 #include "granref/io/lammps_export.hpp"
+#include "granref/protocol/forces.hpp"
+#include "granref/scene/agitate.hpp"
 #include "granref/engine/cell_list_engine.hpp"
 #include "granref/integrate/velocity_verlet.hpp"
 #include "granref/observe/ledger.hpp"
@@ -186,7 +188,8 @@ int cmd_toy(const granref::ToySpec& spec, const std::string& out_dir) {
 
 // export-lammps: the prepared scene of a case (or a checkpoint's state) as a
 // LAMMPS deck + data file, and the same state as DIR/start.ckpt for `granref bench`.
-int cmd_export_lammps(const std::string& case_path, const std::string& from, const std::string& dir, long long steps) {
+int cmd_export_lammps(const std::string& case_path, const std::string& from, const std::string& dir, long long steps,
+                      long long dump_every, double agitate) {
   namespace fs = std::filesystem;
   try {
     granref::Params P;
@@ -203,9 +206,20 @@ int cmd_export_lammps(const std::string& case_path, const std::string& from, con
       granref::prepare_packing(s, *engine, P);
       granref::start_drive(s, *engine, P);
     }
+    if (agitate > 0.0)  // a moving state: grain speeds and spins of rms agitate (and 2 agitate / d)
+      granref::agitate_grains(s, P.scene.seed, 90, agitate, 2.0 * agitate / P.scene.d);
+    if (!s.history.empty()) {  // a LAMMPS data file holds no shear history: both codes start without
+      std::cerr << "export-lammps: " << s.history.size() << " contact histories dropped (LAMMPS cannot read them); "
+                << "start.ckpt is the state LAMMPS gets\n";
+      s.history.clear();
+    }
+    {
+      auto engine = granref::make_engine(P.integrate.engine, granref::engine_config_for(P));
+      granref::evaluate_forces(s, *engine);
+    }
     fs::create_directories(dir);
     granref::write_checkpoint((fs::path(dir) / "start.ckpt").string(), s, P, {{"kind", "export"}});
-    const auto e = granref::export_lammps(s, P, dir, steps);
+    const auto e = granref::export_lammps(s, P, dir, steps, dump_every);
     std::cout << fmt::format("wrote {}, {} (gran/hooke gamma_n = {}) and {}/start.ckpt; run: cd {} && lmp -in in.granref\n",
                              e.deck, e.data, e.gamma_n, dir, dir);
     return 0;
@@ -372,6 +386,21 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   exporter->add_option("-o,--out", export_dir, "output folder");
   exporter->add_option("--steps", export_steps, "steps the deck runs")->check(CLI::Range(0LL, 1000000000LL));
+  long long export_dump = 0;
+  double export_agitate = 0.0;
+  exporter->add_option("--dump-every", export_dump, "the deck dumps every atom's force and torque every so many steps "
+                                                    "(dump.forces; 0: none)")->check(CLI::Range(0LL, 1000000000LL));
+  exporter->add_option("--agitate", export_agitate, "give the grains random speeds of this rms (and spins of 2x/d) first")
+      ->check(CLI::Range(0.0, 10.0));
+  std::string forces_from, forces_out = "granref.forces";
+  long long forces_steps = 0, forces_every = 0;
+  auto* forces = app.add_subcommand("forces", "every particle's force and torque at a checkpoint's state "
+                                              "(LAMMPS-dump columns), and after --steps velocity-Verlet steps");
+  forces->add_option("checkpoint", forces_from, "e.g. the start.ckpt of export-lammps")->required()->check(CLI::ExistingFile);
+  forces->add_option("-o,--out", forces_out, "file to write");
+  forces->add_option("--steps", forces_steps, "steps to run after the first frame")->check(CLI::Range(0LL, 1000000000LL));
+  forces->add_option("--every", forces_every, "a frame every so many steps (0: the first only)")
+      ->check(CLI::Range(0LL, 1000000000LL));
   std::vector<std::string> bench_ckpts;
   std::string bench_engine = "cell_list";
   int bench_rounds = 1;
@@ -403,7 +432,12 @@ int main(int argc, char** argv) {
     if (*campaign) return cmd_campaign(case_path, out_dir, workers);
     if (*analyze) return cmd_analyze(analyze_dir, aopt, !no_plots);
     if (*toy) return cmd_toy(toy_spec, toy_out);
-    if (*exporter) return cmd_export_lammps(case_path, export_from, export_dir, export_steps);
+    if (*exporter) return cmd_export_lammps(case_path, export_from, export_dir, export_steps, export_dump, export_agitate);
+    if (*forces) {
+      granref::write_forces_of_checkpoint(forces_from, forces_out, forces_steps, forces_every);
+      std::cout << "wrote " << forces_out << "\n";
+      return 0;
+    }
     if (*bench) return cmd_bench(bench_ckpts, bench_engine, bench_steps, bench_threads, bench_skin, bench_rounds);
     if (*tile) return cmd_tile(tile_from, tile_out, tile_nx, tile_ny);
     if (*defaults) { std::cout << granref::params_to_toml(granref::Params{}); return 0; }

@@ -1,7 +1,7 @@
 #pragma once
 // Small scenes for tests, built from the paper's parameters with fewer grains.
 #include "granref/core/params.hpp"
-#include "granref/core/random.hpp"
+#include "granref/scene/agitate.hpp"
 #include "granref/engine/engine.hpp"
 #include "granref/scene/stick_slip.hpp"
 
@@ -28,16 +28,9 @@ System prepared(const Params& P) {
   return s;
 }
 
-// Random grain velocities of rms v_rms and angular velocities of rms w_rms
-// (Philox stream `stream` of `seed`), replacing the grains' own.
+// Random grain velocities of rms v_rms and angular velocities of rms w_rms.
 inline void stir(System& s, std::uint64_t seed, std::uint64_t stream, double v_rms, double w_rms = 0.0) {
-  Rng rng(seed, stream);
-  for (std::size_t i = 0; i < s.n_grains; ++i) {
-    s.p.vx[i] = v_rms * rng.normal(); s.p.vy[i] = v_rms * rng.normal(); s.p.vz[i] = v_rms * rng.normal();
-    if (w_rms > 0.0) {
-      s.p.wx[i] = w_rms * rng.normal(); s.p.wy[i] = w_rms * rng.normal(); s.p.wz[i] = w_rms * rng.normal();
-    }
-  }
+  agitate_grains(s, seed, stream, v_rms, w_rms);
 }
 
 }  // namespace granref::test

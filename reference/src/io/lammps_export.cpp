@@ -9,7 +9,8 @@
 
 namespace granref {
 
-LammpsExport export_lammps(const System& s, const Params& P, const std::string& dir, long long steps) {
+LammpsExport export_lammps(const System& s, const Params& P, const std::string& dir, long long steps,
+                           long long dump_every) {
   namespace fs = std::filesystem;
   fs::create_directories(dir);
   const Particles& p = s.p;
@@ -21,20 +22,24 @@ LammpsExport export_lammps(const System& s, const Params& P, const std::string& 
   data += fmt::format("{} atoms\n3 atom types\n\n", p.size());
   data += fmt::format("0 {} xlo xhi\n0 {} ylo yhi\n{} {} zlo zhi\n\nAtoms # sphere\n\n", s.box.Lx, s.box.Ly,
                       zlo - 2 * d, zhi + 2 * d);
+  // Image flags: the unwrapped positions, so that LAMMPS' xcm(top,x) (the
+  // spring's anchor) and fix rigid see the plate whole after members crossed a face.
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const double x = p.x[i] - s.box.Lx * std::floor(p.x[i] / s.box.Lx);
-    const double y = p.y[i] - s.box.Ly * std::floor(p.y[i] / s.box.Ly);
-    data += fmt::format("{} {} {} {} {} {} {}\n", i + 1, int(p.body[i]) + 1, d, density, x, y, p.z[i]);
+    const double ix = std::floor(p.x[i] / s.box.Lx), iy = std::floor(p.y[i] / s.box.Ly);
+    const double x = p.x[i] - s.box.Lx * ix;
+    const double y = p.y[i] - s.box.Ly * iy;
+    data += fmt::format("{} {} {} {} {} {} {} {} {} 0\n", i + 1, int(p.body[i]) + 1, d, density, x, y, p.z[i],
+                        (long long)ix, (long long)iy);
   }
   data += "\nVelocities\n\n";
   for (std::size_t i = 0; i < p.size(); ++i)
-    data += fmt::format("{} {} {} {} 0 0 0\n", i + 1, p.vx[i], p.vy[i], p.vz[i]);
+    data += fmt::format("{} {} {} {} {} {} {}\n", i + 1, p.vx[i], p.vy[i], p.vz[i], p.wx[i], p.wy[i], p.wz[i]);
   LammpsExport out;
   out.data = (fs::path(dir) / "scene.data").string();
   write_file_atomic(out.data, data);
 
-  const double m_gg = s.contact.m_eff[0][0];
-  out.gamma_n = s.contact.eta[0][0] / m_gg;
+  const double m_gg = s.contact.m_eff_grain_grain();
+  out.gamma_n = s.contact.eta_grain_grain() / m_gg;
   const std::size_t n_top = s.top.end - s.top.begin;
   // The spring end starts at X_end; X in LAMMPS is the top plate's centre of mass,
   // granref's X is its reference point: the offset is the members' mean offset.
@@ -45,7 +50,12 @@ LammpsExport export_lammps(const System& s, const Params& P, const std::string& 
   deck += "units lj\natom_style sphere\ndimension 3\nboundary p p m\nnewton on\ncomm_modify vel yes\n";
   deck += "read_data scene.data\n";
   deck += "group grains type 1\ngroup bottom type 2\ngroup top type 3\n";
-  deck += fmt::format("pair_style gran/hooke {} 0.0 {} 0.0 0.0 0\npair_coeff * *\n", s.contact.k_n, out.gamma_n);
+  const auto& tan = s.contact.tangential;
+  if (s.contact.friction())  // Silbert's law: shear history, k_t, gamma_t per unit m_eff, Coulomb mu (dampflag 1)
+    deck += fmt::format("pair_style gran/hooke/history {} {} {} {} {} 1\npair_coeff * *\n", s.contact.k_n, tan.k_t,
+                        out.gamma_n, tan.gamma_t, tan.mu);
+  else
+    deck += fmt::format("pair_style gran/hooke {} 0.0 {} 0.0 0.0 0\npair_coeff * *\n", s.contact.k_n, out.gamma_n);
   deck += fmt::format("neighbor {} bin\nneigh_modify delay 0 every 1 check yes exclude type 2 2 exclude type 3 3\n",
                       P.integrate.skin);
   deck += fmt::format("timestep {}\n", P.integrate.dt);
@@ -55,6 +65,12 @@ LammpsExport export_lammps(const System& s, const Params& P, const std::string& 
   deck += "fix drive top addforce v_fx 0.0 v_fz\n";
   deck += "fix plate top rigid single force * on off on torque * off off off\n";
   deck += "fix move grains nve/sphere\n";
+  // Frozen: pair gran then takes m_eff = m for grain-plate pairs, as granref's immovable plate.
+  deck += "fix still bottom freeze\n";
+  if (dump_every > 0)
+    deck += fmt::format("dump forces all custom {} dump.forces id type x y z vx vy vz omegax omegay omegaz fx fy fz "
+                        "tqx tqy tqz\ndump_modify forces sort id format float %.17g\n",
+                        dump_every);
   deck += "thermo 1000\nthermo_style custom step time ke pe\n";
   deck += fmt::format("run {}\n", steps);
   out.deck = (fs::path(dir) / "in.granref").string();

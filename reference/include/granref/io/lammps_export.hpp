@@ -3,17 +3,22 @@
 //   <dir>/scene.data   atom_style sphere: id type diameter density x y z, and velocities
 //                      (type 1 grain, 2 bottom plate, 3 top plate; density gives each particle mass m)
 //   <dir>/in.granref   the deck: units lj, boundary p p m, pair_style gran/hooke with
-//                      k_t = gamma_t = mu = 0 (frictionless, like granref), the bottom plate
-//                      not integrated, the top plate one rigid body moving in x and z
+//                      k_t = gamma_t = mu = 0 when granref is frictionless, gran/hooke/history
+//                      with granref's k_t, gamma_t and mu otherwise (the same law: history
+//                      projected after adding v_t dt, Coulomb on the whole normal force,
+//                      torques -R n x F_t), the bottom plate frozen (not integrated;
+//                      fix freeze makes LAMMPS take m_eff = m against it, as granref's
+//                      immovable plate), the top plate one rigid body moving in x and z
 //                      (fix rigid single, force * on off on, no torque), spring and pressure
 //                      as one fix addforce of equal-style variables, fix nve/sphere for the grains,
 //                      the Verlet skin as granref's, pairs inside one plate excluded.
 // Differences, by construction of LAMMPS's law (documented in docs/performance.md):
 //  - gran/hooke damps with m_eff gamma_n v_n, one gamma_n for all pairs. granref
-//    sets eta per pair kind so that every kind rebounds with e; the deck uses
-//    gamma_n = eta_gg / m_eff,gg (grain-grain exact); grain-plate contacts then
-//    damp with m_eff gamma_n instead of eta_gp (e = 0.88 becomes 0.841 against the
-//    fixed plate, 0.879 against the top plate);
+//    sets eta per pair kind so that every kind rebounds with e (contact.damping =
+//    "restitution"); the deck uses gamma_n = eta_gg / m_eff,gg (grain-grain exact);
+//    grain-plate contacts then damp with m_eff gamma_n instead of eta_gp (e = 0.88
+//    becomes 0.84 against the fixed plate). With contact.damping = "mass_velocity"
+//    granref uses LAMMPS' convention and the two laws are the same for every pair;
 //  - LAMMPS clamps nothing either (gran/hooke may pull at the end of a contact, like granref
 //    with contact.clamp = false);
 //  - the top plate's mass is the sum of its members' (one m each: the default M = N_plate m).
@@ -29,7 +34,10 @@ struct LammpsExport {
   double gamma_n = 0.0;
 };
 
-// Writes the scene of state s (built from P) for `steps` steps of LAMMPS.
-LammpsExport export_lammps(const System& s, const Params& P, const std::string& dir, long long steps);
+// Writes the scene of state s (built from P) for `steps` steps of LAMMPS;
+// dump_every > 0 adds a dump of every atom's state, force and torque
+// (<dir>/dump.forces, 17 digits, the columns of write_forces_dump) every so many steps.
+LammpsExport export_lammps(const System& s, const Params& P, const std::string& dir, long long steps,
+                           long long dump_every = 0);
 
 }  // namespace granref

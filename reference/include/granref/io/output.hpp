@@ -59,8 +59,8 @@ class TsvWriter {
 };
 
 // LAMMPS text dump, one frame per call:
-// ITEM: ATOMS id type x y z vx vy vz radius  (type 1 grain, 2 bottom plate, 3 top plate;
-// x, y wrapped into the box; z bounds are the particles' extent).
+// ITEM: ATOMS id type x y z vx vy vz radius omegax omegay omegaz (type 1 grain,
+// 2 bottom plate, 3 top plate; x, y wrapped into the box; z bounds are the particles' extent).
 class LammpsDumpWriter {
  public:
   explicit LammpsDumpWriter(const std::string& path) : file_(path) {}
@@ -73,10 +73,16 @@ class LammpsDumpWriter {
   AtomicFile file_;
 };
 
+// One frame of a state's forces, LAMMPS-dump style (what `granref forces`
+// writes and the exported deck's dump.forces holds, for comparing codes force
+// by force): ITEM: ATOMS id type x y z vx vy vz omegax omegay omegaz fx fy fz tqx tqy tqz,
+// 17 significant digits (the stream's precision), x and y wrapped into the box.
+void write_forces_frame(std::ostream& o, const System& s);
+
 // VTK XML unstructured grid of points (ParaView, OVITO): one .vtu per frame,
 // written atomically, plus a .pvd collection listing every frame with its
 // time, rewritten atomically after each frame. Point data: radius, velocity,
-// body (0 grain, 1 bottom plate, 2 top plate), and an optional per-particle
+// omega, body (0 grain, 1 bottom plate, 2 top plate), and an optional per-particle
 // integer field (e.g. rattler = 1).
 class VtuSeriesWriter {
  public:
