@@ -73,6 +73,10 @@ void rescale_rattlers(System& s, const std::vector<int>& is_rattler, double Q) {
       s.p.vx[i] *= Q;
       s.p.vy[i] *= Q;
       s.p.vz[i] *= Q;
+      // spins too (zero without friction): a rattler's whole kinetic energy scales by Q^2
+      s.p.wx[i] *= Q;
+      s.p.wy[i] *= Q;
+      s.p.wz[i] *= Q;
     }
 }
 
