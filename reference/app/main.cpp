@@ -365,7 +365,7 @@ int main(int argc, char** argv) {
   analyze->add_flag("--no-plots", no_plots, "skip the figures");
   granref::ToySpec toy_spec;
   std::string toy_out;
-  auto* toy = app.add_subcommand("toy", "one rattler in a cage (MODEL.md toy model): K(t), collisions, fitted exponents");
+  auto* toy = app.add_subcommand("toy", "one rattler in a cage (docs/analysis.md): K(t), collisions, fitted exponents");
   toy->add_option("--dimension", toy_spec.dimension, "1 (between two walls) or 3 (FCC cage)")->check(CLI::IsMember({1, 3}));
   toy->add_option("--gap", toy_spec.gap, "free travel, in d")->check(CLI::PositiveNumber);
   toy->add_option("--v0", toy_spec.v0, "initial speed")->check(CLI::PositiveNumber);

@@ -1,4 +1,4 @@
-// The single-rattler toy model (MODEL.md "The toy model"): the exact 1D
+// The single-rattler toy model (docs/analysis.md "The toy model"): the exact 1D
 // result, psi = 2 and a collision rate ~ K^(1/2) in a rigid 3D cage, the
 // imposed-epsilon law psi = 2/(1+2 eps), and the relation between the
 // independently measured eps and psi in a soft cage. Each check is shown to

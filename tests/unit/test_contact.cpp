@@ -62,10 +62,10 @@ TEST_CASE("analytic restitution and contact time match an accurate ODE solution"
       CHECK(ode_restitution(k_n, eta, m_eff, true) == Approx(restitution_clamped(k_n, eta, m_eff)).epsilon(1e-9));
     }
   }
-  // MODEL.md: clamping a target of 0.88 gives 0.8829 (to the 4 digits quoted there).
+  // docs/model.md: clamping a target of 0.88 gives 0.8829 (to the 4 digits quoted there).
   const double eta = eta_for(0.88, 0.5, k_n);
   CHECK(restitution_clamped(k_n, eta, 0.5) == Approx(0.8829).margin(5e-5));
-  // Contact time for grain-grain: ~0.07 (MODEL.md), i.e. ~14 steps of dt = 5e-3.
+  // Contact time for grain-grain: ~0.07 (docs/model.md), i.e. ~14 steps of dt = 5e-3.
   CHECK(contact_time(k_n, eta, 0.5) == Approx(M_PI / std::sqrt(2000.0 - std::pow(eta, 2))).epsilon(1e-15));
   CHECK(contact_time(k_n, eta, 0.5) == Approx(0.0703).margin(5e-4));
 }

@@ -1,4 +1,4 @@
-// Rattler/backbone classification (MODEL.md "Protocol" 4) on constructed
+// Rattler/backbone classification (docs/protocol.md "Rattlers and backbone") on constructed
 // configurations, and the Q rescaling of rattler velocities (Protocol 6).
 #include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>

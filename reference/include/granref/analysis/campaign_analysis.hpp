@@ -7,7 +7,7 @@
 //  - dissipation (Fig. 4): ln(-Delta K) against ln K in the windows before
 //    and after tau_c, per fixed interval dtau and per rattler collision.
 //    Over a fixed interval the loss scales as K^(3/2 + eps) (collision rate
-//    ~ K^(1/2)); per collision as K^(1 + eps) (MODEL.md). Each slope is
+//    ~ K^(1/2)); per collision as K^(1 + eps) (docs/model.md). Each slope is
 //    reported with both readings and the psi = 2/(1+2 eps) it predicts;
 //  - collapses (Eq. 2): across slips (alpha derived from the joint psi1 and
 //    alpha fitted), across Q, and across Delta in tau = t - t_s against

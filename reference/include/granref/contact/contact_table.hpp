@@ -1,6 +1,6 @@
 #pragma once
-// The contact model of a scene: its sub-models composed (docs/model.md
-// "Contact law"), with the per body-pair constants: whether the pair
+// The contact model of a scene: its sub-models composed (docs/model.md "Contact law"),
+// with the per body-pair constants: whether the pair
 // interacts, its reduced mass m_eff and its normal damping eta. Built once
 // per scene from the parameters; System holds it and the engines take it
 // from there.

@@ -14,7 +14,7 @@
 // ends early and the realised restitution exceeds e (restitution_clamped()).
 //
 // eta is fixed per contact from the target restitution e and that contact's
-// reduced mass m_eff (MODEL.md "Contact law"), so an isolated unclamped
+// reduced mass m_eff (docs/model.md "Contact law"), so an isolated unclamped
 // collision rebounds with restitution exactly e in continuous time.
 #include <cmath>
 
@@ -55,7 +55,7 @@ inline double restitution(double k_n, double eta, double m_eff) {
   return std::exp(-M_PI * beta / omega);
 }
 // Restitution with the force clamped to f_n >= 0: the contact ends when
-// k_n delta = eta v_n, at omega t = pi - phi (MODEL.md):
+// k_n delta = eta v_n, at omega t = pi - phi (docs/model.md "Contact law"):
 //   phi = atan(2 beta omega / (omega^2 - beta^2)),  e = exp(-(beta/omega)(pi - phi)).
 inline double restitution_clamped(double k_n, double eta, double m_eff) {
   const double beta = eta / (2.0 * m_eff);

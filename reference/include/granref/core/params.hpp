@@ -1,8 +1,8 @@
 #pragma once
-// Every model parameter of granref, with the defaults of ../shared/MODEL.md.
+// Every model parameter of granref, with the defaults of docs/model.md.
 // Units: m = 1 (grain mass), d = 1 (grain diameter), k_m = 1 (drive spring);
 // time in sqrt(m/k_m), energy in k_m d^2. A parameter marked "decision" in
-// MODEL.md is ours, not the paper's; docs/model.md says why each default holds.
+// docs/model.md is ours, not the paper's; docs/model.md says why each default holds.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -28,7 +28,7 @@ struct SceneParams {
 };
 
 struct ContactParams {
-  double k_n = 1000.0;             // normal stiffness (decision, MODEL.md)
+  double k_n = 1000.0;             // normal stiffness (decision, docs/model.md)
   double e = 0.88;                 // restitution (paper)
   bool clamp = false;              // forbid attractive normal force (then e_realised > e)
   std::string damping = "restitution";  // eta per pair from e ("restitution") or one gamma_n ("mass_velocity",
@@ -72,7 +72,7 @@ struct RunParams {
                                    // a checkpoint is also written at every slip end
 };
 
-// Rattlers and backbone (MODEL.md "Protocol" 4, decision): a contact is
+// Rattlers and backbone (docs/protocol.md "Rattlers and backbone", decision): a contact is
 // persistent if present in >= persistence of the samples over a window of
 // length window; the backbone survives iterative removal of grains with fewer
 // than min_contacts persistent contacts (plate grains anchor it); the rest rattle.
@@ -83,7 +83,7 @@ struct RattlerParams {
   double sample_every = 0.1;       // contact samples within a window (100 per W)
 };
 
-// One replica (MODEL.md "Protocol" 3, 5, 6): from the checkpoint at the end
+// One replica (docs/protocol.md "Replicas"): from the checkpoint at the end
 // t_s of a slip, keep driving for delta, then freeze the spring end (V_d = 0),
 // rescale rattler velocities by Q and evolve to tau = t - t_s = tau_max.
 struct ReplicaParams {

@@ -23,7 +23,7 @@ struct Particles {
   std::vector<double> x, y, z;     // positions (unwrapped in x, y)
   std::vector<double> vx, vy, vz;  // velocities
   std::vector<double> fx, fy, fz;  // contact forces from the last evaluation
-  // Rotation (docs/model.md "Rotation"): angular velocities and the contact
+  // Rotation (docs/model.md "Friction"): angular velocities and the contact
   // torques of the last evaluation. Only grains rotate; plate members keep
   // w = 0. Without friction nothing writes them and they stay zero.
   std::vector<double> wx, wy, wz;

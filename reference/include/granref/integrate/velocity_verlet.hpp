@@ -19,7 +19,7 @@
 //   W_drive += dt * V_d * k_m * <X_end - X>    (trapezoid over the drift)
 // With these the books close at second order: K(t+dt) - K(t) equals the
 // trapezoid of the total force's work over the step up to the telescoping
-// dt^2 |F|^2/(8m) (docs/model.md "Energy ledger"). D's parts by mechanism
+// dt^2 |F|^2/(8m) (docs/design.md "Energy ledger"). D's parts by mechanism
 // (normal dashpot, tangential dashpot, sliding) are accumulated from the
 // evaluation's rates, at first order. After each step it runs the guard.
 #include <stdexcept>

@@ -1,5 +1,5 @@
 #pragma once
-// The energy ledger (docs/model.md "Energy ledger"). Every term is an energy
+// The energy ledger (docs/design.md "Energy ledger"). Every term is an energy
 // in k_m d^2; signs are such that, exactly, in continuous time
 //
 //   E_total = K_grains + K_rot + K_plate + U_elastic + U_t + U_spring + U_pressure + D - W_drive

@@ -1,5 +1,5 @@
 #pragma once
-// Rattlers and backbone (MODEL.md "Protocol" 4; decision, since the paper
+// Rattlers and backbone (docs/protocol.md "Rattlers and backbone"; decision, since the paper
 // says only "not in permanent contact"):
 //  - a contact is persistent if it is present in at least `persistence` of
 //    the samples taken over a window W;
@@ -47,7 +47,7 @@ struct RattlerStats {
 RattlerStats compare_classifications(const std::vector<int>& previous, const std::vector<int>& current,
                                      std::size_t n_grains);
 
-// Multiplies every rattler's velocity by Q (MODEL.md "Protocol" 6); nothing
+// Multiplies every rattler's velocity by Q (docs/protocol.md "Replicas"); nothing
 // else changes, so the rattlers' kinetic energy scales by Q^2 exactly up to rounding.
 void rescale_rattlers(System& s, const std::vector<int>& is_rattler, double Q);
 

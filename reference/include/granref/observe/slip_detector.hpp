@@ -1,5 +1,5 @@
 #pragma once
-// Slip detection from the top plate's velocity (paper section III, MODEL.md
+// Slip detection from the top plate's velocity (paper section III, docs/model.md
 // "Protocol" 2): a slip starts when v_x rises above the threshold and ends,
 // at t_s, when it falls below it again. Excursions shorter than min_duration
 // are noise and are dropped. Size S is the plate displacement from start to

@@ -1,5 +1,5 @@
 #pragma once
-// The campaign (MODEL.md "Protocol" end to end): from one case file, the
+// The campaign (docs/protocol.md end to end): from one case file, the
 // driven run to campaign.n_slips slips, then every replica the
 // [[campaign.set]] tables ask for, in parallel over campaign.workers threads.
 // Everything goes under output.dir:

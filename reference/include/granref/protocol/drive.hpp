@@ -1,5 +1,5 @@
 #pragma once
-// The driven run (MODEL.md "Protocol" 1-2): build the stick-slip scene,
+// The driven run (docs/protocol.md): build the stick-slip scene,
 // prepare the packing under p, attach the spring and drive at V_d, detect
 // slips, and write under output.dir:
 //   <prefix>.series.tsv       time series: plate state and every ledger term

@@ -1,5 +1,5 @@
 #pragma once
-// A replica (MODEL.md "Protocol" 3-6, paper section III): the system copied
+// A replica (docs/protocol.md "Replicas", paper section III): the system copied
 // at t_c = t_s + Delta after a slip and evolved with the spring end frozen.
 //
 //  1. From the checkpoint a driven run wrote at the end t_s of slip k, keep

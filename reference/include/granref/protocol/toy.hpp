@@ -1,5 +1,5 @@
 #pragma once
-// The toy model (MODEL.md "The toy model"): one rattler in a cage, and
+// The toy model (docs/analysis.md "The toy model"): one rattler in a cage, and
 // nothing else a scene does not need (no plates, no pressure, no spring).
 //
 //  - dimension 1: the rattler between two fixed walls (wall grains on the z

@@ -1,8 +1,8 @@
 #pragma once
 // Rough plates: Lx*Ly*plate_density grains of diameter d at random x-y
-// positions with random z shifts s in [0, roughness] (paper, MODEL.md).
+// positions with random z shifts s in [0, roughness] (paper, docs/model.md).
 //
-// Tightness (MODEL.md decision): a mobile grain can cross the plate only by
+// Tightness (docs/model.md decision): a mobile grain can cross the plate only by
 // crossing the plane z = roughness/2 (the middle of the shifts). A plate grain
 // with shift s blocks, in that plane, the disc of radius
 //   r(s) = sqrt(h^2 - (s - roughness/2)^2),   h = d - block_overlap,

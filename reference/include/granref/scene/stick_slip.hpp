@@ -1,7 +1,7 @@
 #pragma once
 // The paper's scene: N grains between a fixed rough bottom plate and a rigid
 // rough top plate of mass M, pushed down by the pressure p and pulled along x
-// by the drive spring k_m whose end moves at V_d (MODEL.md "Scene").
+// by the drive spring k_m whose end moves at V_d (docs/model.md).
 //
 // Particle order: grains [0, N), bottom plate [N, N + nb), top plate after.
 // z: bottom plate grains at z = s in [0, roughness]; grains start on a
