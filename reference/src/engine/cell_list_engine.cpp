@@ -211,8 +211,13 @@ template <bool kPowerDashpot, bool kFriction>
 inline ContactTerm contact_term(const PairData& a, const contact::ContactTable& law, std::size_t k, const Separation& s,
                                 const double* xi_old, double dt) {
   const double r = std::sqrt(s.r2);
-  ContactTerm t{law.d - r, r != 0.0, {}};
-  if (!t.normal) return t;
+  ContactTerm t;
+  t.delta = law.d - r;
+  t.normal = r != 0.0;
+  if (!t.normal) {
+    t.c = contact::zero_pair_force();
+    return t;
+  }
   const int i = s.i, j = s.j;
   const double inv_r = 1.0 / r;
   contact::PairKinematics kin;
@@ -247,6 +252,7 @@ ForceSummary force_loop(Particles& p, const PairData& a, const contact::ContactT
   double* ty = p.ty.data();
   double* tz = p.tz.data();
   HistoryCursor cursor(history);
+  HistoryWriter writer(next, kFriction ? a.n : 0);
   double U = 0.0, P = 0.0, max_overlap = 0.0, U_t = 0.0, P_t = 0.0, E_slide = 0.0;
   std::size_t n_contacts = 0, n_sliding = 0;
   for (std::size_t k = 0; k < a.n; ++k) {
@@ -263,12 +269,13 @@ ForceSummary force_loop(Particles& p, const PairData& a, const contact::ContactT
     U += c.U_n;
     P += c.P_n;
     if constexpr (kFriction) {
-      tx[i] += c.torque_i[0]; ty[i] += c.torque_i[1]; tz[i] += c.torque_i[2];
-      tx[j] += c.torque_j[0]; ty[j] += c.torque_j[1]; tz[j] += c.torque_j[2];
+      tx[i] += c.torque[0]; ty[i] += c.torque[1]; tz[i] += c.torque[2];
+      tx[j] += c.torque[0]; ty[j] += c.torque[1]; tz[j] += c.torque[2];
       U_t += c.U_t; P_t += c.P_t; E_slide += c.E_slide; n_sliding += c.sliding;
-      if (t.normal) next.push_back(key_of(s), c.xi[0], c.xi[1], c.xi[2]);
+      if (t.normal) writer.add(key_of(s), c.xi);
     }
   }
+  writer.finish();
   ForceSummary sum;
   sum.U_elastic = U;
   sum.P_dissipation = P;
@@ -290,19 +297,21 @@ void pair_terms_parallel(const PairData& a, const contact::ContactTable& law_in,
   for (long long kk = 0; kk < np; ++kk) {
     const std::size_t k = std::size_t(kk);
     const Separation s = separation(a, k);
-    ContactTerm t{0.0, false, {}};
+    ContactTerm t;
     g.state[k] = 0;
     if (s.r2 < a.d2) {
       t = contact_term<kPowerDashpot, kFriction>(a, law, k, s, kFriction ? hist[k] : nullptr, dt);
       g.state[k] = t.normal ? 1 : 2;
+    } else {  // zeros: change no bit of the sums (see compute_forces_threaded)
+      t.delta = 0.0;
+      t.c = contact::zero_pair_force();
     }
     const contact::PairForce& c = t.c;
     g.f[3 * k] = c.f[0]; g.f[3 * k + 1] = c.f[1]; g.f[3 * k + 2] = c.f[2];
     g.U[k] = c.U_n; g.P[k] = c.P_n; g.delta[k] = t.delta;
     if constexpr (kFriction) {
       for (int q = 0; q < 3; ++q) {
-        g.torque_i[3 * k + q] = c.torque_i[q];
-        g.torque_j[3 * k + q] = c.torque_j[q];
+        g.torque[3 * k + q] = c.torque[q];
         g.xi[3 * k + q] = c.xi[q];
       }
       g.U_t[k] = c.U_t; g.P_t[k] = c.P_t; g.E_slide[k] = c.E_slide; g.sliding[k] = c.sliding;
@@ -344,7 +353,7 @@ ForceSummary CellListEngine::compute_forces(Particles& p, const ContactHistory& 
 // (threads over particles): each particle adds its pairs' forces in ascending
 // pair order with their signs, the serial loop's additions in the serial
 // loop's order (fx[j] += g for the pair's j, fx[i] -= g, i.e. += (-1) g, for
-// its i), and likewise the torques (the pair's torque_i or torque_j). The
+// its i), and likewise the torques (the same on both spheres of a pair). The
 // zeros of pairs out of contact change no bit (as in the serial loop). Pass
 // 3 (serial, over pairs): U, P, the largest overlap, the counts and the new
 // histories in pair order, zeros again changing nothing. No branch on
@@ -391,7 +400,7 @@ ForceSummary CellListEngine::compute_forces_threaded(Particles& p, const Contact
       double bx = 0.0, by = 0.0, bz = 0.0;
       for (std::int32_t m = inc_start_[i]; m < inc_start_[i + 1]; ++m) {
         const std::size_t k = std::size_t(inc_pair_[std::size_t(m)]);
-        const double* t = inc_sign_[std::size_t(m)] < 0.0 ? &g.torque_i[3 * k] : &g.torque_j[3 * k];
+        const double* t = &g.torque[3 * k];
         bx += t[0]; by += t[1]; bz += t[2];
       }
       tx[i] = bx; ty[i] = by; tz[i] = bz;

@@ -48,8 +48,8 @@ ForceSummary all_pairs(Particles& p, const Box& box, const contact::ContactTable
       sum.U_elastic += c.U_n;
       sum.P_dissipation += c.P_n;
       if constexpr (kFriction) {
-        p.tx[i] += c.torque_i[0]; p.ty[i] += c.torque_i[1]; p.tz[i] += c.torque_i[2];
-        p.tx[j] += c.torque_j[0]; p.ty[j] += c.torque_j[1]; p.tz[j] += c.torque_j[2];
+        p.tx[i] += c.torque[0]; p.ty[i] += c.torque[1]; p.tz[i] += c.torque[2];
+        p.tx[j] += c.torque[0]; p.ty[j] += c.torque[1]; p.tz[j] += c.torque[2];
         sum.U_tangential += c.U_t;
         sum.P_tangential += c.P_t;
         sum.E_slide += c.E_slide;

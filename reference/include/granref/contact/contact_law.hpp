@@ -25,14 +25,21 @@ struct PairKinematics {
   double v_n;
 };
 
+// Without friction only f, U_n and P_n are set (the rest is left unwritten:
+// zeroing ~20 unused doubles per contact cost the frictionless loop 80%).
 struct PairForce {
   double f[3];                       // on j
-  double torque_i[3], torque_j[3];   // zero without friction
   double U_n, P_n;                   // normal: elastic energy, dissipation rate
-  double U_t, P_t, E_slide;          // tangential (zero without friction)
-  double xi[3];                      // the pair's history after this evaluation
-  bool sliding;
+  double torque[3];                  // with friction only: on each sphere (equal radii: the same on i and j)
+  double U_t, P_t, E_slide;          // with friction only
+  double xi[3];                      // with friction only: the pair's history after this evaluation
+  bool sliding;                      // with friction only
 };
+// The result of a pair with no force (coincident centres): every field zero.
+inline PairForce zero_pair_force() {
+  PairForce z{};
+  return z;
+}
 
 // w_i, w_j: angular velocities; xi_old: the pair's history (nullptr: new
 // contact); dt: time over which the history advances (0: observe only).
@@ -42,7 +49,7 @@ inline PairForce pair_force(const ContactTable& law, const PairKinematics& k, do
   const Evaluation e = kPowerDashpot
                            ? spring_power_dashpot(k.delta, k.v_n, law.k_n, eta, law.dashpot_exponent, law.v_ref, law.clamp)
                            : spring_dashpot(k.delta, k.v_n, law.k_n, eta, law.clamp);
-  PairForce out{};
+  PairForce out;
   out.U_n = e.U;
   out.P_n = e.P;
   if constexpr (!kFriction) {
@@ -55,9 +62,9 @@ inline PairForce pair_force(const ContactTable& law, const PairKinematics& k, do
     out.f[0] = e.f_n * k.n[0] + t.Fx; out.f[1] = e.f_n * k.n[1] + t.Fy; out.f[2] = e.f_n * k.n[2] + t.Fz;
     // tau = -R n x F_t on both spheres
     const double cx = k.n[1] * t.Fz - k.n[2] * t.Fy, cy = k.n[2] * t.Fx - k.n[0] * t.Fz, cz = k.n[0] * t.Fy - k.n[1] * t.Fx;
-    out.torque_i[0] = out.torque_j[0] = -R * cx;
-    out.torque_i[1] = out.torque_j[1] = -R * cy;
-    out.torque_i[2] = out.torque_j[2] = -R * cz;
+    out.torque[0] = -R * cx;
+    out.torque[1] = -R * cy;
+    out.torque[2] = -R * cz;
     out.U_t = t.U_t; out.P_t = t.P_t; out.E_slide = t.E_slide;
     out.xi[0] = t.xi[0]; out.xi[1] = t.xi[1]; out.xi[2] = t.xi[2];
     out.sliding = t.sliding;

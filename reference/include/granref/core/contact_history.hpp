@@ -28,6 +28,34 @@ struct ContactHistory {
   }
 };
 
+// Appends to a history whose final size is known to be at most `capacity`
+// (an engine's candidate count): plain stores instead of push_back's checks.
+class HistoryWriter {
+ public:
+  HistoryWriter(ContactHistory& h, std::size_t capacity) : h_(h) {
+    h_.pair.resize(capacity);
+    h_.xi.resize(3 * capacity);
+    key_ = h_.pair.data();
+    xi_ = h_.xi.data();
+  }
+  void add(std::uint64_t key, const double xi[3]) {
+    key_[n_] = key;
+    xi_[3 * n_] = xi[0]; xi_[3 * n_ + 1] = xi[1]; xi_[3 * n_ + 2] = xi[2];
+    ++n_;
+  }
+  // Cuts the history to what was added.
+  void finish() {
+    h_.pair.resize(n_);
+    h_.xi.resize(3 * n_);
+  }
+
+ private:
+  ContactHistory& h_;
+  std::uint64_t* key_;
+  double* xi_;
+  std::size_t n_ = 0;
+};
+
 // Forward-only lookup in a history, for a caller that visits pairs in
 // ascending key order: xi of `key`, or nullptr for a new contact.
 class HistoryCursor {
