@@ -80,7 +80,7 @@ def main():
                           else run_lammps(a.out, env, decks[skin]))
             rows.append({"rep": rep, "skin": skin or "case", "order": "/".join(order), "granref": t["granref"],
                          "lammps": t["lammps"], "ratio": t["granref"] / t["lammps"]})
-            print("rep %d skin %s (%s first): granref cell_list %.4g us, LAMMPS gran/hooke %.4g us per particle-step, "
+            print("rep %d skin %s (%s first): granref cell_list %.4g us, LAMMPS %.4g us per particle-step, "
                   "ratio %.3f" % (rep, skin or "case", order[0], 1e6 * t["granref"], 1e6 * t["lammps"],
                                   rows[-1]["ratio"]), flush=True)
     ref = run_granref(a.granref, ckpt, max(1, a.steps // 100), "reference")

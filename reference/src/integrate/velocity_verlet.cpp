@@ -43,37 +43,76 @@ void evaluate_forces(System& s, Engine& engine, double dt_history) {
   assemble_top_plate_force(s);
 }
 
-void kick(System& s, double h) {
+namespace {
+// v += h F/m (and w += h tau/I with friction) for the grains and the top
+// plate; with kPower the contacts' power F.v (+ tau.w) at the velocities
+// before (kBefore) or after the kick, summed in the same pass.
+template <bool kPower, bool kBefore>
+double kick_pass(System& s, double h) {
   Particles& p = s.p;
   const double c = h / s.m;
+  double P = 0.0;
+  auto power = [&](std::size_t i) { return p.fx[i] * p.vx[i] + p.fy[i] * p.vy[i] + p.fz[i] * p.vz[i]; };
   for (std::size_t i = 0; i < s.n_grains; ++i) {
+    if (kPower && kBefore) P += power(i);
     p.vx[i] += c * p.fx[i];
     p.vy[i] += c * p.fy[i];
     p.vz[i] += c * p.fz[i];
+    if (kPower && !kBefore) P += power(i);
   }
   if (s.contact.friction()) {  // solid spheres: w += h tau / I (nve/sphere in LAMMPS)
     const double c_rot = h / sphere_inertia(s.m, s.contact.d);
+    auto spin_power = [&](std::size_t i) { return p.tx[i] * p.wx[i] + p.ty[i] * p.wy[i] + p.tz[i] * p.wz[i]; };
     for (std::size_t i = 0; i < s.n_grains; ++i) {
+      if (kPower && kBefore) P += spin_power(i);
       p.wx[i] += c_rot * p.tx[i];
       p.wy[i] += c_rot * p.ty[i];
       p.wz[i] += c_rot * p.tz[i];
+      if (kPower && !kBefore) P += spin_power(i);
     }
   }
   if (s.top.present) {
+    auto plate_power = [&] { return s.top.FX_contact * s.top.VX + s.top.FZ_contact * s.top.VZ; };
+    if (kPower && kBefore) P += plate_power();
     s.top.VX += h / s.top.M * s.top.FX;
     s.top.VZ += h / s.top.M * s.top.FZ;
+    if (kPower && !kBefore) P += plate_power();
   }
+  return P;
+}
+}  // namespace
+
+void kick(System& s, double h) { kick_pass<false, false>(s, h); }
+
+double contact_power(const System& s) {
+  const Particles& p = s.p;
+  double P = 0.0;
+  for (std::size_t i = 0; i < s.n_grains; ++i) P += p.fx[i] * p.vx[i] + p.fy[i] * p.vy[i] + p.fz[i] * p.vz[i];
+  if (s.contact.friction())
+    for (std::size_t i = 0; i < s.n_grains; ++i) P += p.tx[i] * p.wx[i] + p.ty[i] * p.wy[i] + p.tz[i] * p.wz[i];
+  if (s.top.present) P += s.top.FX_contact * s.top.VX + s.top.FZ_contact * s.top.VZ;
+  return P;
 }
 
-void drift(System& s, double h) {
+namespace {
+// x += h v for the grains, the top plate and the spring end; W_drive by the
+// trapezoid over the drift. With kPower also the contacts' power F.v (+ tau.w)
+// at the (unchanged) velocities, summed in the same pass.
+template <bool kPower>
+double drift_pass(System& s, double h) {
   Particles& p = s.p;
+  double P = 0.0;
   for (std::size_t i = 0; i < s.n_grains; ++i) {
+    if (kPower) P += p.fx[i] * p.vx[i] + p.fy[i] * p.vy[i] + p.fz[i] * p.vz[i];
     p.x[i] += h * p.vx[i];
     p.y[i] += h * p.vy[i];
     p.z[i] += h * p.vz[i];
   }
+  if (kPower && s.contact.friction())
+    for (std::size_t i = 0; i < s.n_grains; ++i) P += p.tx[i] * p.wx[i] + p.ty[i] * p.wy[i] + p.tz[i] * p.wz[i];
   const double X_before = s.top.X, end_before = s.X_end;
   if (s.top.present) {
+    if (kPower) P += s.top.FX_contact * s.top.VX + s.top.FZ_contact * s.top.VZ;
     s.top.X += h * s.top.VX;
     s.top.Z += h * s.top.VZ;
   }
@@ -81,7 +120,11 @@ void drift(System& s, double h) {
   // Power of the spring end: its force on the spring, k_m (X_end - X), times V_d.
   if (s.top.present && s.k_m != 0.0 && s.V_d != 0.0)
     s.W_drive += h * s.V_d * s.k_m * 0.5 * ((end_before - X_before) + (s.X_end - s.top.X));
+  return P;
 }
+}  // namespace
+
+void drift(System& s, double h) { drift_pass<false>(s, h); }
 
 void advance_clock(System& s, double dt) {
   // t = t_origin + (step - step_origin) dt: no round-off accumulation in t. A
@@ -95,16 +138,6 @@ void advance_clock(System& s, double dt) {
   s.t = s.t_origin + double(s.step - s.step_origin) * dt;
 }
 
-double contact_power(const System& s) {
-  const Particles& p = s.p;
-  double P = 0.0;
-  for (std::size_t i = 0; i < s.n_grains; ++i) P += p.fx[i] * p.vx[i] + p.fy[i] * p.vy[i] + p.fz[i] * p.vz[i];
-  if (s.contact.friction())
-    for (std::size_t i = 0; i < s.n_grains; ++i) P += p.tx[i] * p.wx[i] + p.ty[i] * p.wy[i] + p.tz[i] * p.wz[i];
-  if (s.top.present) P += s.top.FX_contact * s.top.VX + s.top.FZ_contact * s.top.VZ;
-  return P;
-}
-
 void accumulate_dissipation_rates(System& s, double dt) {
   s.D_normal += dt * s.last.P_dissipation;
   s.D_tangential += dt * s.last.P_tangential;
@@ -115,11 +148,9 @@ void velocity_verlet_step(System& s, Engine& engine, const StepConfig& config) {
   const double dt = config.dt;
   const double U0 = s.last.U_elastic + s.last.U_tangential;
   kick(s, 0.5 * dt);
-  const double P0 = contact_power(s);  // F(t) . v(t + dt/2)
-  drift(s, dt);
+  const double P0 = drift_pass<true>(s, dt);  // F(t) . v(t + dt/2), read as the drift reads v
   evaluate_forces(s, engine, dt);  // members get the half-step plate velocity for their dashpots
-  const double P1 = contact_power(s);  // F(t + dt) . v(t + dt/2)
-  kick(s, 0.5 * dt);
+  const double P1 = kick_pass<true, true>(s, 0.5 * dt);  // F(t + dt) . v(t + dt/2), before the kick
   // The contacts' work over the step's displacement x(t+dt) - x(t) = v(t+dt/2) dt
   // by the trapezoid (F(t) + F(t+dt))/2, less what their elastic energy gained.
   s.D += -0.5 * dt * (P0 + P1) - (s.last.U_elastic + s.last.U_tangential - U0);
