@@ -2,9 +2,12 @@
 // engines: the Coulomb limit under a ramped shear (exact), the history's sign
 // for translation and for spin, an oblique impact in the gross-sliding regime
 // (Delta v_t = -mu Delta v_n, Delta w = (5/2) mu Delta v_n / R), the sticking
-// tangential oscillation's period (2 pi sqrt(m/k_n) for k_t = 2/7 k_n).
-// Each derivation is beside its test.
+// tangential oscillation's period (2 pi sqrt(m/k_n) for k_t = 2/7 k_n), the
+// convergence of a sticking impact's tangential restitution, and the torques'
+// lever arms (the pair's angular momentum balance). Each derivation is beside
+// its test.
 #include <catch2/catch.hpp>
+#include <rapidcheck/catch.h>
 
 #include <cmath>
 #include <vector>
@@ -161,6 +164,50 @@ TEMPLATE_LIST_TEST_CASE("the sticking tangential oscillation has the normal one'
   CHECK(std::abs(T / T_vv - 1.0) <= 0.5 * s.m * g / (k_n * s.contact.d) + wdt * wdt * wdt / 40.0);
 }
 
+TEMPLATE_LIST_TEST_CASE("a sticking impact's tangential restitution converges at first order", "[friction]",
+                        test::EngineTypes) {
+  // v_t0 / v_n0 = 0.5, well below 3.5 mu (1 + e): the contact sticks for part
+  // of the impact and there is no closed form (the spring's phase at
+  // separation matters). The tangential restitution beta (the contact point's
+  // slip after over before) converges at velocity Verlet's damped order, 1
+  // (the normal dashpot, which sets the Coulomb limit, sees the half-step
+  // velocity), once dt is below ~t_c/100: the successive differences of beta
+  // at t_c/112, /224, /448, /896 halve (band as everywhere). Coarser steps are
+  // pre-asymptotic: at the paper's t_c/14 beta is off by ~0.012 (docs/model.md
+  // "Friction"). Each beta is averaged over 32 phases of the contact onset on
+  // the step grid, as the restitution tests do.
+  auto beta = [](double dt_over_tc, double gap) {
+    System s = grain_under_fixed(1000.0, gap);
+    const double R = 0.5 * s.contact.d;
+    const double t_c = contact::contact_time(1000.0, s.contact.eta_of(Body::grain, Body::bottom_plate), s.m);
+    s.p.vz[0] = 1.0;
+    s.p.vx[0] = 0.5;
+    auto engine = engine_for<TestType>(s);
+    const StepConfig cfg{dt_over_tc * t_c, 0.5};
+    evaluate_forces(s, engine);
+    bool touched = false;
+    for (long long k = 0; k < 10000000; ++k) {
+      velocity_verlet_step(s, engine, cfg);
+      if (s.last.n_contacts) touched = true;
+      if (touched && !s.last.n_contacts) break;
+    }
+    return (s.p.vx[0] + R * s.p.wy[0]) / 0.5;
+  };
+  const double t_c = 0.0993;  // ~ pi sqrt(m/k_n) for k_n = 1000: spreads the phases' gaps only
+  auto phase_averaged = [&](double steps_per_tc) {
+    double sum = 0.0;
+    for (int k = 0; k < 32; ++k) sum += beta(1.0 / steps_per_tc, 1e-3 + t_c / steps_per_tc * (k + 0.5) / 32);
+    return sum / 32;
+  };
+  const double b1 = phase_averaged(112), b2 = phase_averaged(224), b3 = phase_averaged(448), b4 = phase_averaged(896);
+  const double d1 = b1 - b2, d2 = b2 - b3, d3 = b3 - b4;
+  INFO("beta " << b1 << ", " << b2 << ", " << b3 << ", " << b4 << "; limit ~" << b4 - d3);
+  CHECK(b4 > -1.0);  // less than a perfect reversal of the slip: the contact lost energy
+  CHECK(b4 < 0.0);   // the slip reversed: the spring stored and returned tangential motion
+  CHECK(std::log2(d1 / d2) == Approx(1.0).margin(test::order_band));
+  CHECK(std::log2(d2 / d3) == Approx(1.0).margin(test::order_band));
+}
+
 TEST_CASE("methods other than velocity Verlet are refused with friction", "[friction]") {
   System s = grain_under_fixed(1000.0, 0.1);
   ReferenceEngine engine(EngineConfig{s.box, s.contact, 0.05});
@@ -173,4 +220,59 @@ TEST_CASE("methods other than velocity Verlet are refused with friction", "[fric
   }
   CHECK_THROWS_WITH(parse_case("[contact]\nmu = 0.5\n[integrate]\nmethod = \"rk4\"\n", "case"),
                     Catch::Contains("integrate.method = \"rk4\" cannot run with contact.mu = 0.5"));
+}
+
+TEMPLATE_LIST_TEST_CASE("a pair's torques and forces change angular momentum only through the overlap", "[friction]",
+                        test::EngineTypes) {
+  // Two grains in contact, any overlap, velocities, spins and history: the
+  // pair exerts F on j, -F on i, and tau = -R n x F_t on each (R = d/2 from
+  // each centre to its contact point). About any origin,
+  //   tau_i + tau_j + x_i x (-F) + x_j x F = -2R n x F_t + r n x F_t = -delta n x F_t,
+  // (r = d - delta), so angular momentum is exact as delta -> 0 and changes at
+  // -delta n x F_t otherwise (the same in LAMMPS' law); linear momentum is exact.
+  // Round-off: a few eps of |x| |F|.
+  rc::prop("torque identity", [] {
+    auto table = contact::ContactTable::make(1.0, 1000.0, 0.88, false, {1.0, 0.0, 0.0});
+    table.with_friction(*rc::gen::element(0.3, 0.5, 1.0), 2.0 / 7.0, *rc::gen::element(0.0, 5.0));
+    auto u = [](double lo, double hi) {
+      return lo + (hi - lo) * *rc::gen::inRange(0, 1000001) / 1e6;
+    };
+    Particles p;
+    p.add(10.0 + u(-1, 1), 10.0 + u(-1, 1), 10.0 + u(-1, 1), Body::grain);
+    double n[3] = {u(-1, 1), u(-1, 1), u(-1, 1)};
+    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    RC_PRE(len > 0.1);
+    const double r = 1.0 - u(1e-4, 0.05);
+    for (double& c : n) c /= len;
+    p.add(p.x[0] + r * n[0], p.y[0] + r * n[1], p.z[0] + r * n[2], Body::grain);
+    for (std::size_t i = 0; i < 2; ++i) {
+      p.vx[i] = u(-1, 1); p.vy[i] = u(-1, 1); p.vz[i] = u(-1, 1);
+      p.wx[i] = u(-3, 3); p.wy[i] = u(-3, 3); p.wz[i] = u(-3, 3);
+    }
+    ContactHistory h, next;
+    h.push_back(pair_key(0, 1), u(-0.01, 0.01), u(-0.01, 0.01), u(-0.01, 0.01));
+    TestType engine(EngineConfig{Box{40.0, 40.0}, table, 0.05});
+    engine.compute_forces(p, h, next, 5e-3);
+    RC_ASSERT(next.size() == 1u);
+    const double F[3] = {p.fx[1], p.fy[1], p.fz[1]};
+    const double Fn = F[0] * n[0] + F[1] * n[1] + F[2] * n[2];
+    const double Ft[3] = {F[0] - Fn * n[0], F[1] - Fn * n[1], F[2] - Fn * n[2]};
+    const double delta = 1.0 - r;
+    const double expect[3] = {-delta * (n[1] * Ft[2] - n[2] * Ft[1]), -delta * (n[2] * Ft[0] - n[0] * Ft[2]),
+                              -delta * (n[0] * Ft[1] - n[1] * Ft[0])};
+    double L[3] = {p.tx[0] + p.tx[1], p.ty[0] + p.ty[1], p.tz[0] + p.tz[1]};
+    for (std::size_t i = 0; i < 2; ++i) {
+      L[0] += p.y[i] * p.fz[i] - p.z[i] * p.fy[i];
+      L[1] += p.z[i] * p.fx[i] - p.x[i] * p.fz[i];
+      L[2] += p.x[i] * p.fy[i] - p.y[i] * p.fx[i];
+    }
+    const double Fmag = std::sqrt(F[0] * F[0] + F[1] * F[1] + F[2] * F[2]);
+    const double tol = 64.0 * test::eps * 12.0 * Fmag;  // |x| <= 12: products of size 12 |F|, a few of them summed
+    for (int c = 0; c < 3; ++c) RC_ASSERT(std::abs(L[c] - expect[c]) <= tol);
+    RC_ASSERT(p.fx[0] + p.fx[1] == 0.0);  // Newton's third law, exactly
+    RC_ASSERT(p.fy[0] + p.fy[1] == 0.0);
+    RC_ASSERT(p.fz[0] + p.fz[1] == 0.0);
+    // the tangential force is really there (not a vacuous identity)
+    RC_ASSERT(std::sqrt(Ft[0] * Ft[0] + Ft[1] * Ft[1] + Ft[2] * Ft[2]) > 0.0);
+  });
 }
