@@ -22,9 +22,10 @@ using test::slurp;
 namespace {
 // Each test case has a folder of its own (ctest runs them in parallel).
 fs::path folder(const std::string& name) { return fs::temp_directory_path() / ("granref-test-replica-" + name); }
-// The small cell driven to its first slip.
-std::string first_slip_checkpoint(const std::string& name) {
+// The small cell driven to its first slip (mu: contact.mu).
+std::string first_slip_checkpoint(const std::string& name, double mu = 0.0) {
   Params P = test::small_cell(160);
+  P.contact.mu = mu;
   P.output.dir = (folder(name) / "driven").string();
   fs::remove_all(folder(name));
   const DriveReport rep = run_driven(P);
@@ -64,7 +65,9 @@ TEST_CASE("a replica with the spring end frozen shows no creep", "[replica]") {
 }
 
 TEST_CASE("a replica re-run from its start checkpoint reproduces its curve bitwise", "[replica]") {
-  const std::string start = first_slip_checkpoint("again");
+  const double mu = GENERATE(0.0, 0.5);  // with friction: spins and histories in the start checkpoint
+  INFO("mu = " << mu);
+  const std::string start = first_slip_checkpoint("again", mu);
   Params R = replica_settings("again");
   R.replica.delta = 5.0;
   R.replica.tau_max = 60.0;
@@ -92,7 +95,9 @@ TEST_CASE("a replica re-run from its start checkpoint reproduces its curve bitwi
 }
 
 TEST_CASE("replica bins hold every sample once and share their edges across delta", "[replica]") {
-  const std::string start = first_slip_checkpoint("bins");
+  const double mu = GENERATE(0.0, 0.5);
+  INFO("mu = " << mu);
+  const std::string start = first_slip_checkpoint("bins", mu);
   Params R = replica_settings("bins");
   R.replica.delta = 3.0;
   R.replica.tau_max = 53.0;
@@ -109,7 +114,7 @@ TEST_CASE("replica bins hold every sample once and share their edges across delt
     std::vector<double> v;
     std::string cell;
     while (std::getline(row, cell, '\t')) v.push_back(std::stod(cell));
-    REQUIRE(v.size() == 19);
+    REQUIRE(v.size() == (mu > 0 ? 21u : 19u));  // with friction: K_rot, K_rot_rattlers
     const double lo = v[0], hi = v[1], tau_mean = v[2];
     CHECK(std::abs(std::log10(lo) * 8 - std::round(std::log10(lo) * 8)) < 1e-9);  // edges at 10^(k/8)
     CHECK(lo <= tau_mean);
@@ -121,6 +126,11 @@ TEST_CASE("replica bins hold every sample once and share their edges across delt
     CHECK(v[4] > 0);                                  // K
     CHECK(v[6] + v[7] == Approx(v[4]).epsilon(1e-12)); // K = K_rattlers + K_backbone
     CHECK(v[18] >= 0);                                // collisions per interval dtau
+    if (mu > 0) {
+      CHECK(v[19] > 0);          // the grains spin: rotational K
+      CHECK(v[20] >= 0);
+      CHECK(v[20] <= v[19]);     // the rattlers' share of it
+    }
   }
   CHECK(n_total == std::llround((53.0 - 3.0) / R.replica.sample_every));
   CHECK(n_dK == std::llround((53.0 - 3.0) / R.replica.dtau));

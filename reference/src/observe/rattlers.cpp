@@ -87,6 +87,13 @@ double kinetic_energy_of(const System& s, const std::vector<int>& is_rattler, in
   return 0.5 * s.m * k;
 }
 
+double rotational_energy_of(const System& s, const std::vector<int>& is_rattler, int flag) {
+  double k = 0.0;
+  for (std::size_t i = 0; i < s.n_grains; ++i)
+    if (is_rattler[i] == flag) k += s.p.wx[i] * s.p.wx[i] + s.p.wy[i] * s.p.wy[i] + s.p.wz[i] * s.p.wz[i];
+  return 0.5 * sphere_inertia(s.m, s.contact.d) * k;
+}
+
 double backbone_elastic_energy(const System& s, const std::vector<std::pair<int, int>>& contacts,
                                const std::vector<int>& is_rattler) {
   const Particles& p = s.p;

@@ -22,10 +22,13 @@ namespace granref {
 namespace {
 
 // Quantities of the log bins, in the order of LogBins' columns.
+// K is the grains' translational kinetic energy (the paper's, and what is
+// fitted); with friction the rotational one is binned beside it.
 enum Q_ : std::size_t { tau_mean, K, K_rattlers, K_backbone, K_plate, VX, dX, U_backbone, n_rattlers,
-                        sigma_U, dK, K_dK, n_coll, n_quantities };
+                        sigma_U, dK, K_dK, n_coll, K_rot, K_rot_rattlers, n_quantities };
 const std::vector<std::string> kQuantities = {"tau_mean", "K", "K_rattlers", "K_backbone", "K_plate", "VX", "dX",
-                                              "U_backbone", "n_rattlers", "sigma_U", "dK", "K_dK", "n_coll"};
+                                              "U_backbone", "n_rattlers", "sigma_U", "dK", "K_dK", "n_coll",
+                                              "K_rot", "K_rot_rattlers"};
 
 // Contacts that involve a rattler (collisions are their onsets).
 std::vector<std::pair<int, int>> rattler_contacts(const std::vector<std::pair<int, int>>& contacts,
@@ -147,6 +150,7 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
   long long collisions = 0;  // onsets of rattler contacts in the current interval dtau
   const long long n_steps = std::max<long long>(0, std::llround((P.replica.tau_max - (s.t - rep.t_s)) / cfg.dt));
   const double X_c = s.top.X;
+  const bool friction = s.contact.friction();
   double X_mid = X_c, K_prev = kinetic_energy_grains(s), tau_prev = s.t - rep.t_s;
   double U_sum = 0.0, U_sum2 = 0.0;
   long long U_n = 0;
@@ -192,6 +196,10 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
         bins.add(tau, dX, s.top.X - X_c);
         bins.add(tau, U_backbone, U);
         bins.add(tau, n_rattlers, double(current_rattlers));
+        if (friction) {
+          bins.add(tau, K_rot, rotational_energy_grains(s));
+          bins.add(tau, K_rot_rattlers, rotational_energy_of(s, is_rattler, 1));
+        }
         U_sum += U; U_sum2 += U * U; ++U_n;
         if (4 * k <= n_steps) { speed_first += std::abs(s.top.VX); ++n_first; }
         if (4 * k > 3 * n_steps) { speed_last += std::abs(s.top.VX); ++n_last; }
@@ -265,23 +273,30 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
 
   // Outputs: the bins, the classifications, the metadata.
   {
+    std::vector<std::string> columns = {"tau_lo", "tau_hi", "tau_mean", "n", "K", "K_sem", "K_rattlers", "K_backbone",
+                                        "K_plate", "VX", "dX", "U_backbone", "n_rattlers", "n_sigma", "sigma_U", "n_dK",
+                                        "dK", "K_dK", "n_coll"};
+    if (friction) columns.insert(columns.end(), {"K_rot", "K_rot_rattlers"});  // frictionless bins as they always were
     TsvWriter out(stem + ".bins.tsv",
                   {"granref " GRANREF_VERSION " replica: log bins of tau = t - t_s, " +
                        std::to_string(P.replica.bins_per_decade) + " per decade; parameters in " + P.output.prefix +
                        ".json",
                    "n: samples behind K..n_rattlers; n_sigma: windows of t_ave behind sigma_U; n_dK: intervals dtau "
                    "behind dK, K_dK and n_coll (dK = K(tau+dtau) - K(tau), K_dK = K(tau), n_coll = collisions of "
-                   "rattlers, i.e. onsets of their contacts, in the interval); energies in k_m d^2"},
-                  {"tau_lo", "tau_hi", "tau_mean", "n", "K", "K_sem", "K_rattlers", "K_backbone", "K_plate", "VX",
-                   "dX", "U_backbone", "n_rattlers", "n_sigma", "sigma_U", "n_dK", "dK", "K_dK", "n_coll"});
+                   "rattlers, i.e. onsets of their contacts, in the interval); energies in k_m d^2; K is "
+                   "translational, K_rot (with friction) the grains' rotational kinetic energy"},
+                  columns);
     for (int b : bins.bins()) {
       const auto st = [&](std::size_t q) { return bins.stat(b, q); };
       if (st(K).n == 0 && st(dK).n == 0 && st(sigma_U).n == 0) continue;
-      out.row({bins.lower_edge(b), bins.upper_edge(b), st(tau_mean).mean, double(st(K).n), st(K).mean, st(K).sem,
-               st(K_rattlers).mean, st(K_backbone).mean, st(K_plate).mean, st(VX).mean, st(dX).mean,
-               st(U_backbone).mean, st(n_rattlers).mean, double(st(sigma_U).n), st(sigma_U).n ? st(sigma_U).mean : NAN,
-               double(st(dK).n), st(dK).n ? st(dK).mean : NAN, st(dK).n ? st(K_dK).mean : NAN,
-               st(n_coll).n ? st(n_coll).mean : NAN});
+      std::vector<double> row = {bins.lower_edge(b), bins.upper_edge(b), st(tau_mean).mean, double(st(K).n),
+                                 st(K).mean, st(K).sem, st(K_rattlers).mean, st(K_backbone).mean, st(K_plate).mean,
+                                 st(VX).mean, st(dX).mean, st(U_backbone).mean, st(n_rattlers).mean,
+                                 double(st(sigma_U).n), st(sigma_U).n ? st(sigma_U).mean : NAN, double(st(dK).n),
+                                 st(dK).n ? st(dK).mean : NAN, st(dK).n ? st(K_dK).mean : NAN,
+                                 st(n_coll).n ? st(n_coll).mean : NAN};
+      if (friction) row.insert(row.end(), {st(K_rot).mean, st(K_rot_rattlers).mean});
+      out.row(row);
     }
     out.commit();
     rep.files.push_back(out.path());

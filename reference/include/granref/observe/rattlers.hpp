@@ -53,6 +53,8 @@ void rescale_rattlers(System& s, const std::vector<int>& is_rattler, double Q);
 
 // Kinetic energy of the grains flagged (flag = 1) or not flagged (flag = 0).
 double kinetic_energy_of(const System& s, const std::vector<int>& is_rattler, int flag);
+// Rotational kinetic energy (sum I |w|^2 / 2) of the grains flagged or not.
+double rotational_energy_of(const System& s, const std::vector<int>& is_rattler, int flag);
 
 // Elastic energy k_n delta^2 / 2 of the contacts among backbone grains and
 // plate grains (a contact with a rattler is not part of the backbone).
