@@ -201,7 +201,7 @@ int cmd_export_lammps(const std::string& case_path, const std::string& from, con
     } else {
       P = case_path.empty() ? granref::Params{} : granref::load_case(case_path);
       s = granref::build_stick_slip(P);
-      auto engine = granref::make_engine(P.integrate.engine, granref::engine_config_for(P));
+      auto engine = granref::make_engine(P.integrate.engine, granref::engine_config_for(s, P.integrate));
       std::cerr << "preparing the packing (as granref run does)...\n";
       granref::prepare_packing(s, *engine, P);
       granref::start_drive(s, *engine, P);
@@ -214,7 +214,7 @@ int cmd_export_lammps(const std::string& case_path, const std::string& from, con
       s.history.clear();
     }
     {
-      auto engine = granref::make_engine(P.integrate.engine, granref::engine_config_for(P));
+      auto engine = granref::make_engine(P.integrate.engine, granref::engine_config_for(s, P.integrate));
       granref::evaluate_forces(s, *engine);
     }
     fs::create_directories(dir);
@@ -246,7 +246,7 @@ int cmd_bench(const std::vector<std::string>& ckpts, const std::string& engine_k
   std::vector<Job> jobs;
   for (const auto& path : ckpts) {
     Job j{granref::read_checkpoint(path), nullptr};
-    auto config = granref::engine_config_for(j.c.params);
+    auto config = granref::engine_config_for(j.c.system, j.c.params.integrate);
     config.threads = threads;
     if (skin > 0.0) config.skin = skin;
     j.skin = config.skin;
@@ -294,7 +294,8 @@ int cmd_tile(const std::string& from, const std::string& out, int nx, int ny) {
     return 2;
   }
   granref::System s = granref::tile_system(c.system, nx, ny);
-  auto engine = granref::make_engine(P.integrate.engine, granref::engine_config_for(P));
+  s.contact = granref::contact_table_for(P);  // the tiled plate's mass
+  auto engine = granref::make_engine(P.integrate.engine, granref::engine_config_for(s, P.integrate));
   granref::evaluate_forces(s, *engine);
   granref::reset_ledger(s);
   granref::write_checkpoint(out, s, P, {{"kind", "tile"}, {"from", from}, {"nx", nx}, {"ny", ny}});

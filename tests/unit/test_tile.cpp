@@ -15,12 +15,15 @@ using namespace granref;
 TEST_CASE("a tiled state repeats its source's forces in every copy", "[scene][tile]") {
   const Params P = test::small_cell(160);
   System s = test::prepared<CellListEngine>(P);
-  {  // velocities are copied with their particles
-    const System tv = tile_system(s, 2, 3);
+  {  // velocities and spins are copied with their particles
+    System sw = s;
+    test::stir(sw, 3, 4, 0.1, 0.2);
+    const System tv = tile_system(sw, 2, 3);
     for (std::size_t c = 0; c < 6; ++c)
       for (std::size_t i = 0; i < s.n_grains; ++i) {
-        REQUIRE(tv.p.vx[c * s.n_grains + i] == s.p.vx[i]);
-        REQUIRE(tv.p.vz[c * s.n_grains + i] == s.p.vz[i]);
+        REQUIRE(tv.p.vx[c * s.n_grains + i] == sw.p.vx[i]);
+        REQUIRE(tv.p.vz[c * s.n_grains + i] == sw.p.vz[i]);
+        REQUIRE(tv.p.wy[c * s.n_grains + i] == sw.p.wy[i]);
       }
     CHECK(tv.top.VX == s.top.VX);
   }
@@ -70,6 +73,14 @@ TEST_CASE("a tiled state repeats its source's forces in every copy", "[scene][ti
   // The rigid plate's contact force is the copies' sum: at rest it carries
   // the pressure, p Lx Ly, in the tile as in the source.
   CHECK(t.top.FZ + t.pressure_force == Approx(copies * (s.top.FZ + s.pressure_force)).epsilon(1e-9));
+}
+
+TEST_CASE("tiling refuses a state with contact histories", "[scene][tile]") {
+  Params P = test::small_cell(160);
+  P.contact.mu = 0.5;
+  const System s = test::prepared<CellListEngine>(P);
+  REQUIRE(!s.history.empty());  // a frictional packing at rest holds its shear springs
+  CHECK_THROWS_WITH(tile_system(s, 2, 1), Catch::Contains("contact histories (friction) is not supported"));
 }
 
 TEST_CASE("tiling refuses fewer than one copy", "[scene][tile]") {

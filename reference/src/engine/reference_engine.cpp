@@ -24,8 +24,7 @@ ForceSummary all_pairs(Particles& p, const Box& box, const contact::ContactTable
       double dx = p.x[j] - p.x[i];
       double dy = p.y[j] - p.y[i];
       const double dz = p.z[j] - p.z[i];
-      dx -= box.Lx * std::round(dx / box.Lx);
-      dy -= box.Ly * std::round(dy / box.Ly);
+      box.minimum_image(dx, dy);
       const double r2 = dx * dx + dy * dy + dz * dz;
       if (r2 >= d * d) continue;
       const double r = std::sqrt(r2);
@@ -88,8 +87,7 @@ std::vector<std::pair<int, int>> ReferenceEngine::contact_pairs(const Particles&
       if (!table_.interacts_of(p.body[i], p.body[j])) continue;
       double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
       const double dz = p.z[j] - p.z[i];
-      dx -= box_.Lx * std::round(dx / box_.Lx);
-      dy -= box_.Ly * std::round(dy / box_.Ly);
+      box_.minimum_image(dx, dy);
       if (dx * dx + dy * dy + dz * dz < d * d) out.emplace_back(int(i), int(j));
     }
   return out;

@@ -102,11 +102,18 @@ double backbone_elastic_energy(const System& s, const std::vector<std::pair<int,
   for (const auto& [i, j] : contacts) {
     if (is_rattler[i] || is_rattler[j]) continue;
     double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
-    dx -= s.box.Lx * std::round(dx / s.box.Lx);
-    dy -= s.box.Ly * std::round(dy / s.box.Ly);
+    s.box.minimum_image(dx, dy);
     const double dz = p.z[j] - p.z[i];
     const double delta = d - std::sqrt(dx * dx + dy * dy + dz * dz);
     if (delta > 0) U += 0.5 * k_n * delta * delta;
+  }
+  // With friction, the backbone contacts' tangential springs too (k_t |xi|^2 / 2).
+  const double k_t = s.contact.tangential.k_t;
+  for (std::size_t k = 0; k < s.history.size(); ++k) {
+    const std::size_t i = std::size_t(s.history.pair[k] >> 32), j = std::size_t(s.history.pair[k] & 0xffffffffu);
+    if (is_rattler[i] || is_rattler[j]) continue;
+    const double* xi = &s.history.xi[3 * k];
+    U += 0.5 * k_t * (xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2]);
   }
   return U;
 }

@@ -191,7 +191,7 @@ std::string slip_checkpoint_path(const Params& P, int slip_index) {
 DriveReport run_driven(const Params& P, const Progress& progress) {
   std::filesystem::create_directories(P.output.dir);
   System s = build_stick_slip(P);
-  auto engine = make_engine(P.integrate.engine, engine_config_for(P));
+  auto engine = make_engine(P.integrate.engine, engine_config_for(s, P.integrate));
   const PrepareReport prep =
       prepare_packing(s, *engine, P, [&](double t) { if (progress) progress("prepare", t, P.prepare.t_max); });
   start_drive(s, *engine, P);
@@ -206,7 +206,7 @@ DriveReport resume_driven(const std::string& path, const Progress& progress, con
     throw CheckpointError(path + ": not a driven-run checkpoint (kind '" + c.protocol.value("kind", "?") + "')");
   if (!output_dir.empty()) c.params.output.dir = output_dir;
   const Params& P = c.params;
-  auto engine = make_engine(P.integrate.engine, engine_config_for(P));
+  auto engine = make_engine(P.integrate.engine, engine_config_for(c.system, P.integrate));
   SlipDetector detector(P.run.slip_threshold, P.run.slip_min_duration, P.scene.Lx * P.scene.Ly);
   detector.restore(state_from_json(c.protocol.at("detector")));
   Writers w = resumed_writers(P, c.protocol.at("outputs"));

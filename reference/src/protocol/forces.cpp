@@ -14,7 +14,7 @@ void write_forces_of_checkpoint(const std::string& checkpoint, const std::string
   Checkpoint c = read_checkpoint(checkpoint);
   System& s = c.system;
   const Params& P = c.params;
-  auto engine = make_engine(P.integrate.engine, engine_config_for(P));
+  auto engine = make_engine(P.integrate.engine, engine_config_for(s, P.integrate));
   const StepConfig cfg{P.integrate.dt, P.integrate.max_overlap};
   AtomicFile f(out);
   evaluate_forces(s, *engine);  // the state's forces, history not advanced

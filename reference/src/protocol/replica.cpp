@@ -59,7 +59,7 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
   P.output = settings.output;
   validate_replica(P, "replica settings");
   System& s = c.system;
-  auto engine = make_engine(P.integrate.engine, engine_config_for(P));
+  auto engine = make_engine(P.integrate.engine, engine_config_for(s, P.integrate));
   const StepConfig cfg{P.integrate.dt, P.integrate.max_overlap};
   auto integ = make_integrator(parse_method(P.integrate.method), cfg, P.integrate.tolerance);
   integ->assume_forces_current();  // a checkpoint holds the forces of its state

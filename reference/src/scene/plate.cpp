@@ -1,5 +1,7 @@
 #include "granref/scene/plate.hpp"
 
+#include "granref/core/box.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -77,8 +79,7 @@ struct Coverage {
         const double px = (i + 0.5) * gx, py = (j + 0.5) * gy;
         if (w >= 0) {
           double dx = px - cx, dy = py - cy;
-          dx -= spec.Lx * std::round(dx / spec.Lx);
-          dy -= spec.Ly * std::round(dy / spec.Ly);
+          Box{spec.Lx, spec.Ly}.minimum_image(dx, dy);
           if (dx * dx + dy * dy > w * w) continue;
         }
         worst = std::min(worst, margin_at(px, py));

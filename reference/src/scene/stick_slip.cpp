@@ -21,14 +21,20 @@ contact::ContactTable contact_table_for(const Params& P) {
       .with_friction(P.contact.mu, P.contact.kt_over_kn, P.contact.gamma_t);
 }
 
+Box box_for(const Params& P) { return Box{P.scene.Lx, P.scene.Ly}; }
+
 EngineConfig engine_config_for(const Params& P) {
-  return EngineConfig{Box{P.scene.Lx, P.scene.Ly}, contact_table_for(P), P.integrate.skin, P.integrate.threads};
+  return EngineConfig{box_for(P), contact_table_for(P), P.integrate.skin, P.integrate.threads};
+}
+
+EngineConfig engine_config_for(const System& s, const IntegrateParams& integrate) {
+  return EngineConfig{s.box, s.contact, integrate.skin, integrate.threads};
 }
 
 System build_stick_slip(const Params& P) {
   const SceneParams& sc = P.scene;
   System s;
-  s.box = Box{sc.Lx, sc.Ly};
+  s.box = box_for(P);
   s.m = sc.m;
   s.contact = contact_table_for(P);
   s.pressure_force = sc.pressure * sc.Lx * sc.Ly;

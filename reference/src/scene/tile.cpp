@@ -8,6 +8,9 @@
 namespace granref {
 
 System tile_system(const System& s, int nx, int ny) {
+  if (!s.history.empty())
+    throw std::invalid_argument("tiling a state with contact histories (friction) is not supported: each history "
+                                "would have to be re-keyed to the copies' pairs across the periodic faces");
   if (nx < 1 || ny < 1) throw std::invalid_argument("tile: nx and ny must be >= 1");
   const double Lx = s.box.Lx, Ly = s.box.Ly;
   System t = s;
@@ -21,6 +24,7 @@ System tile_system(const System& s, int nx, int ny) {
         for (std::size_t i = begin; i < end; ++i) {
           t.p.add(s.p.x[i] + a * Lx, s.p.y[i] + b * Ly, s.p.z[i], s.p.body[i]);
           t.p.vx.back() = s.p.vx[i]; t.p.vy.back() = s.p.vy[i]; t.p.vz.back() = s.p.vz[i];
+          t.p.wx.back() = s.p.wx[i]; t.p.wy.back() = s.p.wy[i]; t.p.wz.back() = s.p.wz[i];
         }
     return std::make_pair(first, t.p.size());
   };

@@ -57,7 +57,8 @@ double kinetic_energy_of(const System& s, const std::vector<int>& is_rattler, in
 double rotational_energy_of(const System& s, const std::vector<int>& is_rattler, int flag);
 
 // Elastic energy k_n delta^2 / 2 of the contacts among backbone grains and
-// plate grains (a contact with a rattler is not part of the backbone).
+// plate grains (a contact with a rattler is not part of the backbone), plus,
+// with friction, their tangential springs' k_t |xi|^2 / 2 (s.history).
 double backbone_elastic_energy(const System& s, const std::vector<std::pair<int, int>>& contacts,
                                const std::vector<int>& is_rattler);
 

@@ -15,7 +15,14 @@
 
 namespace granref {
 
+// The box and the contact table of P's scene: the one derivation of each
+// (build_stick_slip puts them in the System; checkpoints re-derive them).
+Box box_for(const Params& P);
 contact::ContactTable contact_table_for(const Params& P);
+// An engine for a system: its box and contact table, P's skin and threads.
+// The System's own constants are the source; the Params form is for a
+// scene about to be built from P (the same derivation).
+EngineConfig engine_config_for(const System& s, const IntegrateParams& integrate);
 EngineConfig engine_config_for(const Params& P);
 
 // Grains placed without overlap between the two plates; nothing moves yet,

@@ -13,7 +13,10 @@
 // top plate stays one rigid body with the same X, Z and velocity, its member
 // offsets shifted with their copies, its mass scaled. The spring k_m and its
 // stretch are left as they are. Forces are not copied: evaluate them, and
-// restart the ledger, before stepping (granref tile does both).
+// restart the ledger, before stepping (granref tile does both). The contact
+// table is the original's: re-derive it from tile_params (the plate's mass,
+// hence grain-plate m_eff, changed). A state with contact histories is
+// refused (their pairs would need re-keying across the faces).
 #include "granref/core/params.hpp"
 #include "granref/core/system.hpp"
 
