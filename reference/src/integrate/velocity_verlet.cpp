@@ -45,54 +45,41 @@ void evaluate_forces(System& s, Engine& engine, double dt_history) {
 
 namespace {
 // v += h F/m (and w += h tau/I with friction) for the grains and the top
-// plate; with kPower the contacts' power F.v (+ tau.w) at the velocities
-// before (kBefore) or after the kick, summed in the same pass.
-template <bool kPower, bool kBefore>
+// plate; with kPower also the contacts' power F.v (+ tau.w) at the velocities
+// before the kick, summed in the same pass.
+template <bool kPower>
 double kick_pass(System& s, double h) {
   Particles& p = s.p;
   const double c = h / s.m;
   double P = 0.0;
   auto power = [&](std::size_t i) { return p.fx[i] * p.vx[i] + p.fy[i] * p.vy[i] + p.fz[i] * p.vz[i]; };
   for (std::size_t i = 0; i < s.n_grains; ++i) {
-    if (kPower && kBefore) P += power(i);
+    if (kPower) P += power(i);
     p.vx[i] += c * p.fx[i];
     p.vy[i] += c * p.fy[i];
     p.vz[i] += c * p.fz[i];
-    if (kPower && !kBefore) P += power(i);
   }
   if (s.contact.friction()) {  // solid spheres: w += h tau / I (nve/sphere in LAMMPS)
     const double c_rot = h / sphere_inertia(s.m, s.contact.d);
     auto spin_power = [&](std::size_t i) { return p.tx[i] * p.wx[i] + p.ty[i] * p.wy[i] + p.tz[i] * p.wz[i]; };
     for (std::size_t i = 0; i < s.n_grains; ++i) {
-      if (kPower && kBefore) P += spin_power(i);
+      if (kPower) P += spin_power(i);
       p.wx[i] += c_rot * p.tx[i];
       p.wy[i] += c_rot * p.ty[i];
       p.wz[i] += c_rot * p.tz[i];
-      if (kPower && !kBefore) P += spin_power(i);
     }
   }
   if (s.top.present) {
     auto plate_power = [&] { return s.top.FX_contact * s.top.VX + s.top.FZ_contact * s.top.VZ; };
-    if (kPower && kBefore) P += plate_power();
+    if (kPower) P += plate_power();
     s.top.VX += h / s.top.M * s.top.FX;
     s.top.VZ += h / s.top.M * s.top.FZ;
-    if (kPower && !kBefore) P += plate_power();
   }
   return P;
 }
 }  // namespace
 
-void kick(System& s, double h) { kick_pass<false, false>(s, h); }
-
-double contact_power(const System& s) {
-  const Particles& p = s.p;
-  double P = 0.0;
-  for (std::size_t i = 0; i < s.n_grains; ++i) P += p.fx[i] * p.vx[i] + p.fy[i] * p.vy[i] + p.fz[i] * p.vz[i];
-  if (s.contact.friction())
-    for (std::size_t i = 0; i < s.n_grains; ++i) P += p.tx[i] * p.wx[i] + p.ty[i] * p.wy[i] + p.tz[i] * p.wz[i];
-  if (s.top.present) P += s.top.FX_contact * s.top.VX + s.top.FZ_contact * s.top.VZ;
-  return P;
-}
+void kick(System& s, double h) { kick_pass<false>(s, h); }
 
 namespace {
 // x += h v for the grains, the top plate and the spring end; W_drive by the
@@ -150,7 +137,7 @@ void velocity_verlet_step(System& s, Engine& engine, const StepConfig& config) {
   kick(s, 0.5 * dt);
   const double P0 = drift_pass<true>(s, dt);  // F(t) . v(t + dt/2), read as the drift reads v
   evaluate_forces(s, engine, dt);  // members get the half-step plate velocity for their dashpots
-  const double P1 = kick_pass<true, true>(s, 0.5 * dt);  // F(t + dt) . v(t + dt/2), before the kick
+  const double P1 = kick_pass<true>(s, 0.5 * dt);  // F(t + dt) . v(t + dt/2), before the kick
   // The contacts' work over the step's displacement x(t+dt) - x(t) = v(t+dt/2) dt
   // by the trapezoid (F(t) + F(t+dt))/2, less what their elastic energy gained.
   s.D += -0.5 * dt * (P0 + P1) - (s.last.U_elastic + s.last.U_tangential - U0);

@@ -52,11 +52,7 @@ struct ContactTable {
   // The grain-grain pair: the one whose contact time and restitution a run is tuned for.
   double eta_grain_grain() const { return eta_of(Body::grain, Body::grain); }
   double m_eff_grain_grain() const { return m_eff_of(Body::grain, Body::grain); }
-  // The normal force law this table composes: spring + the chosen dashpot.
-  Evaluation evaluate(double delta, double v_n, double eta_pair) const {
-    return dashpot_exponent == 0.0 ? spring_dashpot(delta, v_n, k_n, eta_pair, clamp)
-                                   : spring_power_dashpot(delta, v_n, k_n, eta_pair, dashpot_exponent, v_ref, clamp);
-  }
+  // The law these constants parametrise is contact::pair_force (contact_law.hpp).
 
   // inv_mass[k]: inverse mass of a particle of body kind k (0: immovable).
   static ContactTable make(double d, double k_n, double e, bool clamp,

@@ -50,9 +50,6 @@ void sync_top_plate(System& s);
 // dt_history > 0: the contact histories advance by it and become the state's
 // (once per accepted step); 0: an observation, the history is not advanced.
 void evaluate_forces(System& s, Engine& engine, double dt_history = 0.0);
-// Power of the contact forces (and torques) of the last evaluation at the
-// current velocities: sum F.v over grains and the top plate, + tau.w.
-double contact_power(const System& s);
 // D_normal += dt P_n, D_tangential += dt P_t, D_slide += E_slide (s.last).
 void accumulate_dissipation_rates(System& s, double dt);
 // v += h F/m for the grains and the top plate (the forces of the last evaluation).
