@@ -2,7 +2,8 @@
 // engines: the Coulomb limit under a ramped shear (exact), the history's sign
 // for translation and for spin, an oblique impact in the gross-sliding regime
 // (Delta v_t = -mu Delta v_n, Delta w = (5/2) mu Delta v_n / R), the sticking
-// tangential oscillation's period (2 pi sqrt(m/k_n) for k_t = 2/7 k_n), the
+// tangential oscillation's period (2 pi sqrt(m/k_n) for k_t = 2/7 k_n), a
+// grain launched sliding that ends rolling at 5/7 of its speed, the
 // convergence of a sticking impact's tangential restitution, and the torques'
 // lever arms (the pair's angular momentum balance). Each derivation is beside
 // its test.
@@ -162,6 +163,51 @@ TEMPLATE_LIST_TEST_CASE("the sticking tangential oscillation has the normal one'
   const double wdt = omega * dt;
   INFO("period " << T << " against velocity Verlet's " << T_vv << " (continuous " << 2 * M_PI / omega << ")");
   CHECK(std::abs(T / T_vv - 1.0) <= 0.5 * s.m * g / (k_n * s.contact.d) + wdt * wdt * wdt / 40.0);
+}
+
+TEMPLATE_LIST_TEST_CASE("a grain launched sliding ends rolling at 5/7 of its speed", "[friction]", test::EngineTypes) {
+  // A grain sliding on a fixed sphere, held on it by a body force g toward
+  // that sphere's centre (a flat wall's stand-in: granref has spheres only).
+  // The normal force, the friction and the body force all act through the
+  // contact point, so the angular momentum about it is conserved:
+  // m R v0 = m R v + I w with rolling (v = R w) at the end: v = v0 / (1 + I/(m R^2)) = 5/7 v0,
+  // whatever the friction law's details. Deviations: the law's torque arm is
+  // R = d/2 where the contact point is r/2 = R - delta/2 from the centre, which
+  // changes that angular momentum at delta n x F_t: over the sliding phase at
+  // most delta times the tangential impulse, (2/7) m v0 delta, relative
+  // (2/7) delta / R; and the tangential spring's oscillation left at the end
+  // of sliding, slip speed at most mu m g / (m_t omega_t) (m_t = 2m/7,
+  // omega_t = sqrt(k_n/m)), damped by gamma_t at the rate 7 gamma_t / 4
+  // (m_eff gamma_t / (2 m_t)) for the time since the last sliding step.
+  const double k_n = 1e5, g = 10.0, v0 = 0.5, gamma_t = 20.0;
+  System s = grain_under_fixed(k_n, -g / k_n);
+  s.contact.with_friction(kMu, 2.0 / 7.0, gamma_t);
+  s.external_forces = [g](System& q) {
+    const double dx = q.p.x[1] - q.p.x[0], dy = q.p.y[1] - q.p.y[0], dz = q.p.z[1] - q.p.z[0];
+    const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+    q.p.fx[0] += q.m * g * dx / r; q.p.fy[0] += q.m * g * dy / r; q.p.fz[0] += q.m * g * dz / r;
+  };
+  s.p.vx[0] = v0;
+  const double R = 0.5 * s.contact.d, m = s.m, omega_t = std::sqrt(k_n / m), m_t = 2.0 * m / 7.0;
+  auto engine = engine_for<TestType>(s);
+  const StepConfig cfg{M_PI / omega_t / 25.0, 0.5};
+  evaluate_forces(s, engine);
+  const long long n = std::llround(0.3 / cfg.dt);
+  long long last_sliding = -1;
+  for (long long k = 0; k < n; ++k) {
+    velocity_verlet_step(s, engine, cfg);
+    REQUIRE(s.last.n_contacts == 1);
+    if (s.last.n_sliding) last_sliding = k;
+  }
+  REQUIRE(last_sliding > 0);       // it slid ...
+  REQUIRE(last_sliding < n / 2);   // ... and then stopped sliding
+  const double v = std::sqrt(s.p.vx[0] * s.p.vx[0] + s.p.vy[0] * s.p.vy[0] + s.p.vz[0] * s.p.vz[0]);
+  const double w = std::sqrt(s.p.wx[0] * s.p.wx[0] + s.p.wy[0] * s.p.wy[0] + s.p.wz[0] * s.p.wz[0]);
+  const double delta = g * m / k_n;
+  const double oscillation = kMu * m * g / (m_t * omega_t) * std::exp(-1.75 * gamma_t * (n - last_sliding) * cfg.dt);
+  INFO("v / v0 = " << v / v0 << ", R w / v = " << R * w / v << ", left oscillation bound " << oscillation);
+  CHECK(std::abs(v / (5.0 / 7.0 * v0) - 1.0) <= (2.0 / 7.0) * delta / R + oscillation / v);
+  CHECK(std::abs(R * w / v - 1.0) <= 2.0 * oscillation / v);  // rolling: the slip v - R w is the oscillation's
 }
 
 TEMPLATE_LIST_TEST_CASE("a sticking impact's tangential restitution converges at first order", "[friction]",
