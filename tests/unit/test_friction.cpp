@@ -40,7 +40,7 @@ System grain_under_fixed(double k_n, double gap, bool clamp = false) {
 
 template <class E>
 E engine_for(const System& s) {
-  return E(EngineConfig{s.box, s.contact, 0.05});
+  return E(EngineConfig{s.box, s.contact});
 }
 
 }  // namespace
@@ -256,7 +256,7 @@ TEMPLATE_LIST_TEST_CASE("a sticking impact's tangential restitution converges at
 
 TEST_CASE("methods other than velocity Verlet are refused with friction", "[friction]") {
   System s = grain_under_fixed(1000.0, 0.1);
-  ReferenceEngine engine(EngineConfig{s.box, s.contact, 0.05});
+  ReferenceEngine engine(EngineConfig{s.box, s.contact});
   for (const auto& m : methods()) {
     if (m.method == Method::velocity_verlet) continue;
     auto integ = make_integrator(m.method, StepConfig{1e-3, 0.5});
@@ -297,7 +297,7 @@ TEMPLATE_LIST_TEST_CASE("a pair's torques and forces change angular momentum onl
     }
     ContactHistory h, next;
     h.push_back(pair_key(0, 1), u(-0.01, 0.01), u(-0.01, 0.01), u(-0.01, 0.01));
-    TestType engine(EngineConfig{Box{40.0, 40.0}, table, 0.05});
+    TestType engine(EngineConfig{Box{40.0, 40.0}, table});
     engine.compute_forces(p, h, next, 5e-3);
     RC_ASSERT(next.size() == 1u);
     const double F[3] = {p.fx[1], p.fy[1], p.fz[1]};

@@ -46,7 +46,7 @@ struct Oscillator {
 template <class E>
 double oscillator_error(Method m, const Oscillator& osc, double dt, double T) {
   System s = osc.make();
-  E engine(EngineConfig{s.box, s.contact, 0.2});
+  E engine(EngineConfig{s.box, s.contact});
   auto integ = make_integrator(m, StepConfig{dt, 0.5}, 1e-10);
   const long long n = std::llround(T / dt);
   for (long long i = 0; i < n; ++i) integ->step(s, engine);
@@ -68,7 +68,7 @@ double collision_error(Method m, int n) {
   // at x ~ 20 the round-off of 6 stages x 512 steps (~1e-12 d) would floor rkn_sb3a's error.
   for (std::size_t i = 0; i < 2; ++i) { s.p.x[i] -= 20.0; s.p.y[i] -= 20.0; s.p.z[i] -= 20.0; }
   const double w = std::sqrt(spec.k_n / 0.5), t_c = pi / w;
-  E engine(EngineConfig{s.box, s.contact, 0.2});
+  E engine(EngineConfig{s.box, s.contact});
   auto integ = make_integrator(m, StepConfig{t_c / n, 0.5}, 1e-10);
   for (int i = 0; i < 2 * n; ++i) integ->step(s, engine);
   const double v_rel = s.p.vx[1] - s.p.vx[0], gap = s.p.x[1] - s.p.x[0] - spec.d;
@@ -122,7 +122,7 @@ TEMPLATE_LIST_TEST_CASE("dopri5 error falls with its tolerance", "[integrate]", 
   const double T0 = 2.0 * pi / std::sqrt(osc.k), T = 8.0 * T0;
   auto run = [&](double tol) {
     System s = osc.make();
-    TestType engine(EngineConfig{s.box, s.contact, 0.2});
+    TestType engine(EngineConfig{s.box, s.contact});
     // dt = T0 / 4: the output step is long enough not to cap the controller's sub-steps.
     auto integ = make_integrator(Method::dopri5, StepConfig{T0 / 4.0, 0.5}, tol);
     for (int i = 0; i < 32; ++i) integ->step(s, engine);
@@ -163,7 +163,7 @@ TEMPLATE_LIST_TEST_CASE("the instability guard stops every integrator at a far t
     BinaryCollisionSpec spec;
     spec.speed = 10.0;
     System s = binary_collision(spec);
-    TestType engine(EngineConfig{s.box, s.contact, 0.2});
+    TestType engine(EngineConfig{s.box, s.contact});
     const double t_c = pi * std::sqrt(0.5 / spec.k_n);
     auto integ = make_integrator(info.method, StepConfig{2.0 * t_c, 0.5}, 1e3);
     bool threw = false;

@@ -69,7 +69,7 @@ struct CollisionResult { double e = NAN; std::string failure; };
 // the positions (the forces of a lazy method may be a stage's).
 CollisionResult collide(Method m, BinaryCollisionSpec spec, double dt, double tol, long long* evals = nullptr) {
   System s = binary_collision(spec);
-  auto engine = make_engine("reference", EngineConfig{s.box, s.contact, 0.2});
+  auto engine = make_engine("reference", EngineConfig{s.box, s.contact});
   auto integ = make_integrator(m, StepConfig{dt, 0.5 * spec.d}, tol);
   CollisionResult out;
   try {
@@ -131,7 +131,7 @@ System scene_system(const Scene& sc, double e, double V_d) {
 template <class Observe>
 void run_scene(System& s, Integrator& integ, double T, Observe observe, double sample_every) {
   const double dt = integ.config().dt;
-  auto engine = make_engine("cell_list", EngineConfig{s.box, s.contact, 0.2});
+  auto engine = make_engine("cell_list", EngineConfig{s.box, s.contact});
   integ.invalidate();  // the contact law may have changed: forces recomputed before use
   const long long n = std::llround(T / dt), every = std::max<long long>(1, std::llround(sample_every / dt));
   for (long long k = 1; k <= n; ++k) {
@@ -148,7 +148,7 @@ Point packing_point(const Scene& sc, Method m, double dt, double tol) {
   System s = scene_system(sc, 1.0, 0.0);
   auto integ = make_integrator(m, StepConfig{dt, 0.1}, tol);
   return measure(m == Method::dopri5 ? tol : dt, dt, T, *integ, [&] {
-    auto engine = make_engine("cell_list", EngineConfig{s.box, s.contact, 0.2});
+    auto engine = make_engine("cell_list", EngineConfig{s.box, s.contact});
     evaluate_forces(s, *engine);
     reset_ledger(s);
     const double K0 = kinetic_energy_grains(s);
@@ -163,7 +163,7 @@ Point driven_point(const Scene& sc, Method m, double dt, double tol) {
   System s = scene_system(sc, sc.c.params.contact.e, sc.c.params.drive.V_d);
   auto integ = make_integrator(m, StepConfig{dt, 0.1}, tol);
   return measure(m == Method::dopri5 ? tol : dt, dt, T, *integ, [&] {
-    auto engine = make_engine("cell_list", EngineConfig{s.box, s.contact, 0.2});
+    auto engine = make_engine("cell_list", EngineConfig{s.box, s.contact});
     evaluate_forces(s, *engine);
     reset_ledger(s);
     double worst = 0.0;
@@ -176,7 +176,7 @@ Point driven_point(const Scene& sc, Method m, double dt, double tol) {
 // The replica's K(t) sampled every 0.1 from t_c over 100 time units.
 std::vector<double> replica_K(const Scene& sc, Integrator& integ) {
   System s = scene_system(sc, sc.c.params.contact.e, 0.0);
-  auto engine = make_engine("cell_list", EngineConfig{s.box, s.contact, 0.2});
+  auto engine = make_engine("cell_list", EngineConfig{s.box, s.contact});
   evaluate_forces(s, *engine);
   std::vector<double> K;
   run_scene(s, integ, 100.0, [&](const System& x) { K.push_back(kinetic_energy_grains(x)); }, 0.1);
@@ -230,7 +230,7 @@ json packing_stability(const Scene& sc, Method m, double e) {
     System s = scene_system(sc, e, 0.0);
     auto integ = make_integrator(m, StepConfig{f * t_c, 0.1}, 1e-6);
     try {
-      auto engine = make_engine("cell_list", EngineConfig{s.box, s.contact, 0.2});
+      auto engine = make_engine("cell_list", EngineConfig{s.box, s.contact});
       evaluate_forces(s, *engine);
       run_scene(s, *integ, 10.0, [](const System&) {}, 1.0);
     } catch (const InstabilityError& err) {

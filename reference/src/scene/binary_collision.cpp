@@ -70,7 +70,7 @@ PhaseAveragedRestitution phase_averaged_restitution(BinaryCollisionSpec spec, do
   for (int k = 0; k < n_phases; ++k) {
     spec.gap = spec.speed * dt * (0.5 + k) / n_phases;
     System s = binary_collision(spec);
-    const auto engine = make_engine(engine_kind, EngineConfig{s.box, s.contact, 0.2});
+    const auto engine = make_engine(engine_kind, EngineConfig{s.box, s.contact});
     const double e = measure_restitution(s, *engine, dt);
     r.mean += e;
     r.min = std::min(r.min, e);
