@@ -9,12 +9,11 @@ namespace granref {
 nlohmann::json derived_json(const System& s, const Params& P) {
   nlohmann::json j;
   const auto& t = s.contact;
-  const char* names[3] = {"grain", "bottom_plate", "top_plate"};
   j["zeta"] = contact::damping_ratio(P.contact.e);
-  for (int a = 0; a < 3; ++a)
-    for (int b = a; b < 3; ++b) {
+  for (int a = 0; a < n_body_kinds; ++a)
+    for (int b = a; b < n_body_kinds; ++b) {
       if (!t.interacts[a][b]) continue;
-      const std::string key = std::string(names[a]) + "-" + names[b];
+      const std::string key = std::string(body_name(Body(a))) + "-" + body_name(Body(b));
       j["contacts"][key] = {{"m_eff", t.m_eff[a][b]},
                             {"eta", t.eta[a][b]},
                             {"t_c", contact::contact_time(t.k_n, t.eta[a][b], t.m_eff[a][b])},

@@ -52,10 +52,11 @@ ToyResult run_toy(const ToySpec& spec) {
 
   ToyResult r;
   r.spec = spec;
-  const double eta = s.contact.eta[0][1];  // grain-wall (m_eff = m); grain-grain for the soft cage's neighbours
+  // t_c and dt from the grain against a fixed cage grain (m_eff = m), also for the soft cage (whose grains are tethered)
+  const double eta = s.contact.eta_of(Body::grain, Body::bottom_plate);
   r.t_c = contact::contact_time(spec.k_n, eta, m);
   r.dt = r.t_c / spec.steps_per_contact;
-  ReferenceEngine engine({s.box, s.contact, 0.2});
+  ReferenceEngine engine({s.box, s.contact});
   const StepConfig cfg{r.dt, 0.1};
   LogBins bins(spec.bins_per_decade, {"t", "K", "coll"});
   auto K_rattler = [&] { return 0.5 * m * (s.p.vx[0] * s.p.vx[0] + s.p.vy[0] * s.p.vy[0] + s.p.vz[0] * s.p.vz[0]); };

@@ -15,6 +15,10 @@ enum class Body : std::uint8_t {
   top_plate = 2,    // grain of the rigid top plate (moves with it, plate mass M)
 };
 constexpr int n_body_kinds = 3;
+// Each body kind's name, indexed by int(Body) (outputs and metadata).
+constexpr const char* body_name(Body b) {
+  return b == Body::grain ? "grain" : b == Body::bottom_plate ? "bottom_plate" : "top_plate";
+}
 
 // Grains of one plate are rigidly bound and do not interact with each other.
 constexpr bool bodies_interact(Body a, Body b) { return a == Body::grain || a != b; }
