@@ -137,3 +137,7 @@ foreach(kind tiny_friction tiny_lammps_damping)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/lammps_forces_agree.cmake)
   set_tests_properties(cli_lammps_forces_agree_${kind} PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "agree on 3 frames")
 endforeach()
+# granref toy --seeds reports psi over an ensemble with its interval, and labels one fit's error as what it is.
+add_test(NAME cli_toy_seeds COMMAND granref toy --t-max 1500 --seeds 3 -o ${CMAKE_CURRENT_BINARY_DIR}/cli-toy)
+set_tests_properties(cli_toy_seeds PROPERTIES LABELS "cli"
+  PASS_REGULAR_EXPRESSION "fit s\\.e\\. [0-9.]+ on this one trajectory.*psi over 3 seeds \\(1\\.\\.3\\): [0-9.]+ \\+- [0-9.]+ \\(95% Student-t")

@@ -150,34 +150,27 @@ int cmd_analyze(const std::string& dir, const granref::analysis::AnalyzeOptions&
   return 0;
 }
 
-int cmd_toy(const granref::ToySpec& spec, const std::string& out_dir) {
-  namespace fs = std::filesystem;
+int cmd_toy(const granref::ToySpec& spec, const std::string& out_dir, int seeds) {
   try {
     const auto r = granref::run_toy(spec);
     const auto f = granref::fit_toy(r, granref::toy_fit_start(r));  // fit bias below 2% (toy.hpp)
     const std::string dir = out_dir.empty() ? "granref-toy" : out_dir;
-    fs::create_directories(dir);
-    granref::TsvWriter bins((fs::path(dir) / "toy.bins.tsv").string(),
-                           {"granref " GRANREF_VERSION " toy: the rattler's kinetic energy on log bins of t; "
-                            "n_coll = collisions ending in the bin"},
-                           {"t_lo", "t_hi", "t_mean", "K", "n_coll"});
-    for (std::size_t i = 0; i < r.t_mean.size(); ++i) bins.row({r.t_lo[i], r.t_hi[i], r.t_mean[i], r.K[i], r.n_coll[i]});
-    bins.commit();
-    granref::TsvWriter coll((fs::path(dir) / "toy.collisions.tsv").string(),
-                           {"granref " GRANREF_VERSION " toy: every collision of the rattler"},
-                           {"index", "t_onset", "t_end", "K_before", "K_after"});
-    for (std::size_t i = 0; i < r.collisions.size(); ++i) {
-      const auto& c = r.collisions[i];
-      coll.row({double(i), c.t_onset, c.t_end, c.K_before, c.K_after});
-    }
-    coll.commit();
-    const auto j = granref::toy_json(r, f);
-    granref::write_json_atomic((fs::path(dir) / "toy.json").string(), j);
-    std::cout << fmt::format("toy ({}D{}, gap {}, e {}, eps {}): {} collisions; psi = {:.3f} +- {:.3f} "
-                             "(2/(1+2 eps) = {:.3f}); collision rate ~ K^{:.3f}; loss per collision ~ K^{:.3f}\n",
+    granref::write_toy_outputs(r, f, dir);
+    std::cout << fmt::format("toy ({}D{}, gap {}, e {}, eps {}): {} collisions; psi = {:.3f} (2/(1+2 eps) = {:.3f}; "
+                             "fit s.e. {:.3f} on this one trajectory, not its uncertainty: the spread between "
+                             "trajectories is larger, see --seeds); collision rate ~ K^{:.3f}; loss per collision "
+                             "~ K^{:.3f}\n",
                              spec.dimension, spec.soft ? " soft cage" : "", spec.gap, spec.e, spec.eps,
-                             r.collisions.size(), f.psi, f.se_psi, 2.0 / (1.0 + 2.0 * spec.eps), f.rate_vs_K.c1,
+                             r.collisions.size(), f.psi, 2.0 / (1.0 + 2.0 * spec.eps), f.se_psi, f.rate_vs_K.c1,
                              f.loss_vs_K.c1);
+    if (seeds >= 2) {
+      const auto e = granref::toy_ensemble(spec, seeds);
+      std::string each;
+      for (double p : e.psi) each += fmt::format("{}{:.3f}", each.empty() ? "" : ", ", p);
+      std::cout << fmt::format("psi over {} seeds ({}..{}): {:.3f} +- {:.3f} (95% Student-t interval of the mean; "
+                               "per seed {})\n",
+                               seeds, spec.seed, spec.seed + std::uint64_t(seeds) - 1, e.mean, e.half_width_95, each);
+    }
     std::cout << "wrote " << dir << "/toy.bins.tsv, toy.collisions.tsv, toy.json\n";
     return 0;
   } catch (const std::invalid_argument& e) {
@@ -379,6 +372,9 @@ int main(int argc, char** argv) {
   toy->add_option("--eta-tether", toy_spec.eta_tether, "tether damping")->check(CLI::NonNegativeNumber);
   toy->add_option("--seed", toy_spec.seed, "direction of the initial velocity (3D)");
   toy->add_option("-o,--out", toy_out, "output folder (default granref-toy)");
+  int toy_seeds = 1;
+  toy->add_option("--seeds", toy_seeds, "also run seeds seed..seed+N-1 and report psi's mean and 95% interval")
+      ->check(CLI::Range(1, 1000));
   std::string export_dir = "granref-lammps", export_from;
   long long export_steps = 10000;
   auto* exporter = app.add_subcommand("export-lammps", "write an equivalent LAMMPS deck and data file of a case's prepared scene");
@@ -432,7 +428,7 @@ int main(int argc, char** argv) {
     if (*replica) return cmd_replica(rf);
     if (*campaign) return cmd_campaign(case_path, out_dir, workers);
     if (*analyze) return cmd_analyze(analyze_dir, aopt, !no_plots);
-    if (*toy) return cmd_toy(toy_spec, toy_out);
+    if (*toy) return cmd_toy(toy_spec, toy_out, toy_seeds);
     if (*exporter) return cmd_export_lammps(case_path, export_from, export_dir, export_steps, export_dump, export_agitate);
     if (*forces) {
       granref::write_forces_of_checkpoint(forces_from, forces_out, forces_steps, forces_every);

@@ -7,6 +7,8 @@
 #include <rapidcheck/catch.h>
 
 #include <cmath>
+#include <filesystem>
+#include <unistd.h>
 
 #include "granref/contact/power_dashpot.hpp"
 #include "granref/protocol/toy.hpp"
@@ -202,4 +204,27 @@ TEST_CASE("the power dashpot's loss per collision follows its weak-damping formu
   const double ratio = (1 - last.K_after / last.K_before) / (1 - first.K_after / first.K_before);
   const double k_ratio = last.K_before / first.K_before;
   CHECK(std::abs(std::log(ratio) / std::log(k_ratio) - spec.eps) < 0.02);
+}
+
+TEST_CASE("the toy's ensemble is its seeds' runs, and the outputs are written", "[toy]") {
+  ToySpec spec;
+  spec.t_max = 1500.0;
+  spec.seed = 5;
+  const ToyEnsemble e = toy_ensemble(spec, 3);
+  REQUIRE(e.psi.size() == 3);
+  for (int k = 0; k < 3; ++k) {  // member k is the plain run with seed 5 + k
+    ToySpec s = spec;
+    s.seed = 5 + std::uint64_t(k);
+    const ToyResult r = run_toy(s);
+    CHECK(e.psi[std::size_t(k)] == fit_toy(r, toy_fit_start(r)).psi);
+  }
+  CHECK(e.psi[0] != e.psi[1]);  // different trajectories
+  CHECK(e.half_width_95 > 0.0);
+  CHECK_THROWS_AS(toy_ensemble(spec, 1), std::invalid_argument);
+  const auto dir = std::filesystem::temp_directory_path() / ("granref-test-toy-outputs-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const ToyResult r = run_toy(spec);
+  write_toy_outputs(r, fit_toy(r), dir.string());
+  for (const char* f : {"toy.bins.tsv", "toy.collisions.tsv", "toy.json"}) CHECK(std::filesystem::exists(dir / f));
+  std::filesystem::remove_all(dir);
 }

@@ -3,7 +3,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <filesystem>
+
+#include <gsl/gsl_cdf.h>
+
 #include "granref/core/random.hpp"
+#include "granref/io/output.hpp"
 #include "granref/core/system.hpp"
 #include "granref/engine/reference_engine.hpp"
 #include "granref/integrate/velocity_verlet.hpp"
@@ -169,6 +174,44 @@ nlohmann::json toy_json(const ToyResult& r, const ToyFit& f) {
           {"collision_rate_exponent", f.rate_vs_K.c1}, {"se_collision_rate_exponent", f.rate_vs_K.se_c1},
           {"loss_exponent", f.loss_vs_K.c1}, {"se_loss_exponent", f.loss_vs_K.se_c1},
           {"epsilon_measured", f.loss_vs_K.c1 - 1.0}, {"K_cage_end", r.K_cage_end}};
+}
+
+void write_toy_outputs(const ToyResult& r, const ToyFit& f, const std::string& dir) {
+  namespace fs = std::filesystem;
+  fs::create_directories(dir);
+  TsvWriter bins((fs::path(dir) / "toy.bins.tsv").string(),
+                 {"granref " GRANREF_VERSION " toy: the rattler's kinetic energy on log bins of t; "
+                  "n_coll = collisions ending in the bin"},
+                 {"t_lo", "t_hi", "t_mean", "K", "n_coll"});
+  for (std::size_t i = 0; i < r.t_mean.size(); ++i) bins.row({r.t_lo[i], r.t_hi[i], r.t_mean[i], r.K[i], r.n_coll[i]});
+  bins.commit();
+  TsvWriter coll((fs::path(dir) / "toy.collisions.tsv").string(),
+                 {"granref " GRANREF_VERSION " toy: every collision of the rattler"},
+                 {"index", "t_onset", "t_end", "K_before", "K_after"});
+  for (std::size_t i = 0; i < r.collisions.size(); ++i) {
+    const auto& c = r.collisions[i];
+    coll.row({double(i), c.t_onset, c.t_end, c.K_before, c.K_after});
+  }
+  coll.commit();
+  write_json_atomic((fs::path(dir) / "toy.json").string(), toy_json(r, f));
+}
+
+ToyEnsemble toy_ensemble(const ToySpec& spec, int n) {
+  if (n < 2) throw std::invalid_argument("toy: an ensemble needs at least 2 seeds");
+  ToyEnsemble e;
+  for (int k = 0; k < n; ++k) {
+    ToySpec s = spec;
+    s.seed = spec.seed + std::uint64_t(k);
+    const ToyResult r = run_toy(s);
+    e.psi.push_back(fit_toy(r, toy_fit_start(r)).psi);
+  }
+  double sum = 0.0, sum2 = 0.0;
+  for (double p : e.psi) sum += p;
+  e.mean = sum / n;
+  for (double p : e.psi) sum2 += (p - e.mean) * (p - e.mean);
+  const double sem = std::sqrt(sum2 / (n - 1) / n);
+  e.half_width_95 = gsl_cdf_tdist_Pinv(0.975, n - 1) * sem;
+  return e;
 }
 
 }  // namespace granref

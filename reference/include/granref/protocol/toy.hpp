@@ -78,4 +78,19 @@ double toy_fit_start(const ToyResult& r, double bound = 0.02);
 
 nlohmann::json toy_json(const ToyResult& r, const ToyFit& f);
 
+// The run's files in dir: toy.bins.tsv (K and collisions on log bins of t),
+// toy.collisions.tsv (every collision) and toy.json (spec, fit), atomically.
+void write_toy_outputs(const ToyResult& r, const ToyFit& f, const std::string& dir);
+
+// psi over an ensemble of trajectories: the spec run with seeds seed, seed + 1,
+// ..., seed + n - 1 (each fitted from toy_fit_start), their mean and the
+// half-width of its 95% Student-t interval. One trajectory's fit error is far
+// smaller than the spread between trajectories (the cage is chaotic), so this
+// interval, not a fit's standard error, is the uncertainty of psi. n >= 2.
+struct ToyEnsemble {
+  std::vector<double> psi;  // one per seed
+  double mean = 0.0, half_width_95 = 0.0;
+};
+ToyEnsemble toy_ensemble(const ToySpec& spec, int n);
+
 }  // namespace granref
