@@ -99,7 +99,7 @@ add_test(NAME cli_export_lammps_runs
           -DDIR=${CMAKE_CURRENT_BINARY_DIR}/cli-lammps -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/lammps_deck_runs.cmake)
 set_tests_properties(cli_export_lammps_runs PROPERTIES LABELS "cli")
 
-# The paper campaign's committed outputs (validation/campaign/paper, issue 7):
+# The paper campaign's committed outputs (validation/campaign/paper, docs/validation.md):
 # the analysis re-run on them reports the numbers of docs/validation.md
 # (expected-analysis.json, within their error bars: check_analysis.py), and
 # one replica re-simulated from its committed start for the first decade of

@@ -1,4 +1,4 @@
-# Exports a case as a LAMMPS deck and runs it with Debian's lmp (issue 6: the
+# Exports a case as a LAMMPS deck and runs it with Debian's lmp (docs/performance.md: the
 # deck must run). cmake -DGRANREF=... -DCASE=... -DDIR=... -P lammps_deck_runs.cmake
 file(REMOVE_RECURSE ${DIR})
 execute_process(COMMAND ${GRANREF} export-lammps ${CASE} -o ${DIR} --steps 200 RESULT_VARIABLE rc ERROR_VARIABLE err)

@@ -1,5 +1,5 @@
 # granref tile doubles a prepared state, and granref bench times the original
-# and the tile interleaved, one JSON line each (issue 6's scaling harness);
+# and the tile interleaved, one JSON line each (the scaling harness of docs/performance.md);
 # a tiling with no copies, or beyond scene.N's range, is refused.
 # cmake -DGRANREF=... -DCASE=... -DDIR=... -P tile_and_bench.cmake
 file(REMOVE_RECURSE ${DIR})

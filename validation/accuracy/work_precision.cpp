@@ -1,4 +1,4 @@
-// The work-precision study of issue 5 (docs/accuracy.md): every integrator
+// The work-precision study (docs/accuracy.md): every integrator
 // of integrate/integrator.hpp over a sweep of dt (dopri5: of its tolerance),
 // on four problems, against cost (force evaluations and wall time per unit of
 // simulated time); the stability map; the single-precision experiment.

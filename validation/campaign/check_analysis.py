@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Regression check of the paper campaign's analysis (issue 7): `granref
+"""Regression check of the paper campaign's analysis (docs/validation.md): `granref
 analyze` re-run on the committed campaign outputs must report what the
 committed expected.json (the numbers of docs/validation.md) reports.
 

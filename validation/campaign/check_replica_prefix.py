@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Engine-drift guard (issue 7): a replica re-simulated from its committed
+"""Engine-drift guard (docs/validation.md): a replica re-simulated from its committed
 start checkpoint must reproduce the committed log bins of tau, digit for
 digit (17 significant digits), for every bin that ends by tau_max.
 

@@ -1,5 +1,5 @@
 #pragma once
-// An equivalent LAMMPS scene for a granref state (the peer of issue 6):
+// An equivalent LAMMPS scene for a granref state (the peer of the performance comparison and of the force-by-force check):
 //   <dir>/scene.data   atom_style sphere: id type diameter density x y z, and velocities
 //                      (type 1 grain, 2 bottom plate, 3 top plate; density gives each particle mass m)
 //   <dir>/in.granref   the deck: units lj, boundary p p m, pair_style gran/hooke with
