@@ -325,7 +325,7 @@ int main(int argc, char** argv) {
   resume->add_option("-o,--out", out_dir, "output folder holding the run's .partial files (default: the stored one)");
   ReplicaFlags rf;
   auto* replica = app.add_subcommand("replica", "evolve a copy of a slip's end state with the spring end frozen (V_d = 0)");
-  replica->add_option("checkpoint", rf.checkpoint, "<prefix>.slip-NNNN.ckpt of a driven run, or a replica's start.ckpt")
+  replica->add_option("checkpoint", rf.checkpoint, "<prefix>.slip-NNNN.ckpt of a driven run, a replica's start.ckpt, or its latest.ckpt (resumes it with its own settings)")
       ->required()->check(CLI::ExistingFile);
   replica->add_option("case", rf.case_path, "TOML case file for the [replica] and [rattler] settings")->check(CLI::ExistingFile);
   replica->add_option("--delta", rf.delta, "t_c = t_s + delta (overrides replica.delta)");

@@ -1,7 +1,7 @@
 // The campaign end to end on a small cell ([e2e], its own ctest label): the
 // driven run to its slips, replicas at two Delta, outputs well formed with
 // the rattler fraction reported; interrupted (driven run killed, a replica
-// lost) and resumed, it redoes only what was unfinished and produces the
+// lost, a replica killed) and resumed, it redoes only what was unfinished and produces the
 // same bytes, whatever the number of workers.
 #include <catch2/catch.hpp>
 
@@ -14,6 +14,7 @@
 #include "granref/io/case_file.hpp"
 #include "granref/protocol/campaign.hpp"
 #include "granref/protocol/drive.hpp"
+#include "granref/protocol/replica.hpp"
 #include "support/files.hpp"
 #include "support/scenes.hpp"
 
@@ -33,6 +34,7 @@ Params small_campaign(const fs::path& dir) {
   set.deltas = {1.0, 10.0};
   P.campaign.sets = {set};
   P.replica.tau_max = 120.0;
+  P.replica.checkpoint_every = 30.0;
   P.output.dir = dir.string();
   return P;
 }
@@ -89,6 +91,30 @@ TEST_CASE("a reduced campaign runs end to end and resumes without redoing finish
     CHECK(r.replicas_run == 1);
     CHECK(r.replicas_skipped == 1);
     CHECK(slurp(bins) == before);
+  }
+  SECTION("a replica killed mid-way is resumed from its rolling checkpoint, with the same bytes") {
+    const fs::path dir = root / "straight" / "replicas";
+    const std::string id = "s0001-d10-q1";
+    const std::string before = slurp(dir / (id + ".bins.tsv"));
+    for (const char* ext : {".bins.tsv", ".json", ".rattlers.tsv"}) fs::remove(dir / (id + ext));
+    Params R = P;  // the replica as the campaign sets it up
+    R.output.dir = dir.string();
+    R.output.prefix = id;
+    R.replica.delta = 10.0;
+    struct Killed {};
+    CHECK_THROWS_AS(run_replica((root / "straight" / "driven" / "run.slip-0001.ckpt").string(), R,
+                                [](double tau, double) { if (tau >= 80.0) throw Killed{}; }),
+                    Killed);
+    REQUIRE(fs::exists(dir / (id + ".latest.ckpt")));
+    nlohmann::json m = nlohmann::json::parse(slurp(a.manifest));
+    m["replicas"][id]["status"] = "running";
+    std::ofstream(a.manifest) << m.dump();
+    std::ostringstream log;
+    const CampaignReport r = run_campaign(P, &log);
+    CHECK(r.replicas_run == 1);
+    CHECK_THAT(log.str(), Catch::Contains("replica " + id + ": resuming from replicas/" + id + ".latest.ckpt"));
+    CHECK(slurp(dir / (id + ".bins.tsv")) == before);
+    CHECK(!fs::exists(dir / (id + ".latest.ckpt")));
   }
   SECTION("a killed driven run is resumed from its rolling checkpoint") {
     Params K = small_campaign(root / "killed");

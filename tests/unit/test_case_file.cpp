@@ -69,4 +69,18 @@ TEST_CASE("bad case files are refused with the key and the accepted range", "[ca
   check_refused("[prepare]\nspacing = 0.9\n", {"prepare.spacing", "scene.d"});
   check_refused("[contact\ne = 0.5\n", {"bad.toml", "line 1"});
   check_refused("e = 0.5\n", {"unknown section", "e"});
+  check_refused("[[campaign.set]]\ndeltas = [10.0]\ntau_max = 5.0\n", {"campaign.set[0].deltas", "tau_max = 5"});
+  check_refused("[[campaign.set]]\ntau_max = -1.0\n", {"campaign.set[0].tau_max", "[0, inf)"});
+  check_refused("[replica]\ncheckpoint_every = -1.0\n", {"replica.checkpoint_every", "[0, inf)"});
+}
+
+TEST_CASE("a campaign set's own tau_max round-trips and is written only when set", "[case]") {
+  const Params P = parse_case("[[campaign.set]]\ndeltas = [2.0]\ntau_max = 500.0\n[[campaign.set]]\n");
+  REQUIRE(P.campaign.sets.size() == 2);
+  CHECK(P.campaign.sets[0].tau_max == 500.0);
+  CHECK(P.campaign.sets[1].tau_max == 0.0);  // replica.tau_max
+  const auto j = params_to_json(P);
+  CHECK(j["campaign"]["set"][0]["tau_max"] == 500.0);
+  CHECK(!j["campaign"]["set"][1].contains("tau_max"));  // manifests of older campaigns stay as they were
+  CHECK(params_to_json(parse_case(params_to_toml(P))) == j);
 }

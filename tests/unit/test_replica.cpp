@@ -94,6 +94,57 @@ TEST_CASE("a replica re-run from its start checkpoint reproduces its curve bitwi
   CHECK(a.K_after_rescale <= 4.0 * a.K_before_rescale * (1 + 1e-12));
 }
 
+TEST_CASE("a killed replica resumed from its rolling checkpoint writes the uninterrupted outputs byte for byte",
+          "[replica][checkpoint]") {
+  const double mu = GENERATE(0.0, 0.5);
+  INFO("mu = " << mu);
+  const std::string start = first_slip_checkpoint("resume", mu);
+  Params R = replica_settings("resume");
+  R.replica.delta = 5.0;
+  R.replica.tau_max = 60.0;
+  R.replica.snapshots = true;
+  R.replica.checkpoint_every = 15.0;
+  R.rattler.window = 4.0;  // several classifications, one of them after the resume
+  const ReplicaReport a = run_replica(start, R);
+  REQUIRE(a.error.empty());
+  CHECK(!fs::exists(R.output.dir + "/resume.latest.ckpt"));  // finished: nothing to resume
+
+  Params K = R;
+  K.output.prefix = "killed";
+  struct Killed {};
+  CHECK_THROWS_AS(run_replica(start, K, [](double tau, double) { if (tau >= 40.0) throw Killed{}; }), Killed);
+  const std::string latest = K.output.dir + "/killed.latest.ckpt";
+  REQUIRE(fs::exists(latest));
+  CHECK(!fs::exists(K.output.dir + "/killed.bins.tsv"));  // nothing committed by the killed run
+  CHECK(fs::exists(K.output.dir + "/killed.rattlers.tsv.partial"));
+  const Checkpoint c = read_checkpoint(latest);
+  CHECK(c.protocol["kind"] == "replica_running");
+  CHECK(c.system.t - a.t_s == Approx(35.0));  // the last rolling checkpoint before the kill (t_c + 15 k)
+
+  Params other = K;
+  other.replica.tau_max = 1e4;  // ignored: a resumed replica keeps the settings it started with
+  other.replica.Q = 3.0;
+  const ReplicaReport b = run_replica(latest, other);
+  REQUIRE(b.error.empty());
+  CHECK(!fs::exists(latest));
+  auto body = [](const std::string& tsv) { return tsv.substr(tsv.find("\n# tau_lo")); };
+  CHECK(body(slurp(R.output.dir + "/resume.bins.tsv")) == body(slurp(K.output.dir + "/killed.bins.tsv")));
+  CHECK(slurp(R.output.dir + "/resume.rattlers.tsv") == slurp(K.output.dir + "/killed.rattlers.tsv"));
+  CHECK(slurp(R.output.dir + "/resume.dump") == slurp(K.output.dir + "/killed.dump"));
+  CHECK(slurp(R.output.dir + "/resume.000002.vtu") == slurp(K.output.dir + "/killed.000002.vtu"));
+  CHECK(b.tau_end == a.tau_end);
+  CHECK(b.K_end == a.K_end);
+  CHECK(b.Q == a.Q);
+  CHECK(b.t_c == a.t_c);
+  CHECK(b.n_classifications == a.n_classifications);
+  CHECK(b.mean_rattler_fraction == a.mean_rattler_fraction);
+  CHECK(b.plate_mean_speed_first_quarter == a.plate_mean_speed_first_quarter);
+  CHECK(b.plate_mean_speed_last_quarter == a.plate_mean_speed_last_quarter);
+  CHECK(b.plate_dX_second_half == a.plate_dX_second_half);
+  CHECK(b.at_start.n_rattlers == a.at_start.n_rattlers);
+  CHECK(b.wall_seconds > 0.0);
+}
+
 TEST_CASE("replica bins hold every sample once and share their edges across delta", "[replica]") {
   const double mu = GENERATE(0.0, 0.5);
   INFO("mu = " << mu);

@@ -104,6 +104,7 @@ std::vector<Field> schema(Params& P) {
       {"replica", "t_ave", &re.t_ave, 0, inf, true, true},
       {"replica", "snapshots", &re.snapshots},
       {"replica", "collision_sample_every", &re.collision_sample_every, 0, inf, false, true},
+      {"replica", "checkpoint_every", &re.checkpoint_every, 0, inf, false, true},
       {"campaign", "n_slips", &P.campaign.n_slips, 1, 1e6},
       {"campaign", "workers", &P.campaign.workers, 0, 1024},
       {"output", "dir", &o.dir},
@@ -189,8 +190,12 @@ ReplicaSet parse_replica_set(const toml::table& t, const std::string& src, std::
       r.qs = number_list(node, name, 0, false, src);
       for (double q : r.qs)
         if (q > 1000) fail(src, fmt::format("key '{}' holds {}: accepted [0, 1000]", name, q));
+    } else if (key == "tau_max") {
+      if (!node.is_number() || !(*node.value<double>() >= 0) || !std::isfinite(*node.value<double>()))
+        fail(src, "key '" + name + "' must be a number in [0, inf) (0: replica.tau_max)");
+      r.tau_max = *node.value<double>();
     } else {
-      fail(src, "unknown key '" + name + "' (accepted: slips, min_slip_size, max_slips, deltas, qs)");
+      fail(src, "unknown key '" + name + "' (accepted: slips, min_slip_size, max_slips, deltas, qs, tau_max)");
     }
   }
   return r;
@@ -226,10 +231,17 @@ void validate(const Params& P, const std::string& src) {
   if (P.prepare.spacing <= P.scene.d)
     fail(src, fmt::format("prepare.spacing = {} must exceed scene.d = {} (grains may not start overlapping)",
                           P.prepare.spacing, P.scene.d));
-  for (const auto& set : P.campaign.sets)
+  for (std::size_t n = 0; n < P.campaign.sets.size(); ++n) {
+    const auto& set = P.campaign.sets[n];
     for (int k : set.slips)
       if (k >= P.campaign.n_slips)
         fail(src, fmt::format("campaign.set slips holds {}: accepted [0, campaign.n_slips = {})", k, P.campaign.n_slips));
+    const double tau_max = set.tau_max > 0 ? set.tau_max : P.replica.tau_max;
+    for (double delta : set.deltas)
+      if (!(delta < tau_max))
+        fail(src, fmt::format("campaign.set[{}].deltas holds {}: accepted [0, tau_max = {}) (the set's tau_max, or "
+                              "replica.tau_max)", n, delta, tau_max));
+  }
   if (P.rattler.window < P.rattler.sample_every)
     fail(src, fmt::format("rattler.window = {} must be at least rattler.sample_every = {}", P.rattler.window,
                           P.rattler.sample_every));
@@ -295,6 +307,8 @@ nlohmann::json params_to_json(const Params& P0) {
   for (const auto& r : P.campaign.sets)
     j["campaign"]["set"].push_back({{"slips", r.slips}, {"min_slip_size", r.min_slip_size}, {"max_slips", r.max_slips},
                                     {"deltas", r.deltas}, {"qs", r.qs}});
+  for (std::size_t n = 0; n < P.campaign.sets.size(); ++n)  // written only when set: older manifests stay as they were
+    if (P.campaign.sets[n].tau_max > 0) j["campaign"]["set"][n]["tau_max"] = P.campaign.sets[n].tau_max;
   return j;
 }
 
@@ -338,6 +352,7 @@ std::string params_to_toml(const Params& P0) {
     out += fmt::format("max_slips = {}    # 0: no limit\n", r.max_slips);
     out += "deltas = " + list(r.deltas) + "\n";
     out += "qs = " + list(r.qs) + "\n";
+    if (r.tau_max > 0) out += "tau_max = " + num(r.tau_max) + "    # this set's replicas (0: replica.tau_max)\n";
   }
   return out;
 }

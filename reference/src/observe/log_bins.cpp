@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
 namespace granref {
 
 LogBins::LogBins(int bins_per_decade, std::vector<std::string> quantities)
@@ -47,6 +49,27 @@ LogBins::Stat LogBins::stat(int bin, std::size_t q) const {
   s.mean = a.mean;
   if (a.n >= 2) s.sem = std::sqrt(a.m2 / double(a.n - 1) / double(a.n));
   return s;
+}
+
+nlohmann::json LogBins::state() const {
+  nlohmann::json bins = nlohmann::json::array();
+  for (const auto& [b, accs] : bins_) {
+    nlohmann::json row = nlohmann::json::array();
+    for (const Acc& a : accs) row.push_back({a.n, a.mean, a.m2});
+    bins.push_back({{"bin", b}, {"acc", row}});
+  }
+  return {{"per_decade", per_decade_}, {"quantities", names_}, {"bins", bins}};
+}
+
+void LogBins::restore(const nlohmann::json& j) {
+  if (j.at("per_decade").get<int>() != per_decade_ || j.at("quantities").get<std::vector<std::string>>() != names_)
+    throw std::invalid_argument("LogBins: the saved bins have other edges or quantities");
+  bins_.clear();
+  for (const auto& row : j.at("bins")) {
+    auto& accs = bins_[row.at("bin").get<int>()];
+    for (const auto& a : row.at("acc")) accs.push_back({a.at(0).get<long long>(), a.at(1).get<double>(), a.at(2).get<double>()});
+    if (accs.size() != names_.size()) throw std::invalid_argument("LogBins: a saved bin has the wrong number of quantities");
+  }
 }
 
 }  // namespace granref

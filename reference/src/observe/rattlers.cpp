@@ -21,6 +21,18 @@ std::vector<std::pair<int, int>> PersistentContacts::persistent(double persisten
   return out;
 }
 
+std::vector<std::pair<std::uint64_t, int>> PersistentContacts::counts() const {
+  std::vector<std::pair<std::uint64_t, int>> out(counts_.begin(), counts_.end());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void PersistentContacts::restore(const std::vector<std::pair<std::uint64_t, int>>& counts, int n_samples) {
+  counts_.clear();
+  counts_.insert(counts.begin(), counts.end());
+  n_samples_ = n_samples;
+}
+
 std::vector<int> classify_rattlers(const std::vector<Body>& body, const std::vector<std::pair<int, int>>& persistent,
                                    int min_contacts) {
   const std::size_t n = body.size();

@@ -35,7 +35,7 @@ nlohmann::json read_json(const std::string& path) {
 struct Job {
   std::string id;
   int slip;
-  double delta, Q;
+  double delta, Q, tau_max;
 };
 
 }  // namespace
@@ -56,14 +56,15 @@ CampaignReport run_campaign(const Params& P0, std::ostream* log) {
 
   // The manifest: refuse a folder that holds another case's campaign. What
   // identifies a campaign is every parameter but where it runs, how many
-  // workers and threads it uses and the cell list's skin (none changes a
-  // result: the skin changes which candidates the list holds, never the
+  // workers and threads it uses, the cell list's skin and how often replicas
+  // checkpoint (none changes a result: the skin changes which candidates the list holds, never the
   // forces, tests/unit/test_threads.cpp).
   const nlohmann::json params = params_to_json(P0);
   auto identity = [](nlohmann::json p) {
     p["campaign"].erase("workers");
     p["integrate"].erase("threads");
     p["integrate"].erase("skin");
+    p["replica"].erase("checkpoint_every");
     p["output"].erase("dir");
     return p;
   };
@@ -134,12 +135,14 @@ CampaignReport run_campaign(const Params& P0, std::ostream* log) {
         if (sl.S >= set.min_slip_size && (set.max_slips == 0 || int(chosen.size()) < set.max_slips))
           chosen.push_back(sl.index);
     }
+    const double tau_max = set.tau_max > 0 ? set.tau_max : P0.replica.tau_max;
     for (int k : chosen)
       for (double delta : set.deltas)
         for (double Q : set.qs) {
           const std::string id = replica_id(k, delta, Q);
-          if (std::none_of(jobs.begin(), jobs.end(), [&](const Job& j) { return j.id == id; }))
-            jobs.push_back({id, k, delta, Q});
+          const auto it = std::find_if(jobs.begin(), jobs.end(), [&](const Job& j) { return j.id == id; });
+          if (it == jobs.end()) jobs.push_back({id, k, delta, Q, tau_max});
+          else it->tau_max = std::max(it->tau_max, tau_max);  // asked for by two sets: the longer
         }
   }
   rep.replicas_total = int(jobs.size());
@@ -149,7 +152,7 @@ CampaignReport run_campaign(const Params& P0, std::ostream* log) {
     const bool done = m.is_object() && m.value("status", "") == "done" &&
                       fs::exists(root / "replicas" / (j.id + ".json"));
     if (done) { ++rep.replicas_skipped; continue; }
-    m = {{"status", "pending"}, {"slip", j.slip}, {"delta", j.delta}, {"Q", j.Q}};
+    m = {{"status", "pending"}, {"slip", j.slip}, {"delta", j.delta}, {"Q", j.Q}, {"tau_max", j.tau_max}};
     todo.push_back(j);
   }
   save();
@@ -172,9 +175,15 @@ CampaignReport run_campaign(const Params& P0, std::ostream* log) {
       R.output.prefix = j.id;
       R.replica.delta = j.delta;
       R.replica.Q = j.Q;
-      nlohmann::json entry = {{"slip", j.slip}, {"delta", j.delta}, {"Q", j.Q}};
+      R.replica.tau_max = j.tau_max;
+      nlohmann::json entry = {{"slip", j.slip}, {"delta", j.delta}, {"Q", j.Q}, {"tau_max", j.tau_max}};
       try {
-        const ReplicaReport r = run_replica(slip_checkpoint_path(D, j.slip), R);
+        // A replica killed mid-way goes on from its rolling checkpoint (its
+        // outputs are still .partial files; a finished one removed it).
+        const fs::path latest = root / "replicas" / (j.id + ".latest.ckpt");
+        const bool resume = fs::exists(latest) && fs::exists(root / "replicas" / (j.id + ".rattlers.tsv.partial"));
+        if (resume) say("replica " + j.id + ": resuming from " + fs::relative(latest, root).string());
+        const ReplicaReport r = run_replica(resume ? latest.string() : slip_checkpoint_path(D, j.slip), R);
         std::vector<std::string> files;
         for (const auto& f : r.files) files.push_back(fs::relative(f, root).string());
         entry.update({{"status", r.error.empty() ? "done" : "failed"}, {"error", r.error}, {"t_s", r.t_s},

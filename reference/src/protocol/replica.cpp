@@ -8,6 +8,7 @@
 #include <memory>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "granref/integrate/integrator.hpp"
 #include "granref/io/case_file.hpp"
@@ -46,6 +47,49 @@ std::vector<int> rattler_indices(const std::vector<int>& flag) {
   return out;
 }
 
+// Everything the evolution loop carries from one step to the next besides the
+// System, the bins, the contact window and the slip detector: what a rolling
+// checkpoint holds so that a resumed replica writes the uninterrupted one's
+// outputs byte for byte.
+struct LoopState {
+  long long k = 0, n_steps = 0;  // steps done, steps from t_c to tau_max
+  double X_c = 0, X_mid = 0, K_prev = 0, tau_prev = 0;
+  double U_sum = 0, U_sum2 = 0;
+  long long U_n = 0;
+  double speed_first = 0, speed_last = 0;
+  long long n_first = 0, n_last = 0;
+  long long collisions = 0;  // onsets of rattler contacts in the current interval dtau
+  int current_rattlers = 0;
+  double sum_fraction = 0, sum_jaccard = 0;
+  double decade_of_last_snapshot = 0;
+  double wall_before = 0;  // seconds spent by earlier invocations
+  int n_classifications = 0;
+  double end_rattler_fraction = 0, end_K_share = 0, min_jaccard = 1, plate_max_displacement = 0;
+  std::vector<int> is_rattler;  // the latest completed classification
+  std::vector<std::pair<int, int>> prev_rattler_contacts;
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(LoopState, k, n_steps, X_c, X_mid, K_prev, tau_prev, U_sum, U_sum2, U_n,
+                                   speed_first, speed_last, n_first, n_last, collisions, current_rattlers,
+                                   sum_fraction, sum_jaccard, decade_of_last_snapshot, wall_before,
+                                   n_classifications, end_rattler_fraction, end_K_share, min_jaccard,
+                                   plate_max_displacement, is_rattler, prev_rattler_contacts)
+
+// The replica's identity, from its start protocol (a start checkpoint's, or
+// the one a rolling checkpoint carries).
+std::vector<int> read_start(const nlohmann::json& j, std::size_t n_particles, Params& P, ReplicaReport& rep) {
+  rep.slip = j.at("slip").get<Slip>();
+  rep.t_s = rep.slip.t_s;
+  rep.delta = P.replica.delta = j.at("delta");
+  rep.Q = P.replica.Q = j.at("Q");
+  rep.classification_window = j.at("classification_window");
+  rep.window_samples = j.at("window_samples");
+  rep.K_before_rescale = j.at("K_before_rescale");
+  rep.K_after_rescale = j.at("K_after_rescale");
+  std::vector<int> is_rattler(n_particles, 0);
+  for (int i : j.at("rattlers").get<std::vector<int>>()) is_rattler.at(std::size_t(i)) = 1;
+  return is_rattler;
+}
+
 }  // namespace
 
 ReplicaReport run_replica(const std::string& path, const Params& settings,
@@ -53,9 +97,12 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
   namespace fs = std::filesystem;
   Checkpoint c = read_checkpoint(path);
   const std::string kind = c.protocol.value("kind", "");
-  Params P = c.params;  // the physics is the checkpoint's
-  P.replica = settings.replica;
-  P.rattler = settings.rattler;
+  const bool resuming = kind == "replica_running";
+  Params P = c.params;  // the physics is the checkpoint's; a resumed replica keeps its own settings too
+  if (!resuming) {
+    P.replica = settings.replica;
+    P.rattler = settings.rattler;
+  }
   P.output = settings.output;
   validate_replica(P, "replica settings");
   System& s = c.system;
@@ -68,8 +115,9 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
 
   fs::create_directories(P.output.dir);
   const std::string stem = (fs::path(P.output.dir) / P.output.prefix).string();
+  const std::string latest = stem + ".latest.ckpt";
   ReplicaReport rep;
-  std::vector<int> is_rattler;
+  std::vector<int> is_rattler;  // at t_c
   nlohmann::json start_proto;
   if (kind == "driven") {
     if (!c.protocol.contains("slip"))
@@ -106,66 +154,93 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
     integ->synchronize(s, *engine);
     write_checkpoint(stem + ".start.ckpt", s, P, start_proto);
   } else if (kind == "replica_start") {
-    const auto& j = c.protocol;
-    rep.slip = j.at("slip").get<Slip>();
-    rep.t_s = rep.slip.t_s;
-    rep.delta = P.replica.delta = j.at("delta");
-    rep.Q = P.replica.Q = j.at("Q");
-    rep.classification_window = j.at("classification_window");
-    rep.window_samples = j.at("window_samples");
-    rep.K_before_rescale = j.at("K_before_rescale");
-    rep.K_after_rescale = j.at("K_after_rescale");
-    is_rattler.assign(s.p.size(), 0);
-    for (int i : j.at("rattlers").get<std::vector<int>>()) is_rattler.at(std::size_t(i)) = 1;
-    start_proto = j;
+    start_proto = c.protocol;
+    is_rattler = read_start(start_proto, s.p.size(), P, rep);
+  } else if (resuming) {
+    start_proto = c.protocol.at("start");
+    is_rattler = read_start(start_proto, s.p.size(), P, rep);
   } else {
     throw CheckpointError(path + ": checkpoint kind '" + kind + "' cannot start a replica");
   }
-  rep.t_c = s.t;
+  rep.t_c = resuming ? c.protocol.at("t_c").get<double>() : s.t;
   rep.at_start = compare_classifications(is_rattler, is_rattler, s.n_grains);
-  rep.plate_V_start = s.top.VX;
+  rep.plate_V_start = resuming ? c.protocol.at("plate_V_start").get<double>() : s.top.VX;
   rep.files.push_back(stem + ".start.ckpt");
 
   // 3. Evolve with V_d = 0 to tau_max.
   LogBins bins(P.replica.bins_per_decade, kQuantities);
-  TsvWriter classifications(stem + ".rattlers.tsv",
-                            {"granref " GRANREF_VERSION " replica: rattler classification at the end of each window "
-                             "W; n_changed and jaccard compare with the previous one"},
-                            {"t", "tau", "n_samples", "n_rattlers", "fraction", "n_changed", "jaccard", "K_share"});
+  PersistentContacts window;
+  SlipDetector detector(P.run.slip_threshold, P.run.slip_min_duration, P.scene.Lx * P.scene.Ly);
+  LoopState L;
+  std::unique_ptr<TsvWriter> classifications;
   std::unique_ptr<VtuSeriesWriter> vtu;
   std::unique_ptr<LammpsDumpWriter> dump;
-  if (P.replica.snapshots) {
-    vtu = std::make_unique<VtuSeriesWriter>(stem);
-    dump = std::make_unique<LammpsDumpWriter>(stem + ".dump");
+  if (resuming) {
+    const auto& pr = c.protocol;
+    L = pr.at("loop").get<LoopState>();
+    bins.restore(pr.at("bins"));
+    window.restore(pr.at("window").at("counts").get<std::vector<std::pair<std::uint64_t, int>>>(),
+                   pr.at("window").at("n_samples").get<int>());
+    detector.restore(state_from_json(pr.at("detector")));
+    const auto& out = pr.at("outputs");
+    classifications = std::make_unique<TsvWriter>(stem + ".rattlers.tsv", 8, out.at("rattlers").get<std::uint64_t>());
+    if (P.replica.snapshots) {
+      vtu = std::make_unique<VtuSeriesWriter>(stem, out.at("vtu_frames").get<std::vector<std::pair<double, std::string>>>());
+      dump = std::make_unique<LammpsDumpWriter>(stem + ".dump", out.at("dump").get<std::uint64_t>());
+    }
+  } else {
+    fs::remove(latest);  // a stale rolling checkpoint would point into other outputs
+    L.n_steps = std::max<long long>(0, std::llround((P.replica.tau_max - (s.t - rep.t_s)) / cfg.dt));
+    L.X_c = L.X_mid = s.top.X;
+    L.K_prev = kinetic_energy_grains(s);
+    L.tau_prev = s.t - rep.t_s;
+    L.current_rattlers = rep.at_start.n_rattlers;
+    L.is_rattler = is_rattler;
+    L.prev_rattler_contacts = rattler_contacts(engine->contact_pairs(s.p), is_rattler);
+    L.decade_of_last_snapshot = std::floor(std::log10(std::max(s.t - rep.t_s, cfg.dt)));
+    classifications = std::make_unique<TsvWriter>(
+        stem + ".rattlers.tsv",
+        std::vector<std::string>{"granref " GRANREF_VERSION " replica: rattler classification at the end of each "
+                                 "window W; n_changed and jaccard compare with the previous one"},
+        std::vector<std::string>{"t", "tau", "n_samples", "n_rattlers", "fraction", "n_changed", "jaccard", "K_share"});
+    if (P.replica.snapshots) {
+      vtu = std::make_unique<VtuSeriesWriter>(stem);
+      dump = std::make_unique<LammpsDumpWriter>(stem + ".dump");
+    }
   }
   auto snapshot = [&] {
     if (!vtu) return;
-    vtu->frame(s, s.t - rep.t_s, &is_rattler, "rattler");
+    vtu->frame(s, s.t - rep.t_s, &L.is_rattler, "rattler");
     dump->frame(s);
   };
   const long long sample_steps = steps_of(P.replica.sample_every), dk_steps = steps_of(P.replica.dtau);
   const long long ave_steps = steps_of(P.replica.t_ave);
   const long long coll_steps = P.replica.collision_sample_every > 0 ? steps_of(P.replica.collision_sample_every) : 0;
-  std::vector<std::pair<int, int>> prev_rattler_contacts = rattler_contacts(engine->contact_pairs(s.p), is_rattler);
-  long long collisions = 0;  // onsets of rattler contacts in the current interval dtau
-  const long long n_steps = std::max<long long>(0, std::llround((P.replica.tau_max - (s.t - rep.t_s)) / cfg.dt));
-  const double X_c = s.top.X;
+  const long long ckpt_steps = P.replica.checkpoint_every > 0 ? steps_of(P.replica.checkpoint_every) : 0;
+  const long long n_steps = L.n_steps;
   const bool friction = s.contact.friction();
-  double X_mid = X_c, K_prev = kinetic_energy_grains(s), tau_prev = s.t - rep.t_s;
-  double U_sum = 0.0, U_sum2 = 0.0;
-  long long U_n = 0;
-  double speed_first = 0.0, speed_last = 0.0;
-  long long n_first = 0, n_last = 0;
-  SlipDetector detector(P.run.slip_threshold, P.run.slip_min_duration, P.scene.Lx * P.scene.Ly);
   auto spring_force = [&] { return s.k_m * (s.X_end - s.top.X); };
-  PersistentContacts window;
-  int current_rattlers = rep.at_start.n_rattlers;
-  double sum_fraction = 0.0, sum_jaccard = 0.0;
-  snapshot();
-  double decade_of_last_snapshot = std::floor(std::log10(std::max(s.t - rep.t_s, cfg.dt)));
   const auto wall0 = std::chrono::steady_clock::now();
+  auto wall_total = [&] {
+    return L.wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  };
+  auto rolling_checkpoint = [&] {
+    LoopState saved = L;
+    saved.wall_before = wall_total();
+    const nlohmann::json proto = {
+        {"kind", "replica_running"}, {"start", start_proto}, {"t_c", rep.t_c}, {"plate_V_start", rep.plate_V_start},
+        {"loop", saved}, {"bins", bins.state()},
+        {"window", {{"counts", window.counts()}, {"n_samples", window.n_samples()}}},
+        {"detector", state_to_json(detector.state())},
+        {"outputs", {{"rattlers", classifications->bytes()}, {"dump", dump ? dump->bytes() : 0},
+                     {"vtu_frames", vtu ? vtu->frames() : std::vector<std::pair<double, std::string>>{}}}}};
+    integ->synchronize(s, *engine);
+    write_checkpoint(latest, s, P, proto);
+  };
+  if (!resuming) snapshot();
   try {
-    for (long long k = 1; k <= n_steps; ++k) {
+    while (L.k < n_steps) {
+      const long long k = ++L.k;
       integ->step(s, *engine);
       const double tau = s.t - rep.t_s;
       detector.update(s.t, s.top.X, s.top.VX, spring_force());
@@ -177,94 +252,101 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
       };
       if (k % contact_steps == 0) window.add_sample(get_contacts());
       if (coll_steps && k % coll_steps == 0) {
-        auto now = rattler_contacts(get_contacts(), is_rattler);  // both sorted: count what is new
+        auto now = rattler_contacts(get_contacts(), L.is_rattler);  // both sorted: count what is new
         std::vector<std::pair<int, int>> onsets;
-        std::set_difference(now.begin(), now.end(), prev_rattler_contacts.begin(), prev_rattler_contacts.end(),
+        std::set_difference(now.begin(), now.end(), L.prev_rattler_contacts.begin(), L.prev_rattler_contacts.end(),
                             std::back_inserter(onsets));
-        collisions += (long long)onsets.size();
-        prev_rattler_contacts = std::move(now);
+        L.collisions += (long long)onsets.size();
+        L.prev_rattler_contacts = std::move(now);
       }
       if (k % sample_steps == 0) {
-        const double Kr = kinetic_energy_of(s, is_rattler, 1), Kb = kinetic_energy_of(s, is_rattler, 0);
-        const double U = backbone_elastic_energy(s, get_contacts(), is_rattler);
+        const double Kr = kinetic_energy_of(s, L.is_rattler, 1), Kb = kinetic_energy_of(s, L.is_rattler, 0);
+        const double U = backbone_elastic_energy(s, get_contacts(), L.is_rattler);
         bins.add(tau, tau_mean, tau);
         bins.add(tau, K, Kr + Kb);
         bins.add(tau, K_rattlers, Kr);
         bins.add(tau, K_backbone, Kb);
         bins.add(tau, K_plate, 0.5 * s.top.M * (s.top.VX * s.top.VX + s.top.VZ * s.top.VZ));
         bins.add(tau, VX, s.top.VX);
-        bins.add(tau, dX, s.top.X - X_c);
+        bins.add(tau, dX, s.top.X - L.X_c);
         bins.add(tau, U_backbone, U);
-        bins.add(tau, n_rattlers, double(current_rattlers));
+        bins.add(tau, n_rattlers, double(L.current_rattlers));
         if (friction) {
           bins.add(tau, K_rot, rotational_energy_grains(s));
-          bins.add(tau, K_rot_rattlers, rotational_energy_of(s, is_rattler, 1));
+          bins.add(tau, K_rot_rattlers, rotational_energy_of(s, L.is_rattler, 1));
         }
-        U_sum += U; U_sum2 += U * U; ++U_n;
-        if (4 * k <= n_steps) { speed_first += std::abs(s.top.VX); ++n_first; }
-        if (4 * k > 3 * n_steps) { speed_last += std::abs(s.top.VX); ++n_last; }
+        L.U_sum += U; L.U_sum2 += U * U; ++L.U_n;
+        if (4 * k <= n_steps) { L.speed_first += std::abs(s.top.VX); ++L.n_first; }
+        if (4 * k > 3 * n_steps) { L.speed_last += std::abs(s.top.VX); ++L.n_last; }
       }
       if (k % ave_steps == 0) {  // sigma of U over the window just closed (Fig. 7)
-        if (U_n >= 2) {
-          const double mean = U_sum / double(U_n);
-          const double var = std::max(0.0, (U_sum2 - double(U_n) * mean * mean) / double(U_n - 1));
+        if (L.U_n >= 2) {
+          const double mean = L.U_sum / double(L.U_n);
+          const double var = std::max(0.0, (L.U_sum2 - double(L.U_n) * mean * mean) / double(L.U_n - 1));
           bins.add(tau - 0.5 * P.replica.t_ave > 0 ? tau - 0.5 * P.replica.t_ave : tau, sigma_U, std::sqrt(var));
         }
-        U_sum = U_sum2 = 0.0;
-        U_n = 0;
+        L.U_sum = L.U_sum2 = 0.0;
+        L.U_n = 0;
       }
       if (k % dk_steps == 0) {  // Delta K over dtau, attributed to the interval's start (Fig. 4)
         const double K_now = kinetic_energy_grains(s);
-        if (tau_prev > 0) {  // with delta = 0 the first interval starts at tau = 0, which no log bin holds
-          bins.add(tau_prev, dK, K_now - K_prev);
-          bins.add(tau_prev, K_dK, K_prev);
-          if (coll_steps) bins.add(tau_prev, n_coll, double(collisions));
+        if (L.tau_prev > 0) {  // with delta = 0 the first interval starts at tau = 0, which no log bin holds
+          bins.add(L.tau_prev, dK, K_now - L.K_prev);
+          bins.add(L.tau_prev, K_dK, L.K_prev);
+          if (coll_steps) bins.add(L.tau_prev, n_coll, double(L.collisions));
         }
-        collisions = 0;
-        K_prev = K_now;
-        tau_prev = tau;
+        L.collisions = 0;
+        L.K_prev = K_now;
+        L.tau_prev = tau;
       }
       if (k % window_steps == 0) {  // re-classify on the window just completed
         const auto next = classify_rattlers(s.p.body, window.persistent(P.rattler.persistence), P.rattler.min_contacts);
-        const RattlerStats st = compare_classifications(is_rattler, next, s.n_grains);
+        const RattlerStats st = compare_classifications(L.is_rattler, next, s.n_grains);
         const double Kr = kinetic_energy_of(s, next, 1), Kt = kinetic_energy_grains(s);
-        classifications.row({s.t, tau, double(window.n_samples()), double(st.n_rattlers), st.fraction,
-                             double(st.n_changed), st.jaccard, Kt > 0 ? Kr / Kt : 0.0});
-        ++rep.n_classifications;
-        rep.end_rattler_fraction = st.fraction;
-        rep.end_K_share = Kt > 0 ? Kr / Kt : 0.0;
-        sum_fraction += st.fraction;
-        sum_jaccard += st.jaccard;
-        rep.min_jaccard = std::min(rep.min_jaccard, st.jaccard);
-        is_rattler = next;
-        current_rattlers = st.n_rattlers;
-        prev_rattler_contacts = rattler_contacts(get_contacts(), is_rattler);  // no false onsets from the switch
+        classifications->row({s.t, tau, double(window.n_samples()), double(st.n_rattlers), st.fraction,
+                              double(st.n_changed), st.jaccard, Kt > 0 ? Kr / Kt : 0.0});
+        ++L.n_classifications;
+        L.end_rattler_fraction = st.fraction;
+        L.end_K_share = Kt > 0 ? Kr / Kt : 0.0;
+        L.sum_fraction += st.fraction;
+        L.sum_jaccard += st.jaccard;
+        L.min_jaccard = std::min(L.min_jaccard, st.jaccard);
+        L.is_rattler = next;
+        L.current_rattlers = st.n_rattlers;
+        L.prev_rattler_contacts = rattler_contacts(get_contacts(), L.is_rattler);  // no false onsets from the switch
         window.clear();
       }
-      if (2 * k == n_steps || 2 * k == n_steps + 1) X_mid = s.top.X;
-      rep.plate_max_displacement = std::max(rep.plate_max_displacement, std::abs(s.top.X - X_c));
-      if (vtu && std::floor(std::log10(tau)) > decade_of_last_snapshot) {  // first step into a new decade
-        decade_of_last_snapshot = std::floor(std::log10(tau));
+      if (2 * k == n_steps || 2 * k == n_steps + 1) L.X_mid = s.top.X;
+      L.plate_max_displacement = std::max(L.plate_max_displacement, std::abs(s.top.X - L.X_c));
+      if (vtu && std::floor(std::log10(tau)) > L.decade_of_last_snapshot) {  // first step into a new decade
+        L.decade_of_last_snapshot = std::floor(std::log10(tau));
         snapshot();
       }
+      // After every output of this step, so that a resumed loop goes on with the next one.
+      if (ckpt_steps && k % ckpt_steps == 0 && k < n_steps) rolling_checkpoint();
       if (progress && k % 2000 == 0) progress(tau, P.replica.tau_max);
     }
   } catch (const InstabilityError& e) {
-    rep.error = e.what();
+    rep.error = e.what();  // the last rolling checkpoint stays: the last good state
   }
-  rep.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  rep.wall_seconds = wall_total();
   rep.steps = s.step;
   rep.K_end = kinetic_energy_grains(s);
   rep.slips_during = detector.slips();
   if (auto ongoing = detector.ongoing(s.t, s.top.X, spring_force())) rep.slips_during.push_back(*ongoing);
   rep.tau_end = s.t - rep.t_s;
-  rep.plate_dX_first_half = std::abs(X_mid - X_c);
-  rep.plate_dX_second_half = std::abs(s.top.X - X_mid);
-  rep.plate_mean_speed_first_quarter = n_first ? speed_first / double(n_first) : 0.0;
-  rep.plate_mean_speed_last_quarter = n_last ? speed_last / double(n_last) : 0.0;
+  rep.n_classifications = L.n_classifications;
+  rep.end_rattler_fraction = L.end_rattler_fraction;
+  rep.end_K_share = L.end_K_share;
+  rep.min_jaccard = L.min_jaccard;
+  rep.plate_max_displacement = L.plate_max_displacement;
+  rep.plate_dX_first_half = std::abs(L.X_mid - L.X_c);
+  rep.plate_dX_second_half = std::abs(s.top.X - L.X_mid);
+  rep.plate_mean_speed_first_quarter = L.n_first ? L.speed_first / double(L.n_first) : 0.0;
+  rep.plate_mean_speed_last_quarter = L.n_last ? L.speed_last / double(L.n_last) : 0.0;
   if (rep.n_classifications) {
-    rep.mean_rattler_fraction = sum_fraction / rep.n_classifications;
-    rep.mean_jaccard = sum_jaccard / rep.n_classifications;
+    rep.mean_rattler_fraction = L.sum_fraction / rep.n_classifications;
+    rep.mean_jaccard = L.sum_jaccard / rep.n_classifications;
   }
   const double tau0 = std::max(rep.delta, P.replica.sample_every);
   const double decades = std::log10((s.t - rep.t_s) / tau0);
@@ -301,8 +383,8 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
     out.commit();
     rep.files.push_back(out.path());
   }
-  classifications.commit();
-  rep.files.push_back(classifications.path());
+  classifications->commit();
+  rep.files.push_back(classifications->path());
   if (vtu) {
     dump->commit();
     rep.files.push_back(vtu->pvd_path());
@@ -335,6 +417,7 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
                   {"final_residual", ledger(s).residual}};
   write_json_atomic(stem + ".json", j);
   rep.files.push_back(stem + ".json");
+  if (rep.error.empty()) fs::remove(latest);  // finished: the outputs are whole
   return rep;
 }
 

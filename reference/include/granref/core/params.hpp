@@ -97,6 +97,8 @@ struct ReplicaParams {
   double collision_sample_every = 0.03;  // contact samples for counting rattler collisions (0: none);
                                    // below t_c/2 so that every contact is seen twice (t_c = 0.070 at the defaults)
   bool snapshots = false;          // VTU (+ .pvd) and LAMMPS dump at t_c and every decade of tau
+  double checkpoint_every = 1000.0; // time between rolling checkpoints <prefix>.latest.ckpt during the
+                                   // evolution (0: none); a killed replica resumes from the last one
 };
 
 // Which replicas a campaign makes: for each listed slip (or each slip of size
@@ -107,6 +109,8 @@ struct ReplicaSet {
   int max_slips = 0;               // 0: no limit
   std::vector<double> deltas = {10.0};
   std::vector<double> qs = {1.0};
+  double tau_max = 0.0;            // this set's replicas run to it (0: replica.tau_max); a replica two
+                                   // sets ask for runs to the larger of their tau_max
 };
 
 struct CampaignParams {

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 namespace granref {
 
 class LogBins {
@@ -28,6 +30,10 @@ class LogBins {
   std::vector<int> bins() const;           // bins holding any sample, ascending
   Stat stat(int bin, std::size_t quantity) const;
   const std::vector<std::string>& quantities() const { return names_; }
+  // Every accumulator, for a checkpoint: restore(state()) continues the same
+  // sums bit for bit (doubles round-trip exactly through JSON's shortest form).
+  nlohmann::json state() const;
+  void restore(const nlohmann::json& state);  // throws std::invalid_argument on a mismatch
 
  private:
   struct Acc {

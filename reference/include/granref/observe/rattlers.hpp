@@ -28,6 +28,9 @@ class PersistentContacts {
   // Pairs present in at least `persistence` of the samples (ascending order).
   std::vector<std::pair<int, int>> persistent(double persistence) const;
   void clear() { counts_.clear(); n_samples_ = 0; }
+  // For a checkpoint: (pair key, count) in ascending key order, and back.
+  std::vector<std::pair<std::uint64_t, int>> counts() const;
+  void restore(const std::vector<std::pair<std::uint64_t, int>>& counts, int n_samples);
 
  private:
   std::unordered_map<std::uint64_t, int> counts_;

@@ -8,8 +8,9 @@
 //   driven/run.*           the driven run (series, slip catalogue, checkpoints)
 //   replicas/<id>.*        one replica per (slip, delta, Q); id = s0003-d10-q1
 // Resumable: a second invocation on the same folder and case skips finished
-// runs, resumes the driven run from its rolling checkpoint, and redoes only
-// replicas that had not finished. Each replica is serial and deterministic,
+// runs, resumes the driven run and every replica that had not finished from
+// their rolling checkpoints (a replica without one starts again). A set may
+// give its own tau_max. Each replica is serial and deterministic,
 // so results do not depend on the number of workers or on scheduling.
 #include <functional>
 #include <ostream>

@@ -21,6 +21,11 @@
 //     (<prefix>.rattlers.tsv).
 //  5. Watch the plate with the driven run's slip detector: a replica that
 //     slips is reported as such (its K(tau) is not a relaxation curve).
+//  6. Every replica.checkpoint_every, write <prefix>.latest.ckpt: the state
+//     and everything the loop has accumulated (bins, contact window, detector,
+//     byte counts of the .partial outputs). Given that checkpoint, run_replica
+//     resumes a killed replica and writes the uninterrupted one's outputs byte
+//     for byte; a finished replica removes it, an unstable one keeps it.
 #include <functional>
 #include <string>
 #include <vector>
@@ -60,8 +65,10 @@ struct ReplicaReport {
 };
 
 // The replica's settings come from P.replica, P.rattler and P.output; the
-// physics (scene, contact, integrate) from the checkpoint, which is either a
-// driven run's slip checkpoint or a replica's start checkpoint.
+// physics (scene, contact, integrate) from the checkpoint, which is a driven
+// run's slip checkpoint, a replica's start checkpoint, or a replica's rolling
+// checkpoint (resumed with the settings it was started with; only P.output is
+// taken from P).
 // Throws CheckpointError / CaseError for unusable input.
 ReplicaReport run_replica(const std::string& checkpoint, const Params& P,
                           const std::function<void(double tau, double tau_max)>& progress = {});
