@@ -8,6 +8,7 @@ add_library(granref_lib
   src/observe/ledger.cpp
   src/observe/slip_detector.cpp
   src/observe/rattlers.cpp
+  src/observe/cages.cpp
   src/observe/log_bins.cpp
   src/scene/plate.cpp
   src/scene/stick_slip.cpp

@@ -7,9 +7,12 @@
 
 namespace granref::test {
 
-// A stick-slip cell of 8 x 4 (32 plate grains each) holding n grains.
+// A stick-slip cell of 8 x 4 (32 plate grains each) holding n grains, with
+// frictionless grains (mu = 0) unless a test sets contact.mu: the model every
+// integrator runs; tests of friction ask for it (most run both).
 inline Params small_cell(int n = 160, std::uint64_t seed = 7) {
   Params P;
+  P.contact.mu = 0.0;
   P.scene.N = n;
   P.scene.Lx = 8.0;
   P.scene.Ly = 4.0;

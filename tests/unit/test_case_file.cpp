@@ -84,3 +84,23 @@ TEST_CASE("a campaign set's own tau_max round-trips and is written only when set
   CHECK(!j["campaign"]["set"][1].contains("tau_max"));  // manifests of older campaigns stay as they were
   CHECK(params_to_json(parse_case(params_to_toml(P))) == j);
 }
+
+TEST_CASE("the defaults are the frictional model and stored parameters from before friction read as frictionless",
+          "[case]") {
+  const Params P = parse_case("");
+  CHECK(P.contact.mu == 0.5);
+  CHECK(rattler_min_contacts(P) == 2);  // z_min by the contact law
+  Params F = P;
+  F.contact.mu = 0.0;
+  CHECK(rattler_min_contacts(F) == 4);  // d + 1
+  F.rattler.min_contacts = 3;
+  CHECK(rattler_min_contacts(F) == 3);  // an explicit threshold wins
+  // A full dump written before contact.mu existed: every key but that one.
+  std::string old = params_to_toml(P);
+  const auto at = old.find("\nmu = ");
+  REQUIRE(at != std::string::npos);
+  old.erase(at + 1, old.find('\n', at + 1) - at);
+  CHECK(parse_stored_case(old, "old checkpoint").contact.mu == 0.0);
+  CHECK(parse_case(old).contact.mu == 0.5);  // as a case file, the default
+  CHECK(parse_stored_case(params_to_toml(P), "new checkpoint").contact.mu == 0.5);
+}

@@ -67,8 +67,11 @@ void drive_and_check(const Params& P, long long n_steps) {
 
 TEST_CASE("no grain leaves the gap during a driven run", "[plates]") {
   Params P = test::small_cell(160);
+  P.contact.mu = GENERATE(0.0, 0.5);
   P.drive.V_d = 0.1;  // fast drive: the plate slides several d within the window
-  drive_and_check(P, 20000);
+  // With friction the pile holds until the spring carries ~0.4 p Lx Ly = 13
+  // (docs/validation.md), i.e. until its end has moved ~13 d: twice the steps.
+  drive_and_check(P, P.contact.mu > 0 ? 40000 : 20000);
 }
 
 TEST_CASE("no grain leaves the gap during a long driven run of the paper's scene", "[plates][slow]") {

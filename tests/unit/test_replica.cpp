@@ -108,6 +108,7 @@ TEST_CASE("a killed replica resumed from its rolling checkpoint writes the unint
   const ReplicaReport a = run_replica(start, R);
   REQUIRE(a.error.empty());
   CHECK(!fs::exists(R.output.dir + "/resume.latest.ckpt"));  // finished: nothing to resume
+  CHECK_THROWS_WITH(run_replica(R.output.dir + "/resume.end.ckpt", R), Catch::Contains("nothing to resume"));
 
   Params K = R;
   K.output.prefix = "killed";

@@ -93,7 +93,7 @@ std::vector<Field> schema(Params& P) {
       {"run", "checkpoint_every", &r.checkpoint_every, 0, inf, false, true},
       {"rattler", "window", &ra.window, 0, inf, true, true},
       {"rattler", "persistence", &ra.persistence, 0, 1, true, false},
-      {"rattler", "min_contacts", &ra.min_contacts, 1, 12},
+      {"rattler", "min_contacts", &ra.min_contacts, 0, 12},
       {"rattler", "sample_every", &ra.sample_every, 0, inf, true, true},
       {"replica", "delta", &re.delta, 0, inf, false, true},
       {"replica", "Q", &re.Q, 0, 1000, false, false},
@@ -253,7 +253,8 @@ void validate(const Params& P, const std::string& src) {
                           "friction \"velocity_verlet\"", P.integrate.method, P.contact.mu));
 }
 
-Params parse_case(const std::string& text, const std::string& src) {
+namespace {
+Params parse_case_text(const std::string& text, const std::string& src, bool stored) {
   toml::table tbl;
   try {
     tbl = toml::parse(text, src);
@@ -286,16 +287,23 @@ Params parse_case(const std::string& text, const std::string& src) {
       assign(*it, node, src);
     }
   }
+  // Stored parameters are a complete dump of their writer's; one without
+  // contact.mu was written before friction existed, by the frictionless model.
+  if (stored && !tbl["contact"]["mu"]) P.contact.mu = 0.0;
   validate(P, src);
   return P;
 }
+}  // namespace
 
-Params load_case(const std::string& path) {
+Params parse_case(const std::string& text, const std::string& src) { return parse_case_text(text, src, false); }
+Params parse_stored_case(const std::string& text, const std::string& src) { return parse_case_text(text, src, true); }
+
+Params load_case(const std::string& path, bool stored) {
   std::ifstream in(path);
   if (!in) throw CaseError(path + ": cannot open the case file");
   std::stringstream ss;
   ss << in.rdbuf();
-  return parse_case(ss.str(), path);
+  return parse_case_text(ss.str(), path, stored);
 }
 
 nlohmann::json params_to_json(const Params& P0) {

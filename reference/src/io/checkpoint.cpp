@@ -165,7 +165,7 @@ Checkpoint parse_checkpoint(const std::string& b, const std::string& src) {
   Checkpoint c;
   try {
     c.header = nlohmann::json::parse(b.begin() + fixed, b.begin() + fixed + std::ptrdiff_t(hdr_bytes));
-    c.params = parse_case(c.header.at("parameters_toml").get<std::string>(), src + " (stored parameters)");
+    c.params = parse_stored_case(c.header.at("parameters_toml").get<std::string>(), src + " (stored parameters)");
     System& s = c.system;
     restore_scalars(s, c.header.at("system"));
     const std::size_t n = c.header.at("system").at("n_particles");

@@ -76,7 +76,7 @@ CampaignReport run_campaign(const Params& P0, std::ostream* log) {
     // same case is still recognised (the manifest's JSON alone would not be).
     const fs::path stored_case = root / "case.toml";
     const nlohmann::json stored =
-        fs::exists(stored_case) ? params_to_json(load_case(stored_case.string())) : manifest.at("parameters");
+        fs::exists(stored_case) ? params_to_json(load_case(stored_case.string(), true)) : manifest.at("parameters");
     if (identity(stored) != identity(params))
       throw CaseError(rep.manifest + ": this folder holds a campaign of a different case; "
                       "use another output folder or the same case file");
@@ -190,6 +190,8 @@ CampaignReport run_campaign(const Params& P0, std::ostream* log) {
                       {"t_c", r.t_c}, {"tau_end", r.tau_end}, {"rattler_fraction_start", r.at_start.fraction},
                       {"rattler_fraction_mean", r.mean_rattler_fraction},
                       {"rattler_fraction_end", r.end_rattler_fraction}, {"slips_during", r.slips_during.size()}, {"rattler_K_share_end", r.end_K_share},
+                      {"cages_closed", r.cages_closed}, {"cages_open", r.cages_open},
+                      {"cage_free_volume_median", r.cage_free_volume_median},
                       {"wall_seconds", r.wall_seconds}, {"wall_seconds_per_decade", r.wall_seconds_per_decade},
                       {"files", files}});
         say(fmt::format("replica {} {} in {:.1f} s (rattlers at tau_end: {:.1f}% of grains, {:.0f}% of K){}", j.id,

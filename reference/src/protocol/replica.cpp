@@ -15,6 +15,7 @@
 #include "granref/io/checkpoint.hpp"
 #include "granref/io/output.hpp"
 #include "granref/observe/ledger.hpp"
+#include "granref/observe/cages.hpp"
 #include "granref/observe/log_bins.hpp"
 #include "granref/protocol/metadata.hpp"
 #include "granref/scene/stick_slip.hpp"
@@ -112,6 +113,7 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
   integ->assume_forces_current();  // a checkpoint holds the forces of its state
   auto steps_of = [&](double time) { return std::max<long long>(1, std::llround(time / cfg.dt)); };
   const long long window_steps = steps_of(P.rattler.window), contact_steps = steps_of(P.rattler.sample_every);
+  const int z_min = rattler_min_contacts(P);  // P.contact is the checkpoint's
 
   fs::create_directories(P.output.dir);
   const std::string stem = (fs::path(P.output.dir) / P.output.prefix).string();
@@ -139,7 +141,7 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
     if (window.n_samples() == 0) window.add_sample(engine->contact_pairs(s.p));  // Delta = 0: the contacts at t_c
     rep.window_samples = window.n_samples();
     rep.classification_window = std::min(P.rattler.window, double(n_pre) * cfg.dt);
-    is_rattler = classify_rattlers(s.p.body, window.persistent(P.rattler.persistence), P.rattler.min_contacts);
+    is_rattler = classify_rattlers(s.p.body, window.persistent(P.rattler.persistence), z_min);
     // 2. Freeze the spring end, rescale the rattlers.
     s.V_d = 0.0;
     rep.K_before_rescale = kinetic_energy_grains(s);
@@ -159,6 +161,8 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
   } else if (resuming) {
     start_proto = c.protocol.at("start");
     is_rattler = read_start(start_proto, s.p.size(), P, rep);
+  } else if (kind == "replica_end") {
+    throw CheckpointError(path + ": the end state of a finished replica (its outputs are whole): nothing to resume");
   } else {
     throw CheckpointError(path + ": checkpoint kind '" + kind + "' cannot start a replica");
   }
@@ -300,7 +304,7 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
         L.tau_prev = tau;
       }
       if (k % window_steps == 0) {  // re-classify on the window just completed
-        const auto next = classify_rattlers(s.p.body, window.persistent(P.rattler.persistence), P.rattler.min_contacts);
+        const auto next = classify_rattlers(s.p.body, window.persistent(P.rattler.persistence), z_min);
         const RattlerStats st = compare_classifications(L.is_rattler, next, s.n_grains);
         const double Kr = kinetic_energy_of(s, next, 1), Kt = kinetic_energy_grains(s);
         classifications->row({s.t, tau, double(window.n_samples()), double(st.n_rattlers), st.fraction,
@@ -353,6 +357,25 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
   rep.wall_seconds_per_decade = decades > 0 ? rep.wall_seconds / decades : 0.0;
   if (vtu) snapshot();
 
+  // The cages of the last classification's rattlers, at the end (docs/protocol.md "Cages").
+  std::vector<double> cage_volumes;
+  int open_cages = 0, unresolved_cages = 0;
+  double cage_rel_error = 0.0;  // over the resolved cages
+  for (std::size_t i = 0; i < s.n_grains; ++i) {
+    if (!L.is_rattler[i]) continue;
+    const Cage cg = cage_of(s, i, L.is_rattler);
+    if (cg.open) { ++open_cages; continue; }
+    cage_volumes.push_back(cg.free_volume);
+    if (cg.resolved) cage_rel_error = std::max(cage_rel_error, cg.rel_error);
+    else ++unresolved_cages;  // smaller than ~(0.02 d / 128)^3 x min_cells: a grain wedged in place
+  }
+  std::sort(cage_volumes.begin(), cage_volumes.end());
+  rep.cages_closed = int(cage_volumes.size());
+  rep.cages_open = open_cages;
+  auto quantile = [&](double q) {
+    return cage_volumes.empty() ? NAN : cage_volumes[std::size_t(std::llround(q * double(cage_volumes.size() - 1)))];
+  };
+
   // Outputs: the bins, the classifications, the metadata.
   {
     std::vector<std::string> columns = {"tau_lo", "tau_hi", "tau_mean", "n", "K", "K_sem", "K_rattlers", "K_backbone",
@@ -402,9 +425,14 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
                   {"K_before_rescale", rep.K_before_rescale}, {"K_after_rescale", rep.K_after_rescale}};
   j["rattlers"] = {{"at_start", {{"n", rep.at_start.n_rattlers}, {"fraction", rep.at_start.fraction},
                                  {"window", rep.classification_window}, {"window_samples", rep.window_samples}}},
-                   {"n_classifications", rep.n_classifications}, {"mean_fraction", rep.mean_rattler_fraction},
+                   {"z_min", rattler_min_contacts(P)}, {"n_classifications", rep.n_classifications}, {"mean_fraction", rep.mean_rattler_fraction},
                    {"mean_jaccard", rep.mean_jaccard}, {"min_jaccard", rep.min_jaccard},
                    {"end_fraction", rep.end_rattler_fraction}, {"end_K_share", rep.end_K_share}};
+  rep.cage_free_volume_median = quantile(0.5);
+  j["cages"] = {{"n_closed", cage_volumes.size()}, {"n_open", open_cages},
+                {"free_volume_q25", quantile(0.25)}, {"free_volume_median", quantile(0.5)},
+                {"free_volume_q75", quantile(0.75)}, {"free_volume_max", cage_volumes.empty() ? NAN : cage_volumes.back()},
+                {"n_unresolved", unresolved_cages}, {"max_rel_error", cage_rel_error}, {"free_volumes", cage_volumes}};
   j["plate"] = {{"V_start", rep.plate_V_start}, {"max_displacement", rep.plate_max_displacement},
                 {"dX_first_half", rep.plate_dX_first_half}, {"dX_second_half", rep.plate_dX_second_half},
                 {"mean_speed_first_quarter", rep.plate_mean_speed_first_quarter},
@@ -417,7 +445,13 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
                   {"final_residual", ledger(s).residual}};
   write_json_atomic(stem + ".json", j);
   rep.files.push_back(stem + ".json");
-  if (rep.error.empty()) fs::remove(latest);  // finished: the outputs are whole
+  if (rep.error.empty()) {  // finished: the outputs are whole; the end state stays for later measurements
+    write_checkpoint(stem + ".end.ckpt", s, P,
+                     {{"kind", "replica_end"}, {"start", start_proto}, {"t_c", rep.t_c},
+                      {"rattlers", rattler_indices(L.is_rattler)}});
+    rep.files.push_back(stem + ".end.ckpt");
+    fs::remove(latest);
+  }
   return rep;
 }
 

@@ -33,7 +33,8 @@ struct ContactParams {
   bool clamp = false;              // forbid attractive normal force (then e_realised > e)
   std::string damping = "restitution";  // eta per pair from e ("restitution") or one gamma_n ("mass_velocity",
                                    // LAMMPS gran/hooke's convention): contact/contact_table.hpp
-  double mu = 0.0;                 // Coulomb coefficient; 0 is frictionless (docs/model.md "Friction")
+  double mu = 0.5;                 // Coulomb coefficient (Silbert; chosen from the mu sweep, docs/model.md
+                                   // "Friction"); 0 is the frictionless model
   double kt_over_kn = 2.0 / 7.0;   // shear stiffness k_t / k_n (Silbert)
   double gamma_t = 0.0;            // tangential damping per unit reduced mass (Silbert: 0)
 };
@@ -79,7 +80,8 @@ struct RunParams {
 struct RattlerParams {
   double window = 10.0;            // W
   double persistence = 0.9;        // share of samples a persistent contact must be present in
-  int min_contacts = 4;            // d + 1 in three dimensions
+  int min_contacts = 0;            // z_min; 0: by the contact law, d + 1 = 4 frictionless and 2 with
+                                   // friction (docs/model.md "Rattlers"); use rattler_min_contacts()
   double sample_every = 0.1;       // contact samples within a window (100 per W)
 };
 
@@ -124,6 +126,9 @@ struct OutputParams {
   std::string prefix = "run";      // file stem
 };
 
+struct Params;
+int rattler_min_contacts(const Params& P);
+
 struct Params {
   SceneParams scene;
   ContactParams contact;
@@ -136,5 +141,16 @@ struct Params {
   CampaignParams campaign;
   OutputParams output;
 };
+
+// The rattler threshold z_min in use: rattler.min_contacts, or when it is 0
+// the least number of contacts that can hold a grain under this contact law.
+// A frictionless sphere needs d + 1 = 4 (normal forces only, all repulsive);
+// a frictional one is held by 2 (each contact fixes 3 of its 6 degrees of
+// freedom; two nearly opposite contacts balance force and torque within the
+// Coulomb cones). docs/model.md "Rattlers" has the measurement behind it.
+inline int rattler_min_contacts(const Params& P) {
+  if (P.rattler.min_contacts > 0) return P.rattler.min_contacts;
+  return P.contact.mu > 0 ? 2 : 4;
+}
 
 }  // namespace granref

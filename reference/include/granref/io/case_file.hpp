@@ -18,7 +18,12 @@ class CaseError : public std::runtime_error {
 };
 
 Params parse_case(const std::string& toml_text, const std::string& source = "case");
-Params load_case(const std::string& path);
+// Parameters a run stored (a checkpoint's, a campaign folder's case.toml):
+// written in full by params_to_toml, so a key they lack is younger than they
+// are and takes the value that reproduces their writer (contact.mu = 0: the
+// frictionless model, from before friction existed), not today's default.
+Params parse_stored_case(const std::string& toml_text, const std::string& source);
+Params load_case(const std::string& path, bool stored = false);
 // Cross-field checks (geometry, guard vs plate tightness); parse_case calls it.
 void validate(const Params& P, const std::string& source = "case");
 // What a replica needs besides validate(): sampling intervals of at least one step.

@@ -21,11 +21,14 @@
 //     (<prefix>.rattlers.tsv).
 //  5. Watch the plate with the driven run's slip detector: a replica that
 //     slips is reported as such (its K(tau) is not a relaxation curve).
-//  6. Every replica.checkpoint_every, write <prefix>.latest.ckpt: the state
+//  6. At the end, measure each rattler's cage (its free volume with the
+//     backbone and plates held, observe/cages.hpp); the JSON's "cages".
+//  7. Every replica.checkpoint_every, write <prefix>.latest.ckpt: the state
 //     and everything the loop has accumulated (bins, contact window, detector,
 //     byte counts of the .partial outputs). Given that checkpoint, run_replica
 //     resumes a killed replica and writes the uninterrupted one's outputs byte
-//     for byte; a finished replica removes it, an unstable one keeps it.
+//     for byte; a finished replica removes it (and writes its end state,
+//     <prefix>.end.ckpt, with the last classification), an unstable one keeps it.
 #include <functional>
 #include <string>
 #include <vector>
@@ -55,6 +58,9 @@ struct ReplicaReport {
   // still loads a pile near yield) is no aging curve; the same detector as
   // the driven run's finds such slips.
   std::vector<Slip> slips_during;
+  // The cages of the last classification's rattlers at the end (observe/cages.hpp).
+  int cages_closed = 0, cages_open = 0;
+  double cage_free_volume_median = 0.0;  // NaN without a closed cage
   double K_end = 0.0;
   double tau_end = 0.0;
   long long steps = 0;
