@@ -22,6 +22,7 @@ struct Replica {
   std::string id;
   int slip = 0;
   double delta = 0, Q = 1, K_share = 0, fraction = 0;
+  double cage_median = NAN;             // median free volume of the rattlers' cages at the end (if measured)
   int slips_during = 0;
   double tau_last_slip = 0;             // end of the last slip during the replica, in tau (0: none)
   double tau_fit_from = 0;
@@ -94,6 +95,39 @@ nlohmann::json collapse_json(const std::vector<const Replica*>& group, double al
 
 }  // namespace
 
+// The few lines the main job ends with: what these replicas show against
+// what the paper reports (ranges over the replicas; "-" when not measured).
+static std::string against_the_paper(const std::vector<Replica>& reps, const nlohmann::json& out) {
+  auto range = [](std::vector<double> v, const char* format_one) {
+    v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+    if (v.empty()) return std::string("-");
+    const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+    const std::string a = fmt::format(fmt::runtime(format_one), *lo), b = fmt::format(fmt::runtime(format_one), *hi);
+    return a == b ? a : a + " to " + b;
+  };
+  std::vector<double> shocks, fraction, share, psi, cages;
+  for (const auto& r : reps) {
+    shocks.push_back(r.slips_during);
+    fraction.push_back(100 * r.fraction);
+    share.push_back(100 * r.K_share);
+    if (r.usable) psi.push_back(r.power.psi);
+    cages.push_back(r.cage_median);
+  }
+  std::ostringstream o;
+  o << fmt::format("\nagainst the paper ({} replicas)                      granref                     paper\n", reps.size());
+  o << fmt::format("  slips of the plate during a replica            {:<27} none (it jams)\n", range(shocks, "{:.0f}"));
+  o << fmt::format("  rattlers at the end, % of grains               {:<27} < 10\n", range(fraction, "{:.1f}"));
+  o << fmt::format("  their share of K at the end, %                 {:<27} most\n", range(share, "{:.0f}"));
+  o << fmt::format("  K ~ tau^-psi, one power law over the fit range {:<27} psi1 1.3 (tau < tau_c), psi2 1.8\n",
+                   range(psi, "{:.2f}"));
+  if (out.contains("joint") && out["joint"].value("converged", false))
+    o << fmt::format("  joint Eq. 1 fit: psi1, psi2                    {:.2f}, {:<21.2f} 1.3, 1.8\n",
+                     out["joint"]["psi1"].get<double>(), out["joint"]["psi2"].get<double>());
+  o << fmt::format("  median cage free volume of a rattler, d^3      {:<27} ~1e-3 (cage ~ (1 + 1e-3) d^3)\n",
+                   range(cages, "{:.2g}"));
+  return o.str();
+}
+
 nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& opt, std::string* table) {
   const fs::path root(dir);
   std::ifstream in(root / "manifest.json");
@@ -112,6 +146,8 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
     r.slips_during = m.value("slips_during", 0);
     r.K_share = m.value("rattler_K_share_end", 0.0);
     r.fraction = m.value("rattler_fraction_end", 0.0);
+    if (m.contains("cage_free_volume_median") && m["cage_free_volume_median"].is_number())
+      r.cage_median = m["cage_free_volume_median"];
     const Table t = read_tsv((root / "replicas" / (id + ".bins.tsv")).string());
     if (r.slips_during > 0) {  // when did the last one end?
       std::ifstream rj(root / "replicas" / (id + ".json"));
@@ -226,9 +262,10 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
     };
     tab << fmt::format("\njoint fit over {} Q = 1 replicas{}: psi1 = {}, psi2 = {}\n", q1.size(),
                        jf.converged ? "" : " (did not converge)", value(jf.psi1, jf.se_psi1), value(jf.psi2, jf.se_psi2));
+    auto sd = [](double x) { return std::isfinite(x) ? fmt::format("sd {:.3f}", x) : std::string("one replica: no sd"); };
     if (nf > 0)
-      tab << fmt::format("mean over the {} replicas with a converged fit: psi1 = {:.3f} (sd {:.3f}), psi2 = {:.3f} (sd {:.3f}); "
-                         "paper 1.3 +- 0.1, 1.8 +- 0.1\n", nf, m1, s1, m2, s2);
+      tab << fmt::format("mean over the {} replica(s) with a converged fit: psi1 = {:.3f} ({}), psi2 = {:.3f} ({}); "
+                         "paper 1.3 +- 0.1, 1.8 +- 0.1\n", nf, m1, sd(s1), m2, sd(s2));
     else
       tab << "no replica has a converged Eq. 1 fit of its own (the one-power-law exponents are in the table above)\n";
     const double alpha = alpha_of_psi1(jf.psi1);
@@ -322,6 +359,7 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
       }
       out["collapse"]["across_delta"].push_back(j);
     }
+  tab << against_the_paper(reps, out);
   if (table) *table = tab.str();
   return out;
 }
