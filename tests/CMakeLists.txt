@@ -100,29 +100,38 @@ add_test(NAME cli_export_lammps_runs
           -DDIR=${CMAKE_CURRENT_BINARY_DIR}/cli-lammps -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/lammps_deck_runs.cmake)
 set_tests_properties(cli_export_lammps_runs PROPERTIES LABELS "cli")
 
-# The paper campaign's committed outputs (validation/campaign/paper, docs/validation.md):
-# the analysis re-run on them reports the numbers of docs/validation.md
-# (expected-analysis.json, within their error bars: check_analysis.py), and
-# one replica re-simulated from its committed start for the first decade of
-# tau reproduces its committed bins digit for digit (engine drift).
-set(PAPER_CAMPAIGN ${PROJECT_SOURCE_DIR}/validation/campaign/paper)
-add_test(NAME campaign_copy COMMAND ${CMAKE_COMMAND} -E copy_directory ${PAPER_CAMPAIGN} ${CMAKE_CURRENT_BINARY_DIR}/campaign-paper)
-set_tests_properties(campaign_copy PROPERTIES FIXTURES_SETUP campaign_paper LABELS "campaign")
-add_test(NAME campaign_analyze COMMAND granref analyze ${CMAKE_CURRENT_BINARY_DIR}/campaign-paper --no-plots)
-set_tests_properties(campaign_analyze PROPERTIES FIXTURES_REQUIRED campaign_paper FIXTURES_SETUP campaign_paper_analysed
-  LABELS "campaign")
-add_test(NAME campaign_analysis_regression
-  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/campaign/check_analysis.py
-          ${PAPER_CAMPAIGN}/expected-analysis.json ${CMAKE_CURRENT_BINARY_DIR}/campaign-paper/analysis.json)
-set_tests_properties(campaign_analysis_regression PROPERTIES FIXTURES_REQUIRED campaign_paper_analysed LABELS "campaign")
-add_test(NAME campaign_replica_rerun_run
-  COMMAND granref replica ${PAPER_CAMPAIGN}/replicas/s0003-d10-q1.start.ckpt --tau-max 100
-          -o ${CMAKE_CURRENT_BINARY_DIR}/campaign-rerun --prefix s0003-d10-q1)
-set_tests_properties(campaign_replica_rerun_run PROPERTIES FIXTURES_SETUP campaign_rerun LABELS "campaign")
-add_test(NAME campaign_replica_rerun
-  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/campaign/check_replica_prefix.py
-          ${PAPER_CAMPAIGN}/replicas/s0003-d10-q1.bins.tsv ${CMAKE_CURRENT_BINARY_DIR}/campaign-rerun/s0003-d10-q1.bins.tsv 100)
-set_tests_properties(campaign_replica_rerun PROPERTIES FIXTURES_REQUIRED campaign_rerun LABELS "campaign")
+# The paper campaigns' committed outputs (validation/campaign/paper: frictionless,
+# paper-friction: frictional; docs/validation.md): the analysis re-run on them
+# reports the numbers of docs/validation.md (expected-analysis.json, within
+# their error bars: check_analysis.py), and one replica of each re-simulated
+# from its committed start to tau = 100 reproduces its committed bins digit for
+# digit (engine drift: the pile is chaotic, any change of arithmetic shows).
+foreach(pair "paper:s0003-d10-q1" "paper-friction:s0013-d2-q1")
+  string(REPLACE ":" ";" pair "${pair}")
+  list(GET pair 0 name)
+  list(GET pair 1 drift)
+  set(dir ${PROJECT_SOURCE_DIR}/validation/campaign/${name})
+  set(tag ${name})
+  string(REPLACE "-" "_" tag "${tag}")
+  add_test(NAME campaign_${tag}_copy COMMAND ${CMAKE_COMMAND} -E copy_directory ${dir} ${CMAKE_CURRENT_BINARY_DIR}/campaign-${name})
+  set_tests_properties(campaign_${tag}_copy PROPERTIES FIXTURES_SETUP campaign_${tag} LABELS "campaign")
+  add_test(NAME campaign_${tag}_analyze COMMAND granref analyze ${CMAKE_CURRENT_BINARY_DIR}/campaign-${name} --no-plots)
+  set_tests_properties(campaign_${tag}_analyze PROPERTIES FIXTURES_REQUIRED campaign_${tag}
+    FIXTURES_SETUP campaign_${tag}_analysed LABELS "campaign")
+  add_test(NAME campaign_${tag}_analysis_regression
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/campaign/check_analysis.py
+            ${dir}/expected-analysis.json ${CMAKE_CURRENT_BINARY_DIR}/campaign-${name}/analysis.json)
+  set_tests_properties(campaign_${tag}_analysis_regression PROPERTIES FIXTURES_REQUIRED campaign_${tag}_analysed
+    LABELS "campaign")
+  add_test(NAME campaign_${tag}_replica_rerun_run
+    COMMAND granref replica ${dir}/replicas/${drift}.start.ckpt --tau-max 110
+            -o ${CMAKE_CURRENT_BINARY_DIR}/campaign-rerun-${name} --prefix ${drift})
+  set_tests_properties(campaign_${tag}_replica_rerun_run PROPERTIES FIXTURES_SETUP campaign_${tag}_rerun LABELS "campaign")
+  add_test(NAME campaign_${tag}_replica_rerun
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/campaign/check_replica_prefix.py
+            ${dir}/replicas/${drift}.bins.tsv ${CMAKE_CURRENT_BINARY_DIR}/campaign-rerun-${name}/${drift}.bins.tsv 100)
+  set_tests_properties(campaign_${tag}_replica_rerun PROPERTIES FIXTURES_REQUIRED campaign_${tag}_rerun LABELS "campaign")
+endforeach()
 # granref tile and the interleaved granref bench of two checkpoints (the scaling harness's tools).
 add_test(NAME cli_tile_and_bench
   COMMAND ${CMAKE_COMMAND} -DGRANREF=$<TARGET_FILE:granref> -DCASE=${CASES}/tiny.toml

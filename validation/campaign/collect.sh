@@ -2,7 +2,8 @@
 # Copies a campaign folder's compact outputs (what docs/validation.md is made
 # from) into a committed folder: manifest, case, slip catalogue and driven
 # run summary, every replica's log bins and summary; the rattler series of
-# replica s0003-d10-q1, and (folder `paper`) its start checkpoint. Not snapshots, not
+# replica s0003-d10-q1, and the start checkpoint of the replica the
+# engine-drift test re-runs (folders `paper` and `paper-friction`). Not snapshots, not
 # the other checkpoints, not the driven series.
 #   bash validation/campaign/collect.sh RESULTS_DIR validation/campaign/NAME
 set -euo pipefail
@@ -15,6 +16,10 @@ for f in "$src"/replicas/*.bins.tsv; do
   cp "$f" "$src/replicas/$id.json" "$dst/replicas/"
 done
 [ -f "$src/replicas/s0003-d10-q1.rattlers.tsv" ] && cp "$src/replicas/s0003-d10-q1.rattlers.tsv" "$dst/replicas/"
-# The engine-drift test re-simulates the main campaign's replica from its start.
-[ "$(basename "$dst")" = paper ] && cp "$src/replicas/s0003-d10-q1.start.ckpt" "$dst/replicas/"
+# The engine-drift tests (tests/CMakeLists.txt) re-simulate one replica of each
+# paper campaign from its start: s0003-d10-q1 (frictionless), s0013-d2-q1 (frictional).
+case "$(basename "$dst")" in
+  paper) cp "$src/replicas/s0003-d10-q1.start.ckpt" "$dst/replicas/" ;;
+  paper-friction) cp "$src/replicas/s0013-d2-q1.start.ckpt" "$dst/replicas/" ;;
+esac
 echo "collected $(ls "$dst"/replicas/*.bins.tsv | wc -l) replicas into $dst"

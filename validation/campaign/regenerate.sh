@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Every number and figure of docs/validation.md from the committed campaign
-# outputs (validation/campaign/): analysis, figures (docs/figures/validation/),
-# the tables (stdout). With --expected it also rewrites the regression
-# reference validation/campaign/paper/expected-analysis.json (review the diff
+# outputs (validation/campaign/: paper = frictionless, paper-friction =
+# frictional, the rest side campaigns): analysis, figures
+# (docs/figures/validation/ and validation-friction/), the tables (stdout). With --expected it also rewrites the regression
+# references validation/campaign/{paper,paper-friction}/expected-analysis.json (review the diff
 # like code: it moves the numbers ctest holds the analysis to).
 #   bash validation/campaign/regenerate.sh [--expected]
 set -euo pipefail
@@ -11,15 +12,26 @@ granref=./build/release/reference/granref
 work=build/validation-campaign
 rm -rf "$work" && mkdir -p "$work"
 sides=()
+main() { [ "$1" = paper ] || [ "$1" = paper-friction ]; }  # the two campaigns at the paper's scale
 for d in validation/campaign/*/; do
   name=$(basename "$d")
   cp -r "$d" "$work/$name"
-  "$granref" analyze "$work/$name" $([ "$name" = paper ] || echo --no-plots) > "$work/$name.table.txt"
-  [ "$name" = paper ] || sides+=("$work/$name")
+  "$granref" analyze "$work/$name" $(main "$name" || echo --no-plots) > "$work/$name.table.txt"
+  main "$name" || sides+=("$work/$name")
 done
-mkdir -p docs/figures/validation
+mkdir -p docs/figures/validation docs/figures/validation-friction
 cp "$work"/paper/figures/*.png docs/figures/validation/
-if [ "${1:-}" = "--expected" ]; then cp "$work/paper/analysis.json" validation/campaign/paper/expected-analysis.json; fi
+friction=()
+if [ -d "$work/paper-friction" ]; then
+  cp "$work"/paper-friction/figures/*.png docs/figures/validation-friction/
+  friction=(--friction "$work/paper-friction")
+fi
+if [ "${1:-}" = "--expected" ]; then
+  for name in paper paper-friction; do
+    [ -d "$work/$name" ] && cp "$work/$name/analysis.json" "validation/campaign/$name/expected-analysis.json"
+  done
+fi
 cat "$work/paper.table.txt"
+[ -d "$work/paper-friction" ] && { echo; cat "$work/paper-friction.table.txt"; }
 echo
-/usr/bin/python3 validation/campaign/report.py "$work/paper" "${sides[@]}"
+/usr/bin/python3 validation/campaign/report.py "${friction[@]}" "$work/paper" "${sides[@]}"

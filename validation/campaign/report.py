@@ -2,9 +2,11 @@
 """The paper-against-granref table of docs/validation.md, from an analysed
 campaign folder (manifest.json, analysis.json, replicas/<id>.json).
 
-    /usr/bin/python3 validation/campaign/report.py FOLDER [SIDE_FOLDER ...]
+    /usr/bin/python3 validation/campaign/report.py [--friction FRICTIONAL] FOLDER [SIDE_FOLDER ...]
 
-Side folders (sensitivity campaigns) get one summary row each.
+FOLDER is the frictionless campaign; with --friction, the frictional one is a
+third column (paper | frictionless | frictional). Side folders (sensitivity
+campaigns) get one summary row each.
 """
 import json
 import math
@@ -35,55 +37,76 @@ def eps(r, reading, window, key="epsilon"):
     return None if d is None else d.get(key)
 
 
-def main(folder, sides):
+def rows(folder):
+    """(quantity, paper, granref) rows of one analysed campaign folder."""
     A = json.load(open(os.path.join(folder, "analysis.json")))
     reps = A["replicas"]
     main_set = [r for r in reps if r["Q"] == 1.0 and r["delta"] == 10.0]
     fitted = [r for r in main_set if r.get("used")]
     fr = [replica_info(folder, r["id"]) for r in main_set]
-    print(f"Replicas: {len(reps)} analysed; {len(main_set)} at Delta = 10, Q = 1 (one per slip), "
-          f"{len(fitted)} of them with a converged Eq. 1 fit.\n")
-    print("| quantity | paper | granref |")
-    print("|---|---|---|")
-    print(f"| psi1 (mean over slips, se) | {PAPER['psi1']} | {ms([r['eq1']['psi1'] for r in fitted])} |")
-    print(f"| psi2 (mean over slips, se) | {PAPER['psi2']} | {ms([r['eq1']['psi2'] for r in fitted])} |")
+    out = [("replicas analysed (Delta = 10, Q = 1: one per slip; converged Eq. 1 fits)", "-",
+            f"{len(reps)} ({len(main_set)}; {len(fitted)})")]
+    out.append(("psi1 (mean over slips, se)", PAPER["psi1"], ms([r["eq1"]["psi1"] for r in fitted])))
+    out.append(("psi2 (mean over slips, se)", PAPER["psi2"], ms([r["eq1"]["psi2"] for r in fitted])))
     j = A.get("joint", {})
-    if j.get("converged"):
-        print(f"| psi1, psi2 (joint fit over Q = 1) | - | {j['psi1']:.3f} +- {j['se_psi1']:.3f}, {j['psi2']:.3f} +- {j['se_psi2']:.3f} ({j['n_curves']} curves) |")
+    out.append(("psi1, psi2 (joint fit over Q = 1)", "-",
+                f"{j['psi1']:.3f} +- {j['se_psi1']:.3f}, {j['psi2']:.3f} +- {j['se_psi2']:.3f} ({j['n_curves']} curves)"
+                if j.get("converged") else "-"))
     jt = dict(zip(j.get("replicas", []), zip(j.get("tau_c", []), j.get("se_tau_c", []))))
-    if jt:
-        vals = [jt[r["id"]][0] for r in main_set if r["id"] in jt]
-        print(f"| tau_c per slip (joint fit) | {PAPER['tau_c']} | " + ", ".join(
-            f"{r['slip']}: {jt[r['id']][0]:.3g} +- {jt[r['id']][1]:.2g}" for r in main_set if r["id"] in jt)
-            + f"; range {min(vals):.3g} - {max(vals):.3g} |")
-    print(f"| one power law over the fitted range (each replica) | - | {ms([r['power_law']['psi'] for r in main_set if 'power_law' in r])} |")
+    vals = [jt[r["id"]][0] for r in main_set if r["id"] in jt]
+    out.append(("tau_c per slip (joint fit)", PAPER["tau_c"],
+                ", ".join(f"{r['slip']}: {jt[r['id']][0]:.3g} +- {jt[r['id']][1]:.2g}" for r in main_set if r["id"] in jt)
+                + f"; range {min(vals):.3g} - {max(vals):.3g}" if vals else "-"))
+    out.append(("one power law over the fitted range (each replica)", "-",
+                ms([r["power_law"]["psi"] for r in main_set if "power_law" in r])))
     tcs = [r["eq1"]["tau_c"] for r in fitted]
-    if tcs:
-        print(f"| tau_c per slip (own fits) | {PAPER['tau_c']} | " + ", ".join(f"{r['slip']}: {r['eq1']['tau_c']:.3g} +- {r['eq1']['se_tau_c']:.2g}" for r in fitted)
-              + f"; range {min(tcs):.3g} - {max(tcs):.3g} |")
+    out.append(("tau_c per slip (own fits)", PAPER["tau_c"],
+                ", ".join(f"{r['slip']}: {r['eq1']['tau_c']:.3g} +- {r['eq1']['se_tau_c']:.2g}" for r in fitted)
+                + f"; range {min(tcs):.3g} - {max(tcs):.3g}" if tcs else "-"))
     c = A.get("collapse", {}).get("across_slips")
-    if c:
-        print(f"| alpha fitted / derived (psi1 + psi1/(1+psi1)) | - | {c['alpha_fitted']:.3f} / {c['alpha_derived']:.3f} |")
-    print(f"| rattler fraction at tau_end | {PAPER['rattlers']} | {ms([100 * x['rattlers']['end_fraction'] for x in fr])} % |")
-    print(f"| rattler fraction, mean over the replica | - | {ms([100 * x['rattlers']['mean_fraction'] for x in fr])} % |")
-    print(f"| share of K carried by rattlers at tau_end | {PAPER['K_share']} | {ms([100 * x['rattlers']['end_K_share'] for x in fr])} % |")
-    # Loss scaling of every Delta = 10, Q = 1 replica (split at its own tau_c, else the joint fit's).
+    out.append(("alpha fitted / derived (psi1 + psi1/(1+psi1))", "-",
+                f"{c['alpha_fitted']:.3f} / {c['alpha_derived']:.3f}" if c and "alpha_fitted" in c else "-"))
+    out.append(("rattler fraction at tau_end (%)", PAPER["rattlers"], ms([100 * x["rattlers"]["end_fraction"] for x in fr])))
+    out.append(("rattler fraction, mean over the replica (%)", "-", ms([100 * x["rattlers"]["mean_fraction"] for x in fr])))
+    out.append(("share of K carried by rattlers at tau_end (%)", PAPER["K_share"], ms([100 * x["rattlers"]["end_K_share"] for x in fr])))
+    out.append(("median cage free volume of a rattler at tau_end (d^3)", "~1e-3 (cage ~ (1 + 1e-3) d^3)",
+                ms([x["cages"]["free_volume_median"] for x in fr if "cages" in x and x["cages"]["free_volume_median"] is not None])))
     dis = [r for r in main_set if "dissipation" in r]
     for reading, label in [("per_interval", "per interval dtau (3/2 + eps)"), ("per_collision", "per collision (1 + eps)")]:
         for window, pk in [("before_tau_c", "eps_before"), ("after_tau_c", "eps_after")]:
-            print(f"| eps {window.replace('_', ' ')}, {label} | {PAPER[pk]} | {ms([eps(r, reading, window) for r in dis])} |")
-    print(f"| eps before / after, paper's reading of Fig. 4 (1 + eps per interval) | 0.3 / 0 | "
-          f"{ms([eps(r, 'per_interval', 'before_tau_c', 'epsilon_paper_reading') for r in dis])} / "
-          f"{ms([eps(r, 'per_interval', 'after_tau_c', 'epsilon_paper_reading') for r in dis])} |")
+            out.append((f"eps {window.replace('_', ' ')}, {label}", PAPER[pk], ms([eps(r, reading, window) for r in dis])))
+    out.append(("eps before / after, paper's reading of Fig. 4 (1 + eps per interval)", "0.3 / 0",
+                f"{ms([eps(r, 'per_interval', 'before_tau_c', 'epsilon_paper_reading') for r in dis])} / "
+                f"{ms([eps(r, 'per_interval', 'after_tau_c', 'epsilon_paper_reading') for r in dis])}"))
     for name, key in [("across slips", "across_slips"), ("across Q", "across_Q"), ("across Delta", "across_delta")]:
         cc = A.get("collapse", {}).get(key)
-        for entry in (cc if isinstance(cc, list) else [cc] if cc else []):
+        entries = cc if isinstance(cc, list) else [cc] if cc else []
+        texts = []
+        for entry in entries:
             items = ", ".join(f"{k} {v:.3g}" for k, v in entry.items()
                               if isinstance(v, (int, float)) and not isinstance(v, bool))
-            note = entry.get("note", "")
-            print(f"| collapse {name} | collapse | {items}{'; ' + note if note else ''} |")
-    print(f"| slips of the plate during a replica | none (no creep) | {ms([x['plate'] and len(x['plate']['slips_during_replica']) for x in fr])}; "
-          f"last ends at tau = {ms([max([s['t_s'] for s in x['plate']['slips_during_replica']] or [x['replica']['t_s']]) - x['replica']['t_s'] for x in fr])} |")
+            note = entry.get("note", entry.get("error", ""))
+            texts.append(f"{items}{'; ' if items and note else ''}{note}")
+        out.append((f"collapse {name}", "collapse", " // ".join(texts) if texts else "-"))
+    out.append(("slips of the plate during a replica", "none (no creep)",
+                f"{ms([x['plate'] and len(x['plate']['slips_during_replica']) for x in fr])}; last ends at tau = "
+                f"{ms([max([s['t_s'] for s in x['plate']['slips_during_replica']] or [x['replica']['t_s']]) - x['replica']['t_s'] for x in fr])}"))
+    return out
+
+
+def main(folder, sides, friction=None):
+    a = rows(folder)
+    if friction is None:
+        print("| quantity | paper | granref |")
+        print("|---|---|---|")
+        for q, p, v in a:
+            print(f"| {q} | {p} | {v} |")
+    else:
+        b = dict((q, v) for q, p, v in rows(friction))
+        print("| quantity | paper | granref, frictionless (mu = 0) | granref, frictional (mu = 0.5) |")
+        print("|---|---|---|---|")
+        for q, p, v in a:
+            print(f"| {q} | {p} | {v} | {b.get(q, '-')} |")
     if sides:
         print("\n| side campaign | replicas | psi1 | psi2 | tau_c | one power law psi | joint psi1, psi2 | rattler fraction at tau_end (%) | rattlers' K share (%) |")
         print("|---|---|---|---|---|---|---|---|---|")
@@ -132,5 +155,9 @@ def rattler_sensitivity(folders, rid="s0003-d10-q1", lo=500.0, hi=2000.0):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], [s for s in sys.argv[2:] if "rattler" not in os.path.basename(s.rstrip("/"))])
-    rattler_sensitivity([sys.argv[1]] + [s for s in sys.argv[2:] if "rattler" in os.path.basename(s.rstrip("/"))])
+    args = sys.argv[1:]
+    friction = None
+    if args[:1] == ["--friction"]:
+        friction, args = args[1], args[2:]
+    main(args[0], [s for s in args[1:] if "rattler" not in os.path.basename(s.rstrip("/"))], friction)
+    rattler_sensitivity([args[0]] + [s for s in args[1:] if "rattler" in os.path.basename(s.rstrip("/"))])

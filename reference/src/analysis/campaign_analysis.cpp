@@ -120,9 +120,14 @@ static std::string against_the_paper(const std::vector<Replica>& reps, const nlo
   o << fmt::format("  their share of K at the end, %                 {:<27} most\n", range(share, "{:.0f}"));
   o << fmt::format("  K ~ tau^-psi, one power law over the fit range {:<27} psi1 1.3 (tau < tau_c), psi2 1.8\n",
                    range(psi, "{:.2f}"));
-  if (out.contains("joint") && out["joint"].value("converged", false))
-    o << fmt::format("  joint Eq. 1 fit: psi1, psi2                    {:.2f}, {:<21.2f} 1.3, 1.8\n",
-                     out["joint"]["psi1"].get<double>(), out["joint"]["psi2"].get<double>());
+  if (out.contains("joint") && out["joint"].value("converged", false)) {
+    auto v = [&](const char* k, const char* se) {  // a standard error beyond the value: not determined
+      const double x = out["joint"][k], e = out["joint"][se];
+      return std::abs(e) > std::abs(x) ? std::string("undetermined") : fmt::format("{:.2f} +- {:.2f}", x, e);
+    };
+    o << fmt::format("  joint Eq. 1 fit: psi1, psi2                    {:<27} 1.3, 1.8\n",
+                     v("psi1", "se_psi1") + ", " + v("psi2", "se_psi2"));
+  }
   o << fmt::format("  median cage free volume of a rattler, d^3      {:<27} ~1e-3 (cage ~ (1 + 1e-3) d^3)\n",
                    range(cages, "{:.2g}"));
   return o.str();

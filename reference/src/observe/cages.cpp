@@ -1,24 +1,41 @@
 #include "granref/observe/cages.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <unordered_set>
 #include <vector>
 
 namespace granref {
 namespace {
 
+// The largest bitmap one fill may use (bytes): a cage that a finer grid
+// finds winding beyond its coarser bounding box stops refining there.
+constexpr long long kMaxBoxCells = 1LL << 26;
+
 struct Obstacle {
-  double x, y, z;  // relative to the rattler's centre (nearest image)
+  double x, y, z;  // relative to the start of the fill
 };
 
-// One flood fill at spacing h; returns the free cells reached, or -1 if the
-// fill reached the edge of the box (an open cage).
-long long fill(const std::vector<Obstacle>& obs, double d2, double half_width, double h) {
-  const int n = int(std::ceil(half_width / h));  // cells -n..n per axis
-  auto key = [n](int a, int b, int c) {
-    return (std::int64_t(a + n) * (2 * n + 1) + (b + n)) * (2 * n + 1) + (c + n);
+// Cells -n..n per axis around the start, of which the fill may use those in
+// [lo, hi] per axis (a bounding box known from a coarser fill, or the whole
+// search box).
+struct Box3 {
+  std::array<int, 3> lo, hi;
+};
+
+struct Fill {
+  long long cells = 0;   // free cells reached; -1: reached the edge of the search box
+  bool hit_box = false;  // reached the edge of the given bounding box (inside the search box)
+  Box3 used{};           // bounding box of the cells reached
+};
+
+// One flood fill at spacing h over a dense bitmap of the bounding box.
+Fill fill(const std::vector<Obstacle>& obs, double d2, int n, double h, const Box3& box) {
+  const int nx = box.hi[0] - box.lo[0] + 1, ny = box.hi[1] - box.lo[1] + 1, nz = box.hi[2] - box.lo[2] + 1;
+  std::vector<std::uint8_t> seen(std::size_t(nx) * ny * nz, 0);
+  auto index = [&](int a, int b, int c) {
+    return (std::size_t(a - box.lo[0]) * ny + std::size_t(b - box.lo[1])) * nz + std::size_t(c - box.lo[2]);
   };
   auto free_at = [&](int a, int b, int c) {
     const double x = a * h, y = b * h, z = c * h;
@@ -28,23 +45,38 @@ long long fill(const std::vector<Obstacle>& obs, double d2, double half_width, d
     }
     return true;
   };
-  std::unordered_set<std::int64_t> seen;
-  std::vector<std::array<int, 3>> stack = {{0, 0, 0}};  // the centre's cell counts as free (it may overlap slightly)
-  seen.insert(key(0, 0, 0));
-  long long cells = 0;
+  Fill f;
+  f.used = {{0, 0, 0}, {0, 0, 0}};
+  std::vector<std::array<int, 3>> stack = {{0, 0, 0}};  // the start is free (pushed out of any overlap)
+  seen[index(0, 0, 0)] = 1;
   const int dirs[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
   while (!stack.empty()) {
     const auto c = stack.back();
     stack.pop_back();
-    ++cells;
+    ++f.cells;
+    for (int k = 0; k < 3; ++k) {
+      f.used.lo[k] = std::min(f.used.lo[k], c[k]);
+      f.used.hi[k] = std::max(f.used.hi[k], c[k]);
+    }
     for (const auto& dv : dirs) {
-      const int a = c[0] + dv[0], b = c[1] + dv[1], e = c[2] + dv[2];
-      if (std::abs(a) > n || std::abs(b) > n || std::abs(e) > n) return -1;
-      if (!seen.insert(key(a, b, e)).second) continue;
-      if (free_at(a, b, e)) stack.push_back({a, b, e});
+      const std::array<int, 3> m = {c[0] + dv[0], c[1] + dv[1], c[2] + dv[2]};
+      for (int k = 0; k < 3; ++k) {
+        if (std::abs(m[k]) > n) { f.cells = -1; return f; }
+      }
+      bool inside = true;
+      for (int k = 0; k < 3; ++k) inside = inside && m[k] >= box.lo[k] && m[k] <= box.hi[k];
+      if (!inside) {
+        if (!free_at(m[0], m[1], m[2])) continue;
+        f.hit_box = true;  // the cage goes on beyond the box: the caller widens it
+        return f;
+      }
+      std::uint8_t& s = seen[index(m[0], m[1], m[2])];
+      if (s) continue;
+      s = 1;
+      if (free_at(m[0], m[1], m[2])) stack.push_back(m);
     }
   }
-  return cells;
+  return f;
 }
 
 }  // namespace
@@ -79,22 +111,50 @@ Cage cage_of(const System& s, std::size_t i, const std::vector<int>& is_rattler,
     if (!moved) break;
   }
   for (Obstacle& o : obs) { o.x -= sx; o.y -= sy; o.z -= sz; }  // the grid is centred on the start
+
   Cage c;
   double h = 0.02 * d, v_prev = -1.0;
+  Box3 prev_used{};     // the last fill's cells, in its own units
+  double prev_h = 0.0;
   for (int level = 0; level < 8; ++level, h *= 0.5) {
-    const long long cells = fill(obs, d * d, half_width, h);
-    if (cells < 0) {
+    const int n = int(std::ceil(half_width / h));
+    // The bounding box of the coarser fill (one coarse cell wider): the cage
+    // lies inside it up to a cell; widened whenever the fill reaches its edge.
+    Box3 box{{-n, -n, -n}, {n, n, n}};
+    int margin = 1;
+    Fill f;
+    bool too_big = false;
+    for (;;) {
+      if (level > 0) {
+        const double scale = prev_h / h;
+        for (int k = 0; k < 3; ++k) {
+          box.lo[k] = std::max(-n, int(std::floor((prev_used.lo[k] - margin) * scale)));
+          box.hi[k] = std::min(n, int(std::ceil((prev_used.hi[k] + margin) * scale)));
+        }
+      }
+      double box_cells = 1;
+      for (int k = 0; k < 3; ++k) box_cells *= double(box.hi[k] - box.lo[k] + 1);
+      if (box_cells > double(kMaxBoxCells)) { too_big = true; break; }  // keep the coarser fill, unresolved
+      f = fill(obs, d * d, n, h, box);
+      if (!f.hit_box) break;
+      margin *= 2;
+    }
+    if (too_big) break;
+    if (f.cells < 0) {
       c.open = true;
       c.h = h;
       return c;
     }
-    const double v = double(cells) * h * h * h;
+    const double v = double(f.cells) * h * h * h;
     c.rel_error = v_prev >= 0 && v > 0 ? std::abs(v - v_prev) / v : 1.0;
     c.free_volume = v;
     c.h = h;
-    c.cells = cells;
+    c.cells = f.cells;
     v_prev = v;
-    if (cells >= min_cells && level > 0) {
+    prev_used = f.used;
+    prev_h = h;
+    // Resolved: enough cells and the last halving moved v_f by under 5%.
+    if (level > 0 && f.cells >= min_cells && c.rel_error < 0.05) {
       c.resolved = true;
       break;
     }

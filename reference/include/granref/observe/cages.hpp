@@ -11,9 +11,10 @@
 // Measured by a flood fill on a cubic grid of spacing h around the centre
 // (a centre inside an overlap is first pushed out to the nearest free
 // point), cells tested at their centres: v_f = (free cells reached) h^3. The grid is
-// refined (h halved) until the cage holds at least `min_cells` cells; the
-// relative change of v_f at the last refinement is reported as its
-// discretisation error (first order in h: the boundary cells). Other
+// refined (h halved, each fill confined to the coarser one's bounding box)
+// until the cage holds at least `min_cells` cells and the last halving moved
+// v_f by under 5%; that relative change is reported as its discretisation
+// error (the count converges at first order in h: the boundary cells). Other
 // rattlers are not obstacles (they move). A fill that reaches the edge of
 // the box of half-width `half_width` around the start is an open cage.
 #include <cstddef>
@@ -29,10 +30,10 @@ struct Cage {
   double h = 0.0;            // grid spacing of the last fill
   long long cells = 0;       // free cells of the last fill
   bool open = false;         // reached the edge of the search box
-  bool resolved = false;     // the last fill held min_cells cells (else h reached its floor, 0.02 d / 128)
+  bool resolved = false;     // converged as above (else h reached its floor, 0.02 d / 128)
 };
 
 Cage cage_of(const System& s, std::size_t i, const std::vector<int>& is_rattler, double half_width = 0.5,
-             long long min_cells = 200000);
+             long long min_cells = 20000);
 
 }  // namespace granref
