@@ -12,6 +12,7 @@
 
 #include "granref/contact/power_dashpot.hpp"
 #include "granref/protocol/toy.hpp"
+#include "support/files.hpp"
 
 using namespace granref;
 
@@ -221,7 +222,7 @@ TEST_CASE("the toy's ensemble is its seeds' runs, and the outputs are written", 
   CHECK(e.psi[0] != e.psi[1]);  // different trajectories
   CHECK(e.half_width_95 > 0.0);
   CHECK_THROWS_AS(toy_ensemble(spec, 1), std::invalid_argument);
-  const auto dir = std::filesystem::temp_directory_path() / ("granref-test-toy-outputs-" + std::to_string(::getpid()));
+  const auto dir = granref::test::scratch_dir("toy-outputs");
   std::filesystem::remove_all(dir);
   const ToyResult r = run_toy(spec);
   write_toy_outputs(r, fit_toy(r), dir.string());

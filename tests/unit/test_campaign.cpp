@@ -41,7 +41,7 @@ Params small_campaign(const fs::path& dir) {
 }  // namespace
 
 TEST_CASE("a reduced campaign runs end to end and resumes without redoing finished work", "[e2e]") {
-  const fs::path root = fs::temp_directory_path() / "granref-test-campaign";
+  const fs::path root = test::scratch_dir("campaign");
   fs::remove_all(root);
   const Params P = small_campaign(root / "straight");
   const CampaignReport a = run_campaign(P);
@@ -140,7 +140,7 @@ TEST_CASE("a reduced campaign runs end to end and resumes without redoing finish
 }
 
 TEST_CASE("a campaign refuses a results folder that holds another case", "[e2e]") {
-  const fs::path root = fs::temp_directory_path() / "granref-test-campaign-other";
+  const fs::path root = test::scratch_dir("campaign-other");
   fs::remove_all(root);
   Params P = small_campaign(root);
   P.campaign.sets[0].deltas = {1.0};

@@ -78,7 +78,7 @@ TEST_CASE("a killed driven run resumed from its rolling checkpoint writes the un
   P.run.stop_after_slips = 0;
   P.run.checkpoint_every = 8.0;
   P.run.dump_every = 5.0;
-  const fs::path root = fs::temp_directory_path() / fmt::format("granref-test-resume-{}-mu{}", ::getpid(), P.contact.mu);
+  const fs::path root = test::scratch_dir(fmt::format("resume-mu{}", P.contact.mu));
   fs::remove_all(root);
   P.output.dir = (root / "straight").string();
   const DriveReport a = run_driven(P);

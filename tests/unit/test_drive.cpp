@@ -24,7 +24,7 @@ TEST_CASE("a short driven run writes its series, catalogue, dump and parameters"
   Params P = test::small_cell(60);
   P.run.t_max = 10.0;
   P.run.dump_every = 5.0;
-  P.output.dir = (fs::temp_directory_path() / "granref-test-drive").string();
+  P.output.dir = test::scratch_dir("drive").string();
   fs::remove_all(P.output.dir);
   const DriveReport rep = run_driven(P);
   CHECK(rep.error.empty());
@@ -54,7 +54,7 @@ TEST_CASE("a short driven run writes its series, catalogue, dump and parameters"
 TEST_CASE("a run with dt too large for k_n stops with a clear message and keeps its outputs", "[drive]") {
   Params P = test::small_cell(60);
   P.integrate.dt = 0.2;  // ~0.35 steps per contact: the grains pass through each other
-  P.output.dir = (fs::temp_directory_path() / "granref-test-unstable").string();
+  P.output.dir = test::scratch_dir("unstable").string();
   fs::remove_all(P.output.dir);
   try {
     const DriveReport rep = run_driven(P);

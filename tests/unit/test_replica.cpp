@@ -21,7 +21,7 @@ using test::slurp;
 
 namespace {
 // Each test case has a folder of its own (ctest runs them in parallel).
-fs::path folder(const std::string& name) { return fs::temp_directory_path() / ("granref-test-replica-" + name); }
+fs::path folder(const std::string& name) { return test::scratch_dir("replica-" + name); }
 // The small cell driven to its first slip (mu: contact.mu).
 std::string first_slip_checkpoint(const std::string& name, double mu = 0.0) {
   Params P = test::small_cell(160);

@@ -8,12 +8,13 @@
 
 #include "granref/io/output.hpp"
 #include "granref/io/tsv_reader.hpp"
+#include "support/files.hpp"
 
 using namespace granref;
 namespace fs = std::filesystem;
 
 TEST_CASE("TSV files read back exactly and malformed ones are refused", "[io]") {
-  const fs::path dir = fs::temp_directory_path() / "granref-test-tsv";
+  const fs::path dir = test::scratch_dir("tsv");
   fs::create_directories(dir);
   const std::string path = (dir / "a.tsv").string();
   {

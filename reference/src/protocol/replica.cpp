@@ -91,6 +91,157 @@ std::vector<int> read_start(const nlohmann::json& j, std::size_t n_particles, Pa
   return is_rattler;
 }
 
+// Steps 1-2 from a driven run's slip checkpoint: drive on to t_c sampling
+// the contacts of the last window, classify, freeze the spring end, rescale
+// the rattlers by Q, write <stem>.start.ckpt; returns its protocol.
+nlohmann::json start_from_slip(Checkpoint& c, Engine& engine, Integrator& integ, const Params& P,
+                               const std::string& stem, ReplicaReport& rep, std::vector<int>& is_rattler) {
+  System& s = c.system;
+  const StepConfig& cfg = integ.config();
+  auto steps_of = [&](double time) { return std::max<long long>(1, std::llround(time / cfg.dt)); };
+  const long long window_steps = steps_of(P.rattler.window), contact_steps = steps_of(P.rattler.sample_every);
+  const int z_min = rattler_min_contacts(P);
+  nlohmann::json start_proto;
+  rep.slip = c.protocol.at("slip").get<Slip>();
+  rep.t_s = rep.slip.t_s;
+  rep.delta = P.replica.delta;
+  rep.Q = P.replica.Q;
+  if (!(rep.delta < P.replica.tau_max))
+    throw CaseError(fmt::format("replica.delta = {} must be below replica.tau_max = {}", rep.delta, P.replica.tau_max));
+  // 1. Keep driving to t_c, sampling contacts over the last window.
+  const long long n_pre = std::llround(rep.delta / cfg.dt);
+  PersistentContacts window;
+  for (long long k = 1; k <= n_pre; ++k) {
+    integ.step(s, engine);
+    const long long left = n_pre - k;
+    if (left < window_steps && left % contact_steps == 0) window.add_sample(engine.contact_pairs(s.p));
+  }
+  if (window.n_samples() == 0) window.add_sample(engine.contact_pairs(s.p));  // Delta = 0: the contacts at t_c
+  rep.window_samples = window.n_samples();
+  rep.classification_window = std::min(P.rattler.window, double(n_pre) * cfg.dt);
+  is_rattler = classify_rattlers(s.p.body, window.persistent(P.rattler.persistence), z_min);
+  // 2. Freeze the spring end, rescale the rattlers.
+  s.V_d = 0.0;
+  rep.K_before_rescale = kinetic_energy_grains(s);
+  rescale_rattlers(s, is_rattler, rep.Q);
+  rep.K_after_rescale = kinetic_energy_grains(s);
+  integ.synchronize(s, engine);  // the ledger reads s.last
+  reset_ledger(s);
+  start_proto = {{"kind", "replica_start"}, {"slip", rep.slip}, {"delta", rep.delta}, {"Q", rep.Q},
+                 {"rattlers", rattler_indices(is_rattler)}, {"classification_window", rep.classification_window},
+                 {"window_samples", rep.window_samples}, {"K_before_rescale", rep.K_before_rescale},
+                 {"K_after_rescale", rep.K_after_rescale}};
+  integ.synchronize(s, engine);
+  write_checkpoint(stem + ".start.ckpt", s, P, start_proto);
+  return start_proto;
+}
+
+// Step 6: the cages of the last classification's rattlers (docs/protocol.md "Cages").
+nlohmann::json cages_json(const System& s, const std::vector<int>& is_rattler, ReplicaReport& rep) {
+  std::vector<double> cage_volumes;
+  int open_cages = 0, unresolved_cages = 0;
+  double cage_rel_error = 0.0;  // over the resolved cages
+  for (std::size_t i = 0; i < s.n_grains; ++i) {
+    if (!is_rattler[i]) continue;
+    const Cage cg = cage_of(s, i, is_rattler);
+    if (cg.open) { ++open_cages; continue; }
+    cage_volumes.push_back(cg.free_volume);
+    if (cg.resolved) cage_rel_error = std::max(cage_rel_error, cg.rel_error);
+    else ++unresolved_cages;  // smaller than ~(0.02 d / 128)^3 x min_cells: a grain wedged in place
+  }
+  std::sort(cage_volumes.begin(), cage_volumes.end());
+  rep.cages_closed = int(cage_volumes.size());
+  rep.cages_open = open_cages;
+  auto quantile = [&](double q) {
+    return cage_volumes.empty() ? NAN : cage_volumes[std::size_t(std::llround(q * double(cage_volumes.size() - 1)))];
+  };
+
+  rep.cage_free_volume_median = quantile(0.5);
+  return {{"n_closed", cage_volumes.size()}, {"n_open", open_cages},
+          {"free_volume_q25", quantile(0.25)}, {"free_volume_median", quantile(0.5)},
+          {"free_volume_q75", quantile(0.75)}, {"free_volume_max", cage_volumes.empty() ? NAN : cage_volumes.back()},
+          {"n_unresolved", unresolved_cages}, {"max_rel_error", cage_rel_error}, {"free_volumes", cage_volumes}};
+}
+
+// The log bins as <stem>.bins.tsv (docs/protocol.md "Replicas" lists the columns).
+std::string write_bins(const std::string& stem, const LogBins& bins, bool friction, const Params& P) {
+  std::vector<std::string> columns = {"tau_lo", "tau_hi", "tau_mean", "n", "K", "K_sem", "K_rattlers", "K_backbone",
+                                      "K_plate", "VX", "dX", "U_backbone", "n_rattlers", "n_sigma", "sigma_U", "n_dK",
+                                      "dK", "K_dK", "n_coll"};
+  if (friction) columns.insert(columns.end(), {"K_rot", "K_rot_rattlers"});  // frictionless bins as they always were
+  TsvWriter out(stem + ".bins.tsv",
+                {"granref " GRANREF_VERSION " replica: log bins of tau = t - t_s, " +
+                     std::to_string(P.replica.bins_per_decade) + " per decade; parameters in " + P.output.prefix +
+                     ".json",
+                 "n: samples behind K..n_rattlers; n_sigma: windows of t_ave behind sigma_U; n_dK: intervals dtau "
+                 "behind dK, K_dK and n_coll (dK = K(tau+dtau) - K(tau), K_dK = K(tau), n_coll = collisions of "
+                 "rattlers, i.e. onsets of their contacts, in the interval); energies in k_m d^2; K is "
+                 "translational, K_rot (with friction) the grains' rotational kinetic energy"},
+                columns);
+  for (int b : bins.bins()) {
+    const auto st = [&](std::size_t q) { return bins.stat(b, q); };
+    if (st(K).n == 0 && st(dK).n == 0 && st(sigma_U).n == 0) continue;
+    std::vector<double> row = {bins.lower_edge(b), bins.upper_edge(b), st(tau_mean).mean, double(st(K).n),
+                               st(K).mean, st(K).sem, st(K_rattlers).mean, st(K_backbone).mean, st(K_plate).mean,
+                               st(VX).mean, st(dX).mean, st(U_backbone).mean, st(n_rattlers).mean,
+                               double(st(sigma_U).n), st(sigma_U).n ? st(sigma_U).mean : NAN, double(st(dK).n),
+                               st(dK).n ? st(dK).mean : NAN, st(dK).n ? st(K_dK).mean : NAN,
+                               st(n_coll).n ? st(n_coll).mean : NAN};
+    if (friction) row.insert(row.end(), {st(K_rot).mean, st(K_rot_rattlers).mean});
+    out.row(row);
+  }
+  out.commit();
+  return out.path();
+}
+
+// The report's figures from the loop's accumulators and the final state.
+void summarize(const LoopState& L, const System& s, ReplicaReport& rep) {
+  rep.n_classifications = L.n_classifications;
+  rep.end_rattler_fraction = L.end_rattler_fraction;
+  rep.end_K_share = L.end_K_share;
+  rep.min_jaccard = L.min_jaccard;
+  rep.plate_max_displacement = L.plate_max_displacement;
+  rep.plate_dX_first_half = std::abs(L.X_mid - L.X_c);
+  rep.plate_dX_second_half = std::abs(s.top.X - L.X_mid);
+  rep.plate_mean_speed_first_quarter = L.n_first ? L.speed_first / double(L.n_first) : 0.0;
+  rep.plate_mean_speed_last_quarter = L.n_last ? L.speed_last / double(L.n_last) : 0.0;
+  if (rep.n_classifications) {
+    rep.mean_rattler_fraction = L.sum_fraction / rep.n_classifications;
+    rep.mean_jaccard = L.sum_jaccard / rep.n_classifications;
+  }
+}
+
+// <prefix>.json: parameters, derived constants, slip, replica, rattlers, cages, plate, outcome.
+nlohmann::json replica_json(const std::string& path, const Params& P, System& s, const ReplicaReport& rep,
+                            const nlohmann::json& cages, Integrator& integ, Engine& engine) {
+  nlohmann::json j;
+  j["granref_version"] = GRANREF_VERSION;
+  j["command"] = "replica";
+  j["source_checkpoint"] = path;
+  j["parameters"] = params_to_json(P);
+  j["derived"] = derived_json(s, P);
+  j["slip"] = rep.slip;
+  j["replica"] = {{"t_s", rep.t_s}, {"t_c", rep.t_c}, {"delta", rep.delta}, {"Q", rep.Q},
+                  {"K_before_rescale", rep.K_before_rescale}, {"K_after_rescale", rep.K_after_rescale}};
+  j["rattlers"] = {{"at_start", {{"n", rep.at_start.n_rattlers}, {"fraction", rep.at_start.fraction},
+                                 {"window", rep.classification_window}, {"window_samples", rep.window_samples}}},
+                   {"z_min", rattler_min_contacts(P)}, {"n_classifications", rep.n_classifications}, {"mean_fraction", rep.mean_rattler_fraction},
+                   {"mean_jaccard", rep.mean_jaccard}, {"min_jaccard", rep.min_jaccard},
+                   {"end_fraction", rep.end_rattler_fraction}, {"end_K_share", rep.end_K_share}};
+  j["cages"] = cages;
+  j["plate"] = {{"V_start", rep.plate_V_start}, {"max_displacement", rep.plate_max_displacement},
+                {"dX_first_half", rep.plate_dX_first_half}, {"dX_second_half", rep.plate_dX_second_half},
+                {"mean_speed_first_quarter", rep.plate_mean_speed_first_quarter},
+                {"mean_speed_last_quarter", rep.plate_mean_speed_last_quarter},
+                {"slips_during_replica", rep.slips_during}};
+  if (rep.error.empty()) integ.synchronize(s, engine);  // the ledger reads s.last
+  j["outcome"] = {{"status", rep.error.empty() ? "completed" : "unstable"}, {"error", rep.error},
+                  {"tau_end", rep.tau_end}, {"steps", rep.steps}, {"K_end", rep.K_end},
+                  {"wall_seconds", rep.wall_seconds}, {"wall_seconds_per_decade", rep.wall_seconds_per_decade},
+                  {"final_residual", ledger(s).residual}};
+  return j;
+}
+
 }  // namespace
 
 ReplicaReport run_replica(const std::string& path, const Params& settings,
@@ -124,37 +275,7 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
   if (kind == "driven") {
     if (!c.protocol.contains("slip"))
       throw CheckpointError(path + ": a rolling checkpoint, not one at a slip end (use <prefix>.slip-NNNN.ckpt)");
-    rep.slip = c.protocol.at("slip").get<Slip>();
-    rep.t_s = rep.slip.t_s;
-    rep.delta = P.replica.delta;
-    rep.Q = P.replica.Q;
-    if (!(rep.delta < P.replica.tau_max))
-      throw CaseError(fmt::format("replica.delta = {} must be below replica.tau_max = {}", rep.delta, P.replica.tau_max));
-    // 1. Keep driving to t_c, sampling contacts over the last window.
-    const long long n_pre = std::llround(rep.delta / cfg.dt);
-    PersistentContacts window;
-    for (long long k = 1; k <= n_pre; ++k) {
-      integ->step(s, *engine);
-      const long long left = n_pre - k;
-      if (left < window_steps && left % contact_steps == 0) window.add_sample(engine->contact_pairs(s.p));
-    }
-    if (window.n_samples() == 0) window.add_sample(engine->contact_pairs(s.p));  // Delta = 0: the contacts at t_c
-    rep.window_samples = window.n_samples();
-    rep.classification_window = std::min(P.rattler.window, double(n_pre) * cfg.dt);
-    is_rattler = classify_rattlers(s.p.body, window.persistent(P.rattler.persistence), z_min);
-    // 2. Freeze the spring end, rescale the rattlers.
-    s.V_d = 0.0;
-    rep.K_before_rescale = kinetic_energy_grains(s);
-    rescale_rattlers(s, is_rattler, rep.Q);
-    rep.K_after_rescale = kinetic_energy_grains(s);
-    integ->synchronize(s, *engine);  // the ledger reads s.last
-    reset_ledger(s);
-    start_proto = {{"kind", "replica_start"}, {"slip", rep.slip}, {"delta", rep.delta}, {"Q", rep.Q},
-                   {"rattlers", rattler_indices(is_rattler)}, {"classification_window", rep.classification_window},
-                   {"window_samples", rep.window_samples}, {"K_before_rescale", rep.K_before_rescale},
-                   {"K_after_rescale", rep.K_after_rescale}};
-    integ->synchronize(s, *engine);
-    write_checkpoint(stem + ".start.ckpt", s, P, start_proto);
+    start_proto = start_from_slip(c, *engine, *integ, P, stem, rep, is_rattler);
   } else if (kind == "replica_start") {
     start_proto = c.protocol;
     is_rattler = read_start(start_proto, s.p.size(), P, rep);
@@ -339,73 +460,16 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
   rep.slips_during = detector.slips();
   if (auto ongoing = detector.ongoing(s.t, s.top.X, spring_force())) rep.slips_during.push_back(*ongoing);
   rep.tau_end = s.t - rep.t_s;
-  rep.n_classifications = L.n_classifications;
-  rep.end_rattler_fraction = L.end_rattler_fraction;
-  rep.end_K_share = L.end_K_share;
-  rep.min_jaccard = L.min_jaccard;
-  rep.plate_max_displacement = L.plate_max_displacement;
-  rep.plate_dX_first_half = std::abs(L.X_mid - L.X_c);
-  rep.plate_dX_second_half = std::abs(s.top.X - L.X_mid);
-  rep.plate_mean_speed_first_quarter = L.n_first ? L.speed_first / double(L.n_first) : 0.0;
-  rep.plate_mean_speed_last_quarter = L.n_last ? L.speed_last / double(L.n_last) : 0.0;
-  if (rep.n_classifications) {
-    rep.mean_rattler_fraction = L.sum_fraction / rep.n_classifications;
-    rep.mean_jaccard = L.sum_jaccard / rep.n_classifications;
-  }
+  summarize(L, s, rep);
   const double tau0 = std::max(rep.delta, P.replica.sample_every);
   const double decades = std::log10((s.t - rep.t_s) / tau0);
   rep.wall_seconds_per_decade = decades > 0 ? rep.wall_seconds / decades : 0.0;
   if (vtu) snapshot();
 
-  // The cages of the last classification's rattlers, at the end (docs/protocol.md "Cages").
-  std::vector<double> cage_volumes;
-  int open_cages = 0, unresolved_cages = 0;
-  double cage_rel_error = 0.0;  // over the resolved cages
-  for (std::size_t i = 0; i < s.n_grains; ++i) {
-    if (!L.is_rattler[i]) continue;
-    const Cage cg = cage_of(s, i, L.is_rattler);
-    if (cg.open) { ++open_cages; continue; }
-    cage_volumes.push_back(cg.free_volume);
-    if (cg.resolved) cage_rel_error = std::max(cage_rel_error, cg.rel_error);
-    else ++unresolved_cages;  // smaller than ~(0.02 d / 128)^3 x min_cells: a grain wedged in place
-  }
-  std::sort(cage_volumes.begin(), cage_volumes.end());
-  rep.cages_closed = int(cage_volumes.size());
-  rep.cages_open = open_cages;
-  auto quantile = [&](double q) {
-    return cage_volumes.empty() ? NAN : cage_volumes[std::size_t(std::llround(q * double(cage_volumes.size() - 1)))];
-  };
+  const nlohmann::json cages = cages_json(s, L.is_rattler, rep);
 
   // Outputs: the bins, the classifications, the metadata.
-  {
-    std::vector<std::string> columns = {"tau_lo", "tau_hi", "tau_mean", "n", "K", "K_sem", "K_rattlers", "K_backbone",
-                                        "K_plate", "VX", "dX", "U_backbone", "n_rattlers", "n_sigma", "sigma_U", "n_dK",
-                                        "dK", "K_dK", "n_coll"};
-    if (friction) columns.insert(columns.end(), {"K_rot", "K_rot_rattlers"});  // frictionless bins as they always were
-    TsvWriter out(stem + ".bins.tsv",
-                  {"granref " GRANREF_VERSION " replica: log bins of tau = t - t_s, " +
-                       std::to_string(P.replica.bins_per_decade) + " per decade; parameters in " + P.output.prefix +
-                       ".json",
-                   "n: samples behind K..n_rattlers; n_sigma: windows of t_ave behind sigma_U; n_dK: intervals dtau "
-                   "behind dK, K_dK and n_coll (dK = K(tau+dtau) - K(tau), K_dK = K(tau), n_coll = collisions of "
-                   "rattlers, i.e. onsets of their contacts, in the interval); energies in k_m d^2; K is "
-                   "translational, K_rot (with friction) the grains' rotational kinetic energy"},
-                  columns);
-    for (int b : bins.bins()) {
-      const auto st = [&](std::size_t q) { return bins.stat(b, q); };
-      if (st(K).n == 0 && st(dK).n == 0 && st(sigma_U).n == 0) continue;
-      std::vector<double> row = {bins.lower_edge(b), bins.upper_edge(b), st(tau_mean).mean, double(st(K).n),
-                                 st(K).mean, st(K).sem, st(K_rattlers).mean, st(K_backbone).mean, st(K_plate).mean,
-                                 st(VX).mean, st(dX).mean, st(U_backbone).mean, st(n_rattlers).mean,
-                                 double(st(sigma_U).n), st(sigma_U).n ? st(sigma_U).mean : NAN, double(st(dK).n),
-                                 st(dK).n ? st(dK).mean : NAN, st(dK).n ? st(K_dK).mean : NAN,
-                                 st(n_coll).n ? st(n_coll).mean : NAN};
-      if (friction) row.insert(row.end(), {st(K_rot).mean, st(K_rot_rattlers).mean});
-      out.row(row);
-    }
-    out.commit();
-    rep.files.push_back(out.path());
-  }
+  rep.files.push_back(write_bins(stem, bins, friction, P));
   classifications->commit();
   rep.files.push_back(classifications->path());
   if (vtu) {
@@ -414,35 +478,7 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
     rep.files.push_back(stem + ".dump");
   }
 
-  nlohmann::json j;
-  j["granref_version"] = GRANREF_VERSION;
-  j["command"] = "replica";
-  j["source_checkpoint"] = path;
-  j["parameters"] = params_to_json(P);
-  j["derived"] = derived_json(s, P);
-  j["slip"] = rep.slip;
-  j["replica"] = {{"t_s", rep.t_s}, {"t_c", rep.t_c}, {"delta", rep.delta}, {"Q", rep.Q},
-                  {"K_before_rescale", rep.K_before_rescale}, {"K_after_rescale", rep.K_after_rescale}};
-  j["rattlers"] = {{"at_start", {{"n", rep.at_start.n_rattlers}, {"fraction", rep.at_start.fraction},
-                                 {"window", rep.classification_window}, {"window_samples", rep.window_samples}}},
-                   {"z_min", rattler_min_contacts(P)}, {"n_classifications", rep.n_classifications}, {"mean_fraction", rep.mean_rattler_fraction},
-                   {"mean_jaccard", rep.mean_jaccard}, {"min_jaccard", rep.min_jaccard},
-                   {"end_fraction", rep.end_rattler_fraction}, {"end_K_share", rep.end_K_share}};
-  rep.cage_free_volume_median = quantile(0.5);
-  j["cages"] = {{"n_closed", cage_volumes.size()}, {"n_open", open_cages},
-                {"free_volume_q25", quantile(0.25)}, {"free_volume_median", quantile(0.5)},
-                {"free_volume_q75", quantile(0.75)}, {"free_volume_max", cage_volumes.empty() ? NAN : cage_volumes.back()},
-                {"n_unresolved", unresolved_cages}, {"max_rel_error", cage_rel_error}, {"free_volumes", cage_volumes}};
-  j["plate"] = {{"V_start", rep.plate_V_start}, {"max_displacement", rep.plate_max_displacement},
-                {"dX_first_half", rep.plate_dX_first_half}, {"dX_second_half", rep.plate_dX_second_half},
-                {"mean_speed_first_quarter", rep.plate_mean_speed_first_quarter},
-                {"mean_speed_last_quarter", rep.plate_mean_speed_last_quarter},
-                {"slips_during_replica", rep.slips_during}};
-  if (rep.error.empty()) integ->synchronize(s, *engine);  // the ledger reads s.last
-  j["outcome"] = {{"status", rep.error.empty() ? "completed" : "unstable"}, {"error", rep.error},
-                  {"tau_end", rep.tau_end}, {"steps", rep.steps}, {"K_end", rep.K_end},
-                  {"wall_seconds", rep.wall_seconds}, {"wall_seconds_per_decade", rep.wall_seconds_per_decade},
-                  {"final_residual", ledger(s).residual}};
+  nlohmann::json j = replica_json(path, P, s, rep, cages, *integ, *engine);
   write_json_atomic(stem + ".json", j);
   rep.files.push_back(stem + ".json");
   if (rep.error.empty()) {  // finished: the outputs are whole; the end state stays for later measurements
