@@ -28,6 +28,7 @@ add_library(granref_lib
   src/analysis/collapse.cpp
   src/analysis/campaign_analysis.cpp
   src/protocol/toy.cpp
+  src/protocol/tools.cpp
 )
 target_include_directories(granref_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(granref_lib PUBLIC GRANREF_VERSION="${PROJECT_VERSION}")

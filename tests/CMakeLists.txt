@@ -17,6 +17,7 @@ add_executable(granref_tests
   unit/test_log_bins.cpp
   unit/test_replica.cpp
   unit/test_cages.cpp
+  unit/test_tools.cpp
   unit/test_campaign.cpp
   analysis/test_fits.cpp
   unit/test_tsv_reader.cpp

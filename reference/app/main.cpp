@@ -28,6 +28,7 @@
 #include "granref/protocol/campaign.hpp"
 #include "granref/protocol/drive.hpp"
 #include "granref/protocol/replica.hpp"
+#include "granref/protocol/tools.hpp"
 #include "granref/protocol/toy.hpp"
 
 namespace {
@@ -183,38 +184,15 @@ int cmd_toy(const granref::ToySpec& spec, const std::string& out_dir, int seeds)
 // LAMMPS deck + data file, and the same state as DIR/start.ckpt for `granref bench`.
 int cmd_export_lammps(const std::string& case_path, const std::string& from, const std::string& dir, long long steps,
                       long long dump_every, double agitate) {
-  namespace fs = std::filesystem;
   try {
-    granref::Params P;
-    granref::System s;
-    if (!from.empty()) {
-      auto c = granref::read_checkpoint(from);
-      P = c.params;
-      s = std::move(c.system);
-    } else {
-      P = case_path.empty() ? granref::Params{} : granref::load_case(case_path);
-      s = granref::build_stick_slip(P);
-      auto engine = granref::make_engine(P.integrate.engine, granref::engine_config_for(s, P.integrate));
-      std::cerr << "preparing the packing (as granref run does)...\n";
-      granref::prepare_packing(s, *engine, P);
-      granref::start_drive(s, *engine, P);
-    }
-    if (agitate > 0.0)  // a moving state: grain speeds and spins of rms agitate (and 2 agitate / d)
-      granref::agitate_grains(s, P.scene.seed, 90, agitate, 2.0 * agitate / P.scene.d);
-    if (!s.history.empty()) {  // a LAMMPS data file holds no shear history: both codes start without
-      std::cerr << "export-lammps: " << s.history.size() << " contact histories dropped (LAMMPS cannot read them); "
+    const granref::Params P = case_path.empty() ? granref::Params{} : granref::load_case(case_path);
+    if (from.empty()) std::cerr << "preparing the packing (as granref run does)...\n";
+    const auto e = granref::export_lammps_state(P, from, dir, steps, dump_every, agitate);
+    if (e.histories_dropped)
+      std::cerr << "export-lammps: " << e.histories_dropped << " contact histories dropped (LAMMPS cannot read them); "
                 << "start.ckpt is the state LAMMPS gets\n";
-      s.history.clear();
-    }
-    {
-      auto engine = granref::make_engine(P.integrate.engine, granref::engine_config_for(s, P.integrate));
-      granref::evaluate_forces(s, *engine);
-    }
-    fs::create_directories(dir);
-    granref::write_checkpoint((fs::path(dir) / "start.ckpt").string(), s, P, {{"kind", "export"}});
-    const auto e = granref::export_lammps(s, P, dir, steps, dump_every);
-    std::cout << fmt::format("wrote {}, {} (gran/hooke gamma_n = {}) and {}/start.ckpt; run: cd {} && lmp -in in.granref\n",
-                             e.deck, e.data, e.gamma_n, dir, dir);
+    std::cout << fmt::format("wrote {}, {} (gran/hooke gamma_n = {}) and {}; run: cd {} && lmp -in in.granref\n",
+                             e.deck.deck, e.deck.data, e.deck.gamma_n, e.start_checkpoint, dir);
     return 0;
   } catch (const granref::CaseError& e) {
     std::cerr << "granref: bad case file: " << e.what() << "\n";
@@ -222,78 +200,24 @@ int cmd_export_lammps(const std::string& case_path, const std::string& from, con
   }
 }
 
-// bench: time `steps` velocity-Verlet steps of a checkpoint's state on one
-// engine. With several checkpoints, each runs the same number of
-// particle-steps (the first runs `steps`), in `rounds` interleaved chunks, so
-// that all of them see the same machine: their ratios are then not skewed by
-// the shared machine's speed drifting from one minute to the next.
 int cmd_bench(const std::vector<std::string>& ckpts, const std::string& engine_kind, long long steps, int threads,
               double skin, int rounds) {
-  struct Job {
-    granref::Checkpoint c;
-    std::unique_ptr<granref::Engine> engine;
-    double skin = 0.0;
-    long long steps = 0, done = 0;
-    double wall = 0.0;
-  };
-  std::vector<Job> jobs;
-  for (const auto& path : ckpts) {
-    Job j{granref::read_checkpoint(path), nullptr};
-    auto config = granref::engine_config_for(j.c.system, j.c.params.integrate);
-    config.threads = threads;
-    if (skin > 0.0) config.skin = skin;
-    j.skin = config.skin;
-    j.engine = granref::make_engine(engine_kind, config);
-    jobs.push_back(std::move(j));
-  }
-  const double work = double(steps) * double(jobs[0].c.system.p.size());
-  for (auto& j : jobs) j.steps = std::max(1LL, std::llround(work / double(j.c.system.p.size())));
-  for (int r = 0; r < rounds; ++r)
-    for (auto& j : jobs) {
-      const long long until = j.steps * (r + 1) / rounds;
-      const granref::StepConfig cfg{j.c.params.integrate.dt, j.c.params.integrate.max_overlap};
-      const auto t0 = std::chrono::steady_clock::now();
-      for (; j.done < until; ++j.done) granref::velocity_verlet_step(j.c.system, *j.engine, cfg);
-      j.wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    }
-  for (std::size_t k = 0; k < jobs.size(); ++k) {
-    const auto& j = jobs[k];
-    const double n = double(j.c.system.p.size());
-    nlohmann::json out = {{"checkpoint", ckpts[k]}, {"engine", engine_kind}, {"threads", threads},
-                          {"steps", j.steps}, {"rounds", rounds}, {"particles", j.c.system.p.size()},
-                          {"skin", j.skin}, {"seconds", j.wall},
-                          {"seconds_per_particle_step", j.wall / (double(j.steps) * n)},
-                          {"contacts", j.c.system.last.n_contacts}};
-    if (const auto* cl = dynamic_cast<const granref::CellListEngine*>(j.engine.get()))
-      out.update({{"list_builds", cl->n_builds()}, {"candidates", cl->n_candidates()}});
-    std::cout << out.dump() << "\n";
-  }
+  for (const auto& r : granref::bench_checkpoints(ckpts, engine_kind, steps, threads, skin, rounds))
+    std::cout << r.dump() << "\n";
   return 0;
 }
 
-// tile: a checkpoint's state repeated nx x ny times in x and y (a larger box
-// at the same density and pressure, at rest if the source is; scene/tile.hpp);
-// forces evaluated afresh, ledger restarted.
 int cmd_tile(const std::string& from, const std::string& out, int nx, int ny) {
-  auto c = granref::read_checkpoint(from);
-  granref::Params P;
+  granref::TiledState t;
   try {
-    // Read back through the case parser: every key's range applies to the tile
-    // too (scene.N <= 1e7), not only the cross-field checks of validate().
-    P = granref::parse_case(granref::params_to_toml(granref::tile_params(c.params, nx, ny)),
-                            from + " tiled " + std::to_string(nx) + " x " + std::to_string(ny));
-  } catch (const std::exception& e) {  // CaseError, or a tiling beyond the int range of N (invalid_argument)
+    t = granref::tile_checkpoint(from, nx, ny);
+  } catch (const granref::CaseError& e) {
     std::cerr << "granref: bad tiling: " << e.what() << "\n";
     return 2;
   }
-  granref::System s = granref::tile_system(c.system, nx, ny);
-  s.contact = granref::contact_table_for(P);  // the tiled plate's mass
-  auto engine = granref::make_engine(P.integrate.engine, granref::engine_config_for(s, P.integrate));
-  granref::evaluate_forces(s, *engine);
-  granref::reset_ledger(s);
-  granref::write_checkpoint(out, s, P, {{"kind", "tile"}, {"from", from}, {"nx", nx}, {"ny", ny}});
-  std::cout << fmt::format("wrote {}: {} grains, {} particles, box {} x {}\n", out, P.scene.N, s.p.size(), P.scene.Lx,
-                           P.scene.Ly);
+  granref::write_checkpoint(out, t.system, t.params, {{"kind", "tile"}, {"from", from}, {"nx", nx}, {"ny", ny}});
+  std::cout << fmt::format("wrote {}: {} grains, {} particles, box {} x {}\n", out, t.params.scene.N, t.system.p.size(),
+                           t.params.scene.Lx, t.params.scene.Ly);
   return 0;
 }
 

@@ -46,7 +46,7 @@ ToyResult run_toy(const ToySpec& spec) {
   s.contact = contact::ContactTable::make(d, spec.k_n, spec.e, false, {1.0 / m, 0.0, 0.0});
   s.contact.dashpot_exponent = 2.0 * spec.eps;
   s.contact.v_ref = spec.v0;
-  Rng rng(spec.seed, 11);
+  Rng rng(spec.seed, rng_stream::toy_start);
   double ux = 0, uy = 0, uz = 1;
   if (spec.dimension == 3) {
     do { ux = rng.normal(); uy = rng.normal(); uz = rng.normal(); } while (ux * ux + uy * uy + uz * uz == 0.0);

@@ -101,7 +101,7 @@ PlateLayout make_tight_plate(const PlateSpec& spec) {
   if (n < 1) throw std::invalid_argument("scene.plate_density gives no plate grain");
   if (!(h > 0.5 * spec.roughness))
     throw std::invalid_argument("scene.plate_roughness/2 must be below d - plate_block_overlap");
-  Rng rng(spec.seed, 1000 + spec.stream);
+  Rng rng(spec.seed, rng_stream::plate_roughness + spec.stream);
   PlateLayout plate;
   // Jittered lattice: nx x ny sites, nx/ny close to Lx/Ly.
   const int nx = std::max(1, int(std::lround(std::sqrt(n * spec.Lx / spec.Ly))));

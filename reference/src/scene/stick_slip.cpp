@@ -51,7 +51,7 @@ System build_stick_slip(const Params& P) {
   if (nx < 1 || ny < 1) throw std::invalid_argument("prepare.spacing exceeds the box");
   const double ax = sc.Lx / nx, ay = sc.Ly / ny;
   const double jitter = 0.49 * (a - sc.d);  // keeps every pair at distance > d
-  Rng rng(sc.seed, 1);
+  Rng rng(sc.seed, rng_stream::grain_placement);
   const double z_first = sc.plate_roughness + a;
   double z_last = z_first;
   for (int k = 0; k < sc.N; ++k) {

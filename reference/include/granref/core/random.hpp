@@ -8,6 +8,16 @@
 
 namespace granref {
 
+// Every random stream granref draws from, in one place: a stream id is part of
+// each result's identity (changing one changes every run that uses it), and no
+// two uses may share one. Tests pick their own ids above 10000.
+namespace rng_stream {
+constexpr std::uint64_t grain_placement = 1;     // scene/stick_slip.cpp: initial grain positions
+constexpr std::uint64_t toy_start = 11;          // protocol/toy.cpp: the rattler's initial velocity
+constexpr std::uint64_t export_agitation = 90;   // protocol/tools.cpp: export-lammps --agitate
+constexpr std::uint64_t plate_roughness = 1000;  // scene/plate.cpp: + the plate's own index (0 bottom, 1 top)
+}  // namespace rng_stream
+
 class Rng {
  public:
   Rng(std::uint64_t seed, std::uint64_t stream) : key_{{seed, stream}} {}
