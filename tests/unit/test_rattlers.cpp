@@ -124,12 +124,13 @@ TEST_CASE("Q rescaling touches only rattlers and scales their kinetic energy by 
       flag[i] = rng.uniform() < 0.2;
     }
     const System before = s;
-    const double K_r = kinetic_energy_of(s, flag, 1), K_b = kinetic_energy_of(s, flag, 0);
+    const double K_r = kinetic_energy_of(s, flag, GrainSet::rattlers);
+    const double K_b = kinetic_energy_of(s, flag, GrainSet::backbone);
     rescale_rattlers(s, flag, Q);
     // Each velocity component is one multiplication (relative error <= 2^-53);
     // the sum of squares then agrees to a few ulps: 1e-14 relative is ~50 ulps.
-    RC_ASSERT(std::abs(kinetic_energy_of(s, flag, 1) - Q * Q * K_r) <= 1e-14 * Q * Q * K_r);
-    RC_ASSERT(kinetic_energy_of(s, flag, 0) == K_b);
+    RC_ASSERT(std::abs(kinetic_energy_of(s, flag, GrainSet::rattlers) - Q * Q * K_r) <= 1e-14 * Q * Q * K_r);
+    RC_ASSERT(kinetic_energy_of(s, flag, GrainSet::backbone) == K_b);
     for (std::size_t i = 0; i < s.p.size(); ++i) {
       if (flag[i]) {
         RC_ASSERT(s.p.vx[i] == Q * before.p.vx[i]);

@@ -92,14 +92,16 @@ void rescale_rattlers(System& s, const std::vector<int>& is_rattler, double Q) {
     }
 }
 
-double kinetic_energy_of(const System& s, const std::vector<int>& is_rattler, int flag) {
+double kinetic_energy_of(const System& s, const std::vector<int>& is_rattler, GrainSet which) {
+  const int flag = int(which);
   double k = 0.0;
   for (std::size_t i = 0; i < s.n_grains; ++i)
     if (is_rattler[i] == flag) k += s.p.vx[i] * s.p.vx[i] + s.p.vy[i] * s.p.vy[i] + s.p.vz[i] * s.p.vz[i];
   return 0.5 * s.m * k;
 }
 
-double rotational_energy_of(const System& s, const std::vector<int>& is_rattler, int flag) {
+double rotational_energy_of(const System& s, const std::vector<int>& is_rattler, GrainSet which) {
+  const int flag = int(which);
   double k = 0.0;
   for (std::size_t i = 0; i < s.n_grains; ++i)
     if (is_rattler[i] == flag) k += s.p.wx[i] * s.p.wx[i] + s.p.wy[i] * s.p.wy[i] + s.p.wz[i] * s.p.wz[i];

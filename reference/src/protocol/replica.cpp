@@ -385,7 +385,8 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
         L.prev_rattler_contacts = std::move(now);
       }
       if (k % sample_steps == 0) {
-        const double Kr = kinetic_energy_of(s, L.is_rattler, 1), Kb = kinetic_energy_of(s, L.is_rattler, 0);
+        const double Kr = kinetic_energy_of(s, L.is_rattler, GrainSet::rattlers);
+        const double Kb = kinetic_energy_of(s, L.is_rattler, GrainSet::backbone);
         const double U = backbone_elastic_energy(s, get_contacts(), L.is_rattler);
         bins.add(tau, tau_mean, tau);
         bins.add(tau, K, Kr + Kb);
@@ -398,7 +399,7 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
         bins.add(tau, n_rattlers, double(L.current_rattlers));
         if (friction) {
           bins.add(tau, K_rot, rotational_energy_grains(s));
-          bins.add(tau, K_rot_rattlers, rotational_energy_of(s, L.is_rattler, 1));
+          bins.add(tau, K_rot_rattlers, rotational_energy_of(s, L.is_rattler, GrainSet::rattlers));
         }
         L.U_sum += U; L.U_sum2 += U * U; ++L.U_n;
         if (4 * k <= n_steps) { L.speed_first += std::abs(s.top.VX); ++L.n_first; }
@@ -427,7 +428,7 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
       if (k % window_steps == 0) {  // re-classify on the window just completed
         const auto next = classify_rattlers(s.p.body, window.persistent(P.rattler.persistence), z_min);
         const RattlerStats st = compare_classifications(L.is_rattler, next, s.n_grains);
-        const double Kr = kinetic_energy_of(s, next, 1), Kt = kinetic_energy_grains(s);
+        const double Kr = kinetic_energy_of(s, next, GrainSet::rattlers), Kt = kinetic_energy_grains(s);
         classifications->row({s.t, tau, double(window.n_samples()), double(st.n_rattlers), st.fraction,
                               double(st.n_changed), st.jaccard, Kt > 0 ? Kr / Kt : 0.0});
         ++L.n_classifications;

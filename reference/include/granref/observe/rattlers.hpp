@@ -54,10 +54,12 @@ RattlerStats compare_classifications(const std::vector<int>& previous, const std
 // else changes, so the rattlers' kinetic energy scales by Q^2 exactly up to rounding.
 void rescale_rattlers(System& s, const std::vector<int>& is_rattler, double Q);
 
-// Kinetic energy of the grains flagged (flag = 1) or not flagged (flag = 0).
-double kinetic_energy_of(const System& s, const std::vector<int>& is_rattler, int flag);
-// Rotational kinetic energy (sum I |w|^2 / 2) of the grains flagged or not.
-double rotational_energy_of(const System& s, const std::vector<int>& is_rattler, int flag);
+// Which grains of a classification a sum runs over.
+enum class GrainSet { backbone = 0, rattlers = 1 };
+// Translational kinetic energy of the rattlers or of the backbone's grains.
+double kinetic_energy_of(const System& s, const std::vector<int>& is_rattler, GrainSet which);
+// Rotational kinetic energy (sum I |w|^2 / 2) of the rattlers or of the backbone's grains.
+double rotational_energy_of(const System& s, const std::vector<int>& is_rattler, GrainSet which);
 
 // Elastic energy k_n delta^2 / 2 of the contacts among backbone grains and
 // plate grains (a contact with a rattler is not part of the backbone), plus,
