@@ -1,6 +1,7 @@
 #pragma once
-// Every tolerance of the suite, with its derivation. Change one only with a
-// new derivation, never to get green.
+// The tolerances several tests share, with their derivations; a tolerance one
+// test uses is derived beside its assertion. Change one only with a new
+// derivation, never to get green.
 #include <cmath>
 #include <limits>
 

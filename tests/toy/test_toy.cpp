@@ -191,14 +191,11 @@ TEST_CASE("the power dashpot's loss per collision follows its weak-damping formu
   const ToyResult r = run_toy(spec);
   REQUIRE(r.collisions.size() > 30);
   const double eta = contact::eta_for(spec.e, 1.0, spec.k_n);
-  int checked = 0;
   for (const auto& c : r.collisions) {
     const double lambda = 1 - c.K_after / c.K_before, v = std::sqrt(2 * c.K_before);
     const double predicted = contact::power_dashpot_loss(eta, spec.eps, v, spec.v0, 1.0, spec.k_n);
     CHECK(std::abs(lambda - predicted) <= predicted * predicted + 4 * eta * r.dt);
-    ++checked;
   }
-  CHECK(checked > 30);
   // A different exponent in the formula is rejected over the same collisions.
   const auto& first = r.collisions.front();
   const auto& last = r.collisions.back();
