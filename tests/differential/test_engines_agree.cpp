@@ -85,6 +85,9 @@ TEST_CASE("cell list matches reference on random configurations", "[engines]") {
     auto table = contact::ContactTable::make(1.0, 1000.0, 0.88, *rc::gen::arbitrary<bool>(), {1.0, 0.0, 0.01});
     const double mu = *rc::gen::element(0.0, 0.3, 0.5, 1.0);
     table.with_friction(mu, 2.0 / 7.0, *rc::gen::element(0.0, 5.0));
+    // The normal dashpot: linear (the paper's), or the toy model's power law
+    // (eps = 0.3), whose cell-list path no other test runs.
+    table.dashpot_exponent = *rc::gen::element(0.0, 0.6);
     const EngineConfig cfg{c.box, table, c.skin};
     ReferenceEngine ref(cfg);
     CellListEngine cell(cfg);
