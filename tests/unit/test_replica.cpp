@@ -10,6 +10,7 @@
 
 #include "granref/io/case_file.hpp"
 #include "granref/io/checkpoint.hpp"
+#include "granref/io/tsv_reader.hpp"
 #include "granref/protocol/drive.hpp"
 #include "granref/protocol/replica.hpp"
 #include "support/files.hpp"
@@ -155,33 +156,27 @@ TEST_CASE("replica bins hold every sample once and share their edges across delt
   R.replica.tau_max = 53.0;
   R.replica.bins_per_decade = 8;
   REQUIRE(run_replica(start, R).error.empty());
-  std::istringstream in(slurp(R.output.dir + "/bins.bins.tsv"));
-  std::string line;
+  const Table t = read_tsv(R.output.dir + "/bins.bins.tsv");  // columns by name
+  CHECK(t.columns.size() == (mu > 0 ? 21u : 19u));               // with friction: K_rot, K_rot_rattlers
+  const auto &lo = t.col("tau_lo"), &hi = t.col("tau_hi"), &tau_mean = t.col("tau_mean");
+  const auto &n = t.col("n"), &n_dk = t.col("n_dK"), &K = t.col("K"), &n_coll = t.col("n_coll");
+  const auto &K_r = t.col("K_rattlers"), &K_b = t.col("K_backbone");
   long long n_total = 0, n_dK = 0;
-  double prev_hi = 0.0;
-  int rows = 0;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream row(line);
-    std::vector<double> v;
-    std::string cell;
-    while (std::getline(row, cell, '\t')) v.push_back(std::stod(cell));
-    REQUIRE(v.size() == (mu > 0 ? 21u : 19u));  // with friction: K_rot, K_rot_rattlers
-    const double lo = v[0], hi = v[1], tau_mean = v[2];
-    CHECK(std::abs(std::log10(lo) * 8 - std::round(std::log10(lo) * 8)) < 1e-9);  // edges at 10^(k/8)
-    CHECK(lo <= tau_mean);
-    CHECK(tau_mean < hi);
-    if (rows++) CHECK(lo == Approx(prev_hi).epsilon(1e-15));  // contiguous
-    prev_hi = hi;
-    n_total += (long long)v[3];
-    n_dK += (long long)v[15];
-    CHECK(v[4] > 0);                                  // K
-    CHECK(v[6] + v[7] == Approx(v[4]).epsilon(1e-12)); // K = K_rattlers + K_backbone
-    CHECK(v[18] >= 0);                                // collisions per interval dtau
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    CHECK(std::abs(std::log10(lo[r]) * 8 - std::round(std::log10(lo[r]) * 8)) < 1e-9);  // edges at 10^(k/8)
+    CHECK(lo[r] <= tau_mean[r]);
+    CHECK(tau_mean[r] < hi[r]);
+    if (r > 0) CHECK(lo[r] == Approx(hi[r - 1]).epsilon(1e-15));  // contiguous
+    n_total += (long long)n[r];
+    n_dK += (long long)n_dk[r];
+    CHECK(K[r] > 0);
+    CHECK(K_r[r] + K_b[r] == Approx(K[r]).epsilon(1e-12));  // K = K_rattlers + K_backbone
+    CHECK(n_coll[r] >= 0);                                  // collisions per interval dtau
     if (mu > 0) {
-      CHECK(v[19] > 0);          // the grains spin: rotational K
-      CHECK(v[20] >= 0);
-      CHECK(v[20] <= v[19]);     // the rattlers' share of it
+      const auto &K_rot = t.col("K_rot"), &K_rot_r = t.col("K_rot_rattlers");
+      CHECK(K_rot[r] > 0);            // the grains spin: rotational K
+      CHECK(K_rot_r[r] >= 0);
+      CHECK(K_rot_r[r] <= K_rot[r]);  // the rattlers' share of it
     }
   }
   CHECK(n_total == std::llround((53.0 - 3.0) / R.replica.sample_every));
