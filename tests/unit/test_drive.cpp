@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "granref/io/case_file.hpp"
+#include "granref/io/checkpoint.hpp"
 #include "granref/protocol/drive.hpp"
 #include "support/files.hpp"
 #include "support/scenes.hpp"
@@ -51,21 +52,41 @@ TEST_CASE("a short driven run writes its series, catalogue, dump and parameters"
   CHECK(vtu.rfind("</VTKFile>") != std::string::npos);
 }
 
-TEST_CASE("a run with dt too large for k_n stops with a clear message and keeps its outputs", "[drive]") {
+TEST_CASE("a preparation with dt too large for k_n stops with a message naming dt and k_n", "[drive]") {
   Params P = test::small_cell(60);
-  P.integrate.dt = 0.2;  // ~0.35 steps per contact: the grains pass through each other
-  P.output.dir = test::scratch_dir("unstable").string();
+  P.integrate.dt = 0.2;  // ~0.35 steps per contact: the grains pass through each other while settling
+  P.output.dir = test::scratch_dir("unstable-prepare").string();
   fs::remove_all(P.output.dir);
-  try {
-    const DriveReport rep = run_driven(P);
-    INFO(rep.error);
-    CHECK(rep.error.find("unstable at step") != std::string::npos);
-    CHECK(rep.error.find("dt = 0.2 is too large for k_n") != std::string::npos);
-    CHECK(fs::exists(P.output.dir + "/run.json"));
-  } catch (const std::runtime_error& e) {
-    // Preparing already diverged: the guard's message must still say why.
-    const std::string msg = e.what();
-    INFO(msg);
-    CHECK(msg.find("too large for k_n") != std::string::npos);
-  }
+  CHECK_THROWS_WITH(run_driven(P), Catch::Contains("dt = 0.2 is too large for k_n"));
+}
+
+TEST_CASE("a drive that goes unstable stops with a clear message and keeps its outputs and last good checkpoint",
+          "[drive]") {
+  Params P = test::small_cell(60);
+  P.run.t_max = 40.0;
+  P.run.stop_after_slips = 0;
+  P.run.checkpoint_every = 5.0;
+  P.output.dir = test::scratch_dir("unstable-drive").string();
+  fs::remove_all(P.output.dir);
+  struct Killed {};
+  CHECK_THROWS_AS(run_driven(P, [](const char* phase, double t, double) {
+                    if (std::string(phase) == "drive" && t >= 12.0) throw Killed{};
+                  }),
+                  Killed);
+  // The run's last rolling checkpoint, with dt raised far beyond the contact time.
+  const std::string latest = P.output.dir + "/run.latest.ckpt";
+  Checkpoint c = read_checkpoint(latest);
+  const double t_good = c.system.t;
+  c.params.integrate.dt = 0.2;
+  c.params.run.t_max = 1e6;  // the loop runs to step t_max / dt: past the steps already done at dt = 0.005
+  write_checkpoint(latest, c.system, c.params, c.protocol);
+  const DriveReport rep = resume_driven(latest);
+  INFO(rep.error);
+  CHECK(rep.error.find("unstable at step") != std::string::npos);
+  CHECK(rep.error.find("dt = 0.2 is too large for k_n") != std::string::npos);
+  CHECK(fs::exists(P.output.dir + "/run.json"));          // the outputs up to the failure are committed
+  CHECK(fs::exists(P.output.dir + "/run.series.tsv"));
+  // The guard trips within a few steps, before the next rolling checkpoint (25 steps at dt = 0.2):
+  // the checkpoint left is the last good state.
+  CHECK(read_checkpoint(latest).system.t == t_good);
 }
