@@ -28,12 +28,46 @@ TEST_CASE("case file values are read and integers are accepted for reals", "[cas
   CHECK(P.integrate.engine == "reference");
 }
 
-TEST_CASE("defaults round-trip through TOML and JSON", "[case]") {
+TEST_CASE("parameters round-trip through TOML", "[case]") {
+  // Values of every type set on the struct itself, read back field by field
+  // (not compared through the schema that wrote them).
   Params P;
   P.scene.N = 321;
+  P.scene.seed = 42;
   P.contact.e = 0.7;
-  const Params Q = parse_case(params_to_toml(P));
-  CHECK(params_to_json(Q) == params_to_json(P));
+  P.contact.clamp = true;
+  P.contact.mu = 0.25;
+  P.integrate.engine = "reference";
+  P.rattler.min_contacts = 3;
+  P.replica.tau_max = 1234.5;
+  P.replica.snapshots = true;
+  ReplicaSet set;
+  set.slips = {2, 5};
+  set.qs = {0.5, 2.0};
+  set.tau_max = 99.0;
+  P.campaign.n_slips = 6;
+  P.campaign.sets = {set};
+  const std::string text = params_to_toml(P);
+  INFO(text);
+  for (const char* line : {"N = 321", "seed = 42", "e = 0.7", "clamp = true", "mu = 0.25", "engine = \"reference\"",
+                           "min_contacts = 3", "tau_max = 1234.5", "snapshots = true", "slips = [2, 5]",
+                           "qs = [0.5, 2.0]", "tau_max = 99.0"})
+    CHECK(text.find(line) != std::string::npos);
+  const Params Q = parse_case(text);
+  CHECK(Q.scene.N == 321);
+  CHECK(Q.scene.seed == 42);
+  CHECK(Q.contact.e == 0.7);
+  CHECK(Q.contact.clamp);
+  CHECK(Q.contact.mu == 0.25);
+  CHECK(Q.integrate.engine == "reference");
+  CHECK(Q.rattler.min_contacts == 3);
+  CHECK(Q.replica.tau_max == 1234.5);
+  CHECK(Q.replica.snapshots);
+  REQUIRE(Q.campaign.sets.size() == 1);
+  CHECK(Q.campaign.sets[0].slips == std::vector<int>{2, 5});
+  CHECK(Q.campaign.sets[0].qs == std::vector<double>{0.5, 2.0});
+  CHECK(Q.campaign.sets[0].tau_max == 99.0);
+  CHECK(Q.scene.Lx == Params{}.scene.Lx);  // an untouched key keeps its default
 }
 
 namespace {

@@ -15,7 +15,8 @@ using namespace granref;
 
 namespace {
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+  // (an empty vector's data() may be null, which memcmp may not be given)
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
 }
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 // Heats the grains (speeds ~0.3 along x and along `v2`, overlaps stay ~v/omega =
