@@ -1,7 +1,6 @@
 // granref: the command-line program. Thin: parse, call protocol/, report.
 #include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -16,14 +15,7 @@
 #include "granref/analysis/campaign_analysis.hpp"
 #include "granref/io/case_file.hpp"
 #include "granref/io/output.hpp"
-#include "granref/io/lammps_export.hpp"
 #include "granref/protocol/forces.hpp"
-#include "granref/scene/agitate.hpp"
-#include "granref/engine/cell_list_engine.hpp"
-#include "granref/integrate/velocity_verlet.hpp"
-#include "granref/observe/ledger.hpp"
-#include "granref/scene/tile.hpp"
-#include "granref/scene/stick_slip.hpp"
 #include "granref/io/checkpoint.hpp"
 #include "granref/protocol/campaign.hpp"
 #include "granref/protocol/drive.hpp"

@@ -52,8 +52,11 @@ TEST_CASE("tools: tile, bench and export on a checkpoint", "[tools]") {
   CHECK(t.params.scene.N == 2 * f.params.scene.N);
   CHECK(t.params.scene.Lx == 2 * f.params.scene.Lx);
   CHECK(t.system.p.size() == 2 * f.system.p.size());
-  CHECK(t.system.contact.m_eff_of(Body::grain, Body::top_plate) ==
-        Approx(contact_table_for(t.params).m_eff_of(Body::grain, Body::top_plate)));
+  // The tiled top plate is twice as heavy (one m per plate grain), and the contact table knows it:
+  // m_eff = m M / (m + M) with m = 1.
+  const double M = 2 * f.params.scene.top_plate_mass;
+  CHECK(t.params.scene.top_plate_mass == M);
+  CHECK(t.system.contact.m_eff_of(Body::grain, Body::top_plate) == Approx(M / (1 + M)).epsilon(1e-15));
   CHECK(t.system.last.n_contacts > 0);  // forces evaluated on the tiled state
   CHECK_THROWS_AS(tile_checkpoint(frictionless, 100000, 100000), CaseError);  // scene.N beyond its range
 

@@ -28,6 +28,9 @@ namespace {
 // fitted); with friction the rotational one is binned beside it.
 enum Q_ : std::size_t { tau_mean, K, K_rattlers, K_backbone, K_plate, VX, dX, U_backbone, n_rattlers,
                         sigma_U, dK, K_dK, n_coll, K_rot, K_rot_rattlers, n_quantities };
+// Columns of <prefix>.rattlers.tsv, one row per re-classification.
+const std::vector<std::string> kRattlerColumns = {"t", "tau", "n_samples", "n_rattlers", "fraction", "n_changed",
+                                                  "jaccard", "K_share"};
 const std::vector<std::string> kQuantities = {"tau_mean", "K", "K_rattlers", "K_backbone", "K_plate", "VX", "dX",
                                               "U_backbone", "n_rattlers", "sigma_U", "dK", "K_dK", "n_coll",
                                               "K_rot", "K_rot_rattlers"};
@@ -131,8 +134,7 @@ nlohmann::json start_from_slip(Checkpoint& c, Engine& engine, Integrator& integ,
                  {"rattlers", rattler_indices(is_rattler)}, {"classification_window", rep.classification_window},
                  {"window_samples", rep.window_samples}, {"K_before_rescale", rep.K_before_rescale},
                  {"K_after_rescale", rep.K_after_rescale}};
-  integ.synchronize(s, engine);
-  write_checkpoint(stem + ".start.ckpt", s, P, start_proto);
+  write_checkpoint(stem + ".start.ckpt", s, P, start_proto);  // forces current: synchronized above
   return start_proto;
 }
 
@@ -147,7 +149,7 @@ nlohmann::json cages_json(const System& s, const std::vector<int>& is_rattler, R
     if (cg.open) { ++open_cages; continue; }
     cage_volumes.push_back(cg.free_volume);
     if (cg.resolved) cage_rel_error = std::max(cage_rel_error, cg.rel_error);
-    else ++unresolved_cages;  // smaller than ~(0.02 d / 128)^3 x min_cells: a grain wedged in place
+    else ++unresolved_cages;  // not converged at the finest grid: a grain wedged in place
   }
   std::sort(cage_volumes.begin(), cage_volumes.end());
   rep.cages_closed = int(cage_volumes.size());
@@ -155,10 +157,9 @@ nlohmann::json cages_json(const System& s, const std::vector<int>& is_rattler, R
   auto quantile = [&](double q) {
     return cage_volumes.empty() ? NAN : cage_volumes[std::size_t(std::llround(q * double(cage_volumes.size() - 1)))];
   };
-
   rep.cage_free_volume_median = quantile(0.5);
   return {{"n_closed", cage_volumes.size()}, {"n_open", open_cages},
-          {"free_volume_q25", quantile(0.25)}, {"free_volume_median", quantile(0.5)},
+          {"free_volume_q25", quantile(0.25)}, {"free_volume_median", rep.cage_free_volume_median},
           {"free_volume_q75", quantile(0.75)}, {"free_volume_max", cage_volumes.empty() ? NAN : cage_volumes.back()},
           {"n_unresolved", unresolved_cages}, {"max_rel_error", cage_rel_error}, {"free_volumes", cage_volumes}};
 }
@@ -308,7 +309,8 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
                    pr.at("window").at("n_samples").get<int>());
     detector.restore(state_from_json(pr.at("detector")));
     const auto& out = pr.at("outputs");
-    classifications = std::make_unique<TsvWriter>(stem + ".rattlers.tsv", 8, out.at("rattlers").get<std::uint64_t>());
+    classifications = std::make_unique<TsvWriter>(stem + ".rattlers.tsv", kRattlerColumns.size(),
+                                                  out.at("rattlers").get<std::uint64_t>());
     if (P.replica.snapshots) {
       vtu = std::make_unique<VtuSeriesWriter>(stem, out.at("vtu_frames").get<std::vector<std::pair<double, std::string>>>());
       dump = std::make_unique<LammpsDumpWriter>(stem + ".dump", out.at("dump").get<std::uint64_t>());
@@ -327,7 +329,7 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
         stem + ".rattlers.tsv",
         std::vector<std::string>{"granref " GRANREF_VERSION " replica: rattler classification at the end of each "
                                  "window W; n_changed and jaccard compare with the previous one"},
-        std::vector<std::string>{"t", "tau", "n_samples", "n_rattlers", "fraction", "n_changed", "jaccard", "K_share"});
+        kRattlerColumns);
     if (P.replica.snapshots) {
       vtu = std::make_unique<VtuSeriesWriter>(stem);
       dump = std::make_unique<LammpsDumpWriter>(stem + ".dump");
