@@ -133,6 +133,17 @@ foreach(pair "paper:s0003-d10-q1" "paper-friction:s0013-d2-q1")
             ${dir}/replicas/${drift}.bins.tsv ${CMAKE_CURRENT_BINARY_DIR}/campaign-rerun-${name}/${drift}.bins.tsv 100)
   set_tests_properties(campaign_${tag}_replica_rerun PROPERTIES FIXTURES_REQUIRED campaign_${tag}_rerun LABELS "campaign")
 endforeach()
+# The tau_c collapse of Eq. 2 across slips (docs/analysis.md "The collapse
+# test"), recomputed from the committed bins: it fails unless the data show the
+# verdict recorded here and the joint psi1, psi2 are those recorded. The
+# frictionless campaign does not collapse with alpha derived from its psi1
+# (docs/validation.md); the frictional one joins when its Fig. 5 set (one replica
+# after each of 8 slips, to tau = 1e5) is committed.
+add_test(NAME campaign_paper_collapse
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/campaign/check_collapse.py
+          ${CMAKE_CURRENT_BINARY_DIR}/campaign-paper ${PROJECT_SOURCE_DIR}/validation/campaign/paper/expected-analysis.json
+          --expect "no collapse")
+set_tests_properties(campaign_paper_collapse PROPERTIES FIXTURES_REQUIRED campaign_paper_analysed LABELS "campaign")
 # granref tile and the interleaved granref bench of two checkpoints (the scaling harness's tools).
 add_test(NAME cli_tile_and_bench
   COMMAND ${CMAKE_COMMAND} -DGRANREF=$<TARGET_FILE:granref> -DCASE=${CASES}/tiny.toml

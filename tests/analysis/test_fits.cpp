@@ -127,3 +127,42 @@ TEST_CASE("the collapse measure is small for Eq. 2 curves and large for a wrong 
   CHECK(collapse_quality(curves, wrong, alpha).quality > 0.01);
   CHECK(fit_alpha(curves, tau_c) == Approx(alpha).margin(1e-3));
 }
+
+TEST_CASE("the noise floor of a collapse is the curves' noise and the verdict follows it", "[analysis]") {
+  const double psi1 = 1.3, psi2 = 1.8, alpha = alpha_of_psi1(psi1), sigma = 0.1;
+  const std::vector<double> tau_c = {1500.0, 2500.0, 4000.0, 6000.0, 9000.0, 13000.0, 20000.0, 30000.0};
+  // Eq. 2 curves, A = tau_c^(psi1 - alpha), with noise sigma in ln K; the
+  // models are the true curves, so no parameter is fitted (p = 0).
+  auto make = [&](std::uint64_t seed, const std::vector<double>& tcs) {
+    std::vector<Curve> curves;
+    std::vector<Eq1Params> models;
+    for (std::size_t k = 0; k < tcs.size(); ++k) {
+      const Eq1Params p{std::pow(tcs[k], psi1 - alpha), psi1, psi2, tcs[k]};
+      curves.push_back(synthetic(p, sigma, seed * 100 + k, 40));
+      models.push_back(p);
+    }
+    return std::make_pair(curves, models);
+  };
+  const auto [curves, models] = make(1, tau_c);
+  const NoiseFloor n = noise_floor(curves, models, 0.0, tau_c, alpha);
+  // 8 x 40 squared residuals of variance sigma^2: relative sd sqrt(2/320) =
+  // 0.079; 4 sd allowed.
+  CHECK(n.floor == Approx(sigma * sigma).epsilon(4 * 0.079));
+  CHECK(n.bound > n.floor);
+  CHECK(collapse_verdict(collapse_quality(curves, tau_c, alpha), n) == "collapse");
+  CHECK(collapse_verdict(collapse_quality(curves, tau_c, alpha + 0.3), n) == "no collapse");
+  // Curves that differ by noise alone: nothing to collapse.
+  const std::vector<double> same(tau_c.size(), 4000.0);
+  const auto [alike, alike_models] = make(2, same);
+  const NoiseFloor na = noise_floor(alike, alike_models, 0.0, same, alpha);
+  CHECK(collapse_verdict(collapse_quality(alike, same, alpha), na) == "raw curves agree within noise");
+  // The bound is a one-sided 3-sigma limit (and interpolation lowers the
+  // noise): true Eq. 2 data must pass in >= 99 of 100 seeds.
+  int passed = 0;
+  for (std::uint64_t seed = 10; seed < 110; ++seed) {
+    const auto [c, m] = make(seed, tau_c);
+    passed += collapse_verdict(collapse_quality(c, tau_c, alpha), noise_floor(c, m, 0.0, tau_c, alpha)) == "collapse";
+  }
+  CHECK(passed >= 99);
+  CHECK_THROWS(noise_floor(curves, models, 40.0, tau_c, alpha));  // no more points than parameters
+}

@@ -83,10 +83,17 @@ def rows(folder):
         entries = cc if isinstance(cc, list) else [cc] if cc else []
         texts = []
         for entry in entries:
-            items = ", ".join(f"{k} {v:.3g}" for k, v in entry.items()
-                              if isinstance(v, (int, float)) and not isinstance(v, bool))
-            note = entry.get("note", entry.get("error", ""))
-            texts.append(f"{items}{'; ' if items and note else ''}{note}")
+            if "error" in entry:
+                texts.append(entry["error"])
+            elif "quality_alpha_derived" in entry:  # Eq. 2: quality and verdict against the noise bound
+                where = f"slip {entry['slip']}: " if "slip" in entry else ""
+                texts.append(f"{where}quality {entry['quality_alpha_derived']:.3g} with alpha derived "
+                             f"({entry['verdict_alpha_derived']}), {entry['quality_alpha_fitted']:.3g} with alpha "
+                             f"fitted ({entry['verdict_alpha_fitted']}); raw spread {entry['raw_spread']:.3g}, "
+                             f"noise bound {entry['noise_bound']:.3g}")
+            else:  # across Delta: the spread in t - t_s against t - t_c
+                texts.append(f"slip {entry['slip']}: spread {entry['spread_in_t_minus_t_s']:.3g} in t - t_s, "
+                             f"{entry['spread_in_t_minus_t_c']:.3g} in t - t_c")
         out.append((f"collapse {name}", "collapse", " // ".join(texts) if texts else "-"))
     out.append(("slips of the plate during a replica", "none (no creep)",
                 f"{ms([x['plate'] and len(x['plate']['slips_during_replica']) for x in fr])}; last ends at tau = "

@@ -67,26 +67,34 @@ nlohmann::json loss_slope(const Replica& r, double lo, double hi, bool per_colli
   return j;
 }
 
-// tau_c of each curve: from `joint` where given (the joint fit's), else the replica's own fit.
+// Eq. 2's collapse of a group of curves, each with its Eq. 1 model (its own
+// fit, or its share of a joint fit: params_per_curve = 4, or 2 + 2/m), and
+// the noise floor those models leave (collapse.hpp).
 nlohmann::json collapse_json(const std::vector<const Replica*>& group, double alpha_derived,
-                             const std::map<const Replica*, double>& joint = {}) {
+                             const std::vector<Eq1Params>& models, double params_per_curve) {
   std::vector<Curve> curves;
   std::vector<double> tau_c;
   std::vector<std::string> ids;
-  for (const auto* r : group) {
-    curves.push_back(r->curve);
-    const auto it = joint.find(r);
-    tau_c.push_back(it != joint.end() ? it->second : r->fit.value.tau_c);
-    ids.push_back(r->id);
+  for (std::size_t k = 0; k < group.size(); ++k) {
+    curves.push_back(group[k]->curve);
+    tau_c.push_back(models[k].tau_c);
+    ids.push_back(group[k]->id);
   }
   nlohmann::json j = {{"replicas", ids}};
   try {
     const Collapse derived = collapse_quality(curves, tau_c, alpha_derived);
     const double alpha_fit = fit_alpha(curves, tau_c);
     const Collapse fitted = collapse_quality(curves, tau_c, alpha_fit);
+    const NoiseFloor noise = noise_floor(curves, models, params_per_curve, tau_c, alpha_derived);
+    const NoiseFloor noise_fit = noise_floor(curves, models, params_per_curve, tau_c, alpha_fit);
     j.update({{"raw_spread", derived.raw_spread}, {"alpha_derived", alpha_derived},
+              {"rescaled_spread_alpha_derived", derived.rescaled_spread},
               {"quality_alpha_derived", derived.quality}, {"alpha_fitted", alpha_fit},
-              {"quality_alpha_fitted", fitted.quality}});
+              {"rescaled_spread_alpha_fitted", fitted.rescaled_spread},
+              {"quality_alpha_fitted", fitted.quality}, {"noise_floor", noise.floor},
+              {"noise_bound", noise.bound}, {"noise_points", noise.n_points},
+              {"verdict_alpha_derived", collapse_verdict(derived, noise)},
+              {"verdict_alpha_fitted", collapse_verdict(fitted, noise_fit)}});
   } catch (const std::exception& e) {
     j["error"] = e.what();
   }
@@ -198,7 +206,7 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
                     {"quiet_factor", opt.quiet_factor}, {"exclude_slipping", opt.exclude_slipping},
                     {"from_last_slip", opt.from_last_slip}};
   std::vector<const Replica*> q1;
-  std::map<const Replica*, double> joint_tau_c;  // each Q = 1 curve's tau_c in the joint fit
+  std::map<const Replica*, Eq1Params> joint_model;  // each Q = 1 curve's Eq. 1 curve in the joint fit
   std::ostringstream tab;
   tab << fmt::format("{:<16} {:>8} {:>6} {:>10} {:>14} {:>14} {:>16} {:>8}  {}\n", "replica", "delta", "Q", "A",
                      "psi1", "psi2", "tau_c", "rms_ln", "note");
@@ -247,7 +255,7 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
                     {"rms_log", jf.rms_log}, {"converged", jf.converged}, {"message", jf.message}};
     out["mean_over_replicas"] = {{"n", nf}, {"psi1", m1}, {"sd_psi1", s1}, {"psi2", m2}, {"sd_psi2", s2}};
     out["joint"]["A"] = jf.A;
-    for (std::size_t k = 0; k < q1.size(); ++k) joint_tau_c[q1[k]] = jf.tau_c[k];
+    for (std::size_t k = 0; k < q1.size(); ++k) joint_model[q1[k]] = {jf.A[k], jf.psi1, jf.psi2, jf.tau_c[k]};
     // A replica without a converged fit of its own gets the loss scaling
     // (Fig. 4) split at its tau_c from the joint fit.
     for (auto& j : out["replicas"])
@@ -281,12 +289,17 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
     if (per_slip.size() >= 2) {
       std::vector<const Replica*> g;
       for (const auto& [k, r] : per_slip) g.push_back(r);
-      out["collapse"]["across_slips"] = collapse_json(g, alpha, joint_tau_c);
+      std::vector<Eq1Params> models;
+      for (const auto* r : g) models.push_back(joint_model.at(r));
+      out["collapse"]["across_slips"] = collapse_json(g, alpha, models, 2.0 + 2.0 / double(q1.size()));
       const auto& c = out["collapse"]["across_slips"];
       if (!c.contains("error"))
-        tab << fmt::format("collapse across {} slips: alpha derived {:.3f} -> quality {:.3g}; alpha fitted {:.3f} -> {:.3g}\n",
-                           g.size(), alpha, c["quality_alpha_derived"].get<double>(), c["alpha_fitted"].get<double>(),
-                           c["quality_alpha_fitted"].get<double>());
+        tab << fmt::format("collapse across {} slips: alpha derived {:.3f} -> quality {:.3g} ({}); alpha fitted {:.3f} -> {:.3g} ({}); "
+                           "spreads: raw {:.3g}, noise bound {:.3g}\n",
+                           g.size(), alpha, c["quality_alpha_derived"].get<double>(),
+                           c["verdict_alpha_derived"].get<std::string>(), c["alpha_fitted"].get<double>(),
+                           c["quality_alpha_fitted"].get<double>(), c["verdict_alpha_fitted"].get<std::string>(),
+                           c["raw_spread"].get<double>(), c["noise_bound"].get<double>());
     }
   }
   // Loss scaling (Fig. 4) per replica (tau_c its own, else the joint fit's): eps from the slopes before and after tau_c.
@@ -325,18 +338,25 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
       nlohmann::json j;
       if (all_fitted) {
         double alpha = 0;
-        for (const auto* r : g) alpha += alpha_of_psi1(r->fit.value.psi1) / double(g.size());
-        j = collapse_json(g, alpha);
+        std::vector<Eq1Params> models;
+        for (const auto* r : g) {
+          alpha += alpha_of_psi1(r->fit.value.psi1) / double(g.size());
+          models.push_back(r->fit.value);
+        }
+        j = collapse_json(g, alpha, models, 4.0);
       } else {
         // Not every curve has a fit of its own: a joint fit of the group (psi1, psi2 shared,
         // A and tau_c per Q) gives each curve its tau_c, as the joint fit over slips does.
         std::vector<Curve> curves;
         for (const auto* r : g) curves.push_back(r->curve);
         const JointFit jq = fit_eq1_joint(curves);
-        std::map<const Replica*, double> tc;
+        std::vector<Eq1Params> models;
         std::vector<double> qs;
-        for (std::size_t k = 0; k < g.size(); ++k) { tc[g[k]] = jq.tau_c[k]; qs.push_back(g[k]->Q); }
-        j = collapse_json(g, alpha_of_psi1(jq.psi1), tc);
+        for (std::size_t k = 0; k < g.size(); ++k) {
+          models.push_back({jq.A[k], jq.psi1, jq.psi2, jq.tau_c[k]});
+          qs.push_back(g[k]->Q);
+        }
+        j = collapse_json(g, alpha_of_psi1(jq.psi1), models, 2.0 + 2.0 / double(g.size()));
         j["joint"] = {{"Q", qs}, {"psi1", jq.psi1}, {"se_psi1", jq.se_psi1}, {"psi2", jq.psi2}, {"se_psi2", jq.se_psi2},
                       {"A", jq.A}, {"se_A", jq.se_A}, {"tau_c", jq.tau_c}, {"se_tau_c", jq.se_tau_c},
                       {"converged", jq.converged}, {"rms_log", jq.rms_log}};

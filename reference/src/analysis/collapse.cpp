@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <gsl/gsl_errno.h>
@@ -20,6 +21,22 @@ double interp(const std::vector<double>& lx, const std::vector<double>& ly, doub
   const std::size_t k = std::size_t(it - lx.begin());
   const double w = (u - lx[k - 1]) / (lx[k] - lx[k - 1]);
   return (1 - w) * ly[k - 1] + w * ly[k];
+}
+}  // namespace
+
+namespace {
+// ln x range covered by every curve (points with x, y > 0).
+std::pair<double, double> common_range(const std::vector<std::vector<double>>& x,
+                                       const std::vector<std::vector<double>>& y) {
+  double lo = -INFINITY, hi = INFINITY;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    double a = INFINITY, b = -INFINITY;
+    for (std::size_t i = 0; i < x[k].size(); ++i)
+      if (x[k][i] > 0 && y[k][i] > 0) { a = std::min(a, std::log(x[k][i])); b = std::max(b, std::log(x[k][i])); }
+    lo = std::max(lo, a);
+    hi = std::min(hi, b);
+  }
+  return {lo, hi};
 }
 }  // namespace
 
@@ -67,6 +84,44 @@ static std::pair<std::vector<std::vector<double>>, std::vector<std::vector<doubl
     }
   }
   return {x, y};
+}
+
+NoiseFloor noise_floor(const std::vector<Curve>& curves, const std::vector<Eq1Params>& models, double params_per_curve,
+                       const std::vector<double>& tau_c, double alpha) {
+  const std::size_t m = curves.size();
+  if (m < 2 || models.size() != m || tau_c.size() != m)
+    throw std::invalid_argument("noise floor: needs two or more curves, one model and one tau_c each");
+  NoiseFloor r;
+  for (std::size_t k = 0; k < m; ++k) {
+    double ss = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < curves[k].tau.size(); ++i)
+      if (curves[k].tau[i] > 0 && curves[k].K[i] > 0) {
+        ss += std::pow(std::log(curves[k].K[i]) - std::log(eq1(models[k], curves[k].tau[i])), 2);
+        ++n;
+      }
+    if (!(double(n) > params_per_curve))
+      throw std::invalid_argument("noise floor: a curve has no more points than parameters");
+    r.floor += ss / (double(n) - params_per_curve) / double(m);
+  }
+  const auto [xs, ys] = rescaled(curves, tau_c, alpha);
+  const auto [lo, hi] = common_range(xs, ys);
+  r.n_points = std::numeric_limits<int>::max();
+  for (std::size_t k = 0; k < m; ++k) {
+    int n = 0;
+    for (std::size_t i = 0; i < xs[k].size(); ++i)
+      if (xs[k][i] > 0 && ys[k][i] > 0 && std::log(xs[k][i]) >= lo && std::log(xs[k][i]) <= hi) ++n;
+    r.n_points = std::min(r.n_points, n);
+  }
+  if (r.n_points < 1) throw std::invalid_argument("noise floor: the rescaled curves share no bin");
+  r.bound = r.floor * (1.0 + 3.0 * std::sqrt(2.0 / (double(m - 1) * r.n_points)));
+  return r;
+}
+
+std::string collapse_verdict(const Collapse& c, const NoiseFloor& n) {
+  if (c.rescaled_spread > n.bound) return "no collapse";
+  if (c.raw_spread <= n.bound) return "raw curves agree within noise";
+  return "collapse";
 }
 
 Collapse collapse_quality(const std::vector<Curve>& curves, const std::vector<double>& tau_c, double alpha) {

@@ -9,6 +9,7 @@
 // ln x - ln y). The quality of a rescaling is the spread of the rescaled
 // curves (x = tau/tau_c, y = tau_c^alpha K) divided by the spread of the raw
 // ones (x = tau, y = K): 0 for a perfect collapse, ~1 for no improvement.
+#include <string>
 #include <vector>
 
 #include "granref/analysis/fits.hpp"
@@ -27,6 +28,32 @@ struct Collapse {
   double quality = 0.0;          // rescaled / raw
 };
 Collapse collapse_quality(const std::vector<Curve>& curves, const std::vector<double>& tau_c, double alpha);
+
+// The spread replica noise alone would give. If each curve k were its smooth
+// law m_k (an Eq. 1 curve) plus independent noise of variance s_k^2, the
+// variance across curves at one point would have expectation mean_k s_k^2,
+// whatever the s_k (the sample variance of independent values with unequal
+// variances). The spread averages it over the grid, so
+//   floor = mean_k s_k^2,  s_k^2 = sum_i (ln K_i - ln m_k(tau_i))^2 / (n_k - p)
+// with p the parameters fitted per curve. Interpolating between bins only
+// lowers the noise (by up to 2/3 for independent bins), so the floor is an
+// upper estimate. The spread's own scatter: n_points independent bins of the
+// sparsest curve in the common range, each a sample variance of m curves
+// (relative sd sqrt(2/(m - 1)) for Gaussian noise), give relative sd
+// sqrt(2 / ((m - 1) n_points)); bound = floor (1 + 3 sd), a one-sided 3-sigma
+// upper limit of what noise produces.
+struct NoiseFloor {
+  double floor = 0.0, bound = 0.0;
+  int n_points = 0;  // bins of the sparsest curve inside the common range
+};
+NoiseFloor noise_floor(const std::vector<Curve>& curves, const std::vector<Eq1Params>& models, double params_per_curve,
+                       const std::vector<double>& tau_c, double alpha);
+
+// What a set of curves shows (docs/analysis.md "The collapse test"):
+// "collapse": the rescaled spread is within the noise bound and the raw one
+// is not; "raw curves agree within noise": nothing to collapse; "no collapse":
+// the rescaled spread exceeds the noise bound.
+std::string collapse_verdict(const Collapse& c, const NoiseFloor& n);
 
 // alpha minimising the rescaled spread (GSL Brent minimiser on [lo, hi]).
 double fit_alpha(const std::vector<Curve>& curves, const std::vector<double>& tau_c, double lo = 0.0,
