@@ -163,3 +163,20 @@ endforeach()
 add_test(NAME cli_toy_seeds COMMAND granref toy --t-max 1500 --seeds 3 -o ${CMAKE_CURRENT_BINARY_DIR}/cli-toy)
 set_tests_properties(cli_toy_seeds PROPERTIES LABELS "cli"
   PASS_REGULAR_EXPRESSION "fit s\\.e\\. [0-9.]+ on this one trajectory.*psi over 3 seeds \\(1\\.\\.3\\): [0-9.]+ \\+- [0-9.]+ \\(95% Student-t")
+
+# Tables in the docs that a program computes are checked against a fresh run
+# where it is cheap (tests/docs/check_doc_table.py): the restitution table of
+# docs/design.md (2 s).
+add_test(NAME docs_restitution_table
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_doc_table.py ${PROJECT_SOURCE_DIR}/docs/design.md
+          -- $<TARGET_FILE:restitution_convergence>)
+set_tests_properties(docs_restitution_table PROPERTIES LABELS "docs")
+# docs/model.md's parameter tables say what `granref defaults` says (every key,
+# default and range), and every pointer in the repository leads inside it (a
+# cited section exists; nothing points outside or to issue numbers).
+add_test(NAME docs_parameter_table
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_parameter_table.py ${PROJECT_SOURCE_DIR}/docs/model.md
+          $<TARGET_FILE:granref>)
+add_test(NAME docs_references
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_doc_references.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs_parameter_table docs_references PROPERTIES LABELS "docs")

@@ -1,5 +1,5 @@
 #pragma once
-// A speed-dependent dashpot, for the toy model's imposed epsilon (docs/model.md
+// A speed-dependent dashpot, for the toy model's imposed epsilon (docs/analysis.md
 // "The toy model"): the linear spring of spring_dashpot.hpp with
 //
 //   f_n = k_n delta - eta (|v_n| / v_ref)^(2 eps) v_n          (eps >= 0)

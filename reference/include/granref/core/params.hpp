@@ -81,7 +81,7 @@ struct RattlerParams {
   double window = 10.0;            // W
   double persistence = 0.9;        // share of samples a persistent contact must be present in
   int min_contacts = 0;            // z_min; 0: by the contact law, d + 1 = 4 frictionless and 2 with
-                                   // friction (docs/model.md "Rattlers"); use rattler_min_contacts()
+                                   // friction (docs/model.md "Decisions from data"); use rattler_min_contacts()
   double sample_every = 0.1;       // contact samples within a window (100 per W)
 };
 
@@ -147,7 +147,7 @@ struct Params {
 // A frictionless sphere needs d + 1 = 4 (normal forces only, all repulsive);
 // a frictional one is held by 2 (each contact fixes 3 of its 6 degrees of
 // freedom; two nearly opposite contacts balance force and torque within the
-// Coulomb cones). docs/model.md "Rattlers" has the measurement behind it.
+// Coulomb cones). docs/model.md "Decisions from data" has the measurement behind it.
 inline int rattler_min_contacts(const Params& P) {
   if (P.rattler.min_contacts > 0) return P.rattler.min_contacts;
   return P.contact.mu > 0 ? 2 : 4;
