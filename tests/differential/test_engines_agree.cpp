@@ -52,7 +52,7 @@ Config random_config() {
     if (kind == 0) x = cell * *rc::gen::inRange(0, ncx + 1);          // exactly on a cell boundary
     if (kind == 1) x = *in(-0.3, 0.3);                                // across the periodic face
     if (kind == 2) y = c.box.Ly * *rc::gen::inRange(-1, 3) + *in(-0.2, 0.2);  // unwrapped images
-    const Body b = kind == 3 ? Body::bottom_plate : kind == 4 ? Body::top_plate : Body::grain;
+    const Body b = kind == 3 ? Body::fixed : kind == 4 ? Body::top_plate : Body::grain;
     if (kind == 5 && i > 0) {  // exactly touching the previous particle (often a plate grain): r == d
       c.p.add(c.p.x.back() + 1.0, c.p.y.back(), c.p.z.back(), Body::grain);
     } else {

@@ -89,12 +89,12 @@ TEST_CASE("contact table: reduced masses and who interacts", "[contact]") {
   const double M = 100.0;
   const auto t = ContactTable::make(1.0, 1000.0, 0.88, false, {1.0, 0.0, 1.0 / M});
   CHECK(t.m_eff_of(Body::grain, Body::grain) == Approx(0.5));
-  CHECK(t.m_eff_of(Body::grain, Body::bottom_plate) == Approx(1.0));
+  CHECK(t.m_eff_of(Body::grain, Body::fixed) == Approx(1.0));
   CHECK(t.m_eff_of(Body::grain, Body::top_plate) == Approx(M / (1.0 + M)));
-  CHECK(t.m_eff_of(Body::bottom_plate, Body::top_plate) == Approx(M));
+  CHECK(t.m_eff_of(Body::fixed, Body::top_plate) == Approx(M));
   CHECK(t.interacts_of(Body::grain, Body::grain));
-  CHECK_FALSE(t.interacts_of(Body::bottom_plate, Body::bottom_plate));
+  CHECK_FALSE(t.interacts_of(Body::fixed, Body::fixed));
   CHECK_FALSE(t.interacts_of(Body::top_plate, Body::top_plate));
-  CHECK(t.interacts_of(Body::bottom_plate, Body::top_plate));
+  CHECK(t.interacts_of(Body::fixed, Body::top_plate));
   CHECK(t.eta_of(Body::grain, Body::top_plate) == Approx(eta_for(0.88, M / (1.0 + M), 1000.0)));
 }

@@ -97,7 +97,7 @@ TEMPLATE_LIST_TEST_CASE("an oblique impact in the gross-sliding regime", "[frict
   const double k_n = 1e8, v_n0 = 1.0, v_t0 = 5.0;
   REQUIRE(v_t0 / v_n0 > 3.5 * kMu * (1 + kE));
   System s = grain_under_fixed(k_n, 1e-5, true);
-  const double m = s.m, R = 0.5 * s.contact.d, eta = s.contact.eta_of(Body::grain, Body::bottom_plate);
+  const double m = s.m, R = 0.5 * s.contact.d, eta = s.contact.eta_of(Body::grain, Body::fixed);
   const double t_c = contact::contact_time(k_n, eta, m), dt = t_c / 2000;
   s.p.vz[0] = v_n0;
   s.p.vx[0] = v_t0;
@@ -225,7 +225,7 @@ TEMPLATE_LIST_TEST_CASE("a sticking impact's tangential restitution converges at
   auto beta = [](double dt_over_tc, double gap) {
     System s = grain_under_fixed(1000.0, gap);
     const double R = 0.5 * s.contact.d;
-    const double t_c = contact::contact_time(1000.0, s.contact.eta_of(Body::grain, Body::bottom_plate), s.m);
+    const double t_c = contact::contact_time(1000.0, s.contact.eta_of(Body::grain, Body::fixed), s.m);
     s.p.vz[0] = 1.0;
     s.p.vx[0] = 0.5;
     auto engine = engine_for<TestType>(s);

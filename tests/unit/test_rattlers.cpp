@@ -32,8 +32,8 @@ TEST_CASE("removing a grain below 4 contacts cascades to its neighbours and stop
   // plates 0, 1 and C; C = 6 touches B and plates 2, 3 (3 contacts).
   // C goes first, which leaves B with 3: B goes too; A keeps its 4 plates.
   // Plate grain 7 touches nothing and still is no rattler.
-  std::vector<Body> body = {Body::bottom_plate, Body::bottom_plate, Body::top_plate, Body::top_plate,
-                            Body::grain,        Body::grain,        Body::grain,     Body::bottom_plate};
+  std::vector<Body> body = {Body::fixed, Body::fixed, Body::top_plate, Body::top_plate,
+                            Body::grain,        Body::grain,        Body::grain,     Body::fixed};
   const std::vector<std::pair<int, int>> pc = {{0, 4}, {1, 4}, {2, 4}, {3, 4}, {4, 5}, {0, 5},
                                                {1, 5}, {5, 6}, {2, 6}, {3, 6}};
   const auto r = classify_rattlers(body, pc, 4);
@@ -65,7 +65,7 @@ TEST_CASE("a grain in a slightly expanded cage inside a compressed crystal is th
       for (int ix = 0; ix < nc; ++ix)
         for (const auto& b : basis) {
           const double z = (iz + b[2]) * c;
-          const Body kind = z < c - 1e-9 ? Body::bottom_plate : z > (nc - 1) * c - 0.5 * c + 1e-9 ? Body::top_plate
+          const Body kind = z < c - 1e-9 ? Body::fixed : z > (nc - 1) * c - 0.5 * c + 1e-9 ? Body::top_plate
                                                                                               : Body::grain;
           s.p.add((ix + b[0]) * c, (iy + b[1]) * c, z, kind);
         }

@@ -24,7 +24,7 @@ ToyResult run_toy(const ToySpec& spec) {
   const double d = 1.0, m = 1.0;
   System s;
   s.box = {6.0, 6.0};  // periodic images of the cage are > 2 d away
-  const Body cage = spec.soft ? Body::grain : Body::bottom_plate;
+  const Body cage = spec.soft ? Body::grain : Body::fixed;
   const double c0 = 3.0;
   s.p.add(c0, c0, c0, Body::grain);  // the rattler, particle 0
   std::vector<std::array<double, 3>> sites;
@@ -58,7 +58,7 @@ ToyResult run_toy(const ToySpec& spec) {
   ToyResult r;
   r.spec = spec;
   // t_c and dt from the grain against a fixed cage grain (m_eff = m), also for the soft cage (whose grains are tethered)
-  const double eta = s.contact.eta_of(Body::grain, Body::bottom_plate);
+  const double eta = s.contact.eta_of(Body::grain, Body::fixed);
   r.t_c = contact::contact_time(spec.k_n, eta, m);
   r.dt = r.t_c / spec.steps_per_contact;
   ReferenceEngine engine({s.box, s.contact});

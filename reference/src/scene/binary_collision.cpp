@@ -21,7 +21,7 @@ System binary_collision(const BinaryCollisionSpec& sp) {
   const double c = 20.0;
   s.p.add(c - 0.5 * sep * n[0], c - 0.5 * sep * n[1], c - 0.5 * sep * n[2], Body::grain);
   if (sp.against_plate) {
-    s.p.add(c + 0.5 * sep * n[0], c + 0.5 * sep * n[1], c + 0.5 * sep * n[2], Body::bottom_plate);
+    s.p.add(c + 0.5 * sep * n[0], c + 0.5 * sep * n[1], c + 0.5 * sep * n[2], Body::fixed);
     s.p.vx[0] = sp.speed * n[0]; s.p.vy[0] = sp.speed * n[1]; s.p.vz[0] = sp.speed * n[2];
     s.n_grains = 1;
     s.bottom_begin = 1; s.bottom_end = 2;

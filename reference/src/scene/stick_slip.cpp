@@ -64,7 +64,7 @@ System build_stick_slip(const Params& P) {
   s.n_grains = s.p.size();
 
   s.bottom_begin = s.p.size();
-  for (std::size_t k = 0; k < bottom.x.size(); ++k) s.p.add(bottom.x[k], bottom.y[k], bottom.s[k], Body::bottom_plate);
+  for (std::size_t k = 0; k < bottom.x.size(); ++k) s.p.add(bottom.x[k], bottom.y[k], bottom.s[k], Body::fixed);
   s.bottom_end = s.p.size();
 
   // Top plate: members at z = Z_ref - s; Z is their mean (the centre of mass).

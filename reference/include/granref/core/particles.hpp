@@ -11,13 +11,14 @@ namespace granref {
 
 enum class Body : std::uint8_t {
   grain = 0,        // mobile grain, mass m
-  bottom_plate = 1, // grain of the fixed bottom plate (infinite mass)
+  fixed = 1,        // immovable sphere (infinite mass): the grains of the stick-slip scene's
+                    // bottom plate, a collision's wall, the toy's rigid cage
   top_plate = 2,    // grain of the rigid top plate (moves with it, plate mass M)
 };
 constexpr int n_body_kinds = 3;
 // Each body kind's name, indexed by int(Body) (outputs and metadata).
 constexpr const char* body_name(Body b) {
-  return b == Body::grain ? "grain" : b == Body::bottom_plate ? "bottom_plate" : "top_plate";
+  return b == Body::grain ? "grain" : b == Body::fixed ? "fixed" : "top_plate";
 }
 
 // Grains of one plate are rigidly bound and do not interact with each other.

@@ -14,7 +14,7 @@ namespace granref {
 struct BinaryCollisionSpec {
   double k_n = 1000.0, e = 0.88, m = 1.0, d = 1.0;
   bool clamp = false;
-  bool against_plate = false;        // second sphere fixed (Body::bottom_plate)
+  bool against_plate = false;        // second sphere fixed (Body::fixed)
   double speed = 1.0;                // approach speed |v_n| before contact
   std::array<double, 3> direction{{1.0, 0.0, 0.0}};  // unit vector from sphere 0 to sphere 1
   double gap = 0.0;                  // initial surface gap (>= 0)
