@@ -9,6 +9,8 @@ add_library(granref_lib
   src/observe/slip_detector.cpp
   src/observe/rattlers.cpp
   src/observe/cages.cpp
+  src/validate/cases.cpp
+  src/validate/codes.cpp
   src/observe/log_bins.cpp
   src/scene/plate.cpp
   src/scene/stick_slip.cpp

@@ -18,6 +18,7 @@ add_executable(granref_tests
   unit/test_replica.cpp
   unit/test_cages.cpp
   unit/test_tools.cpp
+  unit/test_validate.cpp
   unit/test_campaign.cpp
   analysis/test_fits.cpp
   unit/test_tsv_reader.cpp
@@ -180,3 +181,38 @@ add_test(NAME docs_parameter_table
 add_test(NAME docs_references
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_doc_references.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs_parameter_table docs_references PROPERTIES LABELS "docs")
+
+# granref validate (docs/validation-of-other-codes.md), label crosscode:
+# granref's own engines pass every case; Debian's lmp shows exactly the findings
+# recorded in validation/crosscode/check_lammps_findings.py; a missing, crashing or
+# garbage-writing program is a failure naming the case, never a pass.
+add_test(NAME crosscode_validate_granref COMMAND granref validate --code granref -o ${CMAKE_CURRENT_BINARY_DIR}/validate-granref)
+add_test(NAME crosscode_validate_lammps_run
+  COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:granref>;validate;--code;lammps;-o;${CMAKE_CURRENT_BINARY_DIR}/validate-lammps"
+          "-DEXPECT=normal_impact_grain_wall .*FAIL" -DSTREAM=stdout -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.cmake)
+set_tests_properties(crosscode_validate_lammps_run PROPERTIES FIXTURES_SETUP validate_lammps)
+add_test(NAME crosscode_validate_lammps_findings
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/crosscode/check_lammps_findings.py
+          ${CMAKE_CURRENT_BINARY_DIR}/validate-lammps/validate.json)
+set_tests_properties(crosscode_validate_lammps_findings PROPERTIES FIXTURES_REQUIRED validate_lammps)
+function(granref_validate_failure name expect)
+  add_test(NAME crosscode_validate_${name}
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:granref>;validate;--code;lammps;${ARGN};-o;${CMAKE_CURRENT_BINARY_DIR}/validate-${name}"
+            "-DEXPECT=${expect}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.cmake)
+endfunction()
+granref_validate_failure(no_such_bin "--bin /nonexistent/lmp: not an executable file" --bin /nonexistent/lmp)
+add_test(NAME crosscode_validate_crashing_bin
+  COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:granref>;validate;--code;lammps;--bin;/bin/false;--only;normal_impact_grain_grain;-o;${CMAKE_CURRENT_BINARY_DIR}/validate-crash"
+          "-DEXPECT=normal_impact_grain_grain +\\(did not run\\) +FAIL: lammps: /bin/false failed \\(exit status 1\\)" -DSTREAM=stdout
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.cmake)
+add_test(NAME crosscode_validate_garbage_output
+  COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:granref>;validate;--code;lammps;--bin;${CMAKE_CURRENT_SOURCE_DIR}/data/fake-lmp/garbage.sh;--only;normal_impact_grain_wall;-o;${CMAKE_CURRENT_BINARY_DIR}/validate-garbage"
+          "-DEXPECT=normal_impact_grain_wall +\\(did not run\\) +FAIL: .*dump.forces: step 16: 'nan' is not a finite number" -DSTREAM=stdout
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.cmake)
+add_test(NAME crosscode_validate_missing_output
+  COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:granref>;validate;--code;lammps;--bin;${CMAKE_CURRENT_SOURCE_DIR}/data/fake-lmp/silent.sh;--only;packing_forces;-o;${CMAKE_CURRENT_BINARY_DIR}/validate-silent"
+          "-DEXPECT=packing_forces +\\(did not run\\) +FAIL: .*dump.forces: no dump written" -DSTREAM=stdout
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.cmake)
+set_tests_properties(crosscode_validate_granref crosscode_validate_lammps_run crosscode_validate_lammps_findings
+  crosscode_validate_no_such_bin crosscode_validate_crashing_bin crosscode_validate_garbage_output
+  crosscode_validate_missing_output PROPERTIES LABELS "crosscode")

@@ -16,6 +16,7 @@
 #include "granref/io/case_file.hpp"
 #include "granref/io/output.hpp"
 #include "granref/protocol/forces.hpp"
+#include "granref/validate/validate.hpp"
 #include "granref/io/checkpoint.hpp"
 #include "granref/protocol/campaign.hpp"
 #include "granref/protocol/drive.hpp"
@@ -228,6 +229,18 @@ int cmd_run(const std::string& case_path, const std::string& out_dir) {
 
 }  // namespace
 
+int cmd_validate(const std::string& code, const std::string& bin, const std::vector<std::string>& only,
+                 const std::string& out, bool list) {
+  if (list) {
+    for (const auto& c : granref::validation::cases()) std::cout << fmt::format("{:<26} {}\n", c.name, c.what);
+    return 0;
+  }
+  const auto rep = granref::validation::run_validation(code, bin, only, out,
+                                                     [](const std::string& line) { std::cerr << line << "\n"; });
+  std::cout << granref::validation::table(rep.results) << "wrote " << rep.json_path << "\n";
+  return rep.pass ? 0 : 1;
+}
+
 int main(int argc, char** argv) {
   CLI::App app{"granref: reference DEM engine and verification suite for rattler aging in sheared granular packings"};
   app.require_subcommand(1);
@@ -336,6 +349,16 @@ int main(int argc, char** argv) {
   tile->add_option("-o,--out", tile_out, "checkpoint to write")->required();
   tile->add_option("--nx", tile_nx, "copies along x")->check(CLI::Range(1, 1000));
   tile->add_option("--ny", tile_ny, "copies along y")->check(CLI::Range(1, 1000));
+  std::string validate_code = "granref", validate_bin, validate_out = "granref-validate";
+  std::vector<std::string> validate_only;
+  bool validate_list = false;
+  auto* validate = app.add_subcommand("validate", "score a DEM code on scenes with known answers "
+                                                  "(docs/validation-of-other-codes.md); exit 1 on any failure");
+  validate->add_option("--code", validate_code, "granref or lammps")->check(CLI::IsMember({"granref", "lammps"}));
+  validate->add_option("--bin", validate_bin, "the code's program (lammps: default lmp on PATH)");
+  validate->add_option("--only", validate_only, "run only these cases (see --list)");
+  validate->add_option("-o,--out", validate_out, "folder for validate.json and the cases' work files");
+  validate->add_flag("--list", validate_list, "name the cases and what each checks");
   auto* defaults = app.add_subcommand("defaults", "print every case-file key with its default and accepted range");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -353,6 +376,7 @@ int main(int argc, char** argv) {
     }
     if (*bench) return cmd_bench(bench_ckpts, bench_engine, bench_steps, bench_threads, bench_skin, bench_rounds);
     if (*tile) return cmd_tile(tile_from, tile_out, tile_nx, tile_ny);
+    if (*validate) return cmd_validate(validate_code, validate_bin, validate_only, validate_out, validate_list);
     if (*defaults) { std::cout << granref::params_to_toml(granref::Params{}); return 0; }
   } catch (const granref::CheckpointError& e) {  // any command that reads a checkpoint: refused, exit 2
     std::cerr << "granref: " << e.what() << "\n";

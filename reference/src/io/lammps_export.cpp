@@ -45,6 +45,7 @@ LammpsExport export_lammps(const System& s, const Params& P, const std::string& 
   // granref's X is its reference point: the offset is the members' mean offset.
   double ox = 0.0;
   for (double o : s.top.ox) ox += o / double(n_top);
+  const bool has_top = n_top > 0, has_fixed = s.bottom_end > s.bottom_begin;  // a collision scene: no top plate, perhaps no fixed sphere
   std::string deck;
   deck += fmt::format("# granref {}: the stick-slip scene of granref, for LAMMPS (docs/performance.md)\n", GRANREF_VERSION);
   deck += "units lj\natom_style sphere\ndimension 3\nboundary p p m\nnewton on\ncomm_modify vel yes\n";
@@ -59,14 +60,16 @@ LammpsExport export_lammps(const System& s, const Params& P, const std::string& 
   deck += fmt::format("neighbor {} bin\nneigh_modify delay 0 every 1 check yes exclude type 2 2 exclude type 3 3\n",
                       P.integrate.skin);
   deck += fmt::format("timestep {}\n", P.integrate.dt);
-  deck += fmt::format("variable Xend equal {}+{}*time\n", s.X_end + ox, s.V_d);
-  deck += fmt::format("variable fx equal {}*(v_Xend-xcm(top,x))/{}\n", s.k_m, n_top);
-  deck += fmt::format("variable fz equal {}\n", -s.pressure_force / double(n_top));
-  deck += "fix drive top addforce v_fx 0.0 v_fz\n";
-  deck += "fix plate top rigid single force * on off on torque * off off off\n";
+  if (has_top) {
+    deck += fmt::format("variable Xend equal {}+{}*time\n", s.X_end + ox, s.V_d);
+    deck += fmt::format("variable fx equal {}*(v_Xend-xcm(top,x))/{}\n", s.k_m, n_top);
+    deck += fmt::format("variable fz equal {}\n", -s.pressure_force / double(n_top));
+    deck += "fix drive top addforce v_fx 0.0 v_fz\n";
+    deck += "fix plate top rigid single force * on off on torque * off off off\n";
+  }
   deck += "fix move grains nve/sphere\n";
-  // Frozen: pair gran then takes m_eff = m for grain-plate pairs, as granref's immovable plate.
-  deck += "fix still bottom freeze\n";
+  // Frozen: pair gran then takes m_eff = m for grain-plate pairs, as granref's immovable spheres.
+  if (has_fixed) deck += "fix still bottom freeze\n";
   if (dump_every > 0)
     deck += fmt::format("dump forces all custom {} dump.forces id type x y z vx vy vz omegax omegay omegaz fx fy fz "
                         "tqx tqy tqz\ndump_modify forces sort id format float %.17g\n",

@@ -1,0 +1,79 @@
+#pragma once
+// `granref validate`: scenes with known answers, run by the DEM code under test,
+// scored against the answer with a tolerance whose derivation is printed beside
+// it (docs/validation-of-other-codes.md). A code is anything that can advance a
+// granref state by velocity-Verlet steps: granref's own engines in process, or
+// an external program (LAMMPS) fed the state as its input and read back from
+// its output. A case that cannot be run (the program is missing, crashes,
+// writes nothing or garbage) is a failure naming the case, never a pass.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "granref/core/params.hpp"
+#include "granref/core/system.hpp"
+
+namespace granref::validation {
+
+// One line of the table: a measured quantity against its expected value.
+struct Check {
+  std::string quantity;
+  double expected = 0.0, measured = 0.0, tolerance = 0.0;
+  std::string basis;  // how the expected value and the tolerance were derived
+  double deviation() const { return measured - expected; }
+  bool pass() const;  // |deviation| <= tolerance, both finite
+};
+
+struct CaseResult {
+  std::string name;
+  std::vector<Check> checks;
+  std::string error;  // non-empty: the case did not run (a failure)
+  bool pass() const;
+};
+
+struct CaseInfo {
+  std::string name, what;  // what: the scene and where its answer comes from
+};
+const std::vector<CaseInfo>& cases();
+
+// The code under test. advance() returns the state after `steps` steps of
+// P.integrate.dt from s (positions, velocities, spins, and the forces and
+// torques of the last step); work_dir is a folder the code may write to.
+class Code {
+ public:
+  virtual ~Code() = default;
+  virtual std::string name() const = 0;
+  virtual System advance(const System& s, const Params& P, long long steps, const std::string& work_dir) = 0;
+};
+// s advanced by `steps` velocity-Verlet steps of P.integrate.dt on one of
+// granref's engines ("reference" or "cell_list"): the expected trajectory of
+// the cases, and the granref code.
+System advance_on_engine(const std::string& engine_kind, const System& s, const Params& P, long long steps);
+
+// "granref" (the cell-list engine; bin ignored) or "lammps" (bin: the lmp
+// program, default "lmp" on PATH). Throws std::invalid_argument otherwise.
+std::unique_ptr<Code> make_code(const std::string& name, const std::string& bin = "");
+
+// Runs one case on code; never throws for a failure of the code (it becomes
+// the result's error). Throws std::invalid_argument for an unknown case name.
+CaseResult run_case(const std::string& name, Code& code, const std::string& work_dir);
+
+// The whole command: the cases named in only (empty: all) on code, a progress
+// line per case, work files under out_dir/<case>/, out_dir/validate.json
+// written atomically. Throws std::invalid_argument for an unknown code, case
+// or a --bin that is no program (before any case runs).
+struct Report {
+  std::vector<CaseResult> results;
+  std::string json_path;
+  bool pass = false;
+};
+Report run_validation(const std::string& code, const std::string& bin, const std::vector<std::string>& only,
+                      const std::string& out_dir, const std::function<void(const std::string&)>& progress = {});
+
+std::string table(const std::vector<CaseResult>& results);
+nlohmann::json to_json(const std::vector<CaseResult>& results, const std::string& code);
+
+}  // namespace granref::validation

@@ -1,0 +1,219 @@
+// The verification cases of `granref validate` (docs/validation-of-other-codes.md):
+// each builds a state, lets the code under test advance it, and scores the
+// result against an analytic answer or granref's reference engine.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "granref/contact/spring_dashpot.hpp"
+#include "granref/core/random.hpp"
+#include "granref/integrate/velocity_verlet.hpp"
+#include "granref/scene/agitate.hpp"
+#include "granref/scene/binary_collision.hpp"
+#include "granref/scene/stick_slip.hpp"
+#include "granref/validate/validate.hpp"
+
+namespace granref::validation {
+
+bool Check::pass() const {
+  return std::isfinite(measured) && std::isfinite(tolerance) && std::abs(deviation()) <= tolerance;
+}
+
+bool CaseResult::pass() const {
+  return error.empty() && !checks.empty() &&
+         std::all_of(checks.begin(), checks.end(), [](const Check& c) { return c.pass(); });
+}
+
+namespace {
+
+// granref's reference engine: the expected discrete-time trajectory.
+System reference_trajectory(const System& s0, const Params& P, long long steps) {
+  return advance_on_engine("reference", s0, P, steps);
+}
+
+// -v_n(after) / v_n(before) of a two-sphere state, each along its own line of centres.
+double restitution_between(const System& before, const System& after) {
+  auto vn = [](const System& s, double& gap) {
+    const double nx = s.p.x[1] - s.p.x[0], ny = s.p.y[1] - s.p.y[0], nz = s.p.z[1] - s.p.z[0];
+    const double r = std::sqrt(nx * nx + ny * ny + nz * nz);
+    gap = r - s.contact.d;
+    return ((s.p.vx[1] - s.p.vx[0]) * nx + (s.p.vy[1] - s.p.vy[0]) * ny + (s.p.vz[1] - s.p.vz[0]) * nz) / r;
+  };
+  double gap0 = 0.0, gap1 = 0.0;
+  const double v0 = vn(before, gap0), v1 = vn(after, gap1);
+  if (!(gap1 > 0.0)) throw std::runtime_error(fmt::format("the spheres are still in contact at the end (gap {:.3g})", gap1));
+  return -v1 / v0;
+}
+
+// Normal impacts of a grain on a grain or on a fixed sphere at several speeds.
+CaseResult normal_impact(const std::string& name, bool against_fixed, Code& code, const std::string& dir) {
+  CaseResult r{name, {}, {}};
+  Params P;
+  P.contact.mu = 0.0;
+  // The law is scale-free (linear spring and dashpot): e depends on where in
+  // a step the contact begins, not on the speed; each speed gets another phase.
+  const double speeds[3] = {0.01, 0.1, 1.0}, phases[3] = {0.11, 0.47, 0.83};
+  for (int k = 0; k < 3; ++k) {
+    const double speed = speeds[k];
+    BinaryCollisionSpec spec;
+    spec.k_n = P.contact.k_n;
+    spec.e = P.contact.e;
+    spec.against_plate = against_fixed;
+    spec.speed = speed;
+    const double dt = P.integrate.dt;
+    spec.gap = phases[k] * speed * dt;  // contact begins inside the first step, at this phase of it
+    const System s0 = binary_collision(spec);
+    const Body partner = against_fixed ? Body::fixed : Body::grain;
+    const double eta = s0.contact.eta_of(Body::grain, partner), m_eff = s0.contact.m_eff_of(Body::grain, partner);
+    const double t_c = contact::contact_time(spec.k_n, eta, m_eff);
+    const long long steps = 1 + (long long)std::ceil(3.0 * t_c / dt);  // the contact and two more of its length
+    const System expected = reference_trajectory(s0, P, steps);
+    const System got = code.advance(s0, P, steps, (std::filesystem::path(dir) / fmt::format("v{}", speed)).string());
+    const double e_ref = restitution_between(s0, expected), e_got = restitution_between(s0, got);
+    r.checks.push_back({fmt::format("e at v_n = {}", speed), spec.e, e_got, 2.0 * eta * dt / m_eff,
+                        "e of the contact law; tolerance 2 eta dt / m_eff: the dashpot force jumps by eta v_n at "
+                        "the start and end of a contact, each inside one step"});
+    r.checks.push_back({fmt::format("e at v_n = {}, vs velocity Verlet", speed), e_ref, e_got, 1e-9,
+                        "granref's reference engine from the same state at the same dt (velocity Verlet, dashpot on "
+                        "the half-step velocity): the same arithmetic, so round-off only"});
+  }
+  return r;
+}
+
+// A moving, colliding, sliding packing: every grain's state after K steps
+// against granref's reference engine, each quantity relative to its largest
+// magnitude.
+CaseResult packing_forces(Code& code, const std::string& dir) {
+  CaseResult r{"packing_forces", {}, {}};
+  Params P;
+  P.scene.N = 60;
+  P.scene.Lx = 8.0;
+  P.scene.Ly = 4.0;
+  P.scene.top_plate_mass = 32.0;  // one m per plate grain, as the default scene
+  P.contact.mu = 0.5;
+  P.contact.gamma_t = 1.0;
+  P.contact.damping = "mass_velocity";  // one gamma_n: LAMMPS gran/hooke's law for every pair
+  System s0 = build_stick_slip(P);
+  {
+    auto engine = make_engine("reference", engine_config_for(s0, P.integrate));
+    prepare_packing(s0, *engine, P);
+    start_drive(s0, *engine, P);
+  }
+  agitate_grains(s0, P.scene.seed, rng_stream::export_agitation, 0.3, 0.6 / P.scene.d);
+  s0.history.clear();  // a fresh state: every contact new, in every code
+  const long long K = 40;
+  const System expected = reference_trajectory(s0, P, K);
+  const System got = code.advance(s0, P, K, dir);
+  if (got.p.size() != expected.p.size())
+    throw std::runtime_error(fmt::format("{} particles back, {} sent", got.p.size(), expected.p.size()));
+  // Round-off: 1e-12 relative to the largest force (the engines' agreement bound,
+  // tests/support/tolerances.hpp), grown by at most (1 + omega dt)^2 per step,
+  // omega = sqrt(k_n / (m/2)); a factor 10 for single components.
+  const double omega = std::sqrt(P.contact.k_n / (0.5 * P.scene.m));
+  const double tol = 10.0 * 1e-12 * std::pow(1.0 + omega * P.integrate.dt, 2.0 * double(K));
+  const std::string basis = fmt::format(
+      "granref's reference engine, {} steps from the same state; 1e-12 (round-off of 12 terms summed in another "
+      "order) x (1 + omega dt)^(2K) (a step's largest growth, omega = sqrt(2 k_n/m)) x 10 (components)", K);
+  struct Quantity {
+    const char* name;
+    std::vector<const std::vector<double>*> a, b;
+    bool grains_only;
+  };
+  auto three = [](const System& s, auto m0, auto m1, auto m2) {
+    return std::vector<const std::vector<double>*>{&(s.p.*m0), &(s.p.*m1), &(s.p.*m2)};
+  };
+  const std::vector<Quantity> quantities = {
+      {"velocity", three(expected, &Particles::vx, &Particles::vy, &Particles::vz),
+       three(got, &Particles::vx, &Particles::vy, &Particles::vz), true},
+      {"angular velocity", three(expected, &Particles::wx, &Particles::wy, &Particles::wz),
+       three(got, &Particles::wx, &Particles::wy, &Particles::wz), true},
+      {"force", three(expected, &Particles::fx, &Particles::fy, &Particles::fz),
+       three(got, &Particles::fx, &Particles::fy, &Particles::fz), true},
+      {"torque", three(expected, &Particles::tx, &Particles::ty, &Particles::tz),
+       three(got, &Particles::tx, &Particles::ty, &Particles::tz), true},
+  };
+  for (const auto& q : quantities) {
+    const std::size_t n = q.grains_only ? expected.n_grains : expected.p.size();
+    double scale = 0.0, worst = 0.0;
+    for (int c = 0; c < 3; ++c)
+      for (std::size_t i = 0; i < n; ++i) {
+        scale = std::max(scale, std::abs((*q.a[c])[i]));
+        worst = std::max(worst, std::abs((*q.a[c])[i] - (*q.b[c])[i]));
+      }
+    if (!(scale > 0.0)) throw std::runtime_error(fmt::format("the expected {} is zero everywhere", q.name));
+    r.checks.push_back({fmt::format("{}, max deviation / max |value|", q.name), 0.0, worst / scale, tol, basis});
+  }
+  // The top plate: granref keeps its velocity as the body's, not per member.
+  const double v_scale = std::max({std::abs(expected.top.VX), std::abs(expected.top.VZ), 1e-300});
+  r.checks.push_back({"top plate velocity, max deviation / max |value|", 0.0,
+                      std::max(std::abs(got.top.VX - expected.top.VX), std::abs(got.top.VZ - expected.top.VZ)) / v_scale,
+                      tol, basis});
+  // Positions: modulo the periodic box (another code may wrap them).
+  double worst = 0.0;
+  for (std::size_t i = 0; i < expected.p.size(); ++i) {
+    const double dx = got.p.x[i] - expected.p.x[i], dy = got.p.y[i] - expected.p.y[i];
+    worst = std::max({worst, std::abs(dx - expected.box.Lx * std::round(dx / expected.box.Lx)),
+                      std::abs(dy - expected.box.Ly * std::round(dy / expected.box.Ly)),
+                      std::abs(got.p.z[i] - expected.p.z[i])});
+  }
+  r.checks.push_back({"position, max deviation / d", 0.0, worst / P.scene.d, tol, basis});
+  return r;
+}
+
+struct Entry {
+  CaseInfo info;
+  std::function<CaseResult(Code&, const std::string&)> run;
+};
+
+const std::vector<Entry>& registry() {
+  static const std::vector<Entry> all = {
+      {{"normal_impact_grain_grain",
+        "two grains head-on at v_n = 0.01, 0.1, 1, contact starting at phases 0.11, 0.47, 0.83 of a step (k_n = 1000, e = 0.88, dt = 5e-3): restitution against e and "
+        "against velocity Verlet at that dt"},
+       [](Code& c, const std::string& d) { return normal_impact("normal_impact_grain_grain", false, c, d); }},
+      {{"normal_impact_grain_wall",
+        "a grain head-on on a fixed sphere (m_eff = m), same speeds: restitution against e and against velocity "
+        "Verlet at that dt"},
+       [](Code& c, const std::string& d) { return normal_impact("normal_impact_grain_wall", true, c, d); }},
+      {{"packing_forces",
+        "a prepared 60-grain stick-slip cell, agitated (speeds 0.3, spins 0.6 rms), with friction (mu = 0.5, "
+        "gamma_t = 1, one gamma_n): every particle's state, force and torque after 40 steps against granref's "
+        "reference engine"},
+       [](Code& c, const std::string& d) { return packing_forces(c, d); }},
+  };
+  return all;
+}
+
+}  // namespace
+
+const std::vector<CaseInfo>& cases() {
+  static const std::vector<CaseInfo> infos = [] {
+    std::vector<CaseInfo> v;
+    for (const auto& e : registry()) v.push_back(e.info);
+    return v;
+  }();
+  return infos;
+}
+
+CaseResult run_case(const std::string& name, Code& code, const std::string& work_dir) {
+  for (const auto& e : registry())
+    if (e.info.name == name) {
+      const std::string dir = (std::filesystem::path(work_dir) / name).string();
+      try {
+        std::filesystem::create_directories(dir);
+        return e.run(code, dir);
+      } catch (const std::exception& ex) {
+        CaseResult r{name, {}, fmt::format("{}: {}", code.name(), ex.what())};
+        return r;
+      }
+    }
+  std::string names;
+  for (const auto& e : registry()) names += (names.empty() ? "" : ", ") + e.info.name;
+  throw std::invalid_argument(fmt::format("unknown case '{}' (cases: {})", name, names));
+}
+
+}  // namespace granref::validation

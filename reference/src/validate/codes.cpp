@@ -1,0 +1,232 @@
+// The codes `granref validate` can score: granref's own cell-list engine, in
+// process, and LAMMPS, fed the state as a data file and deck
+// (io/lammps_export.hpp) and read back from its dump.
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include <sys/wait.h>
+
+#include <fmt/format.h>
+
+#include "granref/integrate/velocity_verlet.hpp"
+#include "granref/io/lammps_export.hpp"
+#include "granref/io/output.hpp"
+#include "granref/scene/stick_slip.hpp"
+#include "granref/validate/validate.hpp"
+
+namespace granref::validation {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+class GranrefCode : public Code {
+ public:
+  std::string name() const override { return "granref"; }
+  System advance(const System& s0, const Params& P, long long steps, const std::string&) override {
+    return advance_on_engine("cell_list", s0, P, steps);
+  }
+};
+
+// The program named by bin: a path that must be an executable file, or a name found on PATH.
+std::string resolve_program(const std::string& bin) {
+  auto executable = [](const fs::path& p) {
+    std::error_code ec;
+    const auto st = fs::status(p, ec);
+    return !ec && fs::is_regular_file(st) && (st.permissions() & fs::perms::owner_exec) != fs::perms::none;
+  };
+  if (bin.find('/') != std::string::npos) {
+    if (!executable(bin)) throw std::invalid_argument(fmt::format("--bin {}: not an executable file", bin));
+    return fs::absolute(bin).string();
+  }
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "");
+  for (std::string d; std::getline(dirs, d, ':');)
+    if (!d.empty() && executable(fs::path(d) / bin)) return (fs::path(d) / bin).string();
+  throw std::invalid_argument(fmt::format("--bin {}: no such program on PATH (install it, or give its path)", bin));
+}
+
+std::string last_lines(const fs::path& file, int n) {
+  std::ifstream in(file);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  std::string out;
+  for (std::size_t k = lines.size() > std::size_t(n) ? lines.size() - n : 0; k < lines.size(); ++k) out += "\n  " + lines[k];
+  return out.empty() ? " (empty)" : out;
+}
+
+// The last frame of a LAMMPS custom dump, as columns by name; throws on anything malformed.
+std::map<std::string, std::vector<double>> last_frame(const fs::path& dump, long long expect_step, std::size_t n_atoms) {
+  std::ifstream in(dump);
+  if (!in) throw std::runtime_error(fmt::format("{}: no dump written", dump.string()));
+  std::map<std::string, std::vector<double>> frame;
+  long long step = -1;
+  bool any = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("ITEM: TIMESTEP", 0) == 0) {
+      if (!(in >> step)) throw std::runtime_error(dump.string() + ": a TIMESTEP without a number");
+    } else if (line.rfind("ITEM: ATOMS", 0) == 0) {
+      std::istringstream h(line.substr(11));
+      std::vector<std::string> cols;
+      for (std::string c; h >> c;) cols.push_back(c);
+      frame.clear();
+      for (std::size_t i = 0; i < n_atoms; ++i) {
+        std::string row;
+        if (!std::getline(in, row)) throw std::runtime_error(fmt::format("{}: step {}: {} of {} atoms", dump.string(), step, i, n_atoms));
+        std::istringstream r(row);
+        for (const auto& c : cols) {
+          std::string tok;
+          if (!(r >> tok)) throw std::runtime_error(fmt::format("{}: step {}: a row with too few values: {}", dump.string(), step, row));
+          char* end = nullptr;
+          const double v = std::strtod(tok.c_str(), &end);
+          if (end == tok.c_str() || *end != '\0' || !std::isfinite(v))
+            throw std::runtime_error(fmt::format("{}: step {}: '{}' is not a finite number (column {})", dump.string(), step, tok, c));
+          frame[c].push_back(v);
+        }
+      }
+      any = true;
+    }
+  }
+  if (!any) throw std::runtime_error(dump.string() + ": no frame in the dump");
+  if (step != expect_step)
+    throw std::runtime_error(fmt::format("{}: last frame at step {}, expected {} (did the run stop early?)", dump.string(), step, expect_step));
+  for (const char* c : {"id", "x", "y", "z", "vx", "vy", "vz", "omegax", "omegay", "omegaz", "fx", "fy", "fz", "tqx", "tqy", "tqz"})
+    if (!frame.count(c)) throw std::runtime_error(fmt::format("{}: no column {}", dump.string(), c));
+  return frame;
+}
+
+class LammpsCode : public Code {
+ public:
+  explicit LammpsCode(std::string bin) : bin_(resolve_program(bin.empty() ? "lmp" : bin)) {}
+  std::string name() const override { return "lammps"; }
+  System advance(const System& s0, const Params& P, long long steps, const std::string& dir) override {
+    System s = s0;
+    s.history.clear();  // a LAMMPS data file holds no shear history
+    fs::remove_all(dir);
+    export_lammps(s, P, dir, steps, steps);
+    const std::string cmd = fmt::format("cd '{}' && '{}' -in in.granref -log log.lammps -screen none > lmp.out 2>&1", dir, bin_);
+    const int rc = std::system(cmd.c_str());
+    if (rc != 0) {
+      const std::string how = WIFEXITED(rc) ? fmt::format("exit status {}", WEXITSTATUS(rc))
+                                            : fmt::format("killed by signal {}", WIFSIGNALED(rc) ? WTERMSIG(rc) : -1);
+      throw std::runtime_error(fmt::format("{} failed ({}) in {}; log.lammps ends:{}; its output ends:{}", bin_, how, dir,
+                                           last_lines(fs::path(dir) / "log.lammps", 5),
+                                           last_lines(fs::path(dir) / "lmp.out", 3)));
+    }
+    const auto f = last_frame(fs::path(dir) / "dump.forces", steps, s.p.size());
+    for (std::size_t k = 0; k < s.p.size(); ++k) {
+      const long long id = std::llround(f.at("id")[k]);
+      if (id < 1 || id > (long long)s.p.size()) throw std::runtime_error(fmt::format("dump: atom id {} out of range", id));
+      const std::size_t i = std::size_t(id - 1);
+      // LAMMPS wraps x and y into the box: unwrap to the image nearest the start.
+      const double x = f.at("x")[k], y = f.at("y")[k];
+      s.p.x[i] = x + s.box.Lx * std::round((s0.p.x[i] - x) / s.box.Lx);
+      s.p.y[i] = y + s.box.Ly * std::round((s0.p.y[i] - y) / s.box.Ly);
+      s.p.z[i] = f.at("z")[k];
+      s.p.vx[i] = f.at("vx")[k]; s.p.vy[i] = f.at("vy")[k]; s.p.vz[i] = f.at("vz")[k];
+      s.p.wx[i] = f.at("omegax")[k]; s.p.wy[i] = f.at("omegay")[k]; s.p.wz[i] = f.at("omegaz")[k];
+      s.p.fx[i] = f.at("fx")[k]; s.p.fy[i] = f.at("fy")[k]; s.p.fz[i] = f.at("fz")[k];
+      s.p.tx[i] = f.at("tqx")[k]; s.p.ty[i] = f.at("tqy")[k]; s.p.tz[i] = f.at("tqz")[k];
+    }
+    // The top plate moves as one rigid body: its velocity is its members' (all equal, no rotation).
+    if (s.top.present && s.top.end > s.top.begin) {
+      double vx = 0.0, vz = 0.0;
+      for (std::size_t i = s.top.begin; i < s.top.end; ++i) { vx += s.p.vx[i]; vz += s.p.vz[i]; }
+      s.top.VX = vx / double(s.top.end - s.top.begin);
+      s.top.VZ = vz / double(s.top.end - s.top.begin);
+    }
+    return s;
+  }
+
+ private:
+  std::string bin_;
+};
+
+}  // namespace
+
+System advance_on_engine(const std::string& engine_kind, const System& s0, const Params& P, long long steps) {
+  System s = s0;
+  auto engine = make_engine(engine_kind, engine_config_for(s, P.integrate));
+  const StepConfig cfg{P.integrate.dt, P.integrate.max_overlap};
+  evaluate_forces(s, *engine);
+  for (long long k = 0; k < steps; ++k) velocity_verlet_step(s, *engine, cfg);
+  return s;
+}
+
+std::unique_ptr<Code> make_code(const std::string& name, const std::string& bin) {
+  if (name == "granref") return std::make_unique<GranrefCode>();
+  if (name == "lammps") return std::make_unique<LammpsCode>(bin);
+  throw std::invalid_argument(fmt::format("--code {}: accepted granref, lammps", name));
+}
+
+Report run_validation(const std::string& code_name, const std::string& bin, const std::vector<std::string>& only,
+                      const std::string& out_dir, const std::function<void(const std::string&)>& progress) {
+  std::vector<std::string> names = only;
+  if (names.empty())
+    for (const auto& c : cases()) names.push_back(c.name);
+  for (const auto& n : names) {
+    bool known = false;
+    for (const auto& c : cases()) known |= c.name == n;
+    if (!known) {
+      std::string all;
+      for (const auto& c : cases()) all += (all.empty() ? "" : ", ") + c.name;
+      throw std::invalid_argument(fmt::format("--only {}: no such case (cases: {})", n, all));
+    }
+  }
+  auto code = make_code(code_name, bin);
+  fs::create_directories(out_dir);
+  Report rep;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (progress) progress(fmt::format("validate {}: [{}/{}] {}", code->name(), k + 1, names.size(), names[k]));
+    rep.results.push_back(run_case(names[k], *code, (fs::path(out_dir) / "work").string()));
+  }
+  rep.json_path = (fs::path(out_dir) / "validate.json").string();
+  write_file_atomic(rep.json_path, to_json(rep.results, code->name()).dump(2) + "\n");
+  rep.pass = std::all_of(rep.results.begin(), rep.results.end(), [](const CaseResult& r) { return r.pass(); });
+  return rep;
+}
+
+std::string table(const std::vector<CaseResult>& results) {
+  std::string t = fmt::format("{:<26} {:<44} {:>13} {:>13} {:>10} {:>9}  {}\n", "case", "quantity", "expected",
+                              "measured", "deviation", "tolerance", "");
+  int failed = 0, total = 0;
+  for (const auto& r : results) {
+    if (!r.error.empty()) {
+      t += fmt::format("{:<26} {:<44} {}\n", r.name, "(did not run)", "FAIL: " + r.error);
+      ++failed, ++total;
+      continue;
+    }
+    for (const auto& c : r.checks) {
+      t += fmt::format("{:<26} {:<44} {:>13.9g} {:>13.9g} {:>10.2e} {:>9.2e}  {}\n", r.name, c.quantity, c.expected,
+                       c.measured, c.deviation(), c.tolerance, c.pass() ? "pass" : "FAIL");
+      failed += !c.pass();
+      ++total;
+    }
+  }
+  t += fmt::format("{} of {} checks pass; tolerances and their derivations: the JSON (basis) and "
+                   "docs/validation-of-other-codes.md\n", total - failed, total);
+  return t;
+}
+
+nlohmann::json to_json(const std::vector<CaseResult>& results, const std::string& code) {
+  nlohmann::json j = {{"code", code}, {"pass", true}, {"cases", nlohmann::json::array()}};
+  for (const auto& r : results) {
+    nlohmann::json c = {{"name", r.name}, {"pass", r.pass()}, {"checks", nlohmann::json::array()}};
+    if (!r.error.empty()) c["error"] = r.error;
+    for (const auto& k : r.checks)
+      c["checks"].push_back({{"quantity", k.quantity}, {"expected", k.expected}, {"measured", k.measured},
+                             {"deviation", k.deviation()}, {"tolerance", k.tolerance}, {"basis", k.basis},
+                             {"pass", k.pass()}});
+    if (!r.pass()) j["pass"] = false;
+    j["cases"].push_back(c);
+  }
+  return j;
+}
+
+}  // namespace granref::validation
