@@ -7,8 +7,8 @@
 Findings (Debian's lmp, pair gran/hooke and gran/hooke/history, the decks
 granref writes):
   1. every check passes except those of normal_impact_grain_wall: grain-grain
-     impacts and a frictional packing agree with granref's velocity Verlet to
-     round-off;
+     impacts, a sliding oblique impact and a frictional packing agree with
+     granref's velocity Verlet to round-off;
   2. against a fixed sphere gran/hooke rebounds with the restitution of its one
      gamma_n, not with e: the deck takes gamma_n = eta_gg / m_eff,gg
      (grain-grain exact), so against a fixed sphere (m_eff = m) the damping
@@ -38,7 +38,7 @@ def main(path):
     e_lammps = math.exp(-math.pi * z / math.sqrt(1 - z * z))
     tol = 2 * gamma_n * DT
     names = {c["name"] for c in doc["cases"]}
-    for need in ("normal_impact_grain_grain", "normal_impact_grain_wall", "packing_forces"):
+    for need in ("normal_impact_grain_grain", "normal_impact_grain_wall", "oblique_impact_sliding", "packing_forces"):
         if need not in names:
             bad.append(f"case {need} is not in the report (run every case)")
     for case in doc["cases"]:

@@ -2,6 +2,7 @@
 // each builds a state, lets the code under test advance it, and scores the
 // result against an analytic answer or granref's reference engine.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -80,6 +81,70 @@ CaseResult normal_impact(const std::string& name, bool against_fixed, Code& code
     r.checks.push_back({fmt::format("e at v_n = {}, vs velocity Verlet", speed), e_ref, e_got, 1e-9,
                         "granref's reference engine from the same state at the same dt (velocity Verlet, dashpot on "
                         "the half-step velocity): the same arithmetic, so round-off only"});
+  }
+  return r;
+}
+
+// A spinning grain dropped head-on onto a fixed sphere, its contact point
+// slipping at 5 v_n: gross sliding throughout the contact (sliding persists
+// while the slip exceeds (7/2) mu (1 + e) v_n = 3.3 v_n, the most it can lose),
+// so the Coulomb limit holds at every step and the impulses follow.
+CaseResult oblique_impact_sliding(Code& code, const std::string& dir) {
+  CaseResult r{"oblique_impact_sliding", {}, {}};
+  Params P;
+  P.contact.mu = 0.5;
+  P.contact.gamma_t = 0.0;
+  const double speeds[2] = {0.01, 0.1}, phases[2] = {0.29, 0.61};
+  for (int k = 0; k < 2; ++k) {
+    const double v_n = speeds[k], dt = P.integrate.dt;
+    BinaryCollisionSpec spec;
+    spec.k_n = P.contact.k_n;
+    spec.e = P.contact.e;
+    spec.against_plate = true;
+    spec.speed = v_n;
+    spec.gap = phases[k] * v_n * dt;
+    System s0 = binary_collision(spec);  // grain at -x of the fixed sphere, moving +x
+    // One gamma_n (LAMMPS' convention, the grain-grain one): a code with a single
+    // damping coefficient runs this law exactly, so the case tests friction alone.
+    s0.contact = contact::ContactTable::make(spec.d, spec.k_n, spec.e, false, {1.0 / spec.m, 0.0, 0.0},
+                                             contact::Damping::mass_velocity)
+                     .with_friction(P.contact.mu, P.contact.kt_over_kn, P.contact.gamma_t);
+    const double d = s0.contact.d, R = 0.5 * d, m = s0.m, mu = P.contact.mu;
+    s0.p.wy[0] = -5.0 * v_n / R;  // contact point (at +R x) moves along +z at 5 v_n
+    const double eta = s0.contact.eta_of(Body::grain, Body::fixed);
+    const double t_c = contact::contact_time(spec.k_n, eta, m);
+    const double e_c = contact::restitution_clamped(spec.k_n, eta, m);
+    const double e = std::exp(-0.5 * eta / m * t_c);  // the law's restitution against the fixed sphere (0.8345)
+    const long long steps = 1 + (long long)std::ceil(3.0 * t_c / dt);
+    const System expected = reference_trajectory(s0, P, steps);
+    const System got = code.advance(s0, P, steps, (std::filesystem::path(dir) / fmt::format("v{}", v_n)).string());
+    auto impulses = [&](const System& s) {  // per unit mass, along the initial normal (x) and tangent (z)
+      return std::array<double, 3>{s.p.vx[0] - s0.p.vx[0], s.p.vz[0] - s0.p.vz[0], s.p.wy[0] - s0.p.wy[0]};
+    };
+    const auto g = impulses(got), x = impulses(expected);
+    if (!(std::abs(g[0]) > 0.0 && std::abs(g[1]) > 0.0)) throw std::runtime_error("no impulse: the spheres did not meet");
+    // The normal turns while the grain slides over the fixed sphere: by at
+    // most theta = (tangential travel) / (centre distance) <= dv_t t_c / (0.9 d)
+    // (overlaps < integrate.max_overlap = 0.1 d); the normal impulse then
+    // leaks into the initial tangent by <= J_n theta = J_t theta / mu.
+    const double dv_t_max = mu * (1.0 + 2.0 * e_c - e) * v_n;
+    const double theta = dv_t_max * t_c / (0.9 * d);
+    const double jump = 4.0 * eta * dt / (m * (1.0 + e));  // both ends of the contact, each inside one step
+    r.checks.push_back({fmt::format("|dv_t| / (mu |dv_n|) at v_n = {}", v_n),
+                        1.0 + 2.0 * (e_c - e) / (1.0 + e), std::abs(g[1]) / (mu * std::abs(g[0])),
+                        theta * (1.0 / mu + mu) + theta * theta + jump,
+                        "Coulomb on the whole normal force |f_n|: J_t = mu (J_n + 2 A), A = m (e_c - e) v_n the "
+                        "attractive tail's impulse (e_c the restitution without it); tolerance: the normal's turn "
+                        "theta (1/mu + mu) + theta^2, and 4 eta dt / (m (1 + e)) for where the contact starts and ends"});
+    r.checks.push_back({fmt::format("dw d / (5 |dv_t|) at v_n = {}", v_n), 1.0, g[2] * d / (5.0 * std::abs(g[1])),
+                        theta / mu + 0.5 * theta * theta,
+                        "torque R |F_t| about y at every step, I = m d^2 / 10: dw = (5/d) J_t / m, and positive (friction "
+                        "spins the grain toward rolling); tolerance: the normal's turn, theta / mu + theta^2 / 2"});
+    double worst = 0.0, scale = 0.0;
+    for (int c = 0; c < 3; ++c) { worst = std::max(worst, std::abs(g[c] - x[c])); scale = std::max(scale, std::abs(x[c])); }
+    r.checks.push_back({fmt::format("dv_n, dv_t, dw vs velocity Verlet at v_n = {}", v_n), 0.0, worst / scale, 1e-9,
+                        "granref's reference engine from the same state at the same dt (the same law, gran/hooke/"
+                        "history's projection of the history): round-off only"});
   }
   return r;
 }
@@ -179,6 +244,11 @@ const std::vector<Entry>& registry() {
         "a grain head-on on a fixed sphere (m_eff = m), same speeds: restitution against e and against velocity "
         "Verlet at that dt"},
        [](Code& c, const std::string& d) { return normal_impact("normal_impact_grain_wall", true, c, d); }},
+      {{"oblique_impact_sliding",
+        "a grain spinning so that its contact point slips at 5 v_n, head-on on a fixed sphere at v_n = 0.01, 0.1 "
+        "(mu = 0.5, k_t = 2/7 k_n, one gamma_n): gross sliding, the impulses against the Coulomb limit and the spin against the "
+        "torque, and against velocity Verlet at that dt"},
+       [](Code& c, const std::string& d) { return oblique_impact_sliding(c, d); }},
       {{"packing_forces",
         "a prepared 60-grain stick-slip cell, agitated (speeds 0.3, spins 0.6 rms), with friction (mu = 0.5, "
         "gamma_t = 1, one gamma_n): every particle's state, force and torque after 40 steps against granref's "
