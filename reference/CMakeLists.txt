@@ -9,6 +9,7 @@ add_library(granref_lib
   src/observe/slip_detector.cpp
   src/observe/rattlers.cpp
   src/observe/cages.cpp
+  src/io/resources.cpp
   src/validate/cases.cpp
   src/validate/codes.cpp
   src/observe/log_bins.cpp
@@ -46,3 +47,10 @@ target_compile_options(granref PRIVATE -Wall -Wextra)
 target_link_libraries(granref PRIVATE granref_lib CLI11::CLI11)
 # The analyze command finds its plotting script beside the sources.
 target_compile_definitions(granref PRIVATE GRANREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# cmake --install: the program, and the plotting scripts it calls, which it
+# finds relative to itself (io/resources.hpp).
+include(GNUInstallDirs)
+install(TARGETS granref RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/validation/plots/plot_campaign.py ${PROJECT_SOURCE_DIR}/validation/plots/plot_toy.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/granref/plots)

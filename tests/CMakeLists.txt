@@ -216,3 +216,17 @@ add_test(NAME crosscode_validate_missing_output
 set_tests_properties(crosscode_validate_granref crosscode_validate_lammps_run crosscode_validate_lammps_findings
   crosscode_validate_no_such_bin crosscode_validate_crashing_bin crosscode_validate_garbage_output
   crosscode_validate_missing_output PROPERTIES LABELS "crosscode")
+
+# cmake --install puts granref and its plotting scripts under a prefix; the
+# installed program finds the scripts relative to itself (io/resources.hpp),
+# not in this source tree.
+add_test(NAME install_prefix COMMAND ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --prefix ${CMAKE_CURRENT_BINARY_DIR}/installed)
+set_tests_properties(install_prefix PROPERTIES FIXTURES_SETUP installed LABELS "e2e")
+add_test(NAME install_copy_campaign
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_BINARY_DIR}/cli-campaign ${CMAKE_CURRENT_BINARY_DIR}/installed-campaign)
+set_tests_properties(install_copy_campaign PROPERTIES FIXTURES_REQUIRED cli_campaign_done FIXTURES_SETUP installed_campaign
+  LABELS "e2e")
+add_test(NAME install_analyze_with_figures
+  COMMAND ${CMAKE_CURRENT_BINARY_DIR}/installed/bin/granref analyze ${CMAKE_CURRENT_BINARY_DIR}/installed-campaign --tau-min 2)
+set_tests_properties(install_analyze_with_figures PROPERTIES FIXTURES_REQUIRED "installed;installed_campaign" LABELS "e2e"
+  PASS_REGULAR_EXPRESSION "figures by [^\n]*/installed/share/granref/plots/plot_campaign\\.py.*wrote [^\n]*fig3_rattlers_backbone\\.png")

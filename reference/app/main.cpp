@@ -16,6 +16,7 @@
 #include "granref/io/case_file.hpp"
 #include "granref/io/output.hpp"
 #include "granref/protocol/forces.hpp"
+#include "granref/io/resources.hpp"
 #include "granref/validate/validate.hpp"
 #include "granref/io/checkpoint.hpp"
 #include "granref/protocol/campaign.hpp"
@@ -131,11 +132,17 @@ int cmd_analyze(const std::string& dir, const granref::analysis::AnalyzeOptions&
   granref::write_json_atomic(path, summary);
   std::cout << "wrote " << path << std::endl;
   if (!plots) return 0;
-  // The figures: a Python + matplotlib script beside the sources (Debian's
-  // /usr/bin/python3 has matplotlib; GRANREF_PLOTS overrides the script).
-  const char* env = std::getenv("GRANREF_PLOTS");
-  const std::string script = env ? env : GRANREF_SOURCE_DIR "/validation/plots/plot_campaign.py";
+  // The figures: a Python + matplotlib script (io/resources.hpp says where it
+  // is looked for; Debian's /usr/bin/python3 has matplotlib).
+  std::string script;
+  try {
+    script = granref::plot_script("plot_campaign.py", GRANREF_SOURCE_DIR);
+  } catch (const std::exception& e) {
+    std::cerr << "granref: no figures: " << e.what() << "; analysis.json is written\n";
+    return 4;
+  }
   const std::string cmd = "/usr/bin/python3 '" + script + "' '" + dir + "'";
+  std::cout << "figures by " << script << std::endl;
   const int rc = std::system(cmd.c_str());
   if (rc != 0) {
     std::cerr << "granref: the figures failed (" << cmd << "); analysis.json is written\n";

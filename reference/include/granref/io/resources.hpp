@@ -1,0 +1,14 @@
+#pragma once
+// Files the granref program uses beside itself (the plotting scripts), found
+// the same way in a build tree and in an installed tree:
+//   1. $GRANREF_PLOTS_DIR, if set;
+//   2. <dir of the running granref>/../share/granref/plots  (cmake --install);
+//   3. the source tree the program was built from (a build tree).
+// Throws std::runtime_error naming every place tried if the file is in none.
+#include <string>
+
+namespace granref {
+
+std::string plot_script(const std::string& name, const std::string& source_dir);
+
+}  // namespace granref
