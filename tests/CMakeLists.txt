@@ -183,18 +183,22 @@ add_test(NAME docs_references
 set_tests_properties(docs_parameter_table docs_references PROPERTIES LABELS "docs")
 
 # granref validate (docs/validation-of-other-codes.md), label crosscode:
-# granref's own engines pass every case; Debian's lmp shows exactly the findings
-# recorded in validation/crosscode/check_lammps_findings.py; a missing, crashing or
-# garbage-writing program is a failure naming the case, never a pass.
+# granref's own engines pass every case; Debian's lmp and liggghts show exactly
+# the findings recorded in validation/crosscode/check_findings.py; a missing,
+# crashing or garbage-writing program is a failure naming the case, never a pass.
 add_test(NAME crosscode_validate_granref COMMAND granref validate --code granref -o ${CMAKE_CURRENT_BINARY_DIR}/validate-granref)
-add_test(NAME crosscode_validate_lammps_run
-  COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:granref>;validate;--code;lammps;-o;${CMAKE_CURRENT_BINARY_DIR}/validate-lammps"
-          "-DEXPECT=normal_impact_grain_wall .*FAIL" -DSTREAM=stdout -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.cmake)
-set_tests_properties(crosscode_validate_lammps_run PROPERTIES FIXTURES_SETUP validate_lammps)
-add_test(NAME crosscode_validate_lammps_findings
-  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/crosscode/check_lammps_findings.py
-          ${CMAKE_CURRENT_BINARY_DIR}/validate-lammps/validate.json)
-set_tests_properties(crosscode_validate_lammps_findings PROPERTIES FIXTURES_REQUIRED validate_lammps)
+set_tests_properties(crosscode_validate_granref PROPERTIES FIXTURES_SETUP validate_granref)
+foreach(code lammps liggghts)
+  add_test(NAME crosscode_validate_${code}_run
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:granref>;validate;--code;${code};-o;${CMAKE_CURRENT_BINARY_DIR}/validate-${code}"
+            "-DEXPECT=of [0-9]+ checks pass" -DSTREAM=stdout -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.cmake)
+  set_tests_properties(crosscode_validate_${code}_run PROPERTIES FIXTURES_SETUP validate_${code} LABELS "crosscode")
+  add_test(NAME crosscode_validate_${code}_findings
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/crosscode/check_findings.py
+            ${CMAKE_CURRENT_BINARY_DIR}/validate-${code}/validate.json ${CMAKE_CURRENT_BINARY_DIR}/validate-granref/validate.json)
+  set_tests_properties(crosscode_validate_${code}_findings PROPERTIES FIXTURES_REQUIRED "validate_${code};validate_granref"
+    LABELS "crosscode")
+endforeach()
 function(granref_validate_failure name expect)
   add_test(NAME crosscode_validate_${name}
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:granref>;validate;--code;lammps;${ARGN};-o;${CMAKE_CURRENT_BINARY_DIR}/validate-${name}"
@@ -213,8 +217,7 @@ add_test(NAME crosscode_validate_missing_output
   COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:granref>;validate;--code;lammps;--bin;${CMAKE_CURRENT_SOURCE_DIR}/data/fake-lmp/silent.sh;--only;packing_forces;-o;${CMAKE_CURRENT_BINARY_DIR}/validate-silent"
           "-DEXPECT=packing_forces +\\(did not run\\) +FAIL: .*dump.forces: no dump written" -DSTREAM=stdout
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.cmake)
-set_tests_properties(crosscode_validate_granref crosscode_validate_lammps_run crosscode_validate_lammps_findings
-  crosscode_validate_no_such_bin crosscode_validate_crashing_bin crosscode_validate_garbage_output
+set_tests_properties(crosscode_validate_granref crosscode_validate_no_such_bin crosscode_validate_crashing_bin crosscode_validate_garbage_output
   crosscode_validate_missing_output PROPERTIES LABELS "crosscode")
 
 # cmake --install puts granref and its plotting scripts under a prefix; the

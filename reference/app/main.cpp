@@ -361,8 +361,9 @@ int main(int argc, char** argv) {
   bool validate_list = false;
   auto* validate = app.add_subcommand("validate", "score a DEM code on scenes with known answers "
                                                   "(docs/validation-of-other-codes.md); exit 1 on any failure");
-  validate->add_option("--code", validate_code, "granref or lammps")->check(CLI::IsMember({"granref", "lammps"}));
-  validate->add_option("--bin", validate_bin, "the code's program (lammps: default lmp on PATH)");
+  validate->add_option("--code", validate_code, "granref, lammps or liggghts")
+      ->check(CLI::IsMember({"granref", "lammps", "liggghts"}));
+  validate->add_option("--bin", validate_bin, "the code's program (default: lmp or liggghts on PATH)");
   validate->add_option("--only", validate_only, "run only these cases (see --list)");
   validate->add_option("-o,--out", validate_out, "folder for validate.json and the cases' work files");
   validate->add_flag("--list", validate_list, "name the cases and what each checks");

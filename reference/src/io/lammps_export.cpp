@@ -9,10 +9,10 @@
 
 namespace granref {
 
-LammpsExport export_lammps(const System& s, const Params& P, const std::string& dir, long long steps,
-                           long long dump_every) {
-  namespace fs = std::filesystem;
-  fs::create_directories(dir);
+namespace {
+
+// scene.data for atom_style sphere (LAMMPS) and granular (LIGGGHTS): the same columns.
+std::string data_file(const System& s) {
   const Particles& p = s.p;
   const double d = s.contact.d;
   const double density = s.m / (M_PI * d * d * d / 6.0);  // every particle has mass m
@@ -22,8 +22,8 @@ LammpsExport export_lammps(const System& s, const Params& P, const std::string& 
   data += fmt::format("{} atoms\n3 atom types\n\n", p.size());
   data += fmt::format("0 {} xlo xhi\n0 {} ylo yhi\n{} {} zlo zhi\n\nAtoms # sphere\n\n", s.box.Lx, s.box.Ly,
                       zlo - 2 * d, zhi + 2 * d);
-  // Image flags: the unwrapped positions, so that LAMMPS' xcm(top,x) (the
-  // spring's anchor) and fix rigid see the plate whole after members crossed a face.
+  // Image flags: the unwrapped positions, so that xcm(top,x) (the spring's
+  // anchor) and fix rigid see the plate whole after members crossed a face.
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double ix = std::floor(p.x[i] / s.box.Lx), iy = std::floor(p.y[i] / s.box.Ly);
     const double x = p.x[i] - s.box.Lx * ix;
@@ -34,29 +34,20 @@ LammpsExport export_lammps(const System& s, const Params& P, const std::string& 
   data += "\nVelocities\n\n";
   for (std::size_t i = 0; i < p.size(); ++i)
     data += fmt::format("{} {} {} {} {} {} {}\n", i + 1, p.vx[i], p.vy[i], p.vz[i], p.wx[i], p.wy[i], p.wz[i]);
-  LammpsExport out;
-  out.data = (fs::path(dir) / "scene.data").string();
-  write_file_atomic(out.data, data);
+  return data;
+}
 
-  const double m_gg = s.contact.m_eff_grain_grain();
-  out.gamma_n = s.contact.eta_grain_grain() / m_gg;
+// What follows the pair style in both codes' decks: neighbours, the step, the
+// plate, the integration, the dump and the run.
+// liggghts: LIGGGHTS' older dialect (one dump format for the whole row, no thermo keyword time).
+std::string deck_tail(const System& s, const Params& P, long long steps, long long dump_every, bool liggghts) {
   const std::size_t n_top = s.top.end - s.top.begin;
-  // The spring end starts at X_end; X in LAMMPS is the top plate's centre of mass,
+  // The spring end starts at X_end; X there is the top plate's centre of mass,
   // granref's X is its reference point: the offset is the members' mean offset.
   double ox = 0.0;
   for (double o : s.top.ox) ox += o / double(n_top);
-  const bool has_top = n_top > 0, has_fixed = s.bottom_end > s.bottom_begin;  // a collision scene: no top plate, perhaps no fixed sphere
+  const bool has_top = n_top > 0, has_fixed = s.bottom_end > s.bottom_begin;  // a collision scene: no top plate
   std::string deck;
-  deck += fmt::format("# granref {}: the stick-slip scene of granref, for LAMMPS (docs/performance.md)\n", GRANREF_VERSION);
-  deck += "units lj\natom_style sphere\ndimension 3\nboundary p p m\nnewton on\ncomm_modify vel yes\n";
-  deck += "read_data scene.data\n";
-  deck += "group grains type 1\ngroup bottom type 2\ngroup top type 3\n";
-  const auto& tan = s.contact.tangential;
-  if (s.contact.friction())  // Silbert's law: shear history, k_t, gamma_t per unit m_eff, Coulomb mu (dampflag 1)
-    deck += fmt::format("pair_style gran/hooke/history {} {} {} {} {} 1\npair_coeff * *\n", s.contact.k_n, tan.k_t,
-                        out.gamma_n, tan.gamma_t, tan.mu);
-  else
-    deck += fmt::format("pair_style gran/hooke {} 0.0 {} 0.0 0.0 0\npair_coeff * *\n", s.contact.k_n, out.gamma_n);
   deck += fmt::format("neighbor {} bin\nneigh_modify delay 0 every 1 check yes exclude type 2 2 exclude type 3 3\n",
                       P.integrate.skin);
   deck += fmt::format("timestep {}\n", P.integrate.dt);
@@ -68,17 +59,86 @@ LammpsExport export_lammps(const System& s, const Params& P, const std::string& 
     deck += "fix plate top rigid single force * on off on torque * off off off\n";
   }
   deck += "fix move grains nve/sphere\n";
-  // Frozen: pair gran then takes m_eff = m for grain-plate pairs, as granref's immovable spheres.
+  // Frozen: the pair style then takes m_eff = m against these, as granref's immovable spheres.
   if (has_fixed) deck += "fix still bottom freeze\n";
-  if (dump_every > 0)
+  if (dump_every > 0) {
     deck += fmt::format("dump forces all custom {} dump.forces id type x y z vx vy vz omegax omegay omegaz fx fy fz "
-                        "tqx tqy tqz\ndump_modify forces sort id format float %.17g\n",
-                        dump_every);
-  deck += "thermo 1000\nthermo_style custom step time ke pe\n";
+                        "tqx tqy tqz\n", dump_every);
+    if (liggghts) {
+      std::string f = "%d %d";
+      for (int k = 0; k < 15; ++k) f += " %.17g";
+      deck += "dump_modify forces sort id format \"" + f + "\"\n";
+    } else {
+      deck += "dump_modify forces sort id format float %.17g\n";
+    }
+  }
+  deck += liggghts ? "thermo 1000\n" : "thermo 1000\nthermo_style custom step time ke pe\n";  // LIGGGHTS: its default columns
   deck += fmt::format("run {}\n", steps);
+  return deck;
+}
+
+// Writes <dir>/scene.data and <dir>/in.granref (atomically).
+LammpsExport write_scene(const System& s, const std::string& dir, const std::string& deck) {
+  namespace fs = std::filesystem;
+  fs::create_directories(dir);
+  LammpsExport out;
+  out.data = (fs::path(dir) / "scene.data").string();
+  write_file_atomic(out.data, data_file(s));
   out.deck = (fs::path(dir) / "in.granref").string();
   write_file_atomic(out.deck, deck);
   return out;
+}
+
+}  // namespace
+
+LammpsExport export_lammps(const System& s, const Params& P, const std::string& dir, long long steps,
+                           long long dump_every) {
+  const double gamma_n = s.contact.eta_grain_grain() / s.contact.m_eff_grain_grain();
+  std::string deck;
+  deck += fmt::format("# granref {}: a granref state, for LAMMPS (docs/validation-of-other-codes.md)\n", GRANREF_VERSION);
+  deck += "units lj\natom_style sphere\ndimension 3\nboundary p p m\nnewton on\ncomm_modify vel yes\n";
+  deck += "read_data scene.data\n";
+  deck += "group grains type 1\ngroup bottom type 2\ngroup top type 3\n";
+  const auto& tan = s.contact.tangential;
+  if (s.contact.friction())  // Silbert's law: shear history, k_t, gamma_t per unit m_eff, Coulomb mu (dampflag 1)
+    deck += fmt::format("pair_style gran/hooke/history {} {} {} {} {} 1\npair_coeff * *\n", s.contact.k_n, tan.k_t,
+                        gamma_n, tan.gamma_t, tan.mu);
+  else
+    deck += fmt::format("pair_style gran/hooke {} 0.0 {} 0.0 0.0 0\npair_coeff * *\n", s.contact.k_n, gamma_n);
+  deck += deck_tail(s, P, steps, dump_every, false);
+  LammpsExport out = write_scene(s, dir, deck);
+  out.gamma_n = gamma_n;
+  return out;
+}
+
+LammpsExport export_liggghts(const System& s, const Params& P, const std::string& dir, long long steps,
+                             long long dump_every) {
+  const auto& t = s.contact;
+  // Per pair of atom types (1 grain, 2 fixed, 3 top plate) as granref's table has them.
+  auto matrix = [&](const char* name, auto value) {
+    std::string m = fmt::format("fix {0} all property/global {0} peratomtypepair {1}", name, n_body_kinds);
+    for (int a = 0; a < n_body_kinds; ++a)
+      for (int b = 0; b < n_body_kinds; ++b) m += fmt::format(" {}", value(a, b));
+    return m + "\n";
+  };
+  std::string deck;
+  deck += fmt::format("# granref {}: a granref state, for LIGGGHTS (docs/validation-of-other-codes.md)\n", GRANREF_VERSION);
+  deck += "units lj\natom_style granular\natom_modify map array\ndimension 3\nboundary p p m\nnewton off\n"
+          "communicate single vel yes\n";
+  deck += "read_data scene.data\n";
+  deck += "group grains type 1\ngroup bottom type 2\ngroup top type 3\n";
+  deck += matrix("kn", [&](int, int) { return t.k_n; });
+  deck += matrix("kt", [&](int, int) { return t.friction() ? t.tangential.k_t : 0.0; });
+  deck += matrix("gamman_abs", [&](int a, int b) { return t.eta[a][b]; });
+  deck += matrix("gammat_abs", [&](int a, int b) { return t.m_eff[a][b] * t.tangential.gamma_t; });
+  deck += matrix("coefficientFriction", [&](int, int) { return t.tangential.mu; });
+  // hooke/stiffness with absolute damping: f_n = k_n delta - eta v_n with eta per type
+  // pair, granref's restitution damping exactly; the history's tangential spring.
+  deck += fmt::format("pair_style gran model hooke/stiffness tangential history absolute_damping on "
+                      "tangential_damping {} limitForce {}\npair_coeff * *\n",
+                      t.tangential.gamma_t > 0.0 ? "on" : "off", t.clamp ? "on" : "off");
+  deck += deck_tail(s, P, steps, dump_every, true);
+  return write_scene(s, dir, deck);
 }
 
 }  // namespace granref

@@ -152,8 +152,8 @@ CaseResult oblique_impact_sliding(Code& code, const std::string& dir) {
 // A moving, colliding, sliding packing: every grain's state after K steps
 // against granref's reference engine, each quantity relative to its largest
 // magnitude.
-CaseResult packing_forces(Code& code, const std::string& dir) {
-  CaseResult r{"packing_forces", {}, {}};
+CaseResult packing(const std::string& name, long long K, Code& code, const std::string& dir) {
+  CaseResult r{name, {}, {}};
   Params P;
   P.scene.N = 60;
   P.scene.Lx = 8.0;
@@ -170,7 +170,6 @@ CaseResult packing_forces(Code& code, const std::string& dir) {
   }
   agitate_grains(s0, P.scene.seed, rng_stream::export_agitation, 0.3, 0.6 / P.scene.d);
   s0.history.clear();  // a fresh state: every contact new, in every code
-  const long long K = 40;
   const System expected = reference_trajectory(s0, P, K);
   const System got = code.advance(s0, P, K, dir);
   if (got.p.size() != expected.p.size())
@@ -181,7 +180,7 @@ CaseResult packing_forces(Code& code, const std::string& dir) {
   const double omega = std::sqrt(P.contact.k_n / (0.5 * P.scene.m));
   const double tol = 10.0 * 1e-12 * std::pow(1.0 + omega * P.integrate.dt, 2.0 * double(K));
   const std::string basis = fmt::format(
-      "granref's reference engine, {} steps from the same state; 1e-12 (round-off of 12 terms summed in another "
+      "granref's reference engine, {} steps from the same state (0: the state's own forces, histories new); 1e-12 (round-off of 12 terms summed in another "
       "order) x (1 + omega dt)^(2K) (a step's largest growth, omega = sqrt(2 k_n/m)) x 10 (components)", K);
   struct Quantity {
     const char* name;
@@ -251,9 +250,13 @@ const std::vector<Entry>& registry() {
        [](Code& c, const std::string& d) { return oblique_impact_sliding(c, d); }},
       {{"packing_forces",
         "a prepared 60-grain stick-slip cell, agitated (speeds 0.3, spins 0.6 rms), with friction (mu = 0.5, "
-        "gamma_t = 1, one gamma_n): every particle's state, force and torque after 40 steps against granref's "
-        "reference engine"},
-       [](Code& c, const std::string& d) { return packing_forces(c, d); }},
+        "gamma_t = 1, one gamma_n): every particle's force and torque at that state against granref's reference "
+        "engine"},
+       [](Code& c, const std::string& d) { return packing("packing_forces", 0, c, d); }},
+      {{"packing_trajectory",
+        "the same packing after 40 steps: every particle's position, velocity, spin, force and torque against "
+        "granref's reference engine"},
+       [](Code& c, const std::string& d) { return packing("packing_trajectory", 40, c, d); }},
   };
   return all;
 }

@@ -1,12 +1,13 @@
 // The codes `granref validate` can score: granref's own cell-list engine, in
-// process, and LAMMPS, fed the state as a data file and deck
-// (io/lammps_export.hpp) and read back from its dump.
+// process, and LAMMPS and LIGGGHTS, fed the state as a data file and deck
+// (io/lammps_export.hpp) and read back from their dump.
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <utility>
 #include <sstream>
 #include <stdexcept>
 
@@ -101,15 +102,19 @@ std::map<std::string, std::vector<double>> last_frame(const fs::path& dump, long
   return frame;
 }
 
-class LammpsCode : public Code {
+// LAMMPS and LIGGGHTS: the state as a data file and deck (the code's own
+// dialect), the program run in the case's folder, the dump read back.
+class LammpsFamilyCode : public Code {
  public:
-  explicit LammpsCode(std::string bin) : bin_(resolve_program(bin.empty() ? "lmp" : bin)) {}
-  std::string name() const override { return "lammps"; }
+  using Exporter = LammpsExport (*)(const System&, const Params&, const std::string&, long long, long long);
+  LammpsFamilyCode(std::string name, const std::string& bin, Exporter exporter)
+      : name_(std::move(name)), bin_(resolve_program(bin)), exporter_(exporter) {}
+  std::string name() const override { return name_; }
   System advance(const System& s0, const Params& P, long long steps, const std::string& dir) override {
     System s = s0;
     s.history.clear();  // a LAMMPS data file holds no shear history
     fs::remove_all(dir);
-    export_lammps(s, P, dir, steps, steps);
+    exporter_(s, P, dir, steps, std::max(steps, 1LL));  // a dump at step 0 and at the last step
     const std::string cmd = fmt::format("cd '{}' && '{}' -in in.granref -log log.lammps -screen none > lmp.out 2>&1", dir, bin_);
     const int rc = std::system(cmd.c_str());
     if (rc != 0) {
@@ -145,7 +150,8 @@ class LammpsCode : public Code {
   }
 
  private:
-  std::string bin_;
+  std::string name_, bin_;
+  Exporter exporter_;
 };
 
 }  // namespace
@@ -161,8 +167,10 @@ System advance_on_engine(const std::string& engine_kind, const System& s0, const
 
 std::unique_ptr<Code> make_code(const std::string& name, const std::string& bin) {
   if (name == "granref") return std::make_unique<GranrefCode>();
-  if (name == "lammps") return std::make_unique<LammpsCode>(bin);
-  throw std::invalid_argument(fmt::format("--code {}: accepted granref, lammps", name));
+  if (name == "lammps") return std::make_unique<LammpsFamilyCode>("lammps", bin.empty() ? "lmp" : bin, &export_lammps);
+  if (name == "liggghts")
+    return std::make_unique<LammpsFamilyCode>("liggghts", bin.empty() ? "liggghts" : bin, &export_liggghts);
+  throw std::invalid_argument(fmt::format("--code {}: accepted granref, lammps, liggghts", name));
 }
 
 Report run_validation(const std::string& code_name, const std::string& bin, const std::vector<std::string>& only,
@@ -187,7 +195,9 @@ Report run_validation(const std::string& code_name, const std::string& bin, cons
     rep.results.push_back(run_case(names[k], *code, (fs::path(out_dir) / "work").string()));
   }
   rep.json_path = (fs::path(out_dir) / "validate.json").string();
-  write_file_atomic(rep.json_path, to_json(rep.results, code->name()).dump(2) + "\n");
+  // replace: a foreign program's log quoted in an error may hold bytes that are not UTF-8
+  write_file_atomic(rep.json_path,
+                    to_json(rep.results, code->name()).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   rep.pass = std::all_of(rep.results.begin(), rep.results.end(), [](const CaseResult& r) { return r.pass(); });
   return rep;
 }

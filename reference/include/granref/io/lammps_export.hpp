@@ -12,7 +12,7 @@
 //                      (fix rigid single, force * on off on, no torque), spring and pressure
 //                      as one fix addforce of equal-style variables, fix nve/sphere for the grains,
 //                      the Verlet skin as granref's, pairs inside one plate excluded.
-// Differences, by construction of LAMMPS's law (documented in docs/performance.md):
+// Differences, by construction of LAMMPS's law (docs/validation-of-other-codes.md):
 //  - gran/hooke damps with m_eff gamma_n v_n, one gamma_n for all pairs. granref
 //    sets eta per pair kind so that every kind rebounds with e (contact.damping =
 //    "restitution"); the deck uses gamma_n = eta_gg / m_eff,gg (grain-grain exact);
@@ -39,5 +39,13 @@ struct LammpsExport {
 // (<dir>/dump.forces, 17 digits, the columns of write_forces_dump) every so many steps.
 LammpsExport export_lammps(const System& s, const Params& P, const std::string& dir, long long steps,
                            long long dump_every = 0);
+
+// The same state for LIGGGHTS (atom_style granular, the same data file):
+// pair gran model hooke/stiffness tangential history with absolute damping, so
+// that k_n, k_t, eta and m_eff gamma_t are given per pair of atom types from
+// granref's contact table (granref's law for every pair kind, whichever
+// contact.damping); coefficientFriction = mu; limitForce as contact.clamp.
+LammpsExport export_liggghts(const System& s, const Params& P, const std::string& dir, long long steps,
+                             long long dump_every = 0);
 
 }  // namespace granref

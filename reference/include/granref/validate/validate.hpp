@@ -53,8 +53,9 @@ class Code {
 // the cases, and the granref code.
 System advance_on_engine(const std::string& engine_kind, const System& s, const Params& P, long long steps);
 
-// "granref" (the cell-list engine; bin ignored) or "lammps" (bin: the lmp
-// program, default "lmp" on PATH). Throws std::invalid_argument otherwise.
+// "granref" (the cell-list engine; bin ignored), "lammps" (bin: the program,
+// default "lmp" on PATH) or "liggghts" (default "liggghts"). Throws
+// std::invalid_argument otherwise, or when bin is no executable.
 std::unique_ptr<Code> make_code(const std::string& name, const std::string& bin = "");
 
 // Runs one case on code; never throws for a failure of the code (it becomes

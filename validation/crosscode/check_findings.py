@@ -1,0 +1,107 @@
+#!/usr/bin/python3
+"""granref's recorded findings about another DEM code, held against a fresh
+`granref validate --code CODE` (docs/validation-of-other-codes.md).
+
+    check_findings.py VALIDATE.json [GRANREF.json]
+
+GRANREF.json (`granref validate --code granref`) gives granref's own values
+where a finding is stated relative to them (LIGGGHTS' spin ratio).
+
+The report names its code. For each code the findings say which checks fail
+(every other must pass) and, where a deviation is understood, what value it
+must have. Fails, naming the check, if the code or granref changes any of it:
+a finding that disappears fails too.
+
+LAMMPS (Debian's lmp, pair gran/hooke and gran/hooke/history):
+  every check passes except those of normal_impact_grain_wall. Against a
+  fixed sphere gran/hooke rebounds with the restitution of its one gamma_n:
+  the deck takes gamma_n = eta_gg / m_eff,gg, so with m_eff = m the damping
+  ratio is sqrt(2) zeta and e' = exp(-pi sqrt(2) zeta / sqrt(1 - 2 zeta^2))
+  = 0.8345 for e = 0.88; each impact must lie within 2 gamma_n dt of e' (the
+  dashpot's jump at the start and end of a contact).
+LIGGGHTS (Debian's liggghts 3.8, pair gran model hooke/stiffness tangential
+history, absolute damping per type pair):
+  the normal impacts pass (per-type damping: granref's law for every pair);
+  oblique_impact_sliding fails only against velocity Verlet, and its spin
+  ratio is below granref's by the lever arm R - delta/2 LIGGGHTS applies the
+  tangential force at: the relative difference of the spin ratios must lie
+  within a factor 2 of delta_w / (2R) = (pi/4) v_n sqrt(m/k_n) / d, the
+  force-weighted mean overlap of a half-sine contact over d; the packing's
+  forces and torques and its trajectory differ (packing_forces: force and
+  torque fail, velocities and positions of the state itself pass).
+"""
+import json
+import math
+import sys
+
+E, K_N, DT = 0.88, 1000.0, 5e-3
+
+
+def lammps(case, c):
+    """None if as recorded, else what differs."""
+    zeta = -math.log(E) / math.sqrt(math.pi ** 2 + math.log(E) ** 2)
+    gamma_n = 2 * zeta * math.sqrt(0.5 * K_N) / 0.5
+    z = math.sqrt(2) * zeta
+    e_lammps = math.exp(-math.pi * z / math.sqrt(1 - z * z))
+    tol = 2 * gamma_n * DT
+    if case["name"] != "normal_impact_grain_wall":
+        return None if c["pass"] else "fails"
+    if c["pass"]:
+        return f"passes now; the recorded finding (e' = {e_lammps:.4f} against a fixed sphere) is gone"
+    if "vs velocity Verlet" not in c["quantity"] and not abs(c["measured"] - e_lammps) <= tol:
+        return f"{c['measured']:.6f}, gran/hooke's one gamma_n predicts {e_lammps:.6f} +- {tol:.4f}"
+    return None
+
+
+def liggghts(case, c, granref_spin=None):
+    name, q = case["name"], c["quantity"]
+    fails = (name == "oblique_impact_sliding" and "vs velocity Verlet" in q) or name == "packing_trajectory" or (
+        name == "packing_forces" and (q.startswith("force") or q.startswith("torque")))
+    if fails and c["pass"]:
+        return "passes now; the recorded deviation is gone"
+    if not fails and not c["pass"]:
+        return "fails"
+    if name == "oblique_impact_sliding" and q.startswith("dw d / (5 |dv_t|) at v_n = "):
+        v_n = float(q.split("= ")[1])
+        lever = (math.pi / 4) * v_n * math.sqrt(1.0 / K_N)  # delta_w / d = delta_w / (2R)
+        if q not in granref_spin:
+            return "granref's own value of this check is missing (give its report)"
+        rel = 1.0 - c["measured"] / granref_spin[q]
+        if not (0.5 * lever <= rel <= 2.0 * lever):
+            return f"spin ratio below granref's by {rel:.3g}; the lever arm R - delta/2 predicts {lever:.3g} (within 2x)"
+    return None
+
+
+def main(path, granref_path=None):
+    doc = json.load(open(path))
+    code = doc.get("code")
+    need = ["normal_impact_grain_grain", "normal_impact_grain_wall", "oblique_impact_sliding", "packing_forces",
+            "packing_trajectory"]
+    bad = [f"case {n} is not in the report (run every case)" for n in need
+           if n not in {c["name"] for c in doc["cases"]}]
+    granref_spin = {}  # granref's own values of the spin check (torque at R), from its report
+    if granref_path:
+        for case in json.load(open(granref_path))["cases"]:
+            if case["name"] == "oblique_impact_sliding":
+                granref_spin = {c["quantity"]: c["measured"] for c in case["checks"]}
+    for case in doc["cases"]:
+        if "error" in case:
+            bad.append(f"{case['name']}: did not run: {case['error']}")
+            continue
+        for c in case["checks"]:
+            if code == "lammps":
+                why = lammps(case, c)
+            elif code == "liggghts":
+                why = liggghts(case, c, granref_spin)
+            else:
+                why = None if c["pass"] else "fails (granref's own engines must pass every check)"
+            if why:
+                bad.append(f"{case['name']}: {c['quantity']}: {why}")
+    for b in bad:
+        print("FAIL", b)
+    print(f"{code} findings: {len(bad)} differences")
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1], sys.argv[2] if len(sys.argv) > 2 else None))
