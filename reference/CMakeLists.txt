@@ -10,6 +10,7 @@ add_library(granref_lib
   src/observe/rattlers.cpp
   src/observe/cages.cpp
   src/io/resources.cpp
+  src/io/lammps_import.cpp
   src/validate/cases.cpp
   src/validate/codes.cpp
   src/observe/log_bins.cpp

@@ -19,6 +19,7 @@ add_executable(granref_tests
   unit/test_cages.cpp
   unit/test_tools.cpp
   unit/test_validate.cpp
+  unit/test_lammps_import.cpp
   unit/test_campaign.cpp
   analysis/test_fits.cpp
   unit/test_tsv_reader.cpp
@@ -233,3 +234,9 @@ add_test(NAME install_analyze_with_figures
   COMMAND ${CMAKE_CURRENT_BINARY_DIR}/installed/bin/granref analyze ${CMAKE_CURRENT_BINARY_DIR}/installed-campaign --tau-min 2)
 set_tests_properties(install_analyze_with_figures PROPERTIES FIXTURES_REQUIRED "installed;installed_campaign" LABELS "e2e"
   PASS_REGULAR_EXPRESSION "figures by [^\n]*/installed/share/granref/plots/plot_campaign\\.py.*wrote [^\n]*fig3_rattlers_backbone\\.png")
+# granref import-lammps: export-lammps' data file read back gives the same forces and trajectory.
+add_test(NAME cli_import_lammps_roundtrip
+  COMMAND ${CMAKE_COMMAND} -DGRANREF=$<TARGET_FILE:granref> -DCASE=${CASES}/tiny_friction.toml
+          -DDIR=${CMAKE_CURRENT_BINARY_DIR}/cli-import -DCOMPARE=${PROJECT_SOURCE_DIR}/validation/lammps/compare_forces.py
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/import_roundtrip.cmake)
+set_tests_properties(cli_import_lammps_roundtrip PROPERTIES LABELS "cli")

@@ -367,6 +367,14 @@ int main(int argc, char** argv) {
   validate->add_option("--only", validate_only, "run only these cases (see --list)");
   validate->add_option("-o,--out", validate_out, "folder for validate.json and the cases' work files");
   validate->add_flag("--list", validate_list, "name the cases and what each checks");
+  std::string import_data, import_out = "imported.ckpt";
+  auto* importer = app.add_subcommand("import-lammps", "read a LAMMPS data file (atom_style sphere or granular) as a "
+                                                       "granref state: a checkpoint");
+  importer->add_option("data", import_data, "types 1 grain, 2 fixed sphere, 3 top-plate member")->required()
+      ->check(CLI::ExistingFile);
+  importer->add_option("case", case_path, "TOML case for the contact law, pressure and drive (none: the defaults)")
+      ->check(CLI::ExistingFile);
+  importer->add_option("-o,--out", import_out, "checkpoint to write");
   auto* defaults = app.add_subcommand("defaults", "print every case-file key with its default and accepted range");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -384,6 +392,12 @@ int main(int argc, char** argv) {
     }
     if (*bench) return cmd_bench(bench_ckpts, bench_engine, bench_steps, bench_threads, bench_skin, bench_rounds);
     if (*tile) return cmd_tile(tile_from, tile_out, tile_nx, tile_ny);
+    if (*importer) {
+      const auto P = case_path.empty() ? granref::Params{} : granref::load_case(case_path);
+      const std::size_t n = granref::import_lammps_checkpoint(import_data, P, import_out);
+      std::cout << fmt::format("read {} particles from {}; wrote {}\n", n, import_data, import_out);
+      return 0;
+    }
     if (*validate) return cmd_validate(validate_code, validate_bin, validate_only, validate_out, validate_list);
     if (*defaults) { std::cout << granref::params_to_toml(granref::Params{}); return 0; }
   } catch (const granref::CheckpointError& e) {  // any command that reads a checkpoint: refused, exit 2

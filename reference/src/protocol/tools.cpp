@@ -11,6 +11,7 @@
 #include "granref/io/case_file.hpp"
 #include "granref/io/checkpoint.hpp"
 #include "granref/observe/ledger.hpp"
+#include "granref/io/lammps_import.hpp"
 #include "granref/scene/agitate.hpp"
 #include "granref/scene/stick_slip.hpp"
 #include "granref/scene/tile.hpp"
@@ -109,6 +110,16 @@ ExportedState export_lammps_state(const Params& P0, const std::string& from, con
   write_checkpoint(e.start_checkpoint, s, P, {{"kind", "export"}});
   e.deck = export_lammps(s, P, dir, steps, dump_every);
   return e;
+}
+
+std::size_t import_lammps_checkpoint(const std::string& data, const Params& P0, const std::string& checkpoint) {
+  ImportedState st = import_lammps_data(data, P0);
+  System& s = st.system;
+  auto engine = make_engine(st.params.integrate.engine, engine_config_for(s, st.params.integrate));
+  evaluate_forces(s, *engine);
+  reset_ledger(s);
+  write_checkpoint(checkpoint, s, st.params, {{"kind", "import"}, {"source", data}});
+  return s.p.size();
 }
 
 }  // namespace granref

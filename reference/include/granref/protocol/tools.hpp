@@ -14,6 +14,9 @@
 //    checkpoint's, or the case's scene prepared as `granref run` prepares it;
 //    optionally agitated; contact histories dropped (a data file holds none);
 //    start.ckpt written beside the deck, the state LAMMPS gets.
+//  - import_lammps_checkpoint: a LAMMPS data file (io/lammps_import.hpp) as a
+//    checkpoint, forces evaluated, ledger started: a user's own configuration
+//    for `granref forces`, `export-lammps --from`, `bench`, `tile`, `resume`.
 #include <string>
 #include <vector>
 
@@ -45,5 +48,8 @@ struct ExportedState {
 // speeds of rms agitate and spins of rms 2 agitate / d (seeded by scene.seed).
 ExportedState export_lammps_state(const Params& P, const std::string& from, const std::string& dir, long long steps,
                                   long long dump_every, double agitate);
+
+// Returns the number of particles of the state written to checkpoint.
+std::size_t import_lammps_checkpoint(const std::string& data, const Params& P, const std::string& checkpoint);
 
 }  // namespace granref
