@@ -9,8 +9,9 @@ broken across lines counts. Fails on:
   - `docs/NAME.md "SECTION"` where docs/NAME.md has no heading that starts
     with SECTION;
   - `docs/NAME.md` that does not exist;
-  - pointers outside the repository or to issue numbers: "shared/",
-    "MODEL.md", "issue <number>".
+  - pointers outside the repository or to issue numbers: a folder "shared"
+    beside it, a file "MODEL" in capitals, "issue" followed by a number (the
+    patterns below are written so that this file does not match them).
 """
 import os
 import re
@@ -18,7 +19,7 @@ import sys
 
 SCANNED = ("reference", "tests", "validation", "docs", "README.md")
 SUFFIXES = (".cpp", ".hpp", ".h", ".md", ".py", ".sh", ".txt", ".cmake", ".toml")
-FORBIDDEN = [re.compile(p) for p in (r"shared/", r"MODEL\.md", r"[Ii]ssue [0-9]")]
+FORBIDDEN = [re.compile(p) for p in (r"share[d]/", r"MODE[L]\.md", r"[Ii]ssue [0-9]")]
 
 
 def files(root):
