@@ -240,3 +240,11 @@ add_test(NAME cli_import_lammps_roundtrip
           -DDIR=${CMAKE_CURRENT_BINARY_DIR}/cli-import -DCOMPARE=${PROJECT_SOURCE_DIR}/validation/lammps/compare_forces.py
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/import_roundtrip.cmake)
 set_tests_properties(cli_import_lammps_roundtrip PROPERTIES LABELS "cli")
+# docs/validation.md's three-column table (paper | frictionless | frictional) is
+# what report.py prints from the analyses the campaign tests just ran.
+add_test(NAME docs_validation_table
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_doc_table.py ${PROJECT_SOURCE_DIR}/docs/validation.md
+          --block 1 -- /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/campaign/report.py
+          --friction ${CMAKE_CURRENT_BINARY_DIR}/campaign-paper-friction ${CMAKE_CURRENT_BINARY_DIR}/campaign-paper)
+set_tests_properties(docs_validation_table PROPERTIES LABELS "docs"
+  FIXTURES_REQUIRED "campaign_paper_analysed;campaign_paper_friction_analysed")

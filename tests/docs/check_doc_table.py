@@ -1,11 +1,11 @@
 #!/usr/bin/python3
 """A table in the docs that a program computes must be the one it prints now.
 
-    check_doc_table.py DOC.md -- COMMAND [ARGS...]
+    check_doc_table.py DOC.md [--block K] -- COMMAND [ARGS...]
 
 Runs COMMAND, takes the lines of its output that start with "|" (a markdown
-table) and fails unless DOC.md holds exactly those lines, in order, as one
-block. The way to update the doc is to paste the program's output: a
+table; with --block K only the K-th run of consecutive such lines, from 1)
+and fails unless DOC.md holds exactly those lines, in order, as one block. The way to update the doc is to paste the program's output: a
 difference means the doc and the code disagree (the code changed the numbers,
 or the doc was edited by hand).
 """
@@ -13,13 +13,37 @@ import subprocess
 import sys
 
 
+def blocks(text):
+    out, cur = [], []
+    for line in text.splitlines():
+        if line.startswith("|"):
+            cur.append(line.rstrip())
+        elif cur:
+            out.append(cur)
+            cur = []
+    if cur:
+        out.append(cur)
+    return out
+
+
 def main(argv):
+    block = None
+    if len(argv) > 3 and argv[2] == "--block":
+        block = int(argv[3])
+        argv = argv[:2] + argv[4:]
     if len(argv) < 4 or argv[2] != "--":
         print(__doc__)
         return 2
     doc, cmd = argv[1], argv[3:]
     out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
-    table = [line.rstrip() for line in out.splitlines() if line.startswith("|")]
+    if block is None:
+        table = [line.rstrip() for line in out.splitlines() if line.startswith("|")]
+    else:
+        found = blocks(out)
+        if not 1 <= block <= len(found):
+            print(f"{' '.join(cmd)} printed {len(found)} tables, not a table {block}")
+            return 1
+        table = found[block - 1]
     if not table:
         print(f"{' '.join(cmd)} printed no table")
         return 1
