@@ -2,7 +2,8 @@
 # Every number and figure of docs/validation.md from the committed campaign
 # outputs (validation/campaign/: paper = frictionless, paper-friction =
 # frictional, the rest side campaigns): analysis, figures
-# (docs/figures/validation/ and validation-friction/), the tables (stdout). With --expected it also rewrites the regression
+# (docs/figures/validation/ and validation-friction/), the tables (stdout; the
+# three-column one also rewritten in docs/validation.md). With --expected it also rewrites the regression
 # references validation/campaign/{paper,paper-friction}/expected-analysis.json (review the diff
 # like code: it moves the numbers ctest holds the analysis to).
 #   bash validation/campaign/regenerate.sh [--expected]
@@ -35,3 +36,6 @@ cat "$work/paper.table.txt"
 [ -d "$work/paper-friction" ] && { echo; cat "$work/paper-friction.table.txt"; }
 echo
 /usr/bin/python3 validation/campaign/report.py "${friction[@]}" "$work/paper" "${sides[@]}"
+# docs/validation.md's three-column table, rewritten in place (ctest docs_validation_table checks it)
+/usr/bin/python3 tests/docs/check_doc_table.py docs/validation.md --block 1 --write -- \
+  /usr/bin/python3 validation/campaign/report.py "${friction[@]}" "$work/paper"

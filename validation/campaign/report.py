@@ -95,6 +95,11 @@ def rows(folder):
                 texts.append(f"slip {entry['slip']}: spread {entry['spread_in_t_minus_t_s']:.3g} in t - t_s, "
                              f"{entry['spread_in_t_minus_t_c']:.3g} in t - t_c")
         out.append((f"collapse {name}", "collapse", " // ".join(texts) if texts else "-"))
+    out.append(("top plate: mean speed, first / last quarter of the replica", "damped oscillations that come to rest",
+                f"{ms([x['plate']['mean_speed_first_quarter'] for x in fr if x.get('plate')])} / "
+                f"{ms([x['plate']['mean_speed_last_quarter'] for x in fr if x.get('plate')])}"))
+    out.append(("top plate: displacement over the second half of the replica (d)", "none (no creep)",
+                ms([x['plate']['dX_second_half'] for x in fr if x.get('plate')])))
     out.append(("slips of the plate during a replica", "none (no creep)",
                 f"{ms([x['plate'] and len(x['plate']['slips_during_replica']) for x in fr])}; last ends at tau = "
                 f"{ms([max([s['t_s'] for s in x['plate']['slips_during_replica']] or [x['replica']['t_s']]) - x['replica']['t_s'] for x in fr])}"))
