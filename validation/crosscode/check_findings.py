@@ -27,8 +27,9 @@ history, absolute damping per type pair):
   tangential force at: the relative difference of the spin ratios must lie
   within a factor 2 of delta_w / (2R) = (pi/4) v_n sqrt(m/k_n) / d, the
   force-weighted mean overlap of a half-sine contact over d; the packing's
-  forces and torques and its trajectory differ (packing_forces: force and
-  torque fail, velocities and positions of the state itself pass).
+  forces and torques and its trajectory differ, through the Coulomb limit of
+  contacts at it (packing_forces: force and torque fail, velocities and
+  positions of the state itself pass).
 """
 import json
 import math
