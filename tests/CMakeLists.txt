@@ -200,26 +200,25 @@ foreach(code lammps liggghts)
   set_tests_properties(crosscode_validate_${code}_findings PROPERTIES FIXTURES_REQUIRED "validate_${code};validate_granref"
     LABELS "crosscode")
 endforeach()
-function(granref_validate_failure name expect)
+# A failing `granref validate --code lammps ARGN...`: non-zero exit and `stream`
+# (stderr or stdout) matching `expect`.
+function(granref_validate_failure name stream expect)
   add_test(NAME crosscode_validate_${name}
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:granref>;validate;--code;lammps;${ARGN};-o;${CMAKE_CURRENT_BINARY_DIR}/validate-${name}"
-            "-DEXPECT=${expect}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.cmake)
+            "-DEXPECT=${expect}" -DSTREAM=${stream} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.cmake)
+  set_tests_properties(crosscode_validate_${name} PROPERTIES LABELS "crosscode")
 endfunction()
-granref_validate_failure(no_such_bin "--bin /nonexistent/lmp: not an executable file" --bin /nonexistent/lmp)
-add_test(NAME crosscode_validate_crashing_bin
-  COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:granref>;validate;--code;lammps;--bin;/bin/false;--only;normal_impact_grain_grain;-o;${CMAKE_CURRENT_BINARY_DIR}/validate-crash"
-          "-DEXPECT=normal_impact_grain_grain +\\(did not run\\) +FAIL: lammps: /bin/false failed \\(exit status 1\\)" -DSTREAM=stdout
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.cmake)
-add_test(NAME crosscode_validate_garbage_output
-  COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:granref>;validate;--code;lammps;--bin;${CMAKE_CURRENT_SOURCE_DIR}/data/fake-lmp/garbage.sh;--only;normal_impact_grain_wall;-o;${CMAKE_CURRENT_BINARY_DIR}/validate-garbage"
-          "-DEXPECT=normal_impact_grain_wall +\\(did not run\\) +FAIL: .*dump.forces: step 16: 'nan' is not a finite number" -DSTREAM=stdout
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.cmake)
-add_test(NAME crosscode_validate_missing_output
-  COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:granref>;validate;--code;lammps;--bin;${CMAKE_CURRENT_SOURCE_DIR}/data/fake-lmp/silent.sh;--only;packing_forces;-o;${CMAKE_CURRENT_BINARY_DIR}/validate-silent"
-          "-DEXPECT=packing_forces +\\(did not run\\) +FAIL: .*dump.forces: no dump written" -DSTREAM=stdout
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.cmake)
-set_tests_properties(crosscode_validate_granref crosscode_validate_no_such_bin crosscode_validate_crashing_bin crosscode_validate_garbage_output
-  crosscode_validate_missing_output PROPERTIES LABELS "crosscode")
+set(FAKE_LMP ${CMAKE_CURRENT_SOURCE_DIR}/data/fake-lmp)
+granref_validate_failure(no_such_bin stderr "--bin /nonexistent/lmp: not an executable file" --bin /nonexistent/lmp)
+granref_validate_failure(crashing_bin stdout
+  "normal_impact_grain_grain +\\(did not run\\) +FAIL: lammps: /bin/false failed \\(exit status 1\\)"
+  --bin /bin/false --only normal_impact_grain_grain)
+granref_validate_failure(garbage_output stdout
+  "normal_impact_grain_wall +\\(did not run\\) +FAIL: .*dump.forces: step 16: 'nan' is not a finite number"
+  --bin ${FAKE_LMP}/garbage.sh --only normal_impact_grain_wall)
+granref_validate_failure(missing_output stdout "packing_forces +\\(did not run\\) +FAIL: .*dump.forces: no dump written"
+  --bin ${FAKE_LMP}/silent.sh --only packing_forces)
+set_tests_properties(crosscode_validate_granref PROPERTIES LABELS "crosscode")
 
 # cmake --install puts granref and its plotting scripts under a prefix; the
 # installed program finds the scripts relative to itself (io/resources.hpp),

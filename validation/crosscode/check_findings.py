@@ -36,15 +36,15 @@ import math
 import sys
 
 E, K_N, DT = 0.88, 1000.0, 5e-3
+ZETA = -math.log(E) / math.sqrt(math.pi ** 2 + math.log(E) ** 2)
+GAMMA_N = 2 * ZETA * math.sqrt(0.5 * K_N) / 0.5  # the deck's gamma_n: eta_gg / m_eff,gg
+E_LAMMPS = math.exp(-math.pi * math.sqrt(2) * ZETA / math.sqrt(1 - 2 * ZETA ** 2))  # against a fixed sphere
+TOL_LAMMPS = 2 * GAMMA_N * DT
 
 
 def lammps(case, c):
     """None if as recorded, else what differs."""
-    zeta = -math.log(E) / math.sqrt(math.pi ** 2 + math.log(E) ** 2)
-    gamma_n = 2 * zeta * math.sqrt(0.5 * K_N) / 0.5
-    z = math.sqrt(2) * zeta
-    e_lammps = math.exp(-math.pi * z / math.sqrt(1 - z * z))
-    tol = 2 * gamma_n * DT
+    e_lammps, tol = E_LAMMPS, TOL_LAMMPS
     if case["name"] != "normal_impact_grain_wall":
         return None if c["pass"] else "fails"
     if c["pass"]:
@@ -54,7 +54,7 @@ def lammps(case, c):
     return None
 
 
-def liggghts(case, c, granref_spin=None):
+def liggghts(case, c, granref_spin):
     name, q = case["name"], c["quantity"]
     fails = (name == "oblique_impact_sliding" and "vs velocity Verlet" in q) or name == "packing_trajectory" or (
         name == "packing_forces" and (q.startswith("force") or q.startswith("torque")))

@@ -38,7 +38,9 @@ def main(out, reports):
             a.plot([p[0] * (1 + 0.08 * k) for p in pts], [p[1] for p in pts], markers.get(code, "x"),
                    color=f"C{k}", mfc="none" if wall else f"C{k}", ms=8,
                    label=f"{code}, {'grain-wall' if wall else 'grain-grain'}")
-    tol_gg = 2 * 2 * 0.0407 * (500 ** 0.5) * 0.005 / 0.5  # 2 eta dt / m_eff, as the case's tolerance
+    # the band: the grain-grain case's own tolerance (2 eta dt / m_eff), as the report states it
+    tol_gg = next(c["tolerance"] for d in docs for case in d["cases"] if case["name"] == "normal_impact_grain_grain"
+                  for c in case.get("checks", []) if "vs velocity Verlet" not in c["quantity"])
     a.axhline(0.88, color="k", lw=1)
     a.axhspan(0.88 - tol_gg, 0.88 + tol_gg, color="0.9", zorder=0, label="e +- 2 eta dt / m_eff (grain-grain)")
     a.set_xscale("log")

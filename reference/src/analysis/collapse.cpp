@@ -22,9 +22,7 @@ double interp(const std::vector<double>& lx, const std::vector<double>& ly, doub
   const double w = (u - lx[k - 1]) / (lx[k] - lx[k - 1]);
   return (1 - w) * ly[k - 1] + w * ly[k];
 }
-}  // namespace
 
-namespace {
 // ln x range covered by every curve (points with x, y > 0).
 std::pair<double, double> common_range(const std::vector<std::vector<double>>& x,
                                        const std::vector<std::vector<double>>& y) {
@@ -44,7 +42,6 @@ double spread(const std::vector<std::vector<double>>& x, const std::vector<std::
   const std::size_t m = x.size();
   if (m < 2) throw std::invalid_argument("collapse: needs at least two curves");
   std::vector<std::vector<double>> lx(m), ly(m);
-  double lo = -INFINITY, hi = INFINITY;
   for (std::size_t k = 0; k < m; ++k) {
     std::vector<std::size_t> order;
     for (std::size_t i = 0; i < x[k].size(); ++i)
@@ -52,9 +49,8 @@ double spread(const std::vector<std::vector<double>>& x, const std::vector<std::
     if (order.size() < 2) throw std::invalid_argument("collapse: a curve has fewer than two positive points");
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return x[k][a] < x[k][b]; });
     for (std::size_t i : order) { lx[k].push_back(std::log(x[k][i])); ly[k].push_back(std::log(y[k][i])); }
-    lo = std::max(lo, lx[k].front());
-    hi = std::min(hi, lx[k].back());
   }
+  const auto [lo, hi] = common_range(x, y);
   if (!(hi > lo)) throw std::invalid_argument("collapse: the curves share no range of x");
   const int n_grid = 64;
   double total = 0.0;

@@ -37,6 +37,10 @@ std::string data_file(const System& s) {
   return data;
 }
 
+// Both codes' decks read the data file and name the groups by granref's body kinds.
+constexpr const char* read_and_group =
+    "read_data scene.data\ngroup grains type 1\ngroup bottom type 2\ngroup top type 3\n";
+
 // What follows the pair style in both codes' decks: neighbours, the step, the
 // plate, the integration, the dump and the run.
 // liggghts: LIGGGHTS' older dialect (one dump format for the whole row, no thermo keyword time).
@@ -97,8 +101,7 @@ LammpsExport export_lammps(const System& s, const Params& P, const std::string& 
   std::string deck;
   deck += fmt::format("# granref {}: a granref state, for LAMMPS (docs/validation-of-other-codes.md)\n", GRANREF_VERSION);
   deck += "units lj\natom_style sphere\ndimension 3\nboundary p p m\nnewton on\ncomm_modify vel yes\n";
-  deck += "read_data scene.data\n";
-  deck += "group grains type 1\ngroup bottom type 2\ngroup top type 3\n";
+  deck += read_and_group;
   const auto& tan = s.contact.tangential;
   if (s.contact.friction())  // Silbert's law: shear history, k_t, gamma_t per unit m_eff, Coulomb mu (dampflag 1)
     deck += fmt::format("pair_style gran/hooke/history {} {} {} {} {} 1\npair_coeff * *\n", s.contact.k_n, tan.k_t,
@@ -125,8 +128,7 @@ LammpsExport export_liggghts(const System& s, const Params& P, const std::string
   deck += fmt::format("# granref {}: a granref state, for LIGGGHTS (docs/validation-of-other-codes.md)\n", GRANREF_VERSION);
   deck += "units lj\natom_style granular\natom_modify map array\ndimension 3\nboundary p p m\nnewton off\n"
           "communicate single vel yes\n";
-  deck += "read_data scene.data\n";
-  deck += "group grains type 1\ngroup bottom type 2\ngroup top type 3\n";
+  deck += read_and_group;
   deck += matrix("kn", [&](int, int) { return t.k_n; });
   deck += matrix("kt", [&](int, int) { return t.friction() ? t.tangential.k_t : 0.0; });
   deck += matrix("gamman_abs", [&](int a, int b) { return t.eta[a][b]; });

@@ -12,6 +12,7 @@
 
 #include "granref/integrate/velocity_verlet.hpp"
 #include "granref/io/case_file.hpp"
+#include "granref/io/numbers.hpp"
 #include "granref/scene/stick_slip.hpp"
 
 namespace granref {
@@ -32,10 +33,9 @@ std::vector<double> numbers(const std::string& path, int line, const std::string
   std::istringstream in(text.substr(0, text.find('#')));
   std::vector<double> out;
   for (std::string tok; in >> tok;) {
-    char* end = nullptr;
-    const double v = std::strtod(tok.c_str(), &end);
-    if (end == tok.c_str() || *end != '\0' || !std::isfinite(v)) fail(path, line, "'" + tok + "' is not a finite number");
-    out.push_back(v);
+    const auto v = parse_number(tok);
+    if (!v || !std::isfinite(*v)) fail(path, line, "'" + tok + "' is not a finite number");
+    out.push_back(*v);
   }
   return out;
 }

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "granref/io/numbers.hpp"
+
 namespace granref {
 
 const std::vector<double>& Table::col(const std::string& name) const {
@@ -39,14 +41,9 @@ Table read_tsv(const std::string& path) {
     std::size_t k = 0;
     while (std::getline(row, cell, '\t')) {
       if (k >= t.columns.size()) throw std::runtime_error(path + ":" + std::to_string(line_no) + ": too many columns");
-      double v;
-      if (cell == "nan") v = NAN;
-      else {
-        std::size_t used = 0;
-        try { v = std::stod(cell, &used); } catch (...) { used = 0; }
-        if (used != cell.size()) throw std::runtime_error(path + ":" + std::to_string(line_no) + ": not a number: '" + cell + "'");
-      }
-      t.data[t.columns[k++]].push_back(v);
+      const auto v = parse_number(cell);
+      if (!v) throw std::runtime_error(path + ":" + std::to_string(line_no) + ": not a number: '" + cell + "'");
+      t.data[t.columns[k++]].push_back(*v);
     }
     if (k != t.columns.size()) throw std::runtime_error(path + ":" + std::to_string(line_no) + ": too few columns");
   }

@@ -37,21 +37,21 @@ System binary_collision(const BinaryCollisionSpec& sp) {
   return s;
 }
 
+double pair_normal_speed(const System& s, double d, double& gap) {
+  const double nx = s.p.x[1] - s.p.x[0], ny = s.p.y[1] - s.p.y[0], nz = s.p.z[1] - s.p.z[0];
+  const double r = std::sqrt(nx * nx + ny * ny + nz * nz);
+  gap = r - d;
+  return ((s.p.vx[1] - s.p.vx[0]) * nx + (s.p.vy[1] - s.p.vy[0]) * ny + (s.p.vz[1] - s.p.vz[0]) * nz) / r;
+}
+
 double measure_restitution(System& s, const std::function<void(System&)>& step, double d, long long max_steps) {
-  // Gap and normal speed along the current line of centres.
-  auto gap_and_vn = [&](double& gap) {
-    const double nx = s.p.x[1] - s.p.x[0], ny = s.p.y[1] - s.p.y[0], nz = s.p.z[1] - s.p.z[0];
-    const double r = std::sqrt(nx * nx + ny * ny + nz * nz);
-    gap = r - d;
-    return ((s.p.vx[1] - s.p.vx[0]) * nx + (s.p.vy[1] - s.p.vy[0]) * ny + (s.p.vz[1] - s.p.vz[0]) * nz) / r;
-  };
   double gap = 0.0;
-  const double before = gap_and_vn(gap);
+  const double before = pair_normal_speed(s, d, gap);
   if (!(before < 0.0)) throw std::invalid_argument("measure_restitution: spheres are not approaching");
   bool touched = false;
   for (long long k = 0; k < max_steps; ++k) {
     step(s);
-    const double vn = gap_and_vn(gap);
+    const double vn = pair_normal_speed(s, d, gap);
     if (gap < 0.0) touched = true;
     if (touched && gap > 0.0) return -vn / before;  // separated: velocities final
   }

@@ -38,14 +38,9 @@ System reference_trajectory(const System& s0, const Params& P, long long steps) 
 
 // -v_n(after) / v_n(before) of a two-sphere state, each along its own line of centres.
 double restitution_between(const System& before, const System& after) {
-  auto vn = [](const System& s, double& gap) {
-    const double nx = s.p.x[1] - s.p.x[0], ny = s.p.y[1] - s.p.y[0], nz = s.p.z[1] - s.p.z[0];
-    const double r = std::sqrt(nx * nx + ny * ny + nz * nz);
-    gap = r - s.contact.d;
-    return ((s.p.vx[1] - s.p.vx[0]) * nx + (s.p.vy[1] - s.p.vy[0]) * ny + (s.p.vz[1] - s.p.vz[0]) * nz) / r;
-  };
   double gap0 = 0.0, gap1 = 0.0;
-  const double v0 = vn(before, gap0), v1 = vn(after, gap1);
+  const double v0 = pair_normal_speed(before, before.contact.d, gap0);
+  const double v1 = pair_normal_speed(after, after.contact.d, gap1);
   if (!(gap1 > 0.0)) throw std::runtime_error(fmt::format("the spheres are still in contact at the end (gap {:.3g})", gap1));
   return -v1 / v0;
 }

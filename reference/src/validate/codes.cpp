@@ -17,6 +17,7 @@
 
 #include "granref/integrate/velocity_verlet.hpp"
 #include "granref/io/lammps_export.hpp"
+#include "granref/io/numbers.hpp"
 #include "granref/io/output.hpp"
 #include "granref/scene/stick_slip.hpp"
 #include "granref/validate/validate.hpp"
@@ -84,11 +85,10 @@ std::map<std::string, std::vector<double>> last_frame(const fs::path& dump, long
         for (const auto& c : cols) {
           std::string tok;
           if (!(r >> tok)) throw std::runtime_error(fmt::format("{}: step {}: a row with too few values: {}", dump.string(), step, row));
-          char* end = nullptr;
-          const double v = std::strtod(tok.c_str(), &end);
-          if (end == tok.c_str() || *end != '\0' || !std::isfinite(v))
+          const auto v = parse_number(tok);
+          if (!v || !std::isfinite(*v))
             throw std::runtime_error(fmt::format("{}: step {}: '{}' is not a finite number (column {})", dump.string(), step, tok, c));
-          frame[c].push_back(v);
+          frame[c].push_back(*v);
         }
       }
       any = true;

@@ -22,6 +22,10 @@ struct BinaryCollisionSpec {
 
 System binary_collision(const BinaryCollisionSpec& spec);
 
+// The normal speed (v_1 - v_0).n of particles 0 and 1 along their line of
+// centres n (negative: approaching) and their surface gap (centre distance - d).
+double pair_normal_speed(const System& s, double d, double& gap);
+
 // Runs the collision, one `step` at a time, until the spheres (diameter d)
 // have touched and separated again, judged from their positions (so any
 // integrator's step will do, also one whose stored forces are a stage's);
