@@ -29,7 +29,10 @@ history, absolute damping per type pair):
   force-weighted mean overlap of a half-sine contact over d; the packing's
   forces and torques and its trajectory differ, through the Coulomb limit of
   contacts at it (packing_forces: force and torque fail, velocities and
-  positions of the state itself pass).
+  positions of the state itself pass); oblique_impact_sticking passes its
+  beta and fails only against velocity Verlet, by the same lever arm: the
+  deviation must lie within a factor 3 of delta_w / (2R) (the arm also
+  changes the sticking contact point's inertia, so no closer prediction).
 """
 import json
 import math
@@ -56,12 +59,18 @@ def lammps(case, c):
 
 def liggghts(case, c, granref_spin):
     name, q = case["name"], c["quantity"]
-    fails = (name == "oblique_impact_sliding" and "vs velocity Verlet" in q) or name == "packing_trajectory" or (
+    fails = (name in ("oblique_impact_sliding", "oblique_impact_sticking") and "vs velocity Verlet" in q) or (
+        name == "packing_trajectory") or (
         name == "packing_forces" and (q.startswith("force") or q.startswith("torque")))
     if fails and c["pass"]:
         return "passes now; the recorded deviation is gone"
     if not fails and not c["pass"]:
         return "fails"
+    if name == "oblique_impact_sticking" and "vs velocity Verlet" in q:
+        v_n = float(q.split("= ")[1])
+        lever = (math.pi / 4) * v_n * math.sqrt(1.0 / K_N)
+        if not (lever / 3 <= c["measured"] <= 3 * lever):
+            return f"deviation {c['measured']:.3g}; the lever arm R - delta/2 predicts {lever:.3g} (within 3x)"
     if name == "oblique_impact_sliding" and q.startswith("dw d / (5 |dv_t|) at v_n = "):
         v_n = float(q.split("= ")[1])
         lever = (math.pi / 4) * v_n * math.sqrt(1.0 / K_N)  # delta_w / d = delta_w / (2R)
@@ -76,8 +85,8 @@ def liggghts(case, c, granref_spin):
 def main(path, granref_path=None):
     doc = json.load(open(path))
     code = doc.get("code")
-    need = ["normal_impact_grain_grain", "normal_impact_grain_wall", "oblique_impact_sliding", "packing_forces",
-            "packing_trajectory"]
+    need = ["normal_impact_grain_grain", "normal_impact_grain_wall", "oblique_impact_sliding", "oblique_impact_sticking",
+            "packing_forces", "packing_trajectory"]
     bad = [f"case {n} is not in the report (run every case)" for n in need
            if n not in {c["name"] for c in doc["cases"]}]
     granref_spin = {}  # granref's own values of the spin check (torque at R), from its report

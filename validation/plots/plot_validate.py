@@ -7,7 +7,7 @@ code side by side (docs/validation-of-other-codes.md).
 Left: the restitution of each normal impact (grain-grain, grain-wall) against
 e = 0.88 and its tolerance band. Right: the deviation of each code from
 granref's reference engine in the force-by-force cases (packing at one state
-and after 40 steps; oblique impact), on a log scale beside the round-off
+and after 40 steps; oblique impacts, sliding and sticking), on a log scale beside the round-off
 tolerance.
 """
 import json
@@ -20,7 +20,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 def short(q):
     return q.replace(", max deviation / max |value|", "").replace(", max deviation / d", "").replace(
-        "dv_n, dv_t, dw vs velocity Verlet at ", "")
+        "dv_n, dv_t, dw vs velocity Verlet at ", "").replace("v_n, v_t, R w after vs velocity Verlet at ", "")
 
 
 def main(out, reports):
@@ -52,9 +52,10 @@ def main(out, reports):
     names, labels = [], []
     for doc in docs:
         for case in doc["cases"]:
-            if case["name"] in ("packing_forces", "packing_trajectory", "oblique_impact_sliding") and "error" not in case:
+            oblique = case["name"].startswith("oblique_impact")
+            if (oblique or case["name"].startswith("packing")) and "error" not in case:
                 for c in case["checks"]:
-                    if case["name"] != "oblique_impact_sliding" or "vs velocity Verlet" in c["quantity"]:
+                    if not oblique or "vs velocity Verlet" in c["quantity"]:
                         key = (case["name"], short(c["quantity"]))
                         if key not in names:
                             names.append(key)

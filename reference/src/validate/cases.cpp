@@ -80,6 +80,25 @@ CaseResult normal_impact(const std::string& name, bool against_fixed, Code& code
   return r;
 }
 
+// The oblique impacts' scene: a grain at -x of a fixed sphere moving +x at
+// v_n, contact beginning at `phase` of the first step, restitution e, with
+// friction (P.contact's mu, k_t, gamma_t) and one gamma_n (LAMMPS'
+// convention, the grain-grain one): a code with a single damping coefficient
+// runs this law exactly, so the cases test friction alone.
+System grain_on_fixed_sphere(const Params& P, double v_n, double phase, double e) {
+  BinaryCollisionSpec spec;
+  spec.k_n = P.contact.k_n;
+  spec.e = e;
+  spec.against_plate = true;
+  spec.speed = v_n;
+  spec.gap = phase * v_n * P.integrate.dt;
+  System s0 = binary_collision(spec);
+  s0.contact = contact::ContactTable::make(spec.d, spec.k_n, spec.e, false, {1.0 / spec.m, 0.0, 0.0},
+                                           contact::Damping::mass_velocity)
+                   .with_friction(P.contact.mu, P.contact.kt_over_kn, P.contact.gamma_t);
+  return s0;
+}
+
 // A spinning grain dropped head-on onto a fixed sphere, its contact point
 // slipping at 5 v_n: gross sliding throughout the contact (sliding persists
 // while the slip exceeds (7/2) mu (1 + e) v_n = 3.3 v_n, the most it can lose),
@@ -92,23 +111,12 @@ CaseResult oblique_impact_sliding(Code& code, const std::string& dir) {
   const double speeds[2] = {0.01, 0.1}, phases[2] = {0.29, 0.61};
   for (int k = 0; k < 2; ++k) {
     const double v_n = speeds[k], dt = P.integrate.dt;
-    BinaryCollisionSpec spec;
-    spec.k_n = P.contact.k_n;
-    spec.e = P.contact.e;
-    spec.against_plate = true;
-    spec.speed = v_n;
-    spec.gap = phases[k] * v_n * dt;
-    System s0 = binary_collision(spec);  // grain at -x of the fixed sphere, moving +x
-    // One gamma_n (LAMMPS' convention, the grain-grain one): a code with a single
-    // damping coefficient runs this law exactly, so the case tests friction alone.
-    s0.contact = contact::ContactTable::make(spec.d, spec.k_n, spec.e, false, {1.0 / spec.m, 0.0, 0.0},
-                                             contact::Damping::mass_velocity)
-                     .with_friction(P.contact.mu, P.contact.kt_over_kn, P.contact.gamma_t);
+    System s0 = grain_on_fixed_sphere(P, v_n, phases[k], P.contact.e);
     const double d = s0.contact.d, R = 0.5 * d, m = s0.m, mu = P.contact.mu;
     s0.p.wy[0] = -5.0 * v_n / R;  // contact point (at +R x) moves along +z at 5 v_n
     const double eta = s0.contact.eta_of(Body::grain, Body::fixed);
-    const double t_c = contact::contact_time(spec.k_n, eta, m);
-    const double e_c = contact::restitution_clamped(spec.k_n, eta, m);
+    const double t_c = contact::contact_time(P.contact.k_n, eta, m);
+    const double e_c = contact::restitution_clamped(P.contact.k_n, eta, m);
     const double e = std::exp(-0.5 * eta / m * t_c);  // the law's restitution against the fixed sphere (0.8345)
     const long long steps = 1 + (long long)std::ceil(3.0 * t_c / dt);
     const System expected = reference_trajectory(s0, P, steps);
@@ -140,6 +148,67 @@ CaseResult oblique_impact_sliding(Code& code, const std::string& dir) {
     r.checks.push_back({fmt::format("dv_n, dv_t, dw vs velocity Verlet at v_n = {}", v_n), 0.0, worst / scale, 1e-9,
                         "granref's reference engine from the same state at the same dt (the same law, gran/hooke/"
                         "history's projection of the history): round-off only"});
+  }
+  return r;
+}
+
+// The slip of a grain's contact point on the fixed sphere (particle 1), along
+// t = n x y (n from the grain to the sphere; the impacts move in the x-z plane).
+double contact_point_slip(const System& s) {
+  double nx = s.p.x[1] - s.p.x[0], ny = s.p.y[1] - s.p.y[0], nz = s.p.z[1] - s.p.z[0];
+  const double r = std::sqrt(nx * nx + ny * ny + nz * nz);
+  nx /= r; ny /= r; nz /= r;
+  const double R = 0.5 * s.contact.d;
+  // u = v + w x (R n), the grain's surface velocity at the contact
+  const double ux = s.p.vx[0] + R * (s.p.wy[0] * nz - s.p.wz[0] * ny);
+  const double uz = s.p.vz[0] + R * (s.p.wx[0] * ny - s.p.wy[0] * nx);
+  return ux * (-nz) + uz * nx;
+}
+
+// A grain without spin dropped onto a fixed sphere with a tangential speed of
+// v_n / 2, the normal law undamped (e = 1): the sticking regime. With
+// k_t = 2/7 k_n the contact point's tangential oscillation (inertia
+// m_t = 2m/7) is exactly as fast as the normal one, so on a flat wall the
+// spring and the normal force keep the ratio (2/7) u0 / v_n = 1/7 < mu: the
+// contact sticks throughout and separates with its slip reversed, beta = 1.
+CaseResult oblique_impact_sticking(Code& code, const std::string& dir) {
+  CaseResult r{"oblique_impact_sticking", {}, {}};
+  Params P;
+  P.contact.mu = 0.5;
+  P.contact.gamma_t = 0.0;
+  const double speeds[2] = {0.01, 0.1}, phases[2] = {0.47, 0.11};
+  for (int k = 0; k < 2; ++k) {
+    const double v_n = speeds[k], dt = P.integrate.dt;
+    System s0 = grain_on_fixed_sphere(P, v_n, phases[k], 1.0);
+    s0.p.vz[0] = 0.5 * v_n;
+    const double m = s0.m, d = s0.contact.d, omega = std::sqrt(P.contact.k_n / m), t_c = M_PI / omega;
+    const long long steps = 1 + (long long)std::ceil(3.0 * t_c / dt);
+    // The law's continuous-time answer: the reference engine at dt / 64
+    // (beta moves by < 2e-6 between dt/64 and dt/128 on these impacts).
+    Params fine = P;
+    fine.integrate.dt = dt / 64.0;
+    const double u0 = contact_point_slip(s0);
+    const System converged = reference_trajectory(s0, fine, 64 * steps);
+    const System expected = reference_trajectory(s0, P, steps);
+    const System got = code.advance(s0, P, steps, (std::filesystem::path(dir) / fmt::format("v{}", v_n)).string());
+    double gap = 0.0;
+    pair_normal_speed(got, d, gap);
+    if (!(gap > 0.0)) throw std::runtime_error(fmt::format("the spheres are still in contact at the end (gap {:.3g})", gap));
+    const double beta_limit = -contact_point_slip(converged) / u0, beta_got = -contact_point_slip(got) / u0;
+    const double wdt = omega * dt;
+    r.checks.push_back({fmt::format("beta = -u_t(after) / u_t(before) at v_n = {}", v_n), beta_limit, beta_got, wdt * wdt,
+                        "the contact point's slip along the current tangent, reversed by a contact that sticks: 1 on a flat "
+                        "wall (k_t = 2/7 k_n: tangential and normal oscillations in step), plus the fixed sphere's "
+                        "curvature (~1.2 v_n t_c / d); expected from granref's reference engine at dt/64; tolerance "
+                        "(omega dt)^2: velocity Verlet is second order for the undamped law, the history starting inside "
+                        "a step shifts the tangential oscillation against the normal one by < dt ((omega dt)^2 / 2 at "
+                        "separation) and the Coulomb limit releases the spring's remainder as f_n vanishes (< (omega dt)^2 / 2)"});
+    double worst = 0.0, scale = 0.0;
+    const double gv[3] = {got.p.vx[0], got.p.vz[0], got.p.wy[0] * 0.5 * d};
+    const double xv[3] = {expected.p.vx[0], expected.p.vz[0], expected.p.wy[0] * 0.5 * d};
+    for (int c = 0; c < 3; ++c) { worst = std::max(worst, std::abs(gv[c] - xv[c])); scale = std::max(scale, std::abs(xv[c])); }
+    r.checks.push_back({fmt::format("v_n, v_t, R w after vs velocity Verlet at v_n = {}", v_n), 0.0, worst / scale, 1e-9,
+                        "granref's reference engine from the same state at the same dt: round-off only"});
   }
   return r;
 }
@@ -243,6 +312,11 @@ const std::vector<Entry>& registry() {
         "(mu = 0.5, k_t = 2/7 k_n, one gamma_n): gross sliding, the impulses against the Coulomb limit and the spin against the "
         "torque, and against velocity Verlet at that dt"},
        [](Code& c, const std::string& d) { return oblique_impact_sliding(c, d); }},
+      {{"oblique_impact_sticking",
+        "a grain without spin, tangential speed v_n / 2, head-on on a fixed sphere at v_n = 0.01, 0.1 (mu = 0.5, "
+        "k_t = 2/7 k_n, undamped normal law, e = 1): the contact sticks, its slip is reversed (beta = 1 on a flat "
+        "wall); beta against the law's continuous-time answer, and against velocity Verlet at that dt"},
+       [](Code& c, const std::string& d) { return oblique_impact_sticking(c, d); }},
       {{"packing_forces",
         "a prepared 60-grain stick-slip cell, agitated (speeds 0.3, spins 0.6 rms), with friction (mu = 0.5, "
         "gamma_t = 1, one gamma_n): every particle's force and torque at that state against granref's reference "
