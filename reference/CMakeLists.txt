@@ -12,11 +12,13 @@ add_library(granref_lib
   src/io/resources.cpp
   src/io/lammps_import.cpp
   src/validate/cases.cpp
+  src/validate/case_cooling.cpp
   src/validate/codes.cpp
   src/observe/log_bins.cpp
   src/scene/plate.cpp
   src/scene/stick_slip.cpp
   src/scene/binary_collision.cpp
+  src/scene/cooling.cpp
   src/scene/tile.cpp
   src/io/case_file.cpp
   src/io/output.cpp

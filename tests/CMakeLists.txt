@@ -13,6 +13,7 @@ add_executable(granref_tests
   unit/test_slip_detector.cpp
   unit/test_drive.cpp
   unit/test_checkpoint.cpp
+  unit/test_periodic_z.cpp
   unit/test_rattlers.cpp
   unit/test_log_bins.cpp
   unit/test_replica.cpp

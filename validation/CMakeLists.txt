@@ -9,3 +9,7 @@ add_executable(work_precision accuracy/work_precision.cpp)
 target_link_libraries(work_precision PRIVATE granref_lib)
 target_compile_definitions(work_precision PRIVATE GRANREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(work_precision PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/accuracy)
+# Homogeneous cooling against Haff's law at several densities (docs/validation-of-other-codes.md).
+add_executable(haff_cooling accuracy/haff_cooling.cpp)
+target_link_libraries(haff_cooling PRIVATE granref_lib)
+set_target_properties(haff_cooling PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/accuracy)

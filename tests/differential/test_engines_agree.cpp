@@ -30,25 +30,29 @@ struct Config {
   Particles p;
 };
 
-// Random particles of all three body kinds in a slab, some placed exactly on
-// cell boundaries, some near the periodic faces (and beyond them: positions
-// are unwrapped), some exactly touching another particle (plate grains
+// Random particles of all three body kinds in a slab (or, one box in three,
+// a box periodic in z too), some placed exactly on cell boundaries, some near
+// the periodic faces (and beyond them: positions are unwrapped), some exactly touching another particle (plate grains
 // included), at moderate density so that contacts abound.
 Config random_config() {
   Config c;
   c.box = Box{*in(2.6, 9.0), *in(2.6, 9.0)};
+  // One configuration in three periodic in z too (the cooling gas's box).
+  const bool periodic_z = *rc::gen::inRange(0, 3) == 0;
+  if (periodic_z) c.box.Lz = *in(2.6, 9.0);
   // skin from tiny to the largest the box allows (L > 2 (d + skin))
-  const double skin_max = 0.5 * std::min(c.box.Lx, c.box.Ly) - 1.0;
+  const double skin_max = 0.5 * std::min({c.box.Lx, c.box.Ly, periodic_z ? c.box.Lz : 1e300}) - 1.0;
   c.skin = *in(0.01, 0.999) * skin_max;
   const double r_list = 1.0 + c.skin;
   const int ncx = std::max(1, int(std::floor(c.box.Lx / r_list)));
   const double cell = c.box.Lx / ncx;
-  const double height = *in(1.0, 4.0);
+  const double height = periodic_z ? c.box.Lz : *in(1.0, 4.0);
   const int n = *rc::gen::inRange(2, 120);
   for (int i = 0; i < n; ++i) {
     const int kind = *rc::gen::inRange(0, 10);
     double x = *in(0.0, c.box.Lx), y = *in(0.0, c.box.Ly);
-    const double z = *in(0.0, height);
+    double z = *in(0.0, height);
+    if (periodic_z && kind == 6) z = c.box.Lz * *rc::gen::inRange(-1, 3) + *in(-0.3, 0.3);  // across a z face, unwrapped
     if (kind == 0) x = cell * *rc::gen::inRange(0, ncx + 1);          // exactly on a cell boundary
     if (kind == 1) x = *in(-0.3, 0.3);                                // across the periodic face
     if (kind == 2) y = c.box.Ly * *rc::gen::inRange(-1, 3) + *in(-0.2, 0.2);  // unwrapped images
@@ -129,10 +133,9 @@ TEST_CASE("cell list matches reference on random configurations", "[engines]") {
     // (a contact at r = 0 has no normal, hence no force and no history)
     std::size_t with_normal = 0;
     for (const auto& [i, j] : ref.contact_pairs(a)) {
-      double dx = a.x[j] - a.x[i], dy = a.y[j] - a.y[i];
-      dx -= c.box.Lx * std::round(dx / c.box.Lx);
-      dy -= c.box.Ly * std::round(dy / c.box.Ly);
-      with_normal += (dx * dx + dy * dy + (a.z[j] - a.z[i]) * (a.z[j] - a.z[i])) > 0.0;
+      double dx = a.x[j] - a.x[i], dy = a.y[j] - a.y[i], dz = a.z[j] - a.z[i];
+      c.box.minimum_image(dx, dy, dz);
+      with_normal += (dx * dx + dy * dy + dz * dz) > 0.0;
     }
     RC_ASSERT(next_a.size() == (mu > 0 ? with_normal : 0u));
     for (std::size_t k = 0; k < next_a.xi.size(); ++k) RC_ASSERT(std::abs(next_a.xi[k] - next_b.xi[k]) <= 1e-15);

@@ -153,6 +153,35 @@ TEST_CASE("damaged checkpoints are refused with a reason", "[checkpoint]") {
   }
 }
 
+TEST_CASE("a periodic z is written as version 3 and an open one as version 2", "[checkpoint]") {
+  const Params P = test::small_cell(20);
+  System s = build_stick_slip(P);
+  auto version_of = [](const std::string& b) {
+    std::uint32_t v = 0;
+    std::memcpy(&v, &b[16], 4);
+    return v;
+  };
+  const std::string open = checkpoint_bytes(s, P, {{"kind", "test"}});
+  CHECK(version_of(open) == 2u);
+  CHECK(open.find("\"Lz\"") == std::string::npos);  // version 2 bytes as before the periodic z
+  CHECK(parse_checkpoint(open, "open").system.box.Lz == 0.0);
+  s.box.Lz = 17.25;
+  const std::string periodic = checkpoint_bytes(s, P, {{"kind", "test"}});
+  CHECK(version_of(periodic) == 3u);
+  CHECK(parse_checkpoint(periodic, "periodic").system.box.Lz == 17.25);
+  // A version 2 file cannot claim a periodic z (nor version 3 an open one).
+  std::string b = periodic;
+  const std::uint32_t two = 2;
+  std::memcpy(&b[16], &two, 4);
+  reseal(b);
+  try {
+    parse_checkpoint(b, "claims");
+    FAIL("accepted");
+  } catch (const CheckpointError& e) {
+    CHECK_THAT(std::string(e.what()), Catch::Contains("version 3 holds a periodic z"));
+  }
+}
+
 TEST_CASE("every single-byte corruption of a checkpoint is refused", "[checkpoint][property]") {
   const Params P = test::small_cell(20);
   const std::string good = checkpoint_bytes(build_stick_slip(P), P, {{"kind", "test"}});

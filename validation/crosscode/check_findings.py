@@ -13,7 +13,8 @@ must have. Fails, naming the check, if the code or granref changes any of it:
 a finding that disappears fails too.
 
 LAMMPS (Debian's lmp, pair gran/hooke and gran/hooke/history):
-  every check passes except those of normal_impact_grain_wall. Against a
+  every check passes (homogeneous cooling included) except those of
+  normal_impact_grain_wall. Against a
   fixed sphere gran/hooke rebounds with the restitution of its one gamma_n:
   the deck takes gamma_n = eta_gg / m_eff,gg, so with m_eff = m the damping
   ratio is sqrt(2) zeta and e' = exp(-pi sqrt(2) zeta / sqrt(1 - 2 zeta^2))
@@ -21,7 +22,8 @@ LAMMPS (Debian's lmp, pair gran/hooke and gran/hooke/history):
   dashpot's jump at the start and end of a contact).
 LIGGGHTS (Debian's liggghts 3.8, pair gran model hooke/stiffness tangential
 history, absolute damping per type pair):
-  the normal impacts pass (per-type damping: granref's law for every pair);
+  the normal impacts and the homogeneous cooling pass (per-type damping:
+  granref's law for every pair);
   oblique_impact_sliding fails only against velocity Verlet, and its spin
   ratio is below granref's by the lever arm R - delta/2 LIGGGHTS applies the
   tangential force at: the relative difference of the spin ratios must lie
@@ -86,7 +88,7 @@ def main(path, granref_path=None):
     doc = json.load(open(path))
     code = doc.get("code")
     need = ["normal_impact_grain_grain", "normal_impact_grain_wall", "oblique_impact_sliding", "oblique_impact_sticking",
-            "packing_forces", "packing_trajectory"]
+            "packing_forces", "packing_trajectory", "homogeneous_cooling"]
     bad = [f"case {n} is not in the report (run every case)" for n in need
            if n not in {c["name"] for c in doc["cases"]}]
     granref_spin = {}  # granref's own values of the spin check (torque at R), from its report

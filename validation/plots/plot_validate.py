@@ -8,7 +8,7 @@ Left: the restitution of each normal impact (grain-grain, grain-wall) against
 e = 0.88 and its tolerance band. Right: the deviation of each code from
 granref's reference engine in the force-by-force cases (packing at one state
 and after 40 steps; oblique impacts, sliding and sticking), on a log scale beside the round-off
-tolerance.
+tolerance. Third: homogeneous cooling, T / T_Haff at one and two Haff times.
 """
 import json
 import sys
@@ -25,7 +25,7 @@ def short(q):
 
 def main(out, reports):
     docs = [json.load(open(r)) for r in reports]
-    fig, (a, b) = plt.subplots(1, 2, figsize=(12, 4.6))
+    fig, (a, b, c3) = plt.subplots(1, 3, figsize=(16, 4.6), gridspec_kw={"width_ratios": [1.1, 1.4, 0.6]})
     markers = {"granref": "o", "lammps": "s", "liggghts": "^"}
     for k, doc in enumerate(docs):
         code = doc["code"]
@@ -77,6 +77,21 @@ def main(out, reports):
     b.set_title("against velocity Verlet on granref's reference engine")
     b.text(0.01, 0.01, "bars at 1e-17: no deviation at all", transform=b.transAxes, fontsize=7)
     b.legend(fontsize=7)
+    # Homogeneous cooling: T / T_Haff at t0 and 2 t0 per code, with the case's tolerance.
+    for k, doc in enumerate(docs):
+        for case in doc["cases"]:
+            if case["name"] != "homogeneous_cooling" or "error" in case:
+                continue
+            pts = [(float(c["quantity"].split("= ")[1].split()[0]), c["measured"], c["tolerance"])
+                   for c in case["checks"] if c["quantity"].startswith("T / T_Haff")]
+            c3.errorbar([p[0] + 0.06 * (k - 1) for p in pts], [p[1] for p in pts], yerr=[p[2] for p in pts],
+                        fmt=markers.get(doc["code"], "x"), color=f"C{k}", capsize=4, label=doc["code"])
+    c3.axhline(1.0, color="k", lw=1)
+    c3.set_xlabel("t / t0 (Haff time, Enskog)")
+    c3.set_ylabel("T / T_Haff (bars: the case's tolerance)")
+    c3.set_title("homogeneous cooling, phi = 0.02")
+    c3.set_xlim(0.5, 2.5)
+    c3.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     print("wrote", out)

@@ -29,9 +29,9 @@ CellListEngine::CellListEngine(const EngineConfig& config)
   if (!(skin_ > 0.0)) throw std::invalid_argument("cell_list engine: skin must be > 0");
   if (threads_ < 1) throw std::invalid_argument("cell_list engine: threads must be >= 1");
   // One periodic image per pair within r_list: needs L > 2 r_list.
-  if (box_.Lx <= 2.0 * r_list_ || box_.Ly <= 2.0 * r_list_)
-    throw std::invalid_argument("cell_list engine: Lx and Ly must exceed 2 (d + skin) = " +
-                                std::to_string(2.0 * r_list_));
+  if (box_.Lx <= 2.0 * r_list_ || box_.Ly <= 2.0 * r_list_ || (box_.periodic_z() && box_.Lz <= 2.0 * r_list_))
+    throw std::invalid_argument(std::string("cell_list engine: Lx, Ly") + (box_.periodic_z() ? " and Lz" : " and") +
+                                " must exceed 2 (d + skin) = " + std::to_string(2.0 * r_list_));
 }
 
 bool CellListEngine::needs_rebuild(const Particles& p) const {
@@ -47,25 +47,29 @@ bool CellListEngine::needs_rebuild(const Particles& p) const {
 void CellListEngine::rebuild(const Particles& p) {
   const std::size_t n = p.size();
   x0_ = p.x; y0_ = p.y; z0_ = p.z;
-  pair_i_.clear(); pair_j_.clear(); shift_x_.clear(); shift_y_.clear(); pair_eta_.clear(); pair_m_eff_.clear();
+  pair_i_.clear(); pair_j_.clear(); shift_x_.clear(); shift_y_.clear(); shift_z_.clear();
+  pair_eta_.clear(); pair_m_eff_.clear();
   if (n == 0) { valid_ = true; ++n_builds_; return; }
 
-  // Cells: at least r_list wide, periodic in x and y, open in z.
+  // Cells: at least r_list wide, periodic in x and y; in z periodic when the
+  // box is, else spanning the particles' extent.
+  const bool pz = box_.periodic_z();
   const int ncx = std::max(1, int(std::floor(box_.Lx / r_list_)));
   const int ncy = std::max(1, int(std::floor(box_.Ly / r_list_)));
   const auto [zlo_it, zhi_it] = std::minmax_element(p.z.begin(), p.z.end());
-  const double zlo = *zlo_it, zspan = *zhi_it - zlo;
-  if (!std::isfinite(zspan)) throw std::runtime_error("cell_list engine: non-finite particle position");
-  const int ncz_max = int(std::min<std::size_t>(4 * n + 1, 1u << 20));
+  const double zlo = pz ? 0.0 : *zlo_it, zspan = pz ? box_.Lz : *zhi_it - zlo;
+  if (!std::isfinite(*zhi_it - *zlo_it)) throw std::runtime_error("cell_list engine: non-finite particle position");
+  const int ncz_max = pz ? (1 << 20) : int(std::min<std::size_t>(4 * n + 1, 1u << 20));
   const int ncz = std::max(1, std::min(ncz_max, int(std::floor(zspan / r_list_))));
-  const double cx = box_.Lx / ncx, cy = box_.Ly / ncy, cz = std::max(r_list_, zspan / ncz);
+  const double cx = box_.Lx / ncx, cy = box_.Ly / ncy, cz = pz ? box_.Lz / ncz : std::max(r_list_, zspan / ncz);
 
   auto cell_of = [&](std::size_t i) {
     const double xw = p.x[i] - box_.Lx * std::floor(p.x[i] / box_.Lx);
     const double yw = p.y[i] - box_.Ly * std::floor(p.y[i] / box_.Ly);
+    const double zw = pz ? p.z[i] - box_.Lz * std::floor(p.z[i] / box_.Lz) : p.z[i] - zlo;
     const int ix = std::min(ncx - 1, int(xw / cx));
     const int iy = std::min(ncy - 1, int(yw / cy));
-    const int iz = std::min(ncz - 1, int((p.z[i] - zlo) / cz));
+    const int iz = std::min(ncz - 1, int(zw / cz));
     return (iz * ncy + iy) * ncx + ix;
   };
   // Binning by a counting sort: each cell's particles contiguous and ascending.
@@ -83,8 +87,9 @@ void CellListEngine::rebuild(const Particles& p) {
   // Each cell's neighbour cells (kept while the grid stays the same),
   // de-duplicated: with fewer than 3 cells along a periodic axis two offsets
   // wrap onto the same cell.
-  if (grid_ != std::array<int, 3>{ncx, ncy, ncz}) {
+  if (grid_ != std::array<int, 3>{ncx, ncy, ncz} || grid_periodic_z_ != pz) {
     grid_ = {ncx, ncy, ncz};
+    grid_periodic_z_ = pz;
     cell_nbr_.resize(27 * n_cells);
     cell_nbr_count_.resize(n_cells);
     for (int iz = 0; iz < ncz; ++iz)
@@ -94,7 +99,7 @@ void CellListEngine::rebuild(const Particles& p) {
           std::int32_t* nb = &cell_nbr_[27 * c];
           int nn = 0;
           for (int oz = -1; oz <= 1; ++oz) {
-            const int jz = iz + oz;
+            const int jz = pz ? (iz + oz + ncz) % ncz : iz + oz;
             if (jz < 0 || jz >= ncz) continue;
             for (int oy = -1; oy <= 1; ++oy)
               for (int ox = -1; ox <= 1; ++ox) {
@@ -115,7 +120,7 @@ void CellListEngine::rebuild(const Particles& p) {
   // as zeros), so they do not depend on when the list was built or on the
   // skin, and a resumed run is bitwise the uninterrupted one.
   const double r2_list = r_list_ * r_list_;
-  const double inv_Lx = 1.0 / box_.Lx, inv_Ly = 1.0 / box_.Ly;
+  const double inv_Lx = 1.0 / box_.Lx, inv_Ly = 1.0 / box_.Ly, inv_Lz = pz ? 1.0 / box_.Lz : 0.0;
   std::vector<RowCandidate>& row = row_scratch_;
   for (std::size_t ua = 0; ua < n; ++ua) {
     const int a = int(ua);
@@ -126,16 +131,19 @@ void CellListEngine::rebuild(const Particles& p) {
       for (std::int32_t m = cell_start_[nc]; m < cell_start_[nc + 1]; ++m) {
         const int b = cell_particles_[std::size_t(m)];
         if (b <= a || !table_.interacts_of(p.body[a], p.body[b])) continue;
-        const double dz = p.z[b] - p.z[a];
-        if (dz * dz >= r2_list) continue;
-        const double raw_x = p.x[b] - p.x[a], raw_y = p.y[b] - p.y[a];
         // The nearest image: for a pair within r_list < L/2, raw * (1/L) and
         // raw / L round to the same integer, the one std::round would give.
+        // Open in z the shift is +0, and raw_z + 0 is raw_z bit for bit.
+        const double raw_z = p.z[b] - p.z[a];
+        const double sz = pz ? -box_.Lz * round_half_away(raw_z * inv_Lz) : 0.0;
+        const double dz = raw_z + sz;
+        if (dz * dz >= r2_list) continue;
+        const double raw_x = p.x[b] - p.x[a], raw_y = p.y[b] - p.y[a];
         const double sx = -box_.Lx * round_half_away(raw_x * inv_Lx);
         const double sy = -box_.Ly * round_half_away(raw_y * inv_Ly);
         const double dx = raw_x + sx, dy = raw_y + sy;
         if (dx * dx + dy * dy + dz * dz >= r2_list) continue;
-        row.push_back({b, sx, sy});
+        row.push_back({b, sx, sy, sz});
       }
     }
     // Insertion sort by j: rows hold a handful of candidates.
@@ -143,7 +151,7 @@ void CellListEngine::rebuild(const Particles& p) {
       for (std::size_t v = u; v > 0 && row[v - 1].j > row[v].j; --v) std::swap(row[v - 1], row[v]);
     for (const auto& cand : row) {
       pair_i_.push_back(a); pair_j_.push_back(cand.j);
-      shift_x_.push_back(cand.sx); shift_y_.push_back(cand.sy);
+      shift_x_.push_back(cand.sx); shift_y_.push_back(cand.sy); shift_z_.push_back(cand.sz);
       pair_eta_.push_back(table_.eta_of(p.body[a], p.body[std::size_t(cand.j)]));
       pair_m_eff_.push_back(table_.m_eff_of(p.body[a], p.body[std::size_t(cand.j)]));
     }
@@ -175,7 +183,7 @@ namespace detail {
 struct PairData {
   const double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz;
   const std::int32_t *i, *j;
-  const double *shift_x, *shift_y, *eta, *m_eff;
+  const double *shift_x, *shift_y, *shift_z, *eta, *m_eff;
   double d2;
   std::size_t n;
 };
@@ -184,7 +192,8 @@ struct PairData {
 namespace {
 using detail::PairData;
 
-// Candidate k = (i, j)'s separation (x_j - x_i with the stored periodic shift) and r^2.
+// Candidate k = (i, j)'s separation (x_j - x_i with the stored periodic
+// shift; +0 in z when z is open, which changes no bit) and r^2.
 struct Separation {
   int i, j;
   double dx, dy, dz, r2;
@@ -193,7 +202,7 @@ inline Separation separation(const PairData& a, std::size_t k) {
   const int i = a.i[k], j = a.j[k];
   const double dx = a.x[j] - a.x[i] + a.shift_x[k];
   const double dy = a.y[j] - a.y[i] + a.shift_y[k];
-  const double dz = a.z[j] - a.z[i];
+  const double dz = a.z[j] - a.z[i] + a.shift_z[k];
   return {i, j, dx, dy, dz, dx * dx + dy * dy + dz * dz};
 }
 
@@ -323,7 +332,7 @@ void pair_terms_parallel(const PairData& a, const contact::ContactTable& law_in,
 detail::PairData CellListEngine::pair_data(const Particles& p) const {
   return PairData{p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(),
                   p.wx.data(), p.wy.data(), p.wz.data(),
-                  pair_i_.data(), pair_j_.data(), shift_x_.data(), shift_y_.data(), pair_eta_.data(),
+                  pair_i_.data(), pair_j_.data(), shift_x_.data(), shift_y_.data(), shift_z_.data(), pair_eta_.data(),
                   pair_m_eff_.data(), table_.d * table_.d, pair_i_.size()};
 }
 

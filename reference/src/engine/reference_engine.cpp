@@ -9,7 +9,7 @@ namespace granref {
 namespace {
 
 // For every pair i < j of interacting particles, in ascending order:
-// separation by the minimum image in x and y (positions are unwrapped), and
+// separation by the minimum image (positions are unwrapped; z periodic when box.Lz > 0), and
 // if the spheres overlap, the contact law (contact_law.hpp).
 template <bool kPowerDashpot, bool kFriction>
 ForceSummary all_pairs(Particles& p, const Box& box, const contact::ContactTable& law, const ContactHistory& history,
@@ -23,8 +23,8 @@ ForceSummary all_pairs(Particles& p, const Box& box, const contact::ContactTable
       if (!law.interacts_of(p.body[i], p.body[j])) continue;
       double dx = p.x[j] - p.x[i];
       double dy = p.y[j] - p.y[i];
-      const double dz = p.z[j] - p.z[i];
-      box.minimum_image(dx, dy);
+      double dz = p.z[j] - p.z[i];
+      box.minimum_image(dx, dy, dz);
       const double r2 = dx * dx + dy * dy + dz * dz;
       if (r2 >= d * d) continue;
       const double r = std::sqrt(r2);
@@ -85,9 +85,8 @@ std::vector<std::pair<int, int>> ReferenceEngine::contact_pairs(const Particles&
   for (std::size_t i = 0; i < p.size(); ++i)
     for (std::size_t j = i + 1; j < p.size(); ++j) {
       if (!table_.interacts_of(p.body[i], p.body[j])) continue;
-      double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
-      const double dz = p.z[j] - p.z[i];
-      box_.minimum_image(dx, dy);
+      double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
+      box_.minimum_image(dx, dy, dz);
       if (dx * dx + dy * dy + dz * dz < d * d) out.emplace_back(int(i), int(j));
     }
   return out;

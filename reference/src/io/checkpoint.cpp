@@ -1,5 +1,6 @@
 #include "granref/io/checkpoint.hpp"
 
+#include <cmath>
 #include <cstring>
 #include <type_traits>
 #include <fstream>
@@ -71,7 +72,7 @@ std::vector<ArraySpec<S>> arrays_of(S& s, std::uint32_t version = kCheckpointVer
 
 nlohmann::json scalars_of(const System& s) {
   const TopPlate& T = s.top;
-  return {{"Lx", s.box.Lx}, {"Ly", s.box.Ly}, {"n_particles", s.p.size()}, {"n_grains", s.n_grains},
+  nlohmann::json j = {{"Lx", s.box.Lx}, {"Ly", s.box.Ly}, {"n_particles", s.p.size()}, {"n_grains", s.n_grains},
           {"bottom_begin", s.bottom_begin}, {"bottom_end", s.bottom_end},
           {"top", {{"present", T.present}, {"M", T.M}, {"X", T.X}, {"Z", T.Z}, {"VX", T.VX}, {"VZ", T.VZ},
                    {"FX", T.FX}, {"FZ", T.FZ}, {"FX_contact", T.FX_contact}, {"FZ_contact", T.FZ_contact},
@@ -84,13 +85,18 @@ nlohmann::json scalars_of(const System& s) {
                     {"max_overlap", s.last.max_overlap}, {"n_contacts", s.last.n_contacts},
                     {"U_tangential", s.last.U_tangential}, {"P_tangential", s.last.P_tangential},
                     {"E_slide", s.last.E_slide}, {"n_sliding", s.last.n_sliding}}}};
+  if (s.box.periodic_z()) j["Lz"] = s.box.Lz;  // version 3 only
+  return j;
 }
+
+// The oldest version that holds the state (docs in checkpoint.hpp).
+std::uint32_t version_for(const System& s) { return s.box.periodic_z() ? 3u : 2u; }
 
 // Version 1 headers lack the friction scalars: they are zero there.
 void restore_scalars(System& s, const nlohmann::json& j) {
   TopPlate& T = s.top;
   const auto& t = j.at("top");
-  s.box.Lx = j.at("Lx"); s.box.Ly = j.at("Ly");
+  s.box.Lx = j.at("Lx"); s.box.Ly = j.at("Ly"); s.box.Lz = j.value("Lz", 0.0);
   s.n_grains = j.at("n_grains"); s.bottom_begin = j.at("bottom_begin"); s.bottom_end = j.at("bottom_end");
   T.present = t.at("present"); T.M = t.at("M"); T.X = t.at("X"); T.Z = t.at("Z"); T.VX = t.at("VX");
   T.VZ = t.at("VZ"); T.FX = t.at("FX"); T.FZ = t.at("FZ"); T.begin = t.at("begin"); T.end = t.at("end");
@@ -128,7 +134,7 @@ std::string checkpoint_bytes(const System& s, const Params& P, const nlohmann::j
   const std::string header = h.dump();
 
   std::string out(kMagic, sizeof kMagic);
-  put(out, kCheckpointVersion);
+  put(out, version_for(s));
   put(out, std::uint64_t(header.size()));
   out += header;
   for (const auto& a : arrays_of(s))
@@ -209,6 +215,9 @@ Checkpoint parse_checkpoint(const std::string& b, const std::string& src) {
         refuse(src, "contact history keys are not ascending pairs i < j of particles");
     }
     if (version < 2 && c.params.contact.mu > 0) refuse(src, "a version 1 checkpoint cannot hold friction");
+    if ((version >= 3) != s.box.periodic_z() || !std::isfinite(s.box.Lz))
+      refuse(src, fmt::format("format version {} with Lz = {} (version 3 holds a periodic z, Lz > 0; versions 1 and 2 "
+                              "an open one)", version, s.box.Lz));
     s.contact = contact_table_for(c.params);
     c.protocol = c.header.at("protocol");
   } catch (const nlohmann::json::exception& e) {

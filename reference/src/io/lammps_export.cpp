@@ -16,20 +16,24 @@ std::string data_file(const System& s) {
   const Particles& p = s.p;
   const double d = s.contact.d;
   const double density = s.m / (M_PI * d * d * d / 6.0);  // every particle has mass m
+  const bool pz = s.box.periodic_z();
   double zlo = 1e300, zhi = -1e300;
   for (double z : p.z) { zlo = std::min(zlo, z); zhi = std::max(zhi, z); }
+  if (pz) { zlo = 0.0; zhi = s.box.Lz; } else { zlo -= 2 * d; zhi += 2 * d; }
   std::string data = "LAMMPS data file written by granref " GRANREF_VERSION "\n\n";
   data += fmt::format("{} atoms\n3 atom types\n\n", p.size());
   data += fmt::format("0 {} xlo xhi\n0 {} ylo yhi\n{} {} zlo zhi\n\nAtoms # sphere\n\n", s.box.Lx, s.box.Ly,
-                      zlo - 2 * d, zhi + 2 * d);
+                      zlo, zhi);
   // Image flags: the unwrapped positions, so that xcm(top,x) (the spring's
   // anchor) and fix rigid see the plate whole after members crossed a face.
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double ix = std::floor(p.x[i] / s.box.Lx), iy = std::floor(p.y[i] / s.box.Ly);
+    const double iz = pz ? std::floor(p.z[i] / s.box.Lz) : 0.0;
     const double x = p.x[i] - s.box.Lx * ix;
     const double y = p.y[i] - s.box.Ly * iy;
-    data += fmt::format("{} {} {} {} {} {} {} {} {} 0\n", i + 1, int(p.body[i]) + 1, d, density, x, y, p.z[i],
-                        (long long)ix, (long long)iy);
+    const double z = p.z[i] - s.box.Lz * iz;
+    data += fmt::format("{} {} {} {} {} {} {} {} {} {}\n", i + 1, int(p.body[i]) + 1, d, density, x, y, z,
+                        (long long)ix, (long long)iy, (long long)iz);
   }
   data += "\nVelocities\n\n";
   for (std::size_t i = 0; i < p.size(); ++i)
@@ -100,7 +104,8 @@ LammpsExport export_lammps(const System& s, const Params& P, const std::string& 
   const double gamma_n = s.contact.eta_grain_grain() / s.contact.m_eff_grain_grain();
   std::string deck;
   deck += fmt::format("# granref {}: a granref state, for LAMMPS (docs/validation-of-other-codes.md)\n", GRANREF_VERSION);
-  deck += "units lj\natom_style sphere\ndimension 3\nboundary p p m\nnewton on\ncomm_modify vel yes\n";
+  deck += fmt::format("units lj\natom_style sphere\ndimension 3\nboundary p p {}\nnewton on\ncomm_modify vel yes\n",
+                      s.box.periodic_z() ? "p" : "m");
   deck += read_and_group;
   const auto& tan = s.contact.tangential;
   if (s.contact.friction())  // Silbert's law: shear history, k_t, gamma_t per unit m_eff, Coulomb mu (dampflag 1)
@@ -126,8 +131,8 @@ LammpsExport export_liggghts(const System& s, const Params& P, const std::string
   };
   std::string deck;
   deck += fmt::format("# granref {}: a granref state, for LIGGGHTS (docs/validation-of-other-codes.md)\n", GRANREF_VERSION);
-  deck += "units lj\natom_style granular\natom_modify map array\ndimension 3\nboundary p p m\nnewton off\n"
-          "communicate single vel yes\n";
+  deck += fmt::format("units lj\natom_style granular\natom_modify map array\ndimension 3\nboundary p p {}\nnewton off\n"
+                      "communicate single vel yes\n", s.box.periodic_z() ? "p" : "m");
   deck += read_and_group;
   deck += matrix("kn", [&](int, int) { return t.k_n; });
   deck += matrix("kt", [&](int, int) { return t.friction() ? t.tangential.k_t : 0.0; });

@@ -88,9 +88,8 @@ Cage cage_of(const System& s, std::size_t i, const std::vector<int>& is_rattler,
   const double reach = half_width * std::sqrt(3.0) + d;
   for (std::size_t j = 0; j < s.p.size(); ++j) {
     if (j == i || is_rattler[j]) continue;
-    double dx = s.p.x[j] - s.p.x[i], dy = s.p.y[j] - s.p.y[i];
-    const double dz = s.p.z[j] - s.p.z[i];
-    s.box.minimum_image(dx, dy);
+    double dx = s.p.x[j] - s.p.x[i], dy = s.p.y[j] - s.p.y[i], dz = s.p.z[j] - s.p.z[i];
+    s.box.minimum_image(dx, dy, dz);
     if (dx * dx + dy * dy + dz * dz < reach * reach) obs.push_back({dx, dy, dz});
   }
   // A rattler is often in a contact at the moment of measurement, its centre

@@ -115,9 +115,8 @@ double backbone_elastic_energy(const System& s, const std::vector<std::pair<int,
   double U = 0.0;
   for (const auto& [i, j] : contacts) {
     if (is_rattler[i] || is_rattler[j]) continue;
-    double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
-    s.box.minimum_image(dx, dy);
-    const double dz = p.z[j] - p.z[i];
+    double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
+    s.box.minimum_image(dx, dy, dz);
     const double delta = d - std::sqrt(dx * dx + dy * dy + dz * dz);
     if (delta > 0) U += 0.5 * k_n * delta * delta;
   }

@@ -78,8 +78,8 @@ struct Coverage {
         const int i = ((ii % nx) + nx) % nx, j = ((jj % ny) + ny) % ny;
         const double px = (i + 0.5) * gx, py = (j + 0.5) * gy;
         if (w >= 0) {
-          double dx = px - cx, dy = py - cy;
-          Box{spec.Lx, spec.Ly}.minimum_image(dx, dy);
+          double dx = px - cx, dy = py - cy, dz = 0.0;
+          Box{spec.Lx, spec.Ly}.minimum_image(dx, dy, dz);
           if (dx * dx + dy * dy > w * w) continue;
         }
         worst = std::min(worst, margin_at(px, py));

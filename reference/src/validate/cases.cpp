@@ -17,6 +17,7 @@
 #include "granref/scene/binary_collision.hpp"
 #include "granref/scene/stick_slip.hpp"
 #include "granref/validate/validate.hpp"
+#include "case_cooling.hpp"
 
 namespace granref::validation {
 
@@ -326,6 +327,11 @@ const std::vector<Entry>& registry() {
         "the same packing after 40 steps: every particle's position, velocity, spin, force and torque against "
         "granref's reference engine"},
        [](Code& c, const std::string& d) { return packing("packing_trajectory", 40, c, d); }},
+      {{"homogeneous_cooling",
+        "1000 grains, a gas at phi = 0.02 in a box periodic in x, y and z (29.7 d), T0 = 0.16, e = 0.88, "
+        "frictionless, cooling freely for two Haff times: T(t) against Haff's law with Enskog's t0, and the gas's "
+        "homogeneity (coarse-grained flow energy, density variance)"},
+       [](Code& c, const std::string& d) { return homogeneous_cooling(c, d); }},
   };
   return all;
 }

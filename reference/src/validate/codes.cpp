@@ -129,11 +129,13 @@ class LammpsFamilyCode : public Code {
       const long long id = std::llround(f.at("id")[k]);
       if (id < 1 || id > (long long)s.p.size()) throw std::runtime_error(fmt::format("dump: atom id {} out of range", id));
       const std::size_t i = std::size_t(id - 1);
-      // LAMMPS wraps x and y into the box: unwrap to the image nearest the start.
-      const double x = f.at("x")[k], y = f.at("y")[k];
+      // LAMMPS wraps x and y (and a periodic z) into the box: take the image
+      // nearest the start (the true one for a grain that moved less than half
+      // a box; any image is the same state to the forces and the cases).
+      const double x = f.at("x")[k], y = f.at("y")[k], z = f.at("z")[k];
       s.p.x[i] = x + s.box.Lx * std::round((s0.p.x[i] - x) / s.box.Lx);
       s.p.y[i] = y + s.box.Ly * std::round((s0.p.y[i] - y) / s.box.Ly);
-      s.p.z[i] = f.at("z")[k];
+      s.p.z[i] = s.box.periodic_z() ? z + s.box.Lz * std::round((s0.p.z[i] - z) / s.box.Lz) : z;
       s.p.vx[i] = f.at("vx")[k]; s.p.vy[i] = f.at("vy")[k]; s.p.vz[i] = f.at("vz")[k];
       s.p.wx[i] = f.at("omegax")[k]; s.p.wy[i] = f.at("omegay")[k]; s.p.wz[i] = f.at("omegaz")[k];
       s.p.fx[i] = f.at("fx")[k]; s.p.fy[i] = f.at("fy")[k]; s.p.fz[i] = f.at("fz")[k];

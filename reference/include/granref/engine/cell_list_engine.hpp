@@ -1,6 +1,7 @@
 #pragma once
 // The cell-list engine: particles binned in cells of side >= d + skin, a
-// Verlet list of candidate pairs closer than d + skin, rebuilt when the
+// Verlet list of candidate pairs closer than d + skin (cells periodic in x
+// and y, and in z when the box is), rebuilt when the
 // largest displacement since the last build exceeds skin/2 (then no pair can
 // have come into contact unseen: each moved < skin/2). The list may hold more
 // candidates than contacts, never fewer. Each candidate stores the periodic
@@ -68,14 +69,15 @@ class CellListEngine final : public Engine {
   long long n_builds_ = 0;
   // candidate pairs (structure of arrays)
   std::vector<std::int32_t> pair_i_, pair_j_;
-  std::vector<double> shift_x_, shift_y_, pair_eta_, pair_m_eff_;
+  std::vector<double> shift_x_, shift_y_, shift_z_, pair_eta_, pair_m_eff_;
   // positions at the last build
   std::vector<double> x0_, y0_, z0_;
   // cell binning scratch (kept to avoid allocation)
   std::vector<std::int32_t> cell_of_, cell_start_, cell_fill_, cell_particles_;
   std::array<int, 3> grid_{0, 0, 0};                 // cells along x, y, z of the neighbour table
+  bool grid_periodic_z_ = false;                      // and whether it wraps in z
   std::vector<std::int32_t> cell_nbr_, cell_nbr_count_;
-  struct RowCandidate { std::int32_t j; double sx, sy; };
+  struct RowCandidate { std::int32_t j; double sx, sy, sz; };
   std::vector<RowCandidate> row_scratch_;
   // threaded path: incidence (pairs of each particle, ascending, with the sign of the pair's force on it)
   // and per-pair results (zeros for a pair out of contact)

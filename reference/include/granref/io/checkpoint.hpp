@@ -31,8 +31,11 @@
 namespace granref {
 
 // Version 2 added rotation (w, torques) and the contact histories; version 1
-// files (frictionless) still load, with those zero or empty.
-constexpr std::uint32_t kCheckpointVersion = 2;
+// files (frictionless) still load, with those zero or empty. Version 3 adds
+// a box periodic in z (the scalar Lz > 0); a state whose z is open is still
+// written as version 2, byte for byte as before, so that every reader of
+// version 2 reads it, and a reader that knows no periodic z refuses the rest.
+constexpr std::uint32_t kCheckpointVersion = 3;
 
 class CheckpointError : public std::runtime_error {
  public:

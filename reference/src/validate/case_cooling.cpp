@@ -1,0 +1,90 @@
+// Homogeneous cooling against Haff's law (docs/validation-of-other-codes.md).
+#include <cmath>
+#include <algorithm>
+#include <filesystem>
+#include <stdexcept>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "granref/analysis/kinetic_theory.hpp"
+#include "granref/scene/cooling.hpp"
+#include "case_cooling.hpp"
+
+namespace granref::validation {
+
+namespace {
+// Cell counts' variance over their mean, the grains binned in n^3 cells: 1
+// for independent (Poisson) positions, below 1 for hard spheres at a finite
+// density, above when the gas clusters.
+double count_variance_ratio(const System& s, int n) {
+  std::vector<double> count(std::size_t(n) * n * n, 0.0);
+  auto bin = [n](double v, double L) { return std::min(n - 1, int((v - L * std::floor(v / L)) / L * n)); };
+  for (std::size_t i = 0; i < s.n_grains; ++i)
+    count[std::size_t((bin(s.p.z[i], s.box.Lz) * n + bin(s.p.y[i], s.box.Ly)) * n + bin(s.p.x[i], s.box.Lx))] += 1.0;
+  const double mean = double(s.n_grains) / double(count.size());
+  double var = 0.0;
+  for (double c : count) var += (c - mean) * (c - mean);
+  return var / double(count.size()) / mean;
+}
+}  // namespace
+
+// A dilute gas (phi = 0.02, mean free path 5.7 d in a box of 29.7 d) of 1000
+// grains with the paper's restitution, cooling freely for two Haff times.
+CaseResult homogeneous_cooling(Code& code, const std::string& dir) {
+  CaseResult r{"homogeneous_cooling", {}, {}};
+  CoolingSpec spec;
+  spec.N = 1000;
+  spec.phi = 0.02;
+  spec.T0 = 0.16;
+  Params P;
+  P.contact.mu = 0.0;
+  P.contact.k_n = spec.k_n;
+  P.contact.e = spec.e;
+  System s = cooling_gas(spec);
+  const double dt = P.integrate.dt;
+  const double t0 = kinetic::haff_t0(spec.phi, spec.e, spec.d, spec.m, spec.T0);
+  const long long steps = std::llround(t0 / dt);
+  // Collisions per grain up to t: the Enskog frequency integrated along
+  // Haff's T(t), omega_E0 t0 ln(1 + t/t0) with omega_E0 t0 = 6 / (1 - e^2).
+  const double omega_t0 = 6.0 / (1.0 - spec.e * spec.e);
+  const double t_c = M_PI / std::sqrt(spec.k_n / (0.5 * spec.m));
+  const double contact_fraction = kinetic::enskog_frequency(spec.phi, spec.d, spec.m, spec.T0) * t_c;
+  const double sonine = std::abs(3.0 * kinetic::sonine_a2(spec.e) / 16.0);
+  for (int seg = 1; seg <= 2; ++seg) {
+    s = code.advance(s, P, steps, (std::filesystem::path(dir) / fmt::format("segment{}", seg)).string());
+    const double t = double(seg * steps) * dt;
+    const double ratio = granular_temperature(s) / kinetic::haff_temperature(t, spec.T0, t0);
+    // Statistics: the energy lost by N_c = N tau / 2 collisions, each a
+    // random share ((1 - e^2) m g_n^2 / 4, g_n^2 Gamma(2)-distributed over
+    // collisions: relative variance 1/2) of a Poisson number (variance 1):
+    // ln T is off by |ln(T/T0)| sqrt(1.5 / N_c); three of those. Theory:
+    // the Sonine correction 3 |a2| / 16, the fraction of time a grain spends
+    // in contact omega_E t_c (soft spheres), each taken whole.
+    const double tau = omega_t0 * std::log(1.0 + t / t0);
+    const double n_c = 0.5 * spec.N * tau;
+    const double stat = 3.0 * 2.0 * std::log(1.0 + t / t0) * std::sqrt(1.5 / n_c);
+    r.checks.push_back({fmt::format("T / T_Haff at t = {} t0", seg), 1.0, ratio, stat + sonine + contact_fraction,
+                        fmt::format("Haff's law with Enskog's t0 = {:.4g} (Carnahan-Starling g(d), Maxwellian); "
+                                    "tolerance 3 |ln(T/T0)| sqrt(1.5 / N_c) ({:.3g}, N_c = {:.0f} collisions), the "
+                                    "Sonine correction 3 |a2| / 16 ({:.2g}), the contact time's share omega_E t_c ({:.2g})",
+                                    t0, stat, n_c, sonine, contact_fraction)});
+  }
+  // Homogeneity: the coarse-grained flow's share of the kinetic energy and the
+  // density's cell-to-cell variance, on 4^3 cells (15.6 grains each).
+  // Independent velocities give flow * N / 64 ~ 1 +- 0.1 (a sum of 64
+  // chi-square(3) terms: relative sd sqrt(2/192)); Poisson positions give a
+  // variance ratio 1 +- 0.18 (sd sqrt(2/63)). A vortex or cluster state
+  // would exceed either by far: the bound is twice the uncorrelated value.
+  const double flow = flow_energy_fraction(s, 4) * spec.N / 64.0;
+  r.checks.push_back({"homogeneity: flow energy x N / 4^3 at t = 2 t0", 1.0, flow, 1.0,
+                      "1 for independent velocities (+- 0.1); a shear (vortex) instability of the cooling state "
+                      "makes the coarse-grained flow carry more: tolerance up to twice the uncorrelated value"});
+  const double var = count_variance_ratio(s, 4);
+  r.checks.push_back({"homogeneity: cell count variance / mean at t = 2 t0", 1.0, var, 1.0,
+                      "1 for Poisson positions (+- 0.18; hard spheres slightly less); clustering raises it: "
+                      "tolerance up to twice the uncorrelated value"});
+  return r;
+}
+
+}  // namespace granref::validation
