@@ -147,6 +147,16 @@ add_test(NAME campaign_paper_collapse
           ${CMAKE_CURRENT_BINARY_DIR}/campaign-paper ${PROJECT_SOURCE_DIR}/validation/campaign/paper/expected-analysis.json
           --expect "no collapse")
 set_tests_properties(campaign_paper_collapse PROPERTIES FIXTURES_REQUIRED campaign_paper_analysed LABELS "campaign")
+# The frictional campaign's slips (Fig. 5 set, Delta = 10, to tau = 1e5): the
+# raw curves already agree within the replica noise and Eq. 2 with alpha
+# derived from the joint psi1 spreads them (no crossover tau_c is determined:
+# the joint fit's psi2 is not); the test holds that verdict and the joint psi1.
+add_test(NAME campaign_paper_friction_collapse
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/campaign/check_collapse.py
+          ${CMAKE_CURRENT_BINARY_DIR}/campaign-paper-friction
+          ${PROJECT_SOURCE_DIR}/validation/campaign/paper-friction/expected-analysis.json --expect "no collapse")
+set_tests_properties(campaign_paper_friction_collapse PROPERTIES FIXTURES_REQUIRED campaign_paper_friction_analysed
+  LABELS "campaign")
 # granref tile and the interleaved granref bench of two checkpoints (the scaling harness's tools).
 add_test(NAME cli_tile_and_bench
   COMMAND ${CMAKE_COMMAND} -DGRANREF=$<TARGET_FILE:granref> -DCASE=${CASES}/tiny.toml

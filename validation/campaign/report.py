@@ -83,8 +83,8 @@ def rows(folder):
         entries = cc if isinstance(cc, list) else [cc] if cc else []
         texts = []
         for entry in entries:
-            if "error" in entry:
-                texts.append(entry["error"])
+            if "error" in entry:  # not computed: say why, without the verdict words
+                texts.append("not computed (" + entry["error"].removeprefix("collapse: ") + ")")
             elif "quality_alpha_derived" in entry:  # Eq. 2: quality and verdict against the noise bound
                 where = f"slip {entry['slip']}: " if "slip" in entry else ""
                 texts.append(f"{where}quality {entry['quality_alpha_derived']:.3g} with alpha derived "

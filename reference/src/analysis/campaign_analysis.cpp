@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -282,10 +283,18 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
     else
       tab << "no replica has a converged Eq. 1 fit of its own (the one-power-law exponents are in the table above)\n";
     const double alpha = alpha_of_psi1(jf.psi1);
-    // Across slips: one curve per slip (the smallest delta).
+    // Across slips (Fig. 5: Delta fixed): one curve per slip at the Delta
+    // shared by the most slips (ties: the smaller Delta), so that a slip
+    // that also has a Delta set (Figs. 1-2) enters with the Fig. 5 curve.
+    std::map<double, std::set<int>> slips_at_delta;
+    for (const auto* r : q1) slips_at_delta[r->delta].insert(r->slip);
+    double fig5_delta = NAN;
+    std::size_t most = 0;
+    for (const auto& [delta, slips] : slips_at_delta)  // ascending delta: the first of equals wins
+      if (slips.size() > most) { most = slips.size(); fig5_delta = delta; }
     std::map<int, const Replica*> per_slip;
     for (const auto* r : q1)
-      if (!per_slip.count(r->slip) || r->delta < per_slip[r->slip]->delta) per_slip[r->slip] = r;
+      if (r->delta == fig5_delta) per_slip[r->slip] = r;
     if (per_slip.size() >= 2) {
       std::vector<const Replica*> g;
       for (const auto& [k, r] : per_slip) g.push_back(r);
