@@ -230,6 +230,17 @@ granref_validate_failure(garbage_output stdout
 granref_validate_failure(missing_output stdout "packing_forces +\\(did not run\\) +FAIL: .*dump.forces: no dump written"
   --bin ${FAKE_LMP}/silent.sh --only packing_forces)
 set_tests_properties(crosscode_validate_granref PROPERTIES LABELS "crosscode")
+# The cases on a state the user brings (--state): granref on the committed
+# frictional replica start (1200 particles, plates, spins), every check passing;
+# a state case without --state, and a state that is no checkpoint, refused.
+add_test(NAME crosscode_validate_state
+  COMMAND granref validate --code granref --only state_forces state_trajectory -o ${CMAKE_CURRENT_BINARY_DIR}/validate-state
+          --state ${PROJECT_SOURCE_DIR}/validation/campaign/paper-friction/replicas/s0013-d2-q1.start.ckpt)
+set_tests_properties(crosscode_validate_state PROPERTIES LABELS "crosscode")
+granref_validate_failure(state_case_without_state stderr "--only state_forces: no such case .*give --state CKPT for it"
+  --only state_forces)
+granref_validate_failure(state_not_a_checkpoint stderr "--state: .*not a usable granref checkpoint"
+  --state ${CMAKE_CURRENT_SOURCE_DIR}/data/fake-lmp/silent.sh)
 
 # cmake --install puts granref and its plotting scripts under a prefix; the
 # installed program finds the scripts relative to itself (io/resources.hpp),

@@ -237,13 +237,14 @@ int cmd_run(const std::string& case_path, const std::string& out_dir) {
 }  // namespace
 
 int cmd_validate(const std::string& code, const std::string& bin, const std::vector<std::string>& only,
-                 const std::string& out, bool list) {
+                 const std::string& out, bool list, const std::string& state) {
   if (list) {
     for (const auto& c : granref::validation::cases()) std::cout << fmt::format("{:<26} {}\n", c.name, c.what);
+    for (const auto& c : granref::validation::state_cases()) std::cout << fmt::format("{:<26} {}\n", c.name, c.what);
     return 0;
   }
-  const auto rep = granref::validation::run_validation(code, bin, only, out,
-                                                     [](const std::string& line) { std::cerr << line << "\n"; });
+  const auto rep = granref::validation::run_validation(
+      code, bin, only, out, [](const std::string& line) { std::cerr << line << "\n"; }, state);
   std::cout << granref::validation::table(rep.results) << "wrote " << rep.json_path << "\n";
   return rep.pass ? 0 : 1;
 }
@@ -367,6 +368,9 @@ int main(int argc, char** argv) {
   validate->add_option("--only", validate_only, "run only these cases (see --list)");
   validate->add_option("-o,--out", validate_out, "folder for validate.json and the cases' work files");
   validate->add_flag("--list", validate_list, "name the cases and what each checks");
+  std::string validate_state;
+  validate->add_option("--state", validate_state, "a checkpoint (granref's, or from import-lammps): run the state_* "
+                                                  "cases on it too")->check(CLI::ExistingFile);
   std::string import_data, import_out = "imported.ckpt";
   auto* importer = app.add_subcommand("import-lammps", "read a LAMMPS data file (atom_style sphere or granular) as a "
                                                        "granref state: a checkpoint");
@@ -398,7 +402,7 @@ int main(int argc, char** argv) {
       std::cout << fmt::format("read {} particles from {}; wrote {}\n", n, import_data, import_out);
       return 0;
     }
-    if (*validate) return cmd_validate(validate_code, validate_bin, validate_only, validate_out, validate_list);
+    if (*validate) return cmd_validate(validate_code, validate_bin, validate_only, validate_out, validate_list, validate_state);
     if (*defaults) { std::cout << granref::params_to_toml(granref::Params{}); return 0; }
   } catch (const granref::CheckpointError& e) {  // any command that reads a checkpoint: refused, exit 2
     std::cerr << "granref: " << e.what() << "\n";

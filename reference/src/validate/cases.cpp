@@ -214,27 +214,11 @@ CaseResult oblique_impact_sticking(Code& code, const std::string& dir) {
   return r;
 }
 
-// A moving, colliding, sliding packing: every grain's state after K steps
-// against granref's reference engine, each quantity relative to its largest
-// magnitude.
-CaseResult packing(const std::string& name, long long K, Code& code, const std::string& dir) {
+// Every grain's state after K steps of s0 on the code against granref's
+// reference engine, each quantity relative to its largest magnitude.
+CaseResult against_reference(const std::string& name, const System& s0, const Params& P, long long K, Code& code,
+                             const std::string& dir) {
   CaseResult r{name, {}, {}};
-  Params P;
-  P.scene.N = 60;
-  P.scene.Lx = 8.0;
-  P.scene.Ly = 4.0;
-  P.scene.top_plate_mass = 32.0;  // one m per plate grain, as the default scene
-  P.contact.mu = 0.5;
-  P.contact.gamma_t = 1.0;
-  P.contact.damping = "mass_velocity";  // one gamma_n: LAMMPS gran/hooke's law for every pair
-  System s0 = build_stick_slip(P);
-  {
-    auto engine = make_engine("reference", engine_config_for(s0, P.integrate));
-    prepare_packing(s0, *engine, P);
-    start_drive(s0, *engine, P);
-  }
-  agitate_grains(s0, P.scene.seed, rng_stream::export_agitation, 0.3, 0.6 / P.scene.d);
-  s0.history.clear();  // a fresh state: every contact new, in every code
   const System expected = reference_trajectory(s0, P, K);
   const System got = code.advance(s0, P, K, dir);
   if (got.p.size() != expected.p.size())
@@ -245,7 +229,7 @@ CaseResult packing(const std::string& name, long long K, Code& code, const std::
   const double omega = std::sqrt(P.contact.k_n / (0.5 * P.scene.m));
   const double tol = 10.0 * 1e-12 * std::pow(1.0 + omega * P.integrate.dt, 2.0 * double(K));
   const std::string basis = fmt::format(
-      "granref's reference engine, {} steps from the same state (0: the state's own forces, histories new); 1e-12 (round-off of 12 terms summed in another "
+      "granref's reference engine, {} steps from the same state (0: the state's own forces); 1e-12 (round-off of 12 terms summed in another "
       "order) x (1 + omega dt)^(2K) (a step's largest growth, omega = sqrt(2 k_n/m)) x 10 (components)", K);
   struct Quantity {
     const char* name;
@@ -273,7 +257,11 @@ CaseResult packing(const std::string& name, long long K, Code& code, const std::
         scale = std::max(scale, std::abs((*q.a[c])[i]));
         worst = std::max(worst, std::abs((*q.a[c])[i] - (*q.b[c])[i]));
       }
-    if (!(scale > 0.0)) throw std::runtime_error(fmt::format("the expected {} is zero everywhere", q.name));
+    if (!(scale > 0.0)) {  // e.g. the spins of a frictionless state: the code's must be zero too
+      r.checks.push_back({fmt::format("{}, max |value| (zero expected)", q.name), 0.0, worst, tol,
+                          "the expected " + std::string(q.name) + " is zero everywhere: absolute, " + basis});
+      continue;
+    }
     r.checks.push_back({fmt::format("{}, max deviation / max |value|", q.name), 0.0, worst / scale, tol, basis});
   }
   // The top plate: granref keeps its velocity as the body's, not per member.
@@ -291,6 +279,28 @@ CaseResult packing(const std::string& name, long long K, Code& code, const std::
   }
   r.checks.push_back({"position, max deviation / d", 0.0, worst / P.scene.d, tol, basis});
   return r;
+}
+
+// A moving, colliding, sliding packing: a prepared 60-grain cell, agitated,
+// every contact new.
+CaseResult packing(const std::string& name, long long K, Code& code, const std::string& dir) {
+  Params P;
+  P.scene.N = 60;
+  P.scene.Lx = 8.0;
+  P.scene.Ly = 4.0;
+  P.scene.top_plate_mass = 32.0;  // one m per plate grain, as the default scene
+  P.contact.mu = 0.5;
+  P.contact.gamma_t = 1.0;
+  P.contact.damping = "mass_velocity";  // one gamma_n: LAMMPS gran/hooke's law for every pair
+  System s0 = build_stick_slip(P);
+  {
+    auto engine = make_engine("reference", engine_config_for(s0, P.integrate));
+    prepare_packing(s0, *engine, P);
+    start_drive(s0, *engine, P);
+  }
+  agitate_grains(s0, P.scene.seed, rng_stream::export_agitation, 0.3, 0.6 / P.scene.d);
+  s0.history.clear();  // a fresh state: every contact new, in every code
+  return against_reference(name, s0, P, K, code, dir);
 }
 
 struct Entry {
@@ -345,6 +355,34 @@ const std::vector<CaseInfo>& cases() {
     return v;
   }();
   return infos;
+}
+
+const std::vector<CaseInfo>& state_cases() {
+  static const std::vector<CaseInfo> infos = {
+      {"state_forces", "your state (--state CKPT): every particle's force and torque at it against granref's "
+                       "reference engine, with its own parameters, every contact new (no code's input carries "
+                       "histories)"},
+      {"state_trajectory", "your state after 40 steps: every position, velocity, spin, force and torque against "
+                           "granref's reference engine"},
+  };
+  return infos;
+}
+
+CaseResult run_state_case(const std::string& name, const System& s0, const Params& P, Code& code,
+                          const std::string& work_dir) {
+  const std::string dir = (std::filesystem::path(work_dir) / name).string();
+  try {
+    std::filesystem::create_directories(dir);
+    // Every contact new: another code's input (a LAMMPS data file) carries no
+    // contact histories, so the common ground is the state without them.
+    System fresh = s0;
+    fresh.history.clear();
+    if (name == "state_forces") return against_reference(name, fresh, P, 0, code, dir);
+    if (name == "state_trajectory") return against_reference(name, fresh, P, 40, code, dir);
+  } catch (const std::exception& ex) {
+    return CaseResult{name, {}, fmt::format("{}: {}", code.name(), ex.what())};
+  }
+  throw std::invalid_argument(fmt::format("unknown state case '{}' (state_forces, state_trajectory)", name));
 }
 
 CaseResult run_case(const std::string& name, Code& code, const std::string& work_dir) {

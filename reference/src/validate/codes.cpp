@@ -16,6 +16,7 @@
 #include <fmt/format.h>
 
 #include "granref/integrate/velocity_verlet.hpp"
+#include "granref/io/checkpoint.hpp"
 #include "granref/io/lammps_export.hpp"
 #include "granref/io/numbers.hpp"
 #include "granref/io/output.hpp"
@@ -176,25 +177,44 @@ std::unique_ptr<Code> make_code(const std::string& name, const std::string& bin)
 }
 
 Report run_validation(const std::string& code_name, const std::string& bin, const std::vector<std::string>& only,
-                      const std::string& out_dir, const std::function<void(const std::string&)>& progress) {
+                      const std::string& out_dir, const std::function<void(const std::string&)>& progress,
+                      const std::string& state) {
+  std::vector<CaseInfo> available = cases();
+  if (!state.empty()) available.insert(available.end(), state_cases().begin(), state_cases().end());
+  auto is_state_case = [](const std::string& n) {
+    for (const auto& c : state_cases())
+      if (c.name == n) return true;
+    return false;
+  };
   std::vector<std::string> names = only;
   if (names.empty())
-    for (const auto& c : cases()) names.push_back(c.name);
+    for (const auto& c : available) names.push_back(c.name);
   for (const auto& n : names) {
     bool known = false;
-    for (const auto& c : cases()) known |= c.name == n;
+    for (const auto& c : available) known |= c.name == n;
     if (!known) {
       std::string all;
-      for (const auto& c : cases()) all += (all.empty() ? "" : ", ") + c.name;
-      throw std::invalid_argument(fmt::format("--only {}: no such case (cases: {})", n, all));
+      for (const auto& c : available) all += (all.empty() ? "" : ", ") + c.name;
+      throw std::invalid_argument(fmt::format("--only {}: no such case (cases: {}{})", n, all,
+                                              is_state_case(n) ? "; give --state CKPT for it" : ""));
+    }
+  }
+  Checkpoint user;
+  if (!state.empty()) {
+    try {
+      user = read_checkpoint(state);
+    } catch (const std::exception& e) {
+      throw std::invalid_argument(fmt::format("--state: {}", e.what()));
     }
   }
   auto code = make_code(code_name, bin);
   fs::create_directories(out_dir);
   Report rep;
+  const std::string work = (fs::path(out_dir) / "work").string();
   for (std::size_t k = 0; k < names.size(); ++k) {
     if (progress) progress(fmt::format("validate {}: [{}/{}] {}", code->name(), k + 1, names.size(), names[k]));
-    rep.results.push_back(run_case(names[k], *code, (fs::path(out_dir) / "work").string()));
+    rep.results.push_back(is_state_case(names[k]) ? run_state_case(names[k], user.system, user.params, *code, work)
+                                                  : run_case(names[k], *code, work));
   }
   rep.json_path = (fs::path(out_dir) / "validate.json").string();
   // replace: a foreign program's log quoted in an error may hold bytes that are not UTF-8

@@ -62,17 +62,29 @@ std::unique_ptr<Code> make_code(const std::string& name, const std::string& bin 
 // the result's error). Throws std::invalid_argument for an unknown case name.
 CaseResult run_case(const std::string& name, Code& code, const std::string& work_dir);
 
+// The cases on a state the user brings (a checkpoint: granref's own, or
+// `granref import-lammps`), run with its own parameters, every contact new
+// (another code's input carries no contact histories):
+// state_forces (its forces and torques) and state_trajectory (40 steps),
+// against granref's reference engine.
+const std::vector<CaseInfo>& state_cases();
+CaseResult run_state_case(const std::string& name, const System& s, const Params& P, Code& code,
+                          const std::string& work_dir);
+
 // The whole command: the cases named in only (empty: all) on code, a progress
 // line per case, work files under out_dir/<case>/, out_dir/validate.json
-// written atomically. Throws std::invalid_argument for an unknown code, case
-// or a --bin that is no program (before any case runs).
+// written atomically. state: a checkpoint whose state_cases() run too (and
+// may be named in only); empty: none. Throws std::invalid_argument for an
+// unknown code, case, a --bin that is no program or a state that does not
+// load (before any case runs).
 struct Report {
   std::vector<CaseResult> results;
   std::string json_path;
   bool pass = false;
 };
 Report run_validation(const std::string& code, const std::string& bin, const std::vector<std::string>& only,
-                      const std::string& out_dir, const std::function<void(const std::string&)>& progress = {});
+                      const std::string& out_dir, const std::function<void(const std::string&)>& progress = {},
+                      const std::string& state = "");
 
 std::string table(const std::vector<CaseResult>& results);
 nlohmann::json to_json(const std::vector<CaseResult>& results, const std::string& code);
