@@ -50,6 +50,24 @@ TEST_CASE("a state exported to a LAMMPS data file imports as the same state", "[
   CHECK(t.contact.m_eff_of(Body::grain, Body::top_plate) == Approx(s.contact.m_eff_of(Body::grain, Body::top_plate)));
 }
 
+TEST_CASE("the top plate exports with the state's velocity and not its members' half-step entries", "[io][lammps]") {
+  // After a velocity-Verlet step the members' own velocity entries hold the
+  // half-step velocity of the step's force evaluation (sync_top_plate) and the
+  // plate's VX, VZ the full-step one: the data file must carry the latter.
+  Params P = test::small_cell(20);
+  System s = build_stick_slip(P);
+  s.top.VX = 0.02;
+  s.top.VZ = -0.01;
+  sync_top_plate(s);
+  s.top.VX = 0.03;  // the second kick, members not re-synced
+  s.top.VZ = -0.015;
+  const auto dir = test::scratch_dir("lammps-export-plate");
+  export_lammps(s, P, dir.string(), 0);
+  const System t = import_lammps_data((dir / "scene.data").string(), P).system;
+  CHECK(t.top.VX == 0.03);
+  CHECK(t.top.VZ == -0.015);
+}
+
 namespace {
 std::string write(const std::string& name, const std::string& text) {
   const auto dir = test::scratch_dir("lammps-import-bad");

@@ -36,8 +36,10 @@ std::string data_file(const System& s) {
                         (long long)ix, (long long)iy, (long long)iz);
   }
   data += "\nVelocities\n\n";
-  for (std::size_t i = 0; i < p.size(); ++i)
-    data += fmt::format("{} {} {} {} {} {} {}\n", i + 1, p.vx[i], p.vy[i], p.vz[i], p.wx[i], p.wy[i], p.wz[i]);
+  for (std::size_t i = 0; i < p.size(); ++i) {  // the top plate's members: the plate's velocity
+    const Velocity v = state_velocity(s, i);
+    data += fmt::format("{} {} {} {} {} {} {}\n", i + 1, v.x, v.y, v.z, p.wx[i], p.wy[i], p.wz[i]);
+  }
   return data;
 }
 

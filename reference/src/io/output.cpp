@@ -103,8 +103,9 @@ void LammpsDumpWriter::frame(const System& s) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double x = p.x[i] - s.box.Lx * std::floor(p.x[i] / s.box.Lx);
     const double y = p.y[i] - s.box.Ly * std::floor(p.y[i] / s.box.Ly);
-    buf += fmt::format("{} {} {} {} {} {} {} {} {} {} {} {}\n", i + 1, int(p.body[i]) + 1, x, y, p.z[i], p.vx[i],
-                       p.vy[i], p.vz[i], 0.5 * s.contact.d, p.wx[i], p.wy[i], p.wz[i]);
+    const Velocity v = state_velocity(s, i);
+    buf += fmt::format("{} {} {} {} {} {} {} {} {} {} {} {}\n", i + 1, int(p.body[i]) + 1, x, y, p.z[i], v.x, v.y, v.z,
+                       0.5 * s.contact.d, p.wx[i], p.wy[i], p.wz[i]);
   }
   o << buf;
 }
@@ -117,11 +118,9 @@ void write_forces_frame(std::ostream& o, const System& s) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double x = p.x[i] - s.box.Lx * std::floor(p.x[i] / s.box.Lx);
     const double y = p.y[i] - s.box.Ly * std::floor(p.y[i] / s.box.Ly);
-    // top-plate members move with the plate (their p.v is its half-step velocity of the last evaluation)
-    const bool member = s.top.present && i >= s.top.begin && i < s.top.end;
+    const Velocity v = state_velocity(s, i);
     buf += fmt::format("{} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {}\n", i + 1, int(p.body[i]) + 1, x, y, p.z[i],
-                       member ? s.top.VX : p.vx[i], member ? 0.0 : p.vy[i], member ? s.top.VZ : p.vz[i], p.wx[i], p.wy[i], p.wz[i], p.fx[i], p.fy[i], p.fz[i], p.tx[i],
-                       p.ty[i], p.tz[i]);
+                       v.x, v.y, v.z, p.wx[i], p.wy[i], p.wz[i], p.fx[i], p.fy[i], p.fz[i], p.tx[i], p.ty[i], p.tz[i]);
   }
   o << buf;
 }
@@ -137,7 +136,10 @@ std::string VtuSeriesWriter::frame(const System& s, double time, const std::vect
   o += "<DataArray type=\"Float64\" Name=\"radius\" format=\"ascii\">\n";
   for (std::size_t i = 0; i < p.size(); ++i) o += fmt::format("{}\n", 0.5 * s.contact.d);
   o += "</DataArray>\n<DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (std::size_t i = 0; i < p.size(); ++i) o += fmt::format("{} {} {}\n", p.vx[i], p.vy[i], p.vz[i]);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Velocity v = state_velocity(s, i);
+    o += fmt::format("{} {} {}\n", v.x, v.y, v.z);
+  }
   o += "</DataArray>\n<DataArray type=\"Float64\" Name=\"omega\" NumberOfComponents=\"3\" format=\"ascii\">\n";
   for (std::size_t i = 0; i < p.size(); ++i) o += fmt::format("{} {} {}\n", p.wx[i], p.wy[i], p.wz[i]);
   o += "</DataArray>\n<DataArray type=\"Int32\" Name=\"body\" format=\"ascii\">\n";
