@@ -50,12 +50,17 @@ def main(root):
         plt.close(fig)
         written.append(path)
 
+    def value(name, v, se):
+        """name=v, or 'name not determined' when its standard error exceeds it."""
+        return "%s not determined" % name if se is not None and abs(se) > abs(v) else "%s=%.3g" % (name, v)
+
     def label(rid):
         f = fits.get(rid, {})
         if "eq1" not in f:
             return rid + " (not fitted)"
         e = f["eq1"]
-        return "%s: psi1=%.2f psi2=%.2f tau_c=%.3g" % (rid, e["psi1"], e["psi2"], e["tau_c"])
+        return "%s: %s %s %s" % (rid, value("psi1", e["psi1"], e.get("se_psi1")), value("psi2", e["psi2"], e.get("se_psi2")),
+                                 value("tau_c", e["tau_c"], e.get("se_tau_c")))
 
     def fitted_line(ax, rid, tau, color):
         f = fits.get(rid, {})
@@ -141,7 +146,8 @@ def main(root):
         x = np.logspace(-3, 2, 100)
         axes[1].loglog(x, x ** -j["psi1"] * (x + 1) ** (j["psi1"] - j["psi2"]) * np.median(
             [joint[r][0] * joint[r][1] ** (a - j["psi1"]) for r in coll["replicas"]]), "k-",
-            label="G(x), joint psi1=%.2f psi2=%.2f" % (j["psi1"], j["psi2"]))
+            label="G(x), joint %s %s%s" % (value("psi1", j["psi1"], j.get("se_psi1")), value("psi2", j["psi2"], j.get("se_psi2")),
+                                           "" if j.get("converged", True) else " (fit did not converge)"))
         axes[0].set_xlabel("tau"); axes[0].set_ylabel("K"); axes[0].legend(fontsize=6)
         axes[1].set_xlabel("tau / tau_c"); axes[1].set_ylabel("tau_c^alpha K"); axes[1].legend(fontsize=7)
         axes[1].set_title("Fig. 5: alpha = %.3f, quality %.3g (fitted alpha %.3f: %.3g)" % (
