@@ -6,7 +6,9 @@
 // Accepted: atom_style sphere (or LIGGGHTS' granular) rows
 //   id type diameter density x y z [ix iy iz]
 // an optional Velocities section (id vx vy vz wx wy wz), the box (periodic in
-// x and y: Lx = xhi - xlo, Ly = yhi - ylo). Types: 1 mobile grain, 2 fixed
+// x and y: Lx = xhi - xlo, Ly = yhi - ylo; z is read as open, since a data
+// file does not say which boundaries are periodic: a periodic-z state, e.g.
+// a cooling gas, is not imported as one). Types: 1 mobile grain, 2 fixed
 // sphere, 3 member of the rigid top plate (granref export-lammps' numbering).
 // granref's model is monodisperse: every diameter must be one d, every grain
 // one mass m (density x pi d^3 / 6); the top plate's mass M is the sum of its
