@@ -86,6 +86,13 @@ const std::vector<Contact>& batch() {
 
 const contact::TangentialParams kLaw{0.5, 1000.0 * 2.0 / 7.0, 1.0};
 
+// Contact c through the Eigen transcription.
+contact::TangentialResult eigen_of(const Contact& c) {
+  const Vec n(c.n[0], c.n[1], c.n[2]), dv(c.dv[0], c.dv[1], c.dv[2]), w(c.wsum[0], c.wsum[1], c.wsum[2]),
+      xi(c.xi[0], c.xi[1], c.xi[2]);
+  return tangential_eigen(kLaw, n, dv, c.v_n, w, c.f_n, c.m_eff, &xi, 5e-3);
+}
+
 void BM_doubles(benchmark::State& state) {
   const auto& b = batch();
   for (auto _ : state)
@@ -100,9 +107,7 @@ void BM_eigen(benchmark::State& state) {
   const auto& b = batch();
   for (auto _ : state)
     for (const auto& c : b) {
-      const Vec n(c.n[0], c.n[1], c.n[2]), dv(c.dv[0], c.dv[1], c.dv[2]), w(c.wsum[0], c.wsum[1], c.wsum[2]),
-          xi(c.xi[0], c.xi[1], c.xi[2]);
-      auto r = tangential_eigen(kLaw, n, dv, c.v_n, w, c.f_n, c.m_eff, &xi, 5e-3);
+      auto r = eigen_of(c);
       benchmark::DoNotOptimize(r);
     }
   state.SetItemsProcessed(state.iterations() * b.size());
@@ -116,9 +121,7 @@ int bitwise_differences() {
   int diff = 0, sliding = 0;
   for (const auto& c : batch()) {
     const auto a = contact::tangential_history(kLaw, c.n, c.dv, c.v_n, c.wsum, c.f_n, c.m_eff, c.xi, 5e-3);
-    const Vec n(c.n[0], c.n[1], c.n[2]), dv(c.dv[0], c.dv[1], c.dv[2]), w(c.wsum[0], c.wsum[1], c.wsum[2]),
-        xi(c.xi[0], c.xi[1], c.xi[2]);
-    const auto e = tangential_eigen(kLaw, n, dv, c.v_n, w, c.f_n, c.m_eff, &xi, 5e-3);
+    const auto e = eigen_of(c);
     sliding += a.sliding;
     diff += a.Fx != e.Fx || a.Fy != e.Fy || a.Fz != e.Fz || a.xi[0] != e.xi[0] || a.xi[1] != e.xi[1] ||
             a.xi[2] != e.xi[2] || a.U_t != e.U_t || a.P_t != e.P_t || a.E_slide != e.E_slide;

@@ -47,6 +47,12 @@ E_LAMMPS = math.exp(-math.pi * math.sqrt(2) * ZETA / math.sqrt(1 - 2 * ZETA ** 2
 TOL_LAMMPS = 2 * GAMMA_N * DT
 
 
+def lever_arm(quantity):
+    """delta_w / d = delta_w / (2R) at the check's impact speed ('... at v_n = V'): the
+    force-weighted mean overlap of a half-sine contact, (pi/4) v_n sqrt(m/k_n), over d."""
+    return (math.pi / 4) * float(quantity.split("= ")[1]) * math.sqrt(1.0 / K_N)
+
+
 def lammps(case, c):
     """None if as recorded, else what differs."""
     e_lammps, tol = E_LAMMPS, TOL_LAMMPS
@@ -69,13 +75,11 @@ def liggghts(case, c, granref_spin):
     if not fails and not c["pass"]:
         return "fails"
     if name == "oblique_impact_sticking" and "vs velocity Verlet" in q:
-        v_n = float(q.split("= ")[1])
-        lever = (math.pi / 4) * v_n * math.sqrt(1.0 / K_N)
+        lever = lever_arm(q)
         if not (lever / 3 <= c["measured"] <= 3 * lever):
             return f"deviation {c['measured']:.3g}; the lever arm R - delta/2 predicts {lever:.3g} (within 3x)"
     if name == "oblique_impact_sliding" and q.startswith("dw d / (5 |dv_t|) at v_n = "):
-        v_n = float(q.split("= ")[1])
-        lever = (math.pi / 4) * v_n * math.sqrt(1.0 / K_N)  # delta_w / d = delta_w / (2R)
+        lever = lever_arm(q)
         if q not in granref_spin:
             return "granref's own value of this check is missing (give its report)"
         rel = 1.0 - c["measured"] / granref_spin[q]

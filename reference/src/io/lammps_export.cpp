@@ -43,6 +43,9 @@ std::string data_file(const System& s) {
   return data;
 }
 
+// Both codes' boundary line: periodic in x and y; z periodic as the box's, else open (m).
+std::string boundary(const System& s) { return fmt::format("boundary p p {}\n", s.box.periodic_z() ? "p" : "m"); }
+
 // Both codes' decks read the data file and name the groups by granref's body kinds.
 constexpr const char* read_and_group =
     "read_data scene.data\ngroup grains type 1\ngroup bottom type 2\ngroup top type 3\n";
@@ -106,8 +109,7 @@ LammpsExport export_lammps(const System& s, const Params& P, const std::string& 
   const double gamma_n = s.contact.eta_grain_grain() / s.contact.m_eff_grain_grain();
   std::string deck;
   deck += fmt::format("# granref {}: a granref state, for LAMMPS (docs/validation-of-other-codes.md)\n", GRANREF_VERSION);
-  deck += fmt::format("units lj\natom_style sphere\ndimension 3\nboundary p p {}\nnewton on\ncomm_modify vel yes\n",
-                      s.box.periodic_z() ? "p" : "m");
+  deck += "units lj\natom_style sphere\ndimension 3\n" + boundary(s) + "newton on\ncomm_modify vel yes\n";
   deck += read_and_group;
   const auto& tan = s.contact.tangential;
   if (s.contact.friction())  // Silbert's law: shear history, k_t, gamma_t per unit m_eff, Coulomb mu (dampflag 1)
@@ -133,8 +135,8 @@ LammpsExport export_liggghts(const System& s, const Params& P, const std::string
   };
   std::string deck;
   deck += fmt::format("# granref {}: a granref state, for LIGGGHTS (docs/validation-of-other-codes.md)\n", GRANREF_VERSION);
-  deck += fmt::format("units lj\natom_style granular\natom_modify map array\ndimension 3\nboundary p p {}\nnewton off\n"
-                      "communicate single vel yes\n", s.box.periodic_z() ? "p" : "m");
+  deck += "units lj\natom_style granular\natom_modify map array\ndimension 3\n" + boundary(s) +
+          "newton off\ncommunicate single vel yes\n";
   deck += read_and_group;
   deck += matrix("kn", [&](int, int) { return t.k_n; });
   deck += matrix("kt", [&](int, int) { return t.friction() ? t.tangential.k_t : 0.0; });

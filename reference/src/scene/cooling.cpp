@@ -10,6 +10,22 @@
 
 namespace granref {
 
+namespace {
+// The grains' mean velocity.
+Velocity mean_velocity(const System& s) {
+  const std::size_t n = s.n_grains;
+  Velocity c{0.0, 0.0, 0.0};
+  for (std::size_t i = 0; i < n; ++i) { c.x += s.p.vx[i]; c.y += s.p.vy[i]; c.z += s.p.vz[i]; }
+  return {c.x / double(n), c.y / double(n), c.z / double(n)};
+}
+
+// Grain i's cell among n^3 equal cells of the periodic box.
+std::size_t cell_of(const System& s, std::size_t i, int n) {
+  auto bin = [n](double v, double L) { return std::min(n - 1, int((v - L * std::floor(v / L)) / L * n)); };
+  return std::size_t((bin(s.p.z[i], s.box.Lz) * n + bin(s.p.y[i], s.box.Ly)) * n + bin(s.p.x[i], s.box.Lx));
+}
+}  // namespace
+
 System cooling_gas(const CoolingSpec& sp) {
   if (sp.N < 2) throw std::invalid_argument("cooling: N must be >= 2, got " + std::to_string(sp.N));
   if (!(sp.phi > 0.0 && sp.phi <= 0.3))
@@ -37,53 +53,51 @@ System cooling_gas(const CoolingSpec& sp) {
   }
   for (int i = 0; i < sp.N; ++i) s.p.add(x[i], y[i], z[i], Body::grain);
   Rng vel(sp.seed, rng_stream::cooling_velocities);
-  double cx = 0.0, cy = 0.0, cz = 0.0;
-  for (int i = 0; i < sp.N; ++i) {
-    s.p.vx[i] = vel.normal(); s.p.vy[i] = vel.normal(); s.p.vz[i] = vel.normal();
-    cx += s.p.vx[i]; cy += s.p.vy[i]; cz += s.p.vz[i];
-  }
+  for (int i = 0; i < sp.N; ++i) { s.p.vx[i] = vel.normal(); s.p.vy[i] = vel.normal(); s.p.vz[i] = vel.normal(); }
   s.n_grains = std::size_t(sp.N);
   s.bottom_begin = s.bottom_end = s.n_grains;
-  for (int i = 0; i < sp.N; ++i) { s.p.vx[i] -= cx / sp.N; s.p.vy[i] -= cy / sp.N; s.p.vz[i] -= cz / sp.N; }
+  const Velocity c = mean_velocity(s);
+  for (int i = 0; i < sp.N; ++i) { s.p.vx[i] -= c.x; s.p.vy[i] -= c.y; s.p.vz[i] -= c.z; }
   const double scale = std::sqrt(sp.T0 / granular_temperature(s));
   for (int i = 0; i < sp.N; ++i) { s.p.vx[i] *= scale; s.p.vy[i] *= scale; s.p.vz[i] *= scale; }
   return s;
 }
 
+
 double granular_temperature(const System& s) {
-  const std::size_t n = s.n_grains;
-  double cx = 0.0, cy = 0.0, cz = 0.0;
-  for (std::size_t i = 0; i < n; ++i) { cx += s.p.vx[i]; cy += s.p.vy[i]; cz += s.p.vz[i]; }
-  cx /= double(n); cy /= double(n); cz /= double(n);
+  const Velocity c = mean_velocity(s);
   double sum = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double ux = s.p.vx[i] - cx, uy = s.p.vy[i] - cy, uz = s.p.vz[i] - cz;
+  for (std::size_t i = 0; i < s.n_grains; ++i) {
+    const double ux = s.p.vx[i] - c.x, uy = s.p.vy[i] - c.y, uz = s.p.vz[i] - c.z;
     sum += ux * ux + uy * uy + uz * uz;
   }
-  return s.m * sum / (3.0 * double(n));
+  return s.m * sum / (3.0 * double(s.n_grains));
 }
 
 double flow_energy_fraction(const System& s, int nc) {
-  const std::size_t n = s.n_grains, cells = std::size_t(nc) * nc * nc;
-  double cx = 0.0, cy = 0.0, cz = 0.0;
-  for (std::size_t i = 0; i < n; ++i) { cx += s.p.vx[i]; cy += s.p.vy[i]; cz += s.p.vz[i]; }
-  cx /= double(n); cy /= double(n); cz /= double(n);
+  const std::size_t cells = std::size_t(nc) * nc * nc;
+  const Velocity c = mean_velocity(s);
   std::vector<double> sx(cells, 0.0), sy(cells, 0.0), sz(cells, 0.0), count(cells, 0.0);
   double total = 0.0;
-  auto bin = [nc](double v, double L) {
-    const double w = v - L * std::floor(v / L);
-    return std::min(nc - 1, int(w / L * nc));
-  };
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t c = std::size_t((bin(s.p.z[i], s.box.Lz) * nc + bin(s.p.y[i], s.box.Ly)) * nc + bin(s.p.x[i], s.box.Lx));
-    const double ux = s.p.vx[i] - cx, uy = s.p.vy[i] - cy, uz = s.p.vz[i] - cz;
-    sx[c] += ux; sy[c] += uy; sz[c] += uz; count[c] += 1.0;
+  for (std::size_t i = 0; i < s.n_grains; ++i) {
+    const std::size_t k = cell_of(s, i, nc);
+    const double ux = s.p.vx[i] - c.x, uy = s.p.vy[i] - c.y, uz = s.p.vz[i] - c.z;
+    sx[k] += ux; sy[k] += uy; sz[k] += uz; count[k] += 1.0;
     total += ux * ux + uy * uy + uz * uz;
   }
   double flow = 0.0;
-  for (std::size_t c = 0; c < cells; ++c)
-    if (count[c] > 0.0) flow += (sx[c] * sx[c] + sy[c] * sy[c] + sz[c] * sz[c]) / count[c];
+  for (std::size_t k = 0; k < cells; ++k)
+    if (count[k] > 0.0) flow += (sx[k] * sx[k] + sy[k] * sy[k] + sz[k] * sz[k]) / count[k];
   return flow / total;
+}
+
+double count_variance_ratio(const System& s, int nc) {
+  std::vector<double> count(std::size_t(nc) * nc * nc, 0.0);
+  for (std::size_t i = 0; i < s.n_grains; ++i) count[cell_of(s, i, nc)] += 1.0;
+  const double mean = double(s.n_grains) / double(count.size());
+  double var = 0.0;
+  for (double c : count) var += (c - mean) * (c - mean);
+  return var / double(count.size()) / mean;
 }
 
 }  // namespace granref

@@ -8,26 +8,12 @@
 #include <fmt/format.h>
 
 #include "granref/analysis/kinetic_theory.hpp"
+#include "granref/contact/spring_dashpot.hpp"
 #include "granref/scene/cooling.hpp"
 #include "case_cooling.hpp"
 
 namespace granref::validation {
 
-namespace {
-// Cell counts' variance over their mean, the grains binned in n^3 cells: 1
-// for independent (Poisson) positions, below 1 for hard spheres at a finite
-// density, above when the gas clusters.
-double count_variance_ratio(const System& s, int n) {
-  std::vector<double> count(std::size_t(n) * n * n, 0.0);
-  auto bin = [n](double v, double L) { return std::min(n - 1, int((v - L * std::floor(v / L)) / L * n)); };
-  for (std::size_t i = 0; i < s.n_grains; ++i)
-    count[std::size_t((bin(s.p.z[i], s.box.Lz) * n + bin(s.p.y[i], s.box.Ly)) * n + bin(s.p.x[i], s.box.Lx))] += 1.0;
-  const double mean = double(s.n_grains) / double(count.size());
-  double var = 0.0;
-  for (double c : count) var += (c - mean) * (c - mean);
-  return var / double(count.size()) / mean;
-}
-}  // namespace
 
 // A dilute gas (phi = 0.02, mean free path 5.7 d in a box of 29.7 d) of 1000
 // grains with the paper's restitution, cooling freely for two Haff times.
@@ -48,7 +34,7 @@ CaseResult homogeneous_cooling(Code& code, const std::string& dir) {
   // Collisions per grain up to t: the Enskog frequency integrated along
   // Haff's T(t), omega_E0 t0 ln(1 + t/t0) with omega_E0 t0 = 6 / (1 - e^2).
   const double omega_t0 = 6.0 / (1.0 - spec.e * spec.e);
-  const double t_c = M_PI / std::sqrt(spec.k_n / (0.5 * spec.m));
+  const double t_c = contact::contact_time(spec.k_n, s.contact.eta_grain_grain(), s.contact.m_eff_grain_grain());
   const double contact_fraction = kinetic::enskog_frequency(spec.phi, spec.d, spec.m, spec.T0) * t_c;
   const double sonine = std::abs(3.0 * kinetic::sonine_a2(spec.e) / 16.0);
   for (int seg = 1; seg <= 2; ++seg) {

@@ -272,10 +272,9 @@ CaseResult against_reference(const std::string& name, const System& s0, const Pa
   // Positions: modulo the periodic box (another code may wrap them).
   double worst = 0.0;
   for (std::size_t i = 0; i < expected.p.size(); ++i) {
-    const double dx = got.p.x[i] - expected.p.x[i], dy = got.p.y[i] - expected.p.y[i];
-    worst = std::max({worst, std::abs(dx - expected.box.Lx * std::round(dx / expected.box.Lx)),
-                      std::abs(dy - expected.box.Ly * std::round(dy / expected.box.Ly)),
-                      std::abs(got.p.z[i] - expected.p.z[i])});
+    double dx = got.p.x[i] - expected.p.x[i], dy = got.p.y[i] - expected.p.y[i], dz = got.p.z[i] - expected.p.z[i];
+    expected.box.minimum_image(dx, dy, dz);
+    worst = std::max({worst, std::abs(dx), std::abs(dy), std::abs(dz)});
   }
   r.checks.push_back({"position, max deviation / d", 0.0, worst / P.scene.d, tol, basis});
   return r;

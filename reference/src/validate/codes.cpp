@@ -133,10 +133,11 @@ class LammpsFamilyCode : public Code {
       // LAMMPS wraps x and y (and a periodic z) into the box: take the image
       // nearest the start (the true one for a grain that moved less than half
       // a box; any image is the same state to the forces and the cases).
-      const double x = f.at("x")[k], y = f.at("y")[k], z = f.at("z")[k];
-      s.p.x[i] = x + s.box.Lx * std::round((s0.p.x[i] - x) / s.box.Lx);
-      s.p.y[i] = y + s.box.Ly * std::round((s0.p.y[i] - y) / s.box.Ly);
-      s.p.z[i] = s.box.periodic_z() ? z + s.box.Lz * std::round((s0.p.z[i] - z) / s.box.Lz) : z;
+      auto near_start = [](double v, double v0, double L) { return v + L * std::round((v0 - v) / L); };
+      const double z = f.at("z")[k];
+      s.p.x[i] = near_start(f.at("x")[k], s0.p.x[i], s.box.Lx);
+      s.p.y[i] = near_start(f.at("y")[k], s0.p.y[i], s.box.Ly);
+      s.p.z[i] = s.box.periodic_z() ? near_start(z, s0.p.z[i], s.box.Lz) : z;
       s.p.vx[i] = f.at("vx")[k]; s.p.vy[i] = f.at("vy")[k]; s.p.vz[i] = f.at("vz")[k];
       s.p.wx[i] = f.at("omegax")[k]; s.p.wy[i] = f.at("omegay")[k]; s.p.wz[i] = f.at("omegaz")[k];
       s.p.fx[i] = f.at("fx")[k]; s.p.fy[i] = f.at("fy")[k]; s.p.fz[i] = f.at("fz")[k];

@@ -24,9 +24,16 @@ namespace granref::kinetic {
 
 inline double carnahan_starling_g(double phi) { return (1.0 - 0.5 * phi) / std::pow(1.0 - phi, 3); }
 
+inline double number_density(double phi, double d) { return phi / (M_PI / 6.0 * d * d * d); }
+
+// Enskog's collision frequency per grain at temperature T.
+inline double enskog_frequency(double phi, double d, double m, double T) {
+  return 4.0 * std::sqrt(M_PI) * number_density(phi, d) * d * d * carnahan_starling_g(phi) * std::sqrt(T / m);
+}
+
+// zeta0 sqrt(T) = (1/3)(1 - e^2) omega_E(T).
 inline double haff_zeta0(double phi, double e, double d, double m) {
-  const double n = phi / (M_PI / 6.0 * d * d * d);
-  return (4.0 / 3.0) * std::sqrt(M_PI) * (1.0 - e * e) * n * d * d * carnahan_starling_g(phi) / std::sqrt(m);
+  return (1.0 - e * e) / 3.0 * enskog_frequency(phi, d, m, 1.0);
 }
 
 inline double haff_t0(double phi, double e, double d, double m, double T0) {
@@ -34,12 +41,6 @@ inline double haff_t0(double phi, double e, double d, double m, double T0) {
 }
 
 inline double haff_temperature(double t, double T0, double t0) { return T0 / ((1.0 + t / t0) * (1.0 + t / t0)); }
-
-// Enskog's collision frequency per grain at temperature T.
-inline double enskog_frequency(double phi, double d, double m, double T) {
-  const double n = phi / (M_PI / 6.0 * d * d * d);
-  return 4.0 * std::sqrt(M_PI) * n * d * d * carnahan_starling_g(phi) * std::sqrt(T / m);
-}
 
 // The first Sonine coefficient of the homogeneous cooling state in 3D
 // (van Noije & Ernst 1998): a2 = 16 (1 - e)(1 - 2 e^2) / (81 - 17 e + 30 e^2 (1 - e)).

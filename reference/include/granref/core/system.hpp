@@ -13,6 +13,9 @@
 
 namespace granref {
 
+// A velocity's three components.
+struct Velocity { double x, y, z; };
+
 // Totals of one force evaluation, returned by every engine.
 struct ForceSummary {
   double U_elastic = 0.0;     // sum over contacts of k_n delta^2 / 2

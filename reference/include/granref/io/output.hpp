@@ -38,7 +38,6 @@ class AtomicFile {
 // Particle i's velocity in the state, as every output writes it: its own, or
 // for a member of the top plate the plate's (VX, 0, VZ) (a member's own entry
 // holds the half-step velocity of the last force evaluation: sync_top_plate).
-struct Velocity { double x, y, z; };
 inline Velocity state_velocity(const System& s, std::size_t i) {
   if (s.top.present && i >= s.top.begin && i < s.top.end) return {s.top.VX, 0.0, s.top.VZ};
   return {s.p.vx[i], s.p.vy[i], s.p.vz[i]};

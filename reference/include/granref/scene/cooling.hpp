@@ -36,4 +36,9 @@ double granular_temperature(const System& s);
 // instability makes it grow toward 1.
 double flow_energy_fraction(const System& s, int n);
 
+// The cell counts' variance over their mean, the grains binned in n^3 equal
+// cells: 1 for independent (Poisson) positions, below 1 for hard spheres at a
+// finite density, above when the gas clusters.
+double count_variance_ratio(const System& s, int n);
+
 }  // namespace granref
