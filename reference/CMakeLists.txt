@@ -13,6 +13,7 @@ add_library(granref_lib
   src/io/lammps_import.cpp
   src/validate/cases.cpp
   src/validate/case_cooling.cpp
+  src/validate/case_stick_slip.cpp
   src/validate/codes.cpp
   src/observe/log_bins.cpp
   src/scene/plate.cpp
@@ -20,6 +21,10 @@ add_library(granref_lib
   src/scene/binary_collision.cpp
   src/scene/cooling.cpp
   src/scene/tile.cpp
+  src/scene/scene.cpp
+  src/scene/toy_cage.cpp
+  src/protocol/prepare.cpp
+  src/protocol/collision.cpp
   src/io/case_file.cpp
   src/io/output.cpp
   src/io/checkpoint.cpp

@@ -14,6 +14,7 @@ add_executable(granref_tests
   unit/test_drive.cpp
   unit/test_checkpoint.cpp
   unit/test_periodic_z.cpp
+  unit/test_scene.cpp
   unit/test_rattlers.cpp
   unit/test_log_bins.cpp
   unit/test_replica.cpp
@@ -229,6 +230,9 @@ granref_validate_failure(garbage_output stdout
   --bin ${FAKE_LMP}/garbage.sh --only normal_impact_grain_wall)
 granref_validate_failure(missing_output stdout "packing_forces +\\(did not run\\) +FAIL: .*dump.forces: no dump written"
   --bin ${FAKE_LMP}/silent.sh --only packing_forces)
+granref_validate_failure(missing_series stdout
+  "stick_slip_short +\\(did not run\\) +FAIL: .*plate.series: no plate series written"
+  --bin ${FAKE_LMP}/silent.sh --only stick_slip_short)
 set_tests_properties(crosscode_validate_granref PROPERTIES LABELS "crosscode")
 # The cases on a state the user brings (--state): granref on the committed
 # frictional replica start (1200 particles, plates, spins), every check passing;

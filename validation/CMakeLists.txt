@@ -13,3 +13,7 @@ set_target_properties(work_precision PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE
 add_executable(haff_cooling accuracy/haff_cooling.cpp)
 target_link_libraries(haff_cooling PRIVATE granref_lib)
 set_target_properties(haff_cooling PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/accuracy)
+# The reference data of the validate case stick_slip_short (docs/validation-of-other-codes.md).
+add_executable(stick_slip_reference accuracy/stick_slip_reference.cpp)
+target_link_libraries(stick_slip_reference PRIVATE granref_lib)
+set_target_properties(stick_slip_reference PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/accuracy)

@@ -29,6 +29,7 @@
 
 #include "granref/contact/spring_dashpot.hpp"
 #include "granref/scene/binary_collision.hpp"
+#include "granref/protocol/collision.hpp"
 #include "support/engines.hpp"
 #include "support/tolerances.hpp"
 

@@ -4,6 +4,7 @@
 #include "granref/scene/agitate.hpp"
 #include "granref/engine/engine.hpp"
 #include "granref/scene/stick_slip.hpp"
+#include "granref/protocol/prepare.hpp"
 
 namespace granref::test {
 

@@ -30,6 +30,16 @@ void run_steps(System& s, Engine& e, const Params& P, long long n) {
   for (long long k = 0; k < n; ++k) velocity_verlet_step(s, e, cfg);
 }
 // Rewrites the trailing CRC so that a deliberate edit is judged on its content.
+// The reader's refusal of bytes, or "accepted".
+std::string refused(const std::string& bytes) {
+  try {
+    parse_checkpoint(bytes, "damaged");
+  } catch (const CheckpointError& e) {
+    return std::string(e.what());
+  }
+  return std::string("accepted");
+}
+
 void reseal(std::string& b) {
   boost::crc_32_type crc;
   crc.process_bytes(b.data(), b.size() - 4);
@@ -109,14 +119,6 @@ TEST_CASE("damaged checkpoints are refused with a reason", "[checkpoint]") {
   const System s = build_stick_slip(P);
   const std::string good = checkpoint_bytes(s, P, {{"kind", "test"}});
   REQUIRE_NOTHROW(parse_checkpoint(good, "good"));
-  auto refused = [](const std::string& bytes) {
-    try {
-      parse_checkpoint(bytes, "damaged");
-    } catch (const CheckpointError& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
-  };
   SECTION("truncated") {
     CHECK_THAT(refused(good.substr(0, good.size() - 1)), Catch::Contains("truncated"));
     CHECK_THAT(refused(good.substr(0, good.size() / 2)), Catch::Contains("truncated"));
@@ -180,6 +182,30 @@ TEST_CASE("a periodic z is written as version 3 and an open one as version 2", "
   } catch (const CheckpointError& e) {
     CHECK_THAT(std::string(e.what()), Catch::Contains("version 3 holds a periodic z"));
   }
+}
+
+TEST_CASE("a checkpoint naming an unknown scene is refused and one without a scene is the stick-slip one",
+          "[checkpoint][scene]") {
+  const Params P = test::small_cell(20);
+  const std::string good = checkpoint_bytes(build_stick_slip(P), P, {{"kind", "test"}});
+  std::string b = good;
+  const std::string kind = "\"scene\":\"stick_slip\"";
+  const auto at = b.find(kind);
+  REQUIRE(at != std::string::npos);
+  b.replace(at, kind.size(), "\"scene\":\"stick_slop\"");  // same length: the header's size holds
+  reseal(b);
+  CHECK_THAT(refused(b), Catch::Contains("unknown scene 'stick_slop'"));
+  // An older file (no scene, no contact table): the stick-slip scene of its parameters.
+  b = good;
+  const auto key = b.find("\"scene\":");
+  b[key + 1] = 'X';  // "Xcene": an unknown key, ignored
+  const auto table = b.find("\"contact_table\":");
+  b[table + 1] = 'X';
+  reseal(b);
+  const Checkpoint c = parse_checkpoint(b, "older");
+  CHECK(c.system.scene == SceneKind::stick_slip);
+  CHECK(c.system.contact.k_n == P.contact.k_n);
+  CHECK(c.system.contact.eta_grain_grain() == build_stick_slip(P).contact.eta_grain_grain());
 }
 
 TEST_CASE("every single-byte corruption of a checkpoint is refused", "[checkpoint][property]") {

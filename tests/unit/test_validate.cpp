@@ -3,6 +3,9 @@
 // a code whose results are wrong fails its case.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
+#include "granref/validate/stick_slip_case.hpp"
 #include "granref/validate/validate.hpp"
 #include "support/files.hpp"
 
@@ -53,4 +56,41 @@ TEST_CASE("a code with wrong results or none fails its case, naming it", "[valid
   const auto j = to_json({b}, "broken");
   CHECK(j["pass"] == false);
   CHECK(j["cases"][0]["error"] == "broken: no output");
+}
+
+TEST_CASE("the stick-slip statistics count the slips of S >= 1 d and their onset friction", "[validate]") {
+  const Params P = stick_slip_case_params();
+  System start;
+  start.t = 100.0;
+  start.pressure_force = 32.0;  // p Lx Ly
+  // A plate path sampled every 0.1: sticks at rest, then slips at VX = 1 for
+  // 3 time units (S = 3 d, the spring force before it 16), then a slip of
+  // 0.5 d (not counted), then one of 2 d with the force before it 8.
+  std::vector<PlateSample> path;
+  double X = 0.0;
+  auto run = [&](double duration, double VX, double F) {
+    for (int k = 0; k < int(std::lround(duration / 0.1)); ++k) {
+      X += VX * 0.1;
+      path.push_back({start.t + 0.1 * double(path.size() + 1), X, VX, F});
+    }
+  };
+  run(50.0, 0.0, 16.0);
+  run(3.0, 1.0, 16.0);
+  run(50.0, 0.0, 4.0);
+  run(1.0, 0.5, 4.0);
+  run(50.0, 0.0, 8.0);
+  run(2.0, 1.0, 8.0);
+  run(44.0, 0.0, 2.0);
+  const StickSlipStatistics st = stick_slip_statistics(path, start, P);
+  CHECK(st.n_slips == 2);
+  CHECK(st.duration == Approx(200.0).epsilon(1e-12));
+  CHECK(st.rate == Approx(2.0 / 200.0).epsilon(1e-12));
+  // F_before is the force at the slip's first sample above the threshold: 16 and 8, over 32.
+  CHECK(st.mu_mean == Approx(0.375).epsilon(1e-12));
+  CHECK(st.mu_spread == Approx(std::sqrt(2.0) * 0.125).epsilon(1e-12));
+  CHECK_THROWS_WITH(stick_slip_statistics({}, start, P), Catch::Contains("no plate path"));
+  Frozen frozen;  // a code that cannot drive a state fails the case, naming why
+  const CaseResult r = run_case("stick_slip_short", frozen, granref::test::scratch_dir("validate-drive").string());
+  CHECK_FALSE(r.pass());
+  CHECK(r.error == "frozen: this code runs no driven state (Code::drive)");
 }

@@ -7,6 +7,7 @@
 
 #include "granref/contact/spring_dashpot.hpp"
 #include "granref/scene/binary_collision.hpp"
+#include "granref/protocol/collision.hpp"
 
 using namespace granref;
 

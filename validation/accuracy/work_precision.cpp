@@ -21,6 +21,7 @@
 #include "granref/io/checkpoint.hpp"
 #include "granref/observe/ledger.hpp"
 #include "granref/scene/binary_collision.hpp"
+#include "granref/protocol/collision.hpp"
 #include "granref/scene/stick_slip.hpp"
 
 using namespace granref;

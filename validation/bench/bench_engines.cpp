@@ -13,6 +13,7 @@
 #include "granref/engine/reference_engine.hpp"
 #include "granref/integrate/velocity_verlet.hpp"
 #include "granref/scene/stick_slip.hpp"
+#include "granref/protocol/prepare.hpp"
 
 using namespace granref;
 

@@ -22,8 +22,10 @@ LAMMPS (Debian's lmp, pair gran/hooke and gran/hooke/history):
   dashpot's jump at the start and end of a contact).
 LIGGGHTS (Debian's liggghts 3.8, pair gran model hooke/stiffness tangential
 history, absolute damping per type pair):
-  the normal impacts and the homogeneous cooling pass (per-type damping:
-  granref's law for every pair);
+  the normal impacts, the homogeneous cooling and the driven stick-slip
+  case pass (per-type damping: granref's law for every pair; the deck takes
+  the plate's unwrapped position from fix rigid, since LIGGGHTS' group xcm
+  of the rigid plate wraps at the periodic x face);
   oblique_impact_sliding fails only against velocity Verlet, and its spin
   ratio is below granref's by the lever arm R - delta/2 LIGGGHTS applies the
   tangential force at: the relative difference of the spin ratios must lie
@@ -92,7 +94,7 @@ def main(path, granref_path=None):
     doc = json.load(open(path))
     code = doc.get("code")
     need = ["normal_impact_grain_grain", "normal_impact_grain_wall", "oblique_impact_sliding", "oblique_impact_sticking",
-            "packing_forces", "packing_trajectory", "homogeneous_cooling"]
+            "packing_forces", "packing_trajectory", "homogeneous_cooling", "stick_slip_short"]
     bad = [f"case {n} is not in the report (run every case)" for n in need
            if n not in {c["name"] for c in doc["cases"]}]
     granref_spin = {}  # granref's own values of the spin check (torque at R), from its report

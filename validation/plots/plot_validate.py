@@ -9,6 +9,8 @@ e = 0.88 and its tolerance band. Right: the deviation of each code from
 granref's reference engine in the force-by-force cases (packing at one state
 and after 40 steps; oblique impacts, sliding and sticking), on a log scale beside the round-off
 tolerance. Third: homogeneous cooling, T / T_Haff at one and two Haff times.
+Fourth: the short driven stick-slip run, its onset friction and slip rate
+over the reference engine's, the bars the case's tolerance.
 """
 import json
 import sys
@@ -25,7 +27,7 @@ def short(q):
 
 def main(out, reports):
     docs = [json.load(open(r)) for r in reports]
-    fig, (a, b, c3) = plt.subplots(1, 3, figsize=(16, 4.6), gridspec_kw={"width_ratios": [1.1, 1.4, 0.6]})
+    fig, (a, b, c3, c4) = plt.subplots(1, 4, figsize=(19, 4.6), gridspec_kw={"width_ratios": [1.1, 1.4, 0.6, 0.6]})
     markers = {"granref": "o", "lammps": "s", "liggghts": "^"}
     for k, doc in enumerate(docs):
         code = doc["code"]
@@ -92,6 +94,22 @@ def main(out, reports):
     c3.set_title("homogeneous cooling, phi = 0.02")
     c3.set_xlim(0.5, 2.5)
     c3.legend(fontsize=7)
+    # The driven stick-slip run: each statistic over its expected value, with the tolerance as the bar.
+    for k, doc in enumerate(docs):
+        for case in doc["cases"]:
+            if case["name"] != "stick_slip_short" or "error" in case:
+                continue
+            pts = [(x, c["measured"] / c["expected"], c["tolerance"] / c["expected"])
+                   for x, c in enumerate(case["checks"])]
+            c4.errorbar([p[0] + 0.08 * (k - 1) for p in pts], [p[1] for p in pts], yerr=[p[2] for p in pts],
+                        fmt=markers.get(doc["code"], "x"), color=f"C{k}", capsize=4, label=doc["code"])
+    c4.axhline(1.0, color="k", lw=1)
+    c4.set_xticks([0, 1])
+    c4.set_xticklabels(["F_before / (p Lx Ly)\nmean over slips", "slips of S >= 1 d\nper unit time"], fontsize=7)
+    c4.set_xlim(-0.5, 1.5)
+    c4.set_ylabel("over the reference engine's (bars: the case's tolerance)")
+    c4.set_title("driven stick-slip, t = 6000")
+    c4.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     print("wrote", out)

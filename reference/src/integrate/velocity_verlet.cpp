@@ -7,18 +7,6 @@
 
 namespace granref {
 
-void sync_top_plate(System& s) {
-  TopPlate& T = s.top;
-  if (!T.present) return;
-  Particles& p = s.p;
-  for (std::size_t i = T.begin, k = 0; i < T.end; ++i, ++k) {
-    p.x[i] = T.X + T.ox[k];
-    p.y[i] = T.oy[k];
-    p.z[i] = T.Z + T.oz[k];
-    p.vx[i] = T.VX; p.vy[i] = 0.0; p.vz[i] = T.VZ;
-  }
-}
-
 // The top plate's total force: contacts on its members, the drive spring
 // (rest length 0 along x, F = -k_m (X - X_end)) and the pressure (-p Lx Ly along z).
 static void assemble_top_plate_force(System& s) {

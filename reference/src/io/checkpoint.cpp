@@ -70,6 +70,21 @@ std::vector<ArraySpec<S>> arrays_of(S& s, std::uint32_t version = kCheckpointVer
   return a;
 }
 
+// The contact table, every constant (doubles round-trip exactly through JSON).
+nlohmann::json contact_table_json(const contact::ContactTable& c) {
+  return {{"d", c.d}, {"k_n", c.k_n}, {"clamp", c.clamp}, {"dashpot_exponent", c.dashpot_exponent},
+          {"v_ref", c.v_ref}, {"mu", c.tangential.mu}, {"k_t", c.tangential.k_t}, {"gamma_t", c.tangential.gamma_t},
+          {"eta", c.eta}, {"m_eff", c.m_eff}, {"interacts", c.interacts}};
+}
+contact::ContactTable contact_table_from_json(const nlohmann::json& j) {
+  contact::ContactTable c;
+  c.d = j.at("d"); c.k_n = j.at("k_n"); c.clamp = j.at("clamp"); c.dashpot_exponent = j.at("dashpot_exponent");
+  c.v_ref = j.at("v_ref");
+  c.tangential = {j.at("mu"), j.at("k_t"), j.at("gamma_t")};
+  j.at("eta").get_to(c.eta); j.at("m_eff").get_to(c.m_eff); j.at("interacts").get_to(c.interacts);
+  return c;
+}
+
 nlohmann::json scalars_of(const System& s) {
   const TopPlate& T = s.top;
   nlohmann::json j = {{"Lx", s.box.Lx}, {"Ly", s.box.Ly}, {"n_particles", s.p.size()}, {"n_grains", s.n_grains},
@@ -86,6 +101,8 @@ nlohmann::json scalars_of(const System& s) {
                     {"U_tangential", s.last.U_tangential}, {"P_tangential", s.last.P_tangential},
                     {"E_slide", s.last.E_slide}, {"n_sliding", s.last.n_sliding}}}};
   if (s.box.periodic_z()) j["Lz"] = s.box.Lz;  // version 3 only
+  j["scene"] = scene_name(s.scene);
+  j["contact_table"] = contact_table_json(s.contact);
   return j;
 }
 
@@ -218,7 +235,21 @@ Checkpoint parse_checkpoint(const std::string& b, const std::string& src) {
     if ((version >= 3) != s.box.periodic_z() || !std::isfinite(s.box.Lz))
       refuse(src, fmt::format("format version {} with Lz = {} (version 3 holds a periodic z, Lz > 0; versions 1 and 2 "
                               "an open one)", version, s.box.Lz));
-    s.contact = contact_table_for(c.params);
+    // The scene and its contact constants; files written before they were
+    // recorded hold the stick-slip scene of their parameters.
+    const auto& sys = c.header.at("system");
+    try {
+      s.scene = parse_scene_kind(sys.value("scene", std::string("stick_slip")));
+    } catch (const std::invalid_argument& e) {
+      refuse(src, e.what());
+    }
+    s.contact = sys.contains("contact_table") ? contact_table_from_json(sys.at("contact_table"))
+                                              : contact_table_for(c.params);
+    try {
+      check_scene_state(s, s.scene);
+    } catch (const std::logic_error& e) {
+      refuse(src, e.what());
+    }
     c.protocol = c.header.at("protocol");
   } catch (const nlohmann::json::exception& e) {
     refuse(src, std::string("header: ") + e.what());

@@ -53,7 +53,8 @@ constexpr const char* read_and_group =
 // What follows the pair style in both codes' decks: neighbours, the step, the
 // plate, the integration, the dump and the run.
 // liggghts: LIGGGHTS' older dialect (one dump format for the whole row, no thermo keyword time).
-std::string deck_tail(const System& s, const Params& P, long long steps, long long dump_every, bool liggghts) {
+std::string deck_tail(const System& s, const Params& P, long long steps, long long dump_every, long long series_every,
+                      bool liggghts) {
   const std::size_t n_top = s.top.end - s.top.begin;
   // The spring end starts at X_end; X there is the top plate's centre of mass,
   // granref's X is its reference point: the offset is the members' mean offset.
@@ -65,11 +66,24 @@ std::string deck_tail(const System& s, const Params& P, long long steps, long lo
                       P.integrate.skin);
   deck += fmt::format("timestep {}\n", P.integrate.dt);
   if (has_top) {
+    // The plate's unwrapped centre of mass. LAMMPS' fix rigid keeps its
+    // members' image flags, so the group's xcm is whole; LIGGGHTS' does not,
+    // and its xcm jumps by Lx when the plate crosses the periodic x face (the
+    // spring then pulls by k_m Lx and the plate runs away): there the rigid
+    // body's own position (column 1 of fix rigid's array) and image count
+    // (column 13) give it.
+    const std::string X = liggghts ? "(f_plate[1][1]+f_plate[1][13]*lx)" : "xcm(top,x)";
     deck += fmt::format("variable Xend equal {}+{}*time\n", s.X_end + ox, s.V_d);
-    deck += fmt::format("variable fx equal {}*(v_Xend-xcm(top,x))/{}\n", s.k_m, n_top);
+    deck += fmt::format("variable fx equal {}*(v_Xend-{})/{}\n", s.k_m, X, n_top);
     deck += fmt::format("variable fz equal {}\n", -s.pressure_force / double(n_top));
     deck += "fix drive top addforce v_fx 0.0 v_fz\n";
     deck += "fix plate top rigid single force * on off on torque * off off off\n";
+    if (series_every > 0) {
+      deck += fmt::format("variable pstep equal step\nvariable pX equal {0}\nvariable pVX equal vcm(top,x)\n"
+                          "variable pF equal {1}*(v_Xend-{0})\n", X, s.k_m);
+      deck += fmt::format("fix series all print {} \"${{pstep}} ${{pX}} ${{pVX}} ${{pF}}\" file plate.series screen no "
+                          "title \"# step X VX F_spring\"\n", series_every);
+    }
   }
   deck += "fix move grains nve/sphere\n";
   // Frozen: the pair style then takes m_eff = m against these, as granref's immovable spheres.
@@ -105,7 +119,7 @@ LammpsExport write_scene(const System& s, const std::string& dir, const std::str
 }  // namespace
 
 LammpsExport export_lammps(const System& s, const Params& P, const std::string& dir, long long steps,
-                           long long dump_every) {
+                           long long dump_every, long long series_every) {
   const double gamma_n = s.contact.eta_grain_grain() / s.contact.m_eff_grain_grain();
   std::string deck;
   deck += fmt::format("# granref {}: a granref state, for LAMMPS (docs/validation-of-other-codes.md)\n", GRANREF_VERSION);
@@ -117,14 +131,14 @@ LammpsExport export_lammps(const System& s, const Params& P, const std::string& 
                         gamma_n, tan.gamma_t, tan.mu);
   else
     deck += fmt::format("pair_style gran/hooke {} 0.0 {} 0.0 0.0 0\npair_coeff * *\n", s.contact.k_n, gamma_n);
-  deck += deck_tail(s, P, steps, dump_every, false);
+  deck += deck_tail(s, P, steps, dump_every, series_every, false);
   LammpsExport out = write_scene(s, dir, deck);
   out.gamma_n = gamma_n;
   return out;
 }
 
 LammpsExport export_liggghts(const System& s, const Params& P, const std::string& dir, long long steps,
-                             long long dump_every) {
+                             long long dump_every, long long series_every) {
   const auto& t = s.contact;
   // Per pair of atom types (1 grain, 2 fixed, 3 top plate) as granref's table has them.
   auto matrix = [&](const char* name, auto value) {
@@ -148,7 +162,7 @@ LammpsExport export_liggghts(const System& s, const Params& P, const std::string
   deck += fmt::format("pair_style gran model hooke/stiffness tangential history absolute_damping on "
                       "tangential_damping {} limitForce {}\npair_coeff * *\n",
                       t.tangential.gamma_t > 0.0 ? "on" : "off", t.clamp ? "on" : "off");
-  deck += deck_tail(s, P, steps, dump_every, true);
+  deck += deck_tail(s, P, steps, dump_every, series_every, true);
   return write_scene(s, dir, deck);
 }
 

@@ -140,6 +140,7 @@ ImportedState import_lammps_data(const std::string& path, const Params& P0) {
   s.box = box_for(P);
   s.m = m;
   s.contact = contact_table_for(P);
+  s.scene = SceneKind::imported;
   // granref's order: grains, fixed spheres, top plate.
   for (int type = 1; type <= 3; ++type) {
     if (type == 2) s.bottom_begin = s.p.size();

@@ -12,7 +12,9 @@
 #include "granref/io/checkpoint.hpp"
 #include "granref/io/output.hpp"
 #include "granref/observe/ledger.hpp"
+#include "granref/protocol/cadence.hpp"
 #include "granref/protocol/metadata.hpp"
+#include "granref/protocol/prepare.hpp"
 
 namespace granref {
 namespace {
@@ -97,11 +99,7 @@ DriveReport drive_loop(const Params& P, System& s, Engine& engine, SlipDetector&
                    double(s.last.n_contacts), s.last.max_overlap, l.K_rot, l.U_t, l.D_n, l.D_t, l.D_slide,
                    double(s.last.n_sliding)});
   };
-  auto steps_of = [&](double time) { return std::max<long long>(1, std::llround(time / cfg.dt)); };
-  const long long sample_steps = steps_of(P.run.sample_every);
-  const long long dump_steps = P.run.dump_every > 0 ? steps_of(P.run.dump_every) : 0;
-  const long long ckpt_steps = P.run.checkpoint_every > 0 ? steps_of(P.run.checkpoint_every) : 0;
-  const long long progress_steps = steps_of(1.0);
+  Cadence cadence(cfg.dt);
   const long long n_steps = std::llround(P.run.t_max / cfg.dt);
   auto checkpoint = [&](const std::string& path, const nlohmann::json& extra) {
     nlohmann::json proto = {{"kind", "driven"},
@@ -124,29 +122,37 @@ DriveReport drive_loop(const Params& P, System& s, Engine& engine, SlipDetector&
     sample();
     if (w.dump) { w.dump->frame(s); w.vtu->frame(s, s.t); }
   }
+  std::optional<Slip> slip;  // of the step just done
+  cadence
+      .each_step([&](long long) {
+        slip = detector.update(s.t, s.top.X, s.top.VX, spring_force());
+        if (slip)
+          w.slips->row({double(slip->index), slip->t_start, slip->t_s, slip->duration, slip->S, slip->stress_drop,
+                        slip->F_before, slip->F_after});
+      })
+      .every(cadence.steps_of(P.run.sample_every), [&](long long) { sample(); })
+      .every(w.dump ? cadence.steps_or_never(P.run.dump_every) : 0, [&](long long) {
+        w.dump->frame(s);
+        w.vtu->frame(s, s.t);
+      })
+      .each_step([&](long long) {
+        if (!slip) return;
+        rep.slip_checkpoints.push_back(slip_checkpoint_path(P, slip->index));
+        checkpoint(rep.slip_checkpoints.back(), {{"slip", *slip}});
+      })
+      .every(cadence.steps_or_never(P.run.checkpoint_every),
+             [&](long long) { checkpoint(stem_of(P) + ".latest.ckpt", nlohmann::json::object()); })
+      .every(cadence.steps_of(1.0), [&](long long) { if (progress) progress("drive", s.t, P.run.t_max); });
   const auto wall0 = std::chrono::steady_clock::now();
   const long long step0 = s.step;
   try {
-    while (s.step < n_steps && !stop_reached()) {
-      integ->step(s, engine);
-      const auto slip = detector.update(s.t, s.top.X, s.top.VX, spring_force());
-      if (slip)
-        w.slips->row({double(slip->index), slip->t_start, slip->t_s, slip->duration, slip->S, slip->stress_drop,
-                      slip->F_before, slip->F_after});
-      if (s.step % sample_steps == 0) sample();
-      if (dump_steps && s.step % dump_steps == 0) { w.dump->frame(s); w.vtu->frame(s, s.t); }
-      if (slip) {
-        rep.slip_checkpoints.push_back(slip_checkpoint_path(P, slip->index));
-        checkpoint(rep.slip_checkpoints.back(), {{"slip", *slip}});
-      }
-      if (ckpt_steps && s.step % ckpt_steps == 0) checkpoint(stem_of(P) + ".latest.ckpt", nlohmann::json::object());
-      if (progress && s.step % progress_steps == 0) progress("drive", s.t, P.run.t_max);
-    }
+    long long k = s.step;  // the cadence counts the state's own steps
+    cadence.run(k, n_steps, [&] { integ->step(s, engine); }, stop_reached);
   } catch (const InstabilityError& e) {
     rep.error = e.what();
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  if (s.step % sample_steps != 0 || !rep.error.empty()) sample();  // the last state is always in the series
+  if (s.step % cadence.steps_of(P.run.sample_every) != 0 || !rep.error.empty()) sample();  // the last state is always in the series
 
   rep.slips = detector.slips();
   rep.ongoing = detector.ongoing(s.t, s.top.X, spring_force());

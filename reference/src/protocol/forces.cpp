@@ -5,7 +5,8 @@
 #include "granref/integrate/velocity_verlet.hpp"
 #include "granref/io/checkpoint.hpp"
 #include "granref/io/output.hpp"
-#include "granref/scene/stick_slip.hpp"
+#include "granref/protocol/cadence.hpp"
+#include "granref/protocol/prepare.hpp"
 
 namespace granref {
 
@@ -19,10 +20,10 @@ void write_forces_of_checkpoint(const std::string& checkpoint, const std::string
   AtomicFile f(out);
   evaluate_forces(s, *engine);  // the state's forces, history not advanced
   write_forces_frame(f.out(), s);
-  for (long long k = 1; k <= steps; ++k) {
-    velocity_verlet_step(s, *engine, cfg);
-    if (every > 0 && k % every == 0) write_forces_frame(f.out(), s);
-  }
+  Cadence cadence(cfg.dt);
+  cadence.every(every, [&](long long) { write_forces_frame(f.out(), s); });
+  long long k = 0;
+  cadence.run(k, steps, [&] { velocity_verlet_step(s, *engine, cfg); });
   f.commit();
 }
 

@@ -17,8 +17,9 @@
 #include "granref/observe/ledger.hpp"
 #include "granref/observe/cages.hpp"
 #include "granref/observe/log_bins.hpp"
+#include "granref/protocol/cadence.hpp"
 #include "granref/protocol/metadata.hpp"
-#include "granref/scene/stick_slip.hpp"
+#include "granref/protocol/prepare.hpp"
 
 namespace granref {
 namespace {
@@ -101,8 +102,8 @@ nlohmann::json start_from_slip(Checkpoint& c, Engine& engine, Integrator& integ,
                                const std::string& stem, ReplicaReport& rep, std::vector<int>& is_rattler) {
   System& s = c.system;
   const StepConfig& cfg = integ.config();
-  auto steps_of = [&](double time) { return std::max<long long>(1, std::llround(time / cfg.dt)); };
-  const long long window_steps = steps_of(P.rattler.window), contact_steps = steps_of(P.rattler.sample_every);
+  const long long window_steps = Cadence(cfg.dt).steps_of(P.rattler.window);
+  const long long contact_steps = Cadence(cfg.dt).steps_of(P.rattler.sample_every);
   const int z_min = rattler_min_contacts(P);
   nlohmann::json start_proto;
   rep.slip = c.protocol.at("slip").get<Slip>();
@@ -114,11 +115,13 @@ nlohmann::json start_from_slip(Checkpoint& c, Engine& engine, Integrator& integ,
   // 1. Keep driving to t_c, sampling contacts over the last window.
   const long long n_pre = std::llround(rep.delta / cfg.dt);
   PersistentContacts window;
-  for (long long k = 1; k <= n_pre; ++k) {
-    integ.step(s, engine);
+  Cadence cadence(cfg.dt);
+  cadence.each_step([&](long long k) {
     const long long left = n_pre - k;
     if (left < window_steps && left % contact_steps == 0) window.add_sample(engine.contact_pairs(s.p));
-  }
+  });
+  long long k = 0;
+  cadence.run(k, n_pre, [&] { integ.step(s, engine); });
   if (window.n_samples() == 0) window.add_sample(engine.contact_pairs(s.p));  // Delta = 0: the contacts at t_c
   rep.window_samples = window.n_samples();
   rep.classification_window = std::min(P.rattler.window, double(n_pre) * cfg.dt);
@@ -263,8 +266,8 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
   const StepConfig cfg{P.integrate.dt, P.integrate.max_overlap};
   auto integ = make_integrator(parse_method(P.integrate.method), cfg, P.integrate.tolerance);
   integ->assume_forces_current();  // a checkpoint holds the forces of its state
-  auto steps_of = [&](double time) { return std::max<long long>(1, std::llround(time / cfg.dt)); };
-  const long long window_steps = steps_of(P.rattler.window), contact_steps = steps_of(P.rattler.sample_every);
+  const long long window_steps = Cadence(cfg.dt).steps_of(P.rattler.window);
+  const long long contact_steps = Cadence(cfg.dt).steps_of(P.rattler.sample_every);
   const int z_min = rattler_min_contacts(P);  // P.contact is the checkpoint's
 
   fs::create_directories(P.output.dir);
@@ -340,10 +343,6 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
     vtu->frame(s, s.t - rep.t_s, &L.is_rattler, "rattler");
     dump->frame(s);
   };
-  const long long sample_steps = steps_of(P.replica.sample_every), dk_steps = steps_of(P.replica.dtau);
-  const long long ave_steps = steps_of(P.replica.t_ave);
-  const long long coll_steps = P.replica.collision_sample_every > 0 ? steps_of(P.replica.collision_sample_every) : 0;
-  const long long ckpt_steps = P.replica.checkpoint_every > 0 ? steps_of(P.replica.checkpoint_every) : 0;
   const long long n_steps = L.n_steps;
   const bool friction = s.contact.friction();
   auto spring_force = [&] { return s.k_m * (s.X_end - s.top.X); };
@@ -364,29 +363,32 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
     integ->synchronize(s, *engine);
     write_checkpoint(latest, s, P, proto);
   };
-  if (!resuming) snapshot();
-  try {
-    while (L.k < n_steps) {
-      const long long k = ++L.k;
-      integ->step(s, *engine);
-      const double tau = s.t - rep.t_s;
-      detector.update(s.t, s.top.X, s.top.VX, spring_force());
-      std::vector<std::pair<int, int>> contacts;
-      bool have_contacts = false;
-      auto get_contacts = [&]() -> const std::vector<std::pair<int, int>>& {
-        if (!have_contacts) { contacts = engine->contact_pairs(s.p); have_contacts = true; }
-        return contacts;
-      };
-      if (k % contact_steps == 0) window.add_sample(get_contacts());
-      if (coll_steps && k % coll_steps == 0) {
+  // The loop's tasks, in the order of their outputs (cadence.hpp); the
+  // contacts of a step are found once, by the first task that needs them.
+  double tau = 0.0;
+  std::vector<std::pair<int, int>> contacts;
+  bool have_contacts = false;
+  auto get_contacts = [&]() -> const std::vector<std::pair<int, int>>& {
+    if (!have_contacts) { contacts = engine->contact_pairs(s.p); have_contacts = true; }
+    return contacts;
+  };
+  Cadence cadence(cfg.dt);
+  cadence
+      .each_step([&](long long) {
+        tau = s.t - rep.t_s;
+        have_contacts = false;
+        detector.update(s.t, s.top.X, s.top.VX, spring_force());
+      })
+      .every(contact_steps, [&](long long) { window.add_sample(get_contacts()); })
+      .every(cadence.steps_or_never(P.replica.collision_sample_every), [&](long long) {
         auto now = rattler_contacts(get_contacts(), L.is_rattler);  // both sorted: count what is new
         std::vector<std::pair<int, int>> onsets;
         std::set_difference(now.begin(), now.end(), L.prev_rattler_contacts.begin(), L.prev_rattler_contacts.end(),
                             std::back_inserter(onsets));
         L.collisions += (long long)onsets.size();
         L.prev_rattler_contacts = std::move(now);
-      }
-      if (k % sample_steps == 0) {
+      })
+      .every(cadence.steps_of(P.replica.sample_every), [&](long long k) {
         const double Kr = kinetic_energy_of(s, L.is_rattler, GrainSet::rattlers);
         const double Kb = kinetic_energy_of(s, L.is_rattler, GrainSet::backbone);
         const double U = backbone_elastic_energy(s, get_contacts(), L.is_rattler);
@@ -406,8 +408,8 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
         L.U_sum += U; L.U_sum2 += U * U; ++L.U_n;
         if (4 * k <= n_steps) { L.speed_first += std::abs(s.top.VX); ++L.n_first; }
         if (4 * k > 3 * n_steps) { L.speed_last += std::abs(s.top.VX); ++L.n_last; }
-      }
-      if (k % ave_steps == 0) {  // sigma of U over the window just closed (Fig. 7)
+      })
+      .every(cadence.steps_of(P.replica.t_ave), [&](long long) {  // sigma of U over the window just closed (Fig. 7)
         if (L.U_n >= 2) {
           const double mean = L.U_sum / double(L.U_n);
           const double var = std::max(0.0, (L.U_sum2 - double(L.U_n) * mean * mean) / double(L.U_n - 1));
@@ -415,19 +417,19 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
         }
         L.U_sum = L.U_sum2 = 0.0;
         L.U_n = 0;
-      }
-      if (k % dk_steps == 0) {  // Delta K over dtau, attributed to the interval's start (Fig. 4)
+      })
+      .every(cadence.steps_of(P.replica.dtau), [&](long long) {  // Delta K over dtau, at the interval's start (Fig. 4)
         const double K_now = kinetic_energy_grains(s);
         if (L.tau_prev > 0) {  // with delta = 0 the first interval starts at tau = 0, which no log bin holds
           bins.add(L.tau_prev, dK, K_now - L.K_prev);
           bins.add(L.tau_prev, K_dK, L.K_prev);
-          if (coll_steps) bins.add(L.tau_prev, n_coll, double(L.collisions));
+          if (P.replica.collision_sample_every > 0) bins.add(L.tau_prev, n_coll, double(L.collisions));
         }
         L.collisions = 0;
         L.K_prev = K_now;
         L.tau_prev = tau;
-      }
-      if (k % window_steps == 0) {  // re-classify on the window just completed
+      })
+      .every(window_steps, [&](long long) {  // re-classify on the window just completed
         const auto next = classify_rattlers(s.p.body, window.persistent(P.rattler.persistence), z_min);
         const RattlerStats st = compare_classifications(L.is_rattler, next, s.n_grains);
         const double Kr = kinetic_energy_of(s, next, GrainSet::rattlers), Kt = kinetic_energy_grains(s);
@@ -443,17 +445,23 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
         L.current_rattlers = st.n_rattlers;
         L.prev_rattler_contacts = rattler_contacts(get_contacts(), L.is_rattler);  // no false onsets from the switch
         window.clear();
-      }
-      if (2 * k == n_steps || 2 * k == n_steps + 1) L.X_mid = s.top.X;
-      L.plate_max_displacement = std::max(L.plate_max_displacement, std::abs(s.top.X - L.X_c));
-      if (vtu && std::floor(std::log10(tau)) > L.decade_of_last_snapshot) {  // first step into a new decade
-        L.decade_of_last_snapshot = std::floor(std::log10(tau));
-        snapshot();
-      }
+      })
+      .each_step([&](long long k) {
+        if (2 * k == n_steps || 2 * k == n_steps + 1) L.X_mid = s.top.X;
+        L.plate_max_displacement = std::max(L.plate_max_displacement, std::abs(s.top.X - L.X_c));
+        if (vtu && std::floor(std::log10(tau)) > L.decade_of_last_snapshot) {  // first step into a new decade
+          L.decade_of_last_snapshot = std::floor(std::log10(tau));
+          snapshot();
+        }
+      })
       // After every output of this step, so that a resumed loop goes on with the next one.
-      if (ckpt_steps && k % ckpt_steps == 0 && k < n_steps) rolling_checkpoint();
-      if (progress && k % 2000 == 0) progress(tau, P.replica.tau_max);
-    }
+      .every(cadence.steps_or_never(P.replica.checkpoint_every), [&](long long k) {
+        if (k < n_steps) rolling_checkpoint();
+      })
+      .every(2000, [&](long long) { if (progress) progress(tau, P.replica.tau_max); });
+  if (!resuming) snapshot();
+  try {
+    cadence.run(L.k, n_steps, [&] { integ->step(s, *engine); });
   } catch (const InstabilityError& e) {
     rep.error = e.what();  // the last rolling checkpoint stays: the last good state
   }

@@ -14,6 +14,7 @@
 #include "granref/io/lammps_import.hpp"
 #include "granref/scene/agitate.hpp"
 #include "granref/scene/stick_slip.hpp"
+#include "granref/protocol/prepare.hpp"
 #include "granref/scene/tile.hpp"
 
 namespace granref {
@@ -92,10 +93,7 @@ ExportedState export_lammps_state(const Params& P0, const std::string& from, con
     P = c.params;
     s = std::move(c.system);
   } else {
-    s = build_stick_slip(P);
-    auto engine = make_engine(P.integrate.engine, engine_config_for(s, P.integrate));
-    prepare_packing(s, *engine, P);
-    start_drive(s, *engine, P);
+    s = prepared_stick_slip(P, P.integrate.engine);
   }
   if (agitate > 0.0) agitate_grains(s, P.scene.seed, rng_stream::export_agitation, agitate, 2.0 * agitate / P.scene.d);
   ExportedState e;

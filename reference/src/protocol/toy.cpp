@@ -7,53 +7,21 @@
 
 #include <gsl/gsl_cdf.h>
 
-#include "granref/core/random.hpp"
 #include "granref/io/output.hpp"
 #include "granref/core/system.hpp"
 #include "granref/engine/reference_engine.hpp"
 #include "granref/integrate/velocity_verlet.hpp"
 #include "granref/observe/log_bins.hpp"
+#include "granref/protocol/cadence.hpp"
+#include "granref/scene/toy_cage.hpp"
 
 namespace granref {
 
 ToyResult run_toy(const ToySpec& spec) {
-  if (spec.dimension != 1 && spec.dimension != 3) throw std::invalid_argument("toy: dimension must be 1 or 3");
-  if (!(spec.gap > 0) || !(spec.v0 > 0) || !(spec.e > 0 && spec.e <= 1) || !(spec.eps >= 0 && spec.eps <= 1))
-    throw std::invalid_argument("toy: needs gap > 0, v0 > 0, e in (0, 1], eps in [0, 1]");
-  if (spec.soft && spec.dimension != 3) throw std::invalid_argument("toy: a soft cage needs dimension 3");
-  const double d = 1.0, m = 1.0;
-  System s;
-  s.box = {6.0, 6.0};  // periodic images of the cage are > 2 d away
-  const Body cage = spec.soft ? Body::grain : Body::fixed;
-  const double c0 = 3.0;
-  s.p.add(c0, c0, c0, Body::grain);  // the rattler, particle 0
-  std::vector<std::array<double, 3>> sites;
-  if (spec.dimension == 1) {
-    const double W = d + 0.5 * spec.gap;
-    sites = {{c0, c0, c0 - W}, {c0, c0, c0 + W}};
-  } else {
-    const double a = (d + spec.gap) / std::sqrt(2.0);
-    for (int u = -1; u <= 1; u += 2)
-      for (int v = -1; v <= 1; v += 2) {
-        sites.push_back({c0 + u * a, c0 + v * a, c0});
-        sites.push_back({c0 + u * a, c0, c0 + v * a});
-        sites.push_back({c0, c0 + u * a, c0 + v * a});
-      }
-  }
-  for (const auto& x : sites) s.p.add(x[0], x[1], x[2], cage);
-  s.n_grains = spec.soft ? s.p.size() : 1;
-  s.m = m;
-  s.contact = contact::ContactTable::make(d, spec.k_n, spec.e, false, {1.0 / m, 0.0, 0.0});
-  s.contact.dashpot_exponent = 2.0 * spec.eps;
-  s.contact.v_ref = spec.v0;
-  Rng rng(spec.seed, rng_stream::toy_start);
-  double ux = 0, uy = 0, uz = 1;
-  if (spec.dimension == 3) {
-    do { ux = rng.normal(); uy = rng.normal(); uz = rng.normal(); } while (ux * ux + uy * uy + uz * uz == 0.0);
-    const double n = std::sqrt(ux * ux + uy * uy + uz * uz);
-    ux /= n; uy /= n; uz /= n;
-  }
-  s.p.vx[0] = spec.v0 * ux; s.p.vy[0] = spec.v0 * uy; s.p.vz[0] = spec.v0 * uz;
+  const ToyCageSpec cage{spec.dimension, spec.gap, spec.v0, spec.e, spec.eps, spec.k_n, spec.soft, spec.seed};
+  System s = toy_cage(cage);
+  const std::vector<std::array<double, 3>> sites = toy_cage_sites(cage);
+  const double d = s.contact.d, m = s.m;
 
   ToyResult r;
   r.spec = spec;
@@ -89,9 +57,9 @@ ToyResult run_toy(const ToySpec& spec) {
   ToyCollision current{};
   double K_prev = K_rattler();
   const long long n_steps = std::llround(spec.t_max / r.dt);
-  for (long long k = 1; k <= n_steps; ++k) {
-    velocity_verlet_step(s, engine, cfg);
-  const double t = s.t, K = K_rattler();
+  Cadence cadence(r.dt);
+  cadence.each_step([&](long long) {
+    const double t = s.t, K = K_rattler();
     const bool now = rattler_in_contact();
     if (now && !in_contact) { current.t_onset = t; current.K_before = K_prev; }
     if (!now && in_contact) {
@@ -104,7 +72,9 @@ ToyResult run_toy(const ToySpec& spec) {
     bins.add(t, 0, t);
     bins.add(t, 1, K);
     K_prev = K;
-  }
+  });
+  long long k = 0;
+  cadence.run(k, n_steps, [&] { velocity_verlet_step(s, engine, cfg); });
   for (int b : bins.bins()) {
     const auto st = bins.stat(b, 1);
     if (st.n == 0) continue;

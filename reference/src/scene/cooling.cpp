@@ -26,7 +26,7 @@ std::size_t cell_of(const System& s, std::size_t i, int n) {
 }
 }  // namespace
 
-System cooling_gas(const CoolingSpec& sp) {
+System build(const CoolingSpec& sp) {
   if (sp.N < 2) throw std::invalid_argument("cooling: N must be >= 2, got " + std::to_string(sp.N));
   if (!(sp.phi > 0.0 && sp.phi <= 0.3))
     throw std::invalid_argument("cooling: phi must be in (0, 0.3], got " + std::to_string(sp.phi));

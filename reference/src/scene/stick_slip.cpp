@@ -7,36 +7,27 @@
 #include <string>
 
 #include "granref/core/random.hpp"
-#include "granref/integrate/velocity_verlet.hpp"
-#include "granref/observe/ledger.hpp"
 #include "granref/scene/plate.hpp"
 
 namespace granref {
 
-contact::ContactTable contact_table_for(const Params& P) {
+contact::ContactTable contact_table_for(const SceneParams& sc, const ContactParams& c) {
   // inverse masses by body kind: grain 1/m, bottom plate 0 (fixed), top plate 1/M
-  return contact::ContactTable::make(P.scene.d, P.contact.k_n, P.contact.e, P.contact.clamp,
-                                     {1.0 / P.scene.m, 0.0, 1.0 / P.scene.top_plate_mass},
-                                     contact::parse_damping(P.contact.damping))
-      .with_friction(P.contact.mu, P.contact.kt_over_kn, P.contact.gamma_t);
+  return contact::ContactTable::make(sc.d, c.k_n, c.e, c.clamp, {1.0 / sc.m, 0.0, 1.0 / sc.top_plate_mass},
+                                     contact::parse_damping(c.damping))
+      .with_friction(c.mu, c.kt_over_kn, c.gamma_t);
 }
 
-Box box_for(const Params& P) { return Box{P.scene.Lx, P.scene.Ly}; }
+Box box_for(const SceneParams& sc) { return Box{sc.Lx, sc.Ly}; }
 
-EngineConfig engine_config_for(const Params& P) {
-  return EngineConfig{box_for(P), contact_table_for(P), P.integrate.skin, P.integrate.threads};
-}
+StickSlipSpec stick_slip_spec(const Params& P) { return StickSlipSpec{P.scene, P.contact, P.prepare.spacing}; }
 
-EngineConfig engine_config_for(const System& s, const IntegrateParams& integrate) {
-  return EngineConfig{s.box, s.contact, integrate.skin, integrate.threads};
-}
-
-System build_stick_slip(const Params& P) {
-  const SceneParams& sc = P.scene;
+System build(const StickSlipSpec& ss) {
+  const SceneParams& sc = ss.scene;
   System s;
-  s.box = box_for(P);
+  s.box = box_for(sc);
   s.m = sc.m;
-  s.contact = contact_table_for(P);
+  s.contact = contact_table_for(sc, ss.contact);
   s.pressure_force = sc.pressure * sc.Lx * sc.Ly;
 
   PlateSpec spec{sc.Lx, sc.Ly, sc.d, sc.plate_density, sc.plate_roughness, sc.plate_block_overlap,
@@ -46,7 +37,7 @@ System build_stick_slip(const Params& P) {
   const PlateLayout top = make_tight_plate(spec);
 
   // Grains: jittered lattice above the bottom plate.
-  const double a = P.prepare.spacing;
+  const double a = ss.spacing;
   const int nx = int(std::floor(sc.Lx / a)), ny = int(std::floor(sc.Ly / a));
   if (nx < 1 || ny < 1) throw std::invalid_argument("prepare.spacing exceeds the box");
   const double ax = sc.Lx / nx, ay = sc.Ly / ny;
@@ -86,61 +77,6 @@ System build_stick_slip(const Params& P) {
   T.end = s.p.size();
   sync_top_plate(s);
   return s;
-}
-
-PrepareReport prepare_packing(System& s, Engine& engine, const Params& P,
-                              const std::function<void(double)>& progress) {
-  const StepConfig cfg{P.integrate.dt, P.integrate.max_overlap};
-  const double damp = std::exp(-P.prepare.drag * cfg.dt);
-  const double k_m = s.k_m;
-  s.k_m = 0.0;  // spring detached while preparing
-  s.V_d = 0.0;
-  evaluate_forces(s, engine);
-  PrepareReport rep;
-  const long long check_every = std::max<long long>(1, std::llround(1.0 / cfg.dt));
-  const double t0 = s.t;
-  bool at_rest = false;
-  while (s.t - t0 < P.prepare.t_max) {
-    velocity_verlet_step(s, engine, cfg);
-    for (std::size_t i = 0; i < s.n_grains; ++i) { s.p.vx[i] *= damp; s.p.vy[i] *= damp; s.p.vz[i] *= damp; }
-    if (s.contact.friction())
-      for (std::size_t i = 0; i < s.n_grains; ++i) { s.p.wx[i] *= damp; s.p.wy[i] *= damp; s.p.wz[i] *= damp; }
-    s.top.VX *= damp;
-    s.top.VZ *= damp;
-    if (s.step % check_every != 0) continue;
-    if (progress) progress(s.t - t0);
-    const double k = kinetic_energy_grains(s) / std::max<std::size_t>(1, s.n_grains);
-    const double v_top = std::hypot(s.top.VX, s.top.VZ);
-    // At rest: grains and plate still, and the contacts carry the pressure.
-    at_rest = k < P.prepare.rest_ke && v_top < P.prepare.rest_plate_speed &&
-              std::abs(s.top.FZ) < 1e-3 * s.pressure_force;
-    if (at_rest) break;
-  }
-  if (!at_rest)
-    throw std::runtime_error("the packing did not come to rest within prepare.t_max = " +
-                             std::to_string(P.prepare.t_max) + " (raise prepare.t_max or prepare.drag)");
-  s.k_m = k_m;
-  rep.t = s.t - t0;
-  rep.steps = s.step;
-  rep.K_per_grain = kinetic_energy_grains(s) / std::max<std::size_t>(1, s.n_grains);
-  rep.Z_top = s.top.Z;
-  double bottom_surface = 0.0;
-  for (std::size_t i = s.bottom_begin; i < s.bottom_end; ++i) bottom_surface += s.p.z[i];
-  bottom_surface /= std::max<std::size_t>(1, s.bottom_end - s.bottom_begin);
-  rep.gap = s.top.Z - bottom_surface;
-  return rep;
-}
-
-void start_drive(System& s, Engine& engine, const Params& P) {
-  s.k_m = P.drive.k_m;
-  s.V_d = P.drive.V_d;
-  s.X_end = s.top.X;
-  s.t = 0.0;
-  s.step = 0;
-  s.t_origin = 0.0;
-  s.step_origin = 0;
-  evaluate_forces(s, engine);
-  reset_ledger(s);
 }
 
 }  // namespace granref

@@ -13,9 +13,11 @@
 #include "granref/contact/spring_dashpot.hpp"
 #include "granref/core/random.hpp"
 #include "granref/integrate/velocity_verlet.hpp"
-#include "granref/scene/agitate.hpp"
 #include "granref/scene/binary_collision.hpp"
+#include "granref/scene/packing.hpp"
+#include "granref/protocol/prepare.hpp"
 #include "granref/scene/stick_slip.hpp"
+#include "granref/validate/stick_slip_case.hpp"
 #include "granref/validate/validate.hpp"
 #include "case_cooling.hpp"
 
@@ -86,18 +88,21 @@ CaseResult normal_impact(const std::string& name, bool against_fixed, Code& code
 // friction (P.contact's mu, k_t, gamma_t) and one gamma_n (LAMMPS'
 // convention, the grain-grain one): a code with a single damping coefficient
 // runs this law exactly, so the cases test friction alone.
-System grain_on_fixed_sphere(const Params& P, double v_n, double phase, double e) {
+System grain_on_fixed_sphere(const Params& P, double v_n, double phase, double e, std::array<double, 3> v_extra = {},
+                             std::array<double, 3> w0 = {}) {
   BinaryCollisionSpec spec;
   spec.k_n = P.contact.k_n;
   spec.e = e;
+  spec.damping = contact::Damping::mass_velocity;
+  spec.mu = P.contact.mu;
+  spec.kt_over_kn = P.contact.kt_over_kn;
+  spec.gamma_t = P.contact.gamma_t;
   spec.against_plate = true;
   spec.speed = v_n;
   spec.gap = phase * v_n * P.integrate.dt;
-  System s0 = binary_collision(spec);
-  s0.contact = contact::ContactTable::make(spec.d, spec.k_n, spec.e, false, {1.0 / spec.m, 0.0, 0.0},
-                                           contact::Damping::mass_velocity)
-                   .with_friction(P.contact.mu, P.contact.kt_over_kn, P.contact.gamma_t);
-  return s0;
+  spec.v_extra = v_extra;
+  spec.w0 = w0;
+  return binary_collision(spec);
 }
 
 // A spinning grain dropped head-on onto a fixed sphere, its contact point
@@ -112,9 +117,9 @@ CaseResult oblique_impact_sliding(Code& code, const std::string& dir) {
   const double speeds[2] = {0.01, 0.1}, phases[2] = {0.29, 0.61};
   for (int k = 0; k < 2; ++k) {
     const double v_n = speeds[k], dt = P.integrate.dt;
-    System s0 = grain_on_fixed_sphere(P, v_n, phases[k], P.contact.e);
+    // contact point (at +R x, R = d/2 = 0.5) moves along +z at 5 v_n
+    const System s0 = grain_on_fixed_sphere(P, v_n, phases[k], P.contact.e, {}, {0.0, -5.0 * v_n / 0.5, 0.0});
     const double d = s0.contact.d, R = 0.5 * d, m = s0.m, mu = P.contact.mu;
-    s0.p.wy[0] = -5.0 * v_n / R;  // contact point (at +R x) moves along +z at 5 v_n
     const double eta = s0.contact.eta_of(Body::grain, Body::fixed);
     const double t_c = contact::contact_time(P.contact.k_n, eta, m);
     const double e_c = contact::restitution_clamped(P.contact.k_n, eta, m);
@@ -180,8 +185,7 @@ CaseResult oblique_impact_sticking(Code& code, const std::string& dir) {
   const double speeds[2] = {0.01, 0.1}, phases[2] = {0.47, 0.11};
   for (int k = 0; k < 2; ++k) {
     const double v_n = speeds[k], dt = P.integrate.dt;
-    System s0 = grain_on_fixed_sphere(P, v_n, phases[k], 1.0);
-    s0.p.vz[0] = 0.5 * v_n;
+    const System s0 = grain_on_fixed_sphere(P, v_n, phases[k], 1.0, {0.0, 0.0, 0.5 * v_n});
     const double m = s0.m, d = s0.contact.d, omega = std::sqrt(P.contact.k_n / m), t_c = M_PI / omega;
     const long long steps = 1 + (long long)std::ceil(3.0 * t_c / dt);
     // The law's continuous-time answer: the reference engine at dt / 64
@@ -280,25 +284,12 @@ CaseResult against_reference(const std::string& name, const System& s0, const Pa
   return r;
 }
 
-// A moving, colliding, sliding packing: a prepared 60-grain cell, agitated,
-// every contact new.
+// A moving, colliding, sliding packing: the stick-slip case's 60-grain cell
+// (one gamma_n) with tangential damping, prepared, agitated, every contact new.
 CaseResult packing(const std::string& name, long long K, Code& code, const std::string& dir) {
-  Params P;
-  P.scene.N = 60;
-  P.scene.Lx = 8.0;
-  P.scene.Ly = 4.0;
-  P.scene.top_plate_mass = 32.0;  // one m per plate grain, as the default scene
-  P.contact.mu = 0.5;
+  Params P = stick_slip_case_params();
   P.contact.gamma_t = 1.0;
-  P.contact.damping = "mass_velocity";  // one gamma_n: LAMMPS gran/hooke's law for every pair
-  System s0 = build_stick_slip(P);
-  {
-    auto engine = make_engine("reference", engine_config_for(s0, P.integrate));
-    prepare_packing(s0, *engine, P);
-    start_drive(s0, *engine, P);
-  }
-  agitate_grains(s0, P.scene.seed, rng_stream::export_agitation, 0.3, 0.6 / P.scene.d);
-  s0.history.clear();  // a fresh state: every contact new, in every code
+  const System s0 = packing(prepared_stick_slip(P, "reference"), {0.3, 0.6 / P.scene.d, P.scene.seed});
   return against_reference(name, s0, P, K, code, dir);
 }
 
@@ -341,6 +332,11 @@ const std::vector<Entry>& registry() {
         "frictionless, cooling freely for two Haff times: T(t) against Haff's law with Enskog's t0, and the gas's "
         "homogeneity (coarse-grained flow energy, density variance)"},
        [](Code& c, const std::string& d) { return homogeneous_cooling(c, d); }},
+      {{"stick_slip_short",
+        "the packing cases' 60-grain cell (mu = 0.5, one gamma_n) driven at V_d = 0.01 for t = 6000 from the end "
+        "of its first slip of S >= 1 d, every contact new: the macroscopic friction at slip onset and the slip "
+        "rate of the slips of S >= 1 d against granref's reference engine over t = 30000, with error bars"},
+       [](Code& c, const std::string& d) { return stick_slip_short(c, d); }},
   };
   return all;
 }

@@ -21,6 +21,8 @@
 #include "granref/io/numbers.hpp"
 #include "granref/io/output.hpp"
 #include "granref/scene/stick_slip.hpp"
+#include "granref/protocol/cadence.hpp"
+#include "granref/protocol/prepare.hpp"
 #include "granref/validate/validate.hpp"
 
 namespace granref::validation {
@@ -34,6 +36,10 @@ class GranrefCode : public Code {
   std::string name() const override { return "granref"; }
   System advance(const System& s0, const Params& P, long long steps, const std::string&) override {
     return advance_on_engine("cell_list", s0, P, steps);
+  }
+  std::vector<PlateSample> drive(const System& s0, const Params& P, long long steps, long long every,
+                                 const std::string&) override {
+    return drive_on_engine("cell_list", s0, P, steps, every);
   }
 };
 
@@ -103,11 +109,43 @@ std::map<std::string, std::vector<double>> last_frame(const fs::path& dump, long
   return frame;
 }
 
+// The deck's plate series (lammps_export.hpp): "step X VX F" rows after a
+// '#' title, one every `every` steps up to `steps`; throws on anything
+// missing, malformed or out of order.
+std::vector<PlateSample> read_plate_series(const fs::path& file, long long steps, long long every, double t0, double dt) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error(fmt::format("{}: no plate series written", file.string()));
+  std::vector<PlateSample> out;
+  long long expect = every;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream r(line);
+    double v[4];
+    for (double& x : v) {
+      std::string tok;
+      const auto num = (r >> tok) ? parse_number(tok) : std::nullopt;
+      if (!num || !std::isfinite(*num))
+        throw std::runtime_error(fmt::format("{}: '{}' is not a row of four finite numbers", file.string(), line));
+      x = *num;
+    }
+    const long long step = std::llround(v[0]);
+    if (step == 0) continue;  // LAMMPS also prints at the run's first step
+    if (step != expect)
+      throw std::runtime_error(fmt::format("{}: a row at step {}, expected step {}", file.string(), step, expect));
+    out.push_back({t0 + double(step) * dt, v[1], v[2], v[3]});
+    expect += every;
+  }
+  if (expect - every != steps - steps % every)
+    throw std::runtime_error(fmt::format("{}: ends at step {}, expected {} (did the run stop early?)", file.string(),
+                                         expect - every, steps - steps % every));
+  return out;
+}
+
 // LAMMPS and LIGGGHTS: the state as a data file and deck (the code's own
 // dialect), the program run in the case's folder, the dump read back.
 class LammpsFamilyCode : public Code {
  public:
-  using Exporter = LammpsExport (*)(const System&, const Params&, const std::string&, long long, long long);
+  using Exporter = LammpsExport (*)(const System&, const Params&, const std::string&, long long, long long, long long);
   LammpsFamilyCode(std::string name, const std::string& bin, Exporter exporter)
       : name_(std::move(name)), bin_(resolve_program(bin)), exporter_(exporter) {}
   std::string name() const override { return name_; }
@@ -115,16 +153,8 @@ class LammpsFamilyCode : public Code {
     System s = s0;
     s.history.clear();  // a LAMMPS data file holds no shear history
     fs::remove_all(dir);
-    exporter_(s, P, dir, steps, std::max(steps, 1LL));  // a dump at step 0 and at the last step
-    const std::string cmd = fmt::format("cd '{}' && '{}' -in in.granref -log log.lammps -screen none > lmp.out 2>&1", dir, bin_);
-    const int rc = std::system(cmd.c_str());
-    if (rc != 0) {
-      const std::string how = WIFEXITED(rc) ? fmt::format("exit status {}", WEXITSTATUS(rc))
-                                            : fmt::format("killed by signal {}", WIFSIGNALED(rc) ? WTERMSIG(rc) : -1);
-      throw std::runtime_error(fmt::format("{} failed ({}) in {}; log.lammps ends:{}; its output ends:{}", bin_, how, dir,
-                                           last_lines(fs::path(dir) / "log.lammps", 5),
-                                           last_lines(fs::path(dir) / "lmp.out", 3)));
-    }
+    exporter_(s, P, dir, steps, std::max(steps, 1LL), 0);  // a dump at step 0 and at the last step
+    run_in(dir);
     const auto f = last_frame(fs::path(dir) / "dump.forces", steps, s.p.size());
     for (std::size_t k = 0; k < s.p.size(); ++k) {
       const long long id = std::llround(f.at("id")[k]);
@@ -153,19 +183,63 @@ class LammpsFamilyCode : public Code {
     return s;
   }
 
+  std::vector<PlateSample> drive(const System& s0, const Params& P, long long steps, long long every,
+                                 const std::string& dir) override {
+    if (!s0.top.present) throw std::invalid_argument("drive: the state has no top plate");
+    System s = s0;
+    s.history.clear();
+    fs::remove_all(dir);
+    exporter_(s, P, dir, steps, 0, every);
+    run_in(dir);
+    return read_plate_series(fs::path(dir) / "plate.series", steps, every, s0.t, P.integrate.dt);
+  }
+
  private:
+  // Runs the deck in dir; throws naming the program, its exit and its last words.
+  void run_in(const std::string& dir) const {
+    const std::string cmd = fmt::format("cd '{}' && '{}' -in in.granref -log log.lammps -screen none > lmp.out 2>&1", dir, bin_);
+    const int rc = std::system(cmd.c_str());
+    if (rc != 0) {
+      const std::string how = WIFEXITED(rc) ? fmt::format("exit status {}", WEXITSTATUS(rc))
+                                            : fmt::format("killed by signal {}", WIFSIGNALED(rc) ? WTERMSIG(rc) : -1);
+      throw std::runtime_error(fmt::format("{} failed ({}) in {}; log.lammps ends:{}; its output ends:{}", bin_, how, dir,
+                                           last_lines(fs::path(dir) / "log.lammps", 5),
+                                           last_lines(fs::path(dir) / "lmp.out", 3)));
+    }
+  }
+
   std::string name_, bin_;
   Exporter exporter_;
 };
 
 }  // namespace
 
+std::vector<PlateSample> Code::drive(const System&, const Params&, long long, long long, const std::string&) {
+  throw std::runtime_error("this code runs no driven state (Code::drive)");
+}
+
+std::vector<PlateSample> drive_on_engine(const std::string& engine_kind, const System& s0, const Params& P,
+                                         long long steps, long long every) {
+  if (!s0.top.present) throw std::invalid_argument("drive: the state has no top plate");
+  System s = s0;
+  auto engine = make_engine(engine_kind, engine_config_for(s, P.integrate));
+  const StepConfig cfg{P.integrate.dt, P.integrate.max_overlap};
+  evaluate_forces(s, *engine);
+  std::vector<PlateSample> out;
+  Cadence cadence(cfg.dt);
+  cadence.every(every, [&](long long) { out.push_back({s.t, s.top.X, s.top.VX, s.k_m * (s.X_end - s.top.X)}); });
+  long long k = 0;
+  cadence.run(k, steps, [&] { velocity_verlet_step(s, *engine, cfg); });
+  return out;
+}
+
 System advance_on_engine(const std::string& engine_kind, const System& s0, const Params& P, long long steps) {
   System s = s0;
   auto engine = make_engine(engine_kind, engine_config_for(s, P.integrate));
   const StepConfig cfg{P.integrate.dt, P.integrate.max_overlap};
   evaluate_forces(s, *engine);
-  for (long long k = 0; k < steps; ++k) velocity_verlet_step(s, *engine, cfg);
+  long long k = 0;
+  Cadence(cfg.dt).run(k, steps, [&] { velocity_verlet_step(s, *engine, cfg); });
   return s;
 }
 

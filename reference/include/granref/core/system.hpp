@@ -1,7 +1,7 @@
 #pragma once
 // The whole dynamical state of a scene: particles, the rigid top plate, the
 // drive spring, the clock and the ledger's two path integrals. Builders in
-// scene/ fill it; the integrator advances it; observe/ reads it.
+// scene/ fill it (scene/scene.hpp); the integrator advances it; observe/ reads it.
 #include <cstddef>
 #include <functional>
 #include <vector>
@@ -10,6 +10,7 @@
 #include "granref/core/box.hpp"
 #include "granref/core/contact_history.hpp"
 #include "granref/core/particles.hpp"
+#include "granref/core/scene_kind.hpp"
 
 namespace granref {
 
@@ -44,6 +45,7 @@ struct TopPlate {
 };
 
 struct System {
+  SceneKind scene = SceneKind::stick_slip;  // which scene built it (scene/scene.hpp)
   Box box;
   Particles p;
   std::size_t n_grains = 0;                    // particles [0, n_grains) are mobile grains
@@ -76,5 +78,18 @@ struct System {
   // of a checkpoint; the paper's scene has none.
   std::function<void(System&)> external_forces;
 };
+
+// Places the top plate's members at the plate's position and velocity.
+inline void sync_top_plate(System& s) {
+  TopPlate& T = s.top;
+  if (!T.present) return;
+  Particles& p = s.p;
+  for (std::size_t i = T.begin, k = 0; i < T.end; ++i, ++k) {
+    p.x[i] = T.X + T.ox[k];
+    p.y[i] = T.oy[k];
+    p.z[i] = T.Z + T.oz[k];
+    p.vx[i] = T.VX; p.vy[i] = 0.0; p.vz[i] = T.VZ;
+  }
+}
 
 }  // namespace granref

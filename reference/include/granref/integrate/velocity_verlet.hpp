@@ -44,8 +44,6 @@ class InstabilityError : public std::runtime_error {
   double t;
 };
 
-// Places the top plate's members at the plate's position and velocity.
-void sync_top_plate(System& s);
 // Evaluates the forces of the current state and the plate's total force.
 // dt_history > 0: the contact histories advance by it and become the state's
 // (once per accepted step); 0: an observation, the history is not advanced.

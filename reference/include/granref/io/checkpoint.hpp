@@ -6,7 +6,7 @@
 //   version    u32       kCheckpointVersion; any other version is refused
 //   hdr_bytes  u64       length of the header
 //   header     JSON      granref version, parameters (as the case-file TOML),
-//                        every scalar of the System, the protocol's own state,
+//                        every scalar of the System (its scene kind and contact table too), the protocol's own state,
 //                        and the list of arrays that follow (name, type, count)
 //   arrays     raw       particle positions, velocities, forces, angular
 //                        velocities, torques (f64), bodies (u8), the top plate's
@@ -33,8 +33,11 @@ namespace granref {
 // Version 2 added rotation (w, torques) and the contact histories; version 1
 // files (frictionless) still load, with those zero or empty. Version 3 adds
 // a box periodic in z (the scalar Lz > 0); a state whose z is open is still
-// written as version 2, byte for byte as before, so that every reader of
-// version 2 reads it, and a reader that knows no periodic z refuses the rest.
+// written as version 2, so that every reader of version 2 reads it, and a
+// reader that knows no periodic z refuses the rest. The header's scalars
+// name the scene that built the state ("scene") and hold its contact table
+// ("contact_table", every constant); a reader finds them absent in files
+// written before and takes the stick-slip scene of the parameters then.
 constexpr std::uint32_t kCheckpointVersion = 3;
 
 class CheckpointError : public std::runtime_error {

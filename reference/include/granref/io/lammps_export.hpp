@@ -36,9 +36,12 @@ struct LammpsExport {
 
 // Writes the scene of state s (built from P) for `steps` steps of LAMMPS;
 // dump_every > 0 adds a dump of every atom's state, force and torque
-// (<dir>/dump.forces, 17 digits, the columns of write_forces_dump) every so many steps.
+// (<dir>/dump.forces, 17 digits, the columns of write_forces_dump) every so many steps;
+// series_every > 0 (a state with a top plate) prints the plate's path every
+// so many steps to <dir>/plate.series: step, X (its centre of mass), VX and
+// the drive spring's force k_m (X_end - X), 15 digits (LAMMPS' substitution).
 LammpsExport export_lammps(const System& s, const Params& P, const std::string& dir, long long steps,
-                           long long dump_every = 0);
+                           long long dump_every = 0, long long series_every = 0);
 
 // The same state for LIGGGHTS (atom_style granular, the same data file):
 // pair gran model hooke/stiffness tangential history with absolute damping, so
@@ -46,6 +49,6 @@ LammpsExport export_lammps(const System& s, const Params& P, const std::string& 
 // granref's contact table (granref's law for every pair kind, whichever
 // contact.damping); coefficientFriction = mu; limitForce as contact.clamp.
 LammpsExport export_liggghts(const System& s, const Params& P, const std::string& dir, long long steps,
-                             long long dump_every = 0);
+                             long long dump_every = 0, long long series_every = 0);
 
 }  // namespace granref

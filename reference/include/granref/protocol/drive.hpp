@@ -18,7 +18,7 @@
 
 #include "granref/core/params.hpp"
 #include "granref/observe/slip_detector.hpp"
-#include "granref/scene/stick_slip.hpp"
+#include "granref/protocol/prepare.hpp"
 
 namespace granref {
 

@@ -10,10 +10,12 @@
 #include <cstdint>
 
 #include "granref/core/system.hpp"
+#include "granref/scene/scene.hpp"
 
 namespace granref {
 
 struct CoolingSpec {
+  static constexpr SceneKind kind = SceneKind::cooling;
   int N = 2000;
   double phi = 0.1;     // solid fraction N (pi/6) d^3 / L^3
   double T0 = 0.04;     // initial granular temperature (v_rms per component 0.2 for m = 1)
@@ -23,7 +25,8 @@ struct CoolingSpec {
 
 // Throws std::invalid_argument for N < 2, phi outside (0, 0.3] (random
 // sequential addition jams near 0.38) or T0 <= 0.
-System cooling_gas(const CoolingSpec& spec);
+System build(const CoolingSpec& spec);
+inline System cooling_gas(const CoolingSpec& spec) { return make_scene(spec); }
 
 // Granular temperature m <|v - v_cm|^2> / 3 of the grains.
 double granular_temperature(const System& s);

@@ -39,6 +39,12 @@ struct CaseInfo {
 };
 const std::vector<CaseInfo>& cases();
 
+// One sample of a driven state's top plate: time, centre-of-mass position
+// and velocity along x, and the drive spring's force k_m (X_end - X).
+struct PlateSample {
+  double t, X, VX, F;
+};
+
 // The code under test. advance() returns the state after `steps` steps of
 // P.integrate.dt from s (positions, velocities, spins, and the forces and
 // torques of the last step); work_dir is a folder the code may write to.
@@ -47,11 +53,19 @@ class Code {
   virtual ~Code() = default;
   virtual std::string name() const = 0;
   virtual System advance(const System& s, const Params& P, long long steps, const std::string& work_dir) = 0;
+  // The top plate's path over `steps` steps from s (a state with a top plate,
+  // its spring end moving at s.V_d), sampled after every `every` steps. A
+  // code that cannot throws (the case then fails, naming why).
+  virtual std::vector<PlateSample> drive(const System& s, const Params& P, long long steps, long long every,
+                                         const std::string& work_dir);
 };
 // s advanced by `steps` velocity-Verlet steps of P.integrate.dt on one of
 // granref's engines ("reference" or "cell_list"): the expected trajectory of
 // the cases, and the granref code.
 System advance_on_engine(const std::string& engine_kind, const System& s, const Params& P, long long steps);
+// The same, returning the top plate's path sampled every `every` steps.
+std::vector<PlateSample> drive_on_engine(const std::string& engine_kind, const System& s, const Params& P,
+                                         long long steps, long long every);
 
 // "granref" (the cell-list engine; bin ignored), "lammps" (bin: the program,
 // default "lmp" on PATH) or "liggghts" (default "liggghts"). Throws
