@@ -1,17 +1,9 @@
 #pragma once
-// The toy model (docs/analysis.md "The toy model"): one rattler in a cage, and
-// nothing else a scene does not need (no plates, no pressure, no spring).
-//
-//  - dimension 1: the rattler between two fixed walls (wall grains on the z
-//    axis), free travel gap = 2 (W - d) for walls at +-W; exact result
-//    K_n = K_0 / (1 + t_n / t_0)^2, t_0 = e gap / ((1 - e) v_0), with t_n the
-//    flight time (contact time subtracted);
-//  - dimension 3: its 12 FCC neighbours at distance d + gap (free travel gap
-//    towards each), fixed, or tethered to their sites by damped springs
-//    (soft = true) so that the rattler can pass energy to the cage.
-// The rattler starts at the centre with speed v0 in a direction drawn from
-// (seed); the contact law is the paper's (restitution e) with, for eps > 0,
-// the power dashpot of contact/power_dashpot.hpp (loss per collision ~ K^(1+eps)).
+// The toy model's run (docs/analysis.md "The toy model"): the cage of
+// scene/toy_cage.hpp (one rattler among fixed or tethered grains; in 1D
+// between two walls, exact result K_n = K_0 / (1 + t_n / t_0)^2,
+// t_0 = e gap / ((1 - e) v_0), t_n the flight time), run on the reference
+// engine with the soft cage's tethers as external forces.
 // Time is sampled into logarithmic bins of t (K, rattler collisions), and every
 // collision of the rattler is recorded (onset, end, K before and after).
 #include <cstdint>
