@@ -101,6 +101,7 @@ DriveReport drive_loop(const Params& P, System& s, Engine& engine, SlipDetector&
   };
   Cadence cadence(cfg.dt);
   const long long n_steps = std::llround(P.run.t_max / cfg.dt);
+  const long long sample_steps = cadence.steps_of(P.run.sample_every);
   auto checkpoint = [&](const std::string& path, const nlohmann::json& extra) {
     nlohmann::json proto = {{"kind", "driven"},
                             {"detector", state_to_json(detector.state())},
@@ -130,7 +131,7 @@ DriveReport drive_loop(const Params& P, System& s, Engine& engine, SlipDetector&
           w.slips->row({double(slip->index), slip->t_start, slip->t_s, slip->duration, slip->S, slip->stress_drop,
                         slip->F_before, slip->F_after});
       })
-      .every(cadence.steps_of(P.run.sample_every), [&](long long) { sample(); })
+      .every(sample_steps, [&](long long) { sample(); })
       .every(w.dump ? cadence.steps_or_never(P.run.dump_every) : 0, [&](long long) {
         w.dump->frame(s);
         w.vtu->frame(s, s.t);
@@ -152,7 +153,7 @@ DriveReport drive_loop(const Params& P, System& s, Engine& engine, SlipDetector&
     rep.error = e.what();
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  if (s.step % cadence.steps_of(P.run.sample_every) != 0 || !rep.error.empty()) sample();  // the last state is always in the series
+  if (s.step % sample_steps != 0 || !rep.error.empty()) sample();  // the last state is always in the series
 
   rep.slips = detector.slips();
   rep.ongoing = detector.ongoing(s.t, s.top.X, spring_force());

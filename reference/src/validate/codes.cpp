@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <utility>
 #include <sstream>
@@ -150,11 +151,7 @@ class LammpsFamilyCode : public Code {
       : name_(std::move(name)), bin_(resolve_program(bin)), exporter_(exporter) {}
   std::string name() const override { return name_; }
   System advance(const System& s0, const Params& P, long long steps, const std::string& dir) override {
-    System s = s0;
-    s.history.clear();  // a LAMMPS data file holds no shear history
-    fs::remove_all(dir);
-    exporter_(s, P, dir, steps, std::max(steps, 1LL), 0);  // a dump at step 0 and at the last step
-    run_in(dir);
+    System s = run_deck(s0, P, dir, steps, std::max(steps, 1LL), 0);  // a dump at step 0 and at the last step
     const auto f = last_frame(fs::path(dir) / "dump.forces", steps, s.p.size());
     for (std::size_t k = 0; k < s.p.size(); ++k) {
       const long long id = std::llround(f.at("id")[k]);
@@ -186,17 +183,20 @@ class LammpsFamilyCode : public Code {
   std::vector<PlateSample> drive(const System& s0, const Params& P, long long steps, long long every,
                                  const std::string& dir) override {
     if (!s0.top.present) throw std::invalid_argument("drive: the state has no top plate");
-    System s = s0;
-    s.history.clear();
-    fs::remove_all(dir);
-    exporter_(s, P, dir, steps, 0, every);
-    run_in(dir);
+    run_deck(s0, P, dir, steps, 0, every);
     return read_plate_series(fs::path(dir) / "plate.series", steps, every, s0.t, P.integrate.dt);
   }
 
  private:
-  // Runs the deck in dir; throws naming the program, its exit and its last words.
-  void run_in(const std::string& dir) const {
+  // s0 without its contact histories (a LAMMPS data file holds none) written
+  // to a fresh dir as the code's input and run there; returns that state.
+  // Throws naming the program, its exit and its last words.
+  System run_deck(const System& s0, const Params& P, const std::string& dir, long long steps, long long dump_every,
+                  long long series_every) const {
+    System s = s0;
+    s.history.clear();
+    fs::remove_all(dir);
+    exporter_(s, P, dir, steps, dump_every, series_every);
     const std::string cmd = fmt::format("cd '{}' && '{}' -in in.granref -log log.lammps -screen none > lmp.out 2>&1", dir, bin_);
     const int rc = std::system(cmd.c_str());
     if (rc != 0) {
@@ -206,6 +206,7 @@ class LammpsFamilyCode : public Code {
                                            last_lines(fs::path(dir) / "log.lammps", 5),
                                            last_lines(fs::path(dir) / "lmp.out", 3)));
     }
+    return s;
   }
 
   std::string name_, bin_;
@@ -218,29 +219,34 @@ std::vector<PlateSample> Code::drive(const System&, const Params&, long long, lo
   throw std::runtime_error("this code runs no driven state (Code::drive)");
 }
 
-std::vector<PlateSample> drive_on_engine(const std::string& engine_kind, const System& s0, const Params& P,
-                                         long long steps, long long every) {
-  if (!s0.top.present) throw std::invalid_argument("drive: the state has no top plate");
+namespace {
+// s0 advanced by `steps` velocity-Verlet steps on engine_kind; sample(s)
+// after every `every` steps (0: never).
+System run_on_engine(const std::string& engine_kind, const System& s0, const Params& P, long long steps,
+                     long long every = 0, const std::function<void(const System&)>& sample = {}) {
   System s = s0;
   auto engine = make_engine(engine_kind, engine_config_for(s, P.integrate));
   const StepConfig cfg{P.integrate.dt, P.integrate.max_overlap};
   evaluate_forces(s, *engine);
-  std::vector<PlateSample> out;
   Cadence cadence(cfg.dt);
-  cadence.every(every, [&](long long) { out.push_back({s.t, s.top.X, s.top.VX, s.k_m * (s.X_end - s.top.X)}); });
+  cadence.every(every, [&](long long) { sample(s); });
   long long k = 0;
   cadence.run(k, steps, [&] { velocity_verlet_step(s, *engine, cfg); });
+  return s;
+}
+}  // namespace
+
+std::vector<PlateSample> drive_on_engine(const std::string& engine_kind, const System& s0, const Params& P,
+                                         long long steps, long long every) {
+  if (!s0.top.present) throw std::invalid_argument("drive: the state has no top plate");
+  std::vector<PlateSample> out;
+  run_on_engine(engine_kind, s0, P, steps, every,
+                [&](const System& s) { out.push_back({s.t, s.top.X, s.top.VX, s.k_m * (s.X_end - s.top.X)}); });
   return out;
 }
 
 System advance_on_engine(const std::string& engine_kind, const System& s0, const Params& P, long long steps) {
-  System s = s0;
-  auto engine = make_engine(engine_kind, engine_config_for(s, P.integrate));
-  const StepConfig cfg{P.integrate.dt, P.integrate.max_overlap};
-  evaluate_forces(s, *engine);
-  long long k = 0;
-  Cadence(cfg.dt).run(k, steps, [&] { velocity_verlet_step(s, *engine, cfg); });
-  return s;
+  return run_on_engine(engine_kind, s0, P, steps);
 }
 
 std::unique_ptr<Code> make_code(const std::string& name, const std::string& bin) {
