@@ -141,21 +141,21 @@ endforeach()
 # test"), recomputed from the committed bins: it fails unless the data show the
 # verdict recorded here and the joint psi1, psi2 are those recorded. The
 # frictionless campaign does not collapse with alpha derived from its psi1
-# (docs/validation.md); the frictional one joins when its Fig. 5 set (one replica
-# after each of 8 slips, to tau = 1e5) is committed.
+# (docs/validation.md).
 add_test(NAME campaign_paper_collapse
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/campaign/check_collapse.py
           ${CMAKE_CURRENT_BINARY_DIR}/campaign-paper ${PROJECT_SOURCE_DIR}/validation/campaign/paper/expected-analysis.json
           --expect "no collapse")
 set_tests_properties(campaign_paper_collapse PROPERTIES FIXTURES_REQUIRED campaign_paper_analysed LABELS "campaign")
 # The frictional campaign's slips (Fig. 5 set, Delta = 10, to tau = 1e5): the
-# raw curves already agree within the replica noise and Eq. 2 with alpha
-# derived from the joint psi1 spreads them (no crossover tau_c is determined:
-# the joint fit's psi2 is not); the test holds that verdict and the joint psi1.
+# joint Eq. 1 fit does not converge and no tau_c is determined (the curves are
+# one power law to 1e5), so Eq. 2 cannot be tested; the test holds that, the
+# raw curves agreeing within the replica noise, and the shared psi.
 add_test(NAME campaign_paper_friction_collapse
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/campaign/check_collapse.py
           ${CMAKE_CURRENT_BINARY_DIR}/campaign-paper-friction
-          ${PROJECT_SOURCE_DIR}/validation/campaign/paper-friction/expected-analysis.json --expect "no collapse")
+          ${PROJECT_SOURCE_DIR}/validation/campaign/paper-friction/expected-analysis.json
+          --expect "tau_c not determined: raw curves agree within noise")
 set_tests_properties(campaign_paper_friction_collapse PROPERTIES FIXTURES_REQUIRED campaign_paper_friction_analysed
   LABELS "campaign")
 # granref tile and the interleaved granref bench of two checkpoints (the scaling harness's tools).

@@ -166,3 +166,53 @@ TEST_CASE("the noise floor of a collapse is the curves' noise and the verdict fo
   CHECK(passed >= 99);
   CHECK_THROWS(noise_floor(curves, models, 40.0, tau_c, alpha));  // no more points than parameters
 }
+
+TEST_CASE("the shared power law is exact on exact curves and its error bar covers the truth", "[analysis]") {
+  // Exact curves B_k tau^-1.8 with B_k over two decades: psi and every B_k to round-off.
+  std::vector<Curve> exact;
+  const std::vector<double> B = {0.02, 0.3, 2.0};
+  for (std::size_t k = 0; k < B.size(); ++k) {
+    Curve c;
+    for (int i = 0; i < 15 + int(k); ++i) {
+      c.tau.push_back(std::pow(10.0, 1 + 0.25 * i + 0.1 * double(k)));
+      c.K.push_back(B[k] * std::pow(c.tau.back(), -1.8));
+    }
+    exact.push_back(c);
+  }
+  const JointPowerLaw f = fit_power_law_joint(exact);
+  CHECK(f.n == 15 + 16 + 17);
+  CHECK(f.psi == Approx(1.8).epsilon(1e-12));
+  for (std::size_t k = 0; k < B.size(); ++k) CHECK(f.B[k] == Approx(B[k]).epsilon(1e-10));
+  CHECK(f.rms_log < 1e-10);
+  // With noise sigma = 0.1 in ln K, the 1.96-se interval covers psi in 95% of
+  // 400 seeds: binomial mean 380, sd 4.4; accept +- 3 sd.
+  int hits = 0;
+  for (std::uint64_t seed = 1; seed <= 400; ++seed) {
+    std::vector<Curve> noisy;
+    for (std::size_t k = 0; k < 4; ++k) noisy.push_back(synthetic({0.1 * double(k + 1), 1.8, 1.8, 1e3}, 0.1, seed * 10 + k, 30));
+    const JointPowerLaw g = fit_power_law_joint(noisy);
+    hits += std::abs(g.psi - 1.8) <= 1.96 * g.se_psi;
+  }
+  CHECK(hits >= 367);
+  CHECK(hits <= 393);
+  CHECK_THROWS(fit_power_law_joint({}));
+  Curve one_point;
+  one_point.tau = {10.0};
+  one_point.K = {1.0};
+  CHECK_THROWS(fit_power_law_joint({one_point, one_point}));
+  Curve negative = exact[0];
+  negative.K[3] = -1.0;
+  CHECK_THROWS(fit_power_law_joint({negative, exact[1]}));
+}
+
+TEST_CASE("Eq. 2 is judged only where every tau_c is determined", "[analysis]") {
+  CHECK(why_tau_c_undetermined(true, {700.0, 7000.0}, {300.0, 6999.0}).empty());
+  CHECK(why_tau_c_undetermined(false, {700.0, 7000.0}, {300.0, 600.0}) == "the fit giving tau_c did not converge");
+  CHECK(why_tau_c_undetermined(true, {700.0, 1e11}, {300.0, 3e16}) == "1 of 2 tau_c have a standard error beyond their value");
+  CHECK(!why_tau_c_undetermined(true, {NAN, 7000.0}, {1.0, 1.0}).empty());
+  CHECK_THROWS(why_tau_c_undetermined(true, {700.0}, {}));
+  NoiseFloor n;
+  n.bound = 0.5;
+  CHECK(raw_verdict(0.4, n) == "tau_c not determined: raw curves agree within noise");
+  CHECK(raw_verdict(0.6, n) == "tau_c not determined: raw curves differ beyond noise");
+}

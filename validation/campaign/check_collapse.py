@@ -7,7 +7,11 @@ FOLDER is a campaign folder on which `granref analyze` has run (its
 analysis.json and replicas/*.bins.tsv); EXPECTED.json the committed analysis
 of the same data. VERDICT is what the data are recorded to show for the
 curves of different slips with alpha derived from the joint psi1:
-"collapse", "no collapse" or "raw curves agree within noise".
+"collapse", "no collapse" or "raw curves agree within noise"; or, where the
+joint fit does not determine the curves' tau_c (it did not converge, or a
+tau_c's standard error exceeds it) and Eq. 2 cannot be tested,
+"tau_c not determined: raw curves agree within noise" or
+"tau_c not determined: raw curves differ beyond noise".
 
 The test recomputes, independently of the C++ analysis and from the bins
 alone plus the joint fit's parameters, the curves' spreads before and after
@@ -20,6 +24,10 @@ joint fit leaves; it fails unless
      is beyond it (so the rescaled spread is also below the raw one);
   3. the joint fit's psi1 and psi2 are those recorded in EXPECTED.json within
      the recorded standard errors.
+Where tau_c is not determined the model of each curve is one power law
+shared by the curves (psi common, B_k each; linear least squares in
+ln tau, ln K), the raw curves' spread is judged against the noise floor it
+leaves, and 3. holds the shared psi instead of psi1, psi2.
 """
 import argparse
 import json
@@ -87,11 +95,70 @@ def spread(xs, ys):
     return total / N_GRID, lo, hi
 
 
+def report(summary, fails):
+    """Print what was found and every failure; the exit status."""
+    print(summary)
+    for f in fails:
+        print("FAIL", f)
+    return 1 if fails else 0
+
+
+def joint_power_law(curves):
+    """psi, se_psi, B_k of ln K = ln B_k - psi ln tau (psi shared), as fits.hpp fit_power_law_joint."""
+    lx = [[math.log(t) for t in tau] for tau, _ in curves]
+    ly = [[math.log(k) for k in K] for _, K in curves]
+    mx = [sum(x) / len(x) for x in lx]
+    my = [sum(y) / len(y) for y in ly]
+    sxx = sum((x - mx[k]) ** 2 for k in range(len(lx)) for x in lx[k])
+    sxy = sum((x - mx[k]) * (y - my[k]) for k in range(len(lx)) for x, y in zip(lx[k], ly[k]))
+    slope = sxy / sxx
+    rss = sum((y - my[k] - slope * (x - mx[k])) ** 2 for k in range(len(lx)) for x, y in zip(lx[k], ly[k]))
+    n = sum(len(x) for x in lx)
+    return -slope, math.sqrt(rss / (n - len(lx) - 1) / sxx), [math.exp(my[k] - slope * mx[k]) for k in range(len(lx))]
+
+
+def raw_only(a, c, reps, ids, exp):
+    """tau_c not determined: the raw curves against the noise floor of one shared power law."""
+    fails = []
+    if "tau_c_not_determined" not in c:
+        fails.append("the joint fit leaves tau_c undetermined, but analysis.json tested Eq. 2")
+    curves = [curve(a.folder, reps[rid]) for rid in ids]
+    psi, se_psi, B = joint_power_law(curves)
+    m = len(ids)
+    p = 1.0 + 1.0 / m  # per curve: B_k and its share of psi
+    floor = sum(sum((math.log(k) - math.log(b * t ** -psi)) ** 2 for t, k in zip(tau, K)) / (len(tau) - p)
+                for (tau, K), b in zip(curves, B)) / m
+    raw, lo, hi = spread([t for t, _ in curves], [k for _, k in curves])
+    n_points = min(sum(1 for x in tau if lo <= math.log(x) <= hi) for tau, _ in curves)
+    bound = floor * (1.0 + 3.0 * math.sqrt(2.0 / ((m - 1) * n_points)))
+    verdict = "tau_c not determined: raw curves " + ("agree within noise" if raw <= bound else "differ beyond noise")
+    pl = c.get("power_law", {})
+    for name, mine, theirs in [("psi", psi, pl.get("psi")), ("se_psi", se_psi, pl.get("se_psi")),
+                               ("raw_spread", raw, c.get("raw_spread")), ("noise_floor", floor, c.get("noise_floor")),
+                               ("noise_bound", bound, c.get("noise_bound")), ("noise_points", n_points, c.get("noise_points"))]:
+        if theirs is None or not abs(mine - theirs) <= 1e-9 * abs(mine):
+            fails.append(f"{name}: recomputed {mine!r}, analysis.json says {theirs!r}")
+    if c.get("verdict") != verdict:
+        fails.append(f"verdict: recomputed {verdict!r}, analysis.json says {c.get('verdict')!r}")
+    if verdict != a.expect:
+        fails.append(f"verdict {verdict!r}, recorded {a.expect!r}")
+    e = exp["collapse"]["across_slips"].get("power_law")
+    if e is None:
+        fails.append("EXPECTED.json records no shared power law across slips")
+    elif not abs(psi - e["psi"]) <= e["se_psi"]:
+        fails.append(f"shared psi = {psi!r}, recorded {e['psi']!r} +- {e['se_psi']!r}")
+    return report(f"{m} slips, tau_c not determined ({c.get('tau_c_not_determined')}): one power law psi = "
+                  f"{psi:.4f} +- {se_psi:.4f}; raw spread {raw:.4g}; noise floor {floor:.4g}, bound {bound:.4g} "
+                  f"({n_points} bins): {verdict}", fails)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("folder")
     ap.add_argument("expected")
-    ap.add_argument("--expect", required=True, choices=["collapse", "no collapse", "raw curves agree within noise"])
+    ap.add_argument("--expect", required=True, choices=["collapse", "no collapse", "raw curves agree within noise",
+                                                        "tau_c not determined: raw curves agree within noise",
+                                                        "tau_c not determined: raw curves differ beyond noise"])
     a = ap.parse_args()
     got = json.load(open(os.path.join(a.folder, "analysis.json")))
     exp = json.load(open(a.expected))
@@ -103,6 +170,10 @@ def main():
     reps = {r["id"]: r for r in got["replicas"]}
     ids = c["replicas"]
     index = {rid: k for k, rid in enumerate(joint["replicas"])}
+    undetermined = not joint["converged"] or any(
+        not (joint["se_tau_c"][index[rid]] < joint["tau_c"][index[rid]]) for rid in ids)
+    if undetermined:
+        return raw_only(a, c, reps, ids, exp)
     psi1, psi2 = joint["psi1"], joint["psi2"]
     alpha = psi1 + psi1 / (1.0 + psi1)
     m = len(ids)
@@ -135,11 +206,9 @@ def main():
         if not abs(joint[k] - e) <= se:
             fails.append(f"joint {k} = {joint[k]!r}, recorded {e!r} +- {se!r}")
 
-    print(f"{m} slips, alpha = {alpha:.4f} (psi1 = {psi1:.4f}): spreads raw {raw:.4g}, rescaled {rescaled:.4g}, "
-          f"quality {rescaled / raw:.4g}; noise floor {floor:.4g}, bound {bound:.4g} ({n_points} bins): {verdict}")
-    for f in fails:
-        print("FAIL", f)
-    return 1 if fails else 0
+    return report(f"{m} slips, alpha = {alpha:.4f} (psi1 = {psi1:.4f}): spreads raw {raw:.4g}, rescaled "
+                  f"{rescaled:.4g}, quality {rescaled / raw:.4g}; noise floor {floor:.4g}, bound {bound:.4g} "
+                  f"({n_points} bins): {verdict}", fails)
 
 
 if __name__ == "__main__":

@@ -85,6 +85,13 @@ def rows(folder):
         for entry in entries:
             if "error" in entry:  # not computed: say why, without the verdict words
                 texts.append("not computed (" + entry["error"].removeprefix("collapse: ") + ")")
+            elif "tau_c_not_determined" in entry:  # Eq. 2 not testable: the raw curves against one shared power law
+                where = f"slip {entry['slip']}: " if "slip" in entry else ""
+                pl = entry["power_law"]
+                texts.append(f"{where}Eq. 2 not tested, tau_c not determined ({entry['tau_c_not_determined']}); "
+                             f"one power law shared: psi = {pl['psi']:.3f} +- {pl['se_psi']:.3f}; raw spread "
+                             f"{entry['raw_spread']:.3g}, noise bound {entry['noise_bound']:.3g} "
+                             f"({entry['verdict'].removeprefix('tau_c not determined: ')})")
             elif "quality_alpha_derived" in entry:  # Eq. 2: quality and verdict against the noise bound
                 where = f"slip {entry['slip']}: " if "slip" in entry else ""
                 texts.append(f"{where}quality {entry['quality_alpha_derived']:.3g} with alpha derived "

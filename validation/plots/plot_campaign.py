@@ -132,7 +132,7 @@ def main(root):
 
     # Fig. 5: across slips, raw and collapsed with alpha derived.
     coll = summary.get("collapse", {}).get("across_slips")
-    if coll and "error" not in coll:
+    if coll and "error" not in coll and "tau_c_not_determined" not in coll:
         fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
         a = coll["alpha_derived"]
         j = summary["joint"]
@@ -152,6 +152,20 @@ def main(root):
         axes[1].set_xlabel("tau / tau_c"); axes[1].set_ylabel("tau_c^alpha K"); axes[1].legend(fontsize=7)
         axes[1].set_title("Fig. 5: alpha = %.3f, quality %.3g (fitted alpha %.3f: %.3g)" % (
             a, coll["quality_alpha_derived"], coll["alpha_fitted"], coll["quality_alpha_fitted"]), fontsize=8)
+        save(fig, "fig5_collapse_slips.png")
+    elif coll and "tau_c_not_determined" in coll and "error" not in coll:
+        # Eq. 2 not testable (no tau_c set by the data): the raw curves and the power law they share.
+        fig, ax = plt.subplots(figsize=(6, 4.2))
+        pl = coll["power_law"]
+        for k, (rid, B) in enumerate(zip(coll["replicas"], pl["B"])):
+            b, c = bins[rid], "C%d" % (k % 10)
+            ax.loglog(b["tau_mean"], b["K"], ".", color=c, ms=3, label=label(rid))
+            t = np.logspace(np.log10(max(fits[rid]["tau_fit_from"], b["tau_mean"][b["tau_mean"] > 0].min())),
+                            np.log10(b["tau_mean"].max()), 50)  # over the fitted bins
+            ax.loglog(t, B * t ** -pl["psi"], "-", color=c, lw=0.8)
+        ax.set_xlabel("tau"); ax.set_ylabel("K"); ax.legend(fontsize=6)
+        ax.set_title("Fig. 5: tau_c not determined, Eq. 2 not tested; shared K ~ tau^-%.3f +- %.3f" % (
+            pl["psi"], pl["se_psi"]), fontsize=8)
         save(fig, "fig5_collapse_slips.png")
     else:
         print("fig. 5 skipped: no collapse across slips in analysis.json")

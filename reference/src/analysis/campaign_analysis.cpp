@@ -68,11 +68,33 @@ nlohmann::json loss_slope(const Replica& r, double lo, double hi, bool per_colli
   return j;
 }
 
+// What a group of curves shows when no tau_c is set by the data (collapse.hpp
+// why_tau_c_undetermined): one power law shared by the curves (psi common,
+// B_k each) is their model without a crossover; the raw curves' spread is
+// judged against the noise floor it leaves (p = 1 + 1/m parameters per curve).
+nlohmann::json raw_collapse_json(const std::vector<Curve>& curves, nlohmann::json j) {
+  const JointPowerLaw pl = fit_power_law_joint(curves);
+  const double m = double(curves.size());
+  std::vector<Eq1Params> models;
+  for (double B : pl.B) models.push_back({B, pl.psi, pl.psi, INFINITY});  // Eq. 1 with tau_c -> infinity
+  std::vector<std::vector<double>> x, y;
+  for (const auto& c : curves) { x.push_back(c.tau); y.push_back(c.K); }
+  const double raw = spread(x, y);
+  const NoiseFloor noise = noise_floor(curves, models, 1.0 + 1.0 / m, std::vector<double>(curves.size(), 1.0), 0.0);
+  j.update({{"power_law", {{"psi", pl.psi}, {"se_psi", pl.se_psi}, {"B", pl.B}, {"rms_log", pl.rms_log}, {"n_bins", pl.n}}},
+            {"raw_spread", raw}, {"noise_floor", noise.floor}, {"noise_bound", noise.bound},
+            {"noise_points", noise.n_points}, {"verdict", raw_verdict(raw, noise)}});
+  return j;
+}
+
 // Eq. 2's collapse of a group of curves, each with its Eq. 1 model (its own
 // fit, or its share of a joint fit: params_per_curve = 4, or 2 + 2/m), and
-// the noise floor those models leave (collapse.hpp).
+// the noise floor those models leave (collapse.hpp). `undetermined` says why
+// the models' tau_c are not set by the data ("" when they are): then only
+// the raw curves are judged (raw_collapse_json).
 nlohmann::json collapse_json(const std::vector<const Replica*>& group, double alpha_derived,
-                             const std::vector<Eq1Params>& models, double params_per_curve) {
+                             const std::vector<Eq1Params>& models, double params_per_curve,
+                             const std::string& undetermined) {
   std::vector<Curve> curves;
   std::vector<double> tau_c;
   std::vector<std::string> ids;
@@ -83,6 +105,10 @@ nlohmann::json collapse_json(const std::vector<const Replica*>& group, double al
   }
   nlohmann::json j = {{"replicas", ids}};
   try {
+    if (!undetermined.empty()) {
+      j["tau_c_not_determined"] = undetermined;
+      return raw_collapse_json(curves, j);
+    }
     const Collapse derived = collapse_quality(curves, tau_c, alpha_derived);
     const double alpha_fit = fit_alpha(curves, tau_c);
     const Collapse fitted = collapse_quality(curves, tau_c, alpha_fit);
@@ -96,6 +122,7 @@ nlohmann::json collapse_json(const std::vector<const Replica*>& group, double al
               {"noise_bound", noise.bound}, {"noise_points", noise.n_points},
               {"verdict_alpha_derived", collapse_verdict(derived, noise)},
               {"verdict_alpha_fitted", collapse_verdict(fitted, noise_fit)}});
+    j["verdict"] = j["verdict_alpha_derived"];
   } catch (const std::exception& e) {
     j["error"] = e.what();
   }
@@ -299,10 +326,23 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
       std::vector<const Replica*> g;
       for (const auto& [k, r] : per_slip) g.push_back(r);
       std::vector<Eq1Params> models;
-      for (const auto* r : g) models.push_back(joint_model.at(r));
-      out["collapse"]["across_slips"] = collapse_json(g, alpha, models, 2.0 + 2.0 / double(q1.size()));
+      std::vector<double> tcs, se_tcs;
+      for (const auto* r : g) {
+        models.push_back(joint_model.at(r));
+        const std::size_t k = std::size_t(std::find(q1.begin(), q1.end(), r) - q1.begin());
+        tcs.push_back(jf.tau_c[k]);
+        se_tcs.push_back(jf.se_tau_c[k]);
+      }
+      out["collapse"]["across_slips"] = collapse_json(g, alpha, models, 2.0 + 2.0 / double(q1.size()),
+                                                      why_tau_c_undetermined(jf.converged, tcs, se_tcs));
       const auto& c = out["collapse"]["across_slips"];
-      if (!c.contains("error"))
+      if (c.contains("tau_c_not_determined") && !c.contains("error"))
+        tab << fmt::format("collapse across {} slips: Eq. 2 not tested, tau_c not determined by the joint fit ({}); "
+                           "one power law shared: psi = {:.3f} +- {:.3f}; spreads: raw {:.3g}, noise bound {:.3g} ({})\n",
+                           g.size(), c["tau_c_not_determined"].get<std::string>(), c["power_law"]["psi"].get<double>(),
+                           c["power_law"]["se_psi"].get<double>(), c["raw_spread"].get<double>(),
+                           c["noise_bound"].get<double>(), c["verdict"].get<std::string>());
+      else if (!c.contains("error"))
         tab << fmt::format("collapse across {} slips: alpha derived {:.3f} -> quality {:.3g} ({}); alpha fitted {:.3f} -> {:.3g} ({}); "
                            "spreads: raw {:.3g}, noise bound {:.3g}\n",
                            g.size(), alpha, c["quality_alpha_derived"].get<double>(),
@@ -348,11 +388,14 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
       if (all_fitted) {
         double alpha = 0;
         std::vector<Eq1Params> models;
+        std::vector<double> tcs, se_tcs;
         for (const auto* r : g) {
           alpha += alpha_of_psi1(r->fit.value.psi1) / double(g.size());
           models.push_back(r->fit.value);
+          tcs.push_back(r->fit.value.tau_c);
+          se_tcs.push_back(r->fit.se.tau_c);
         }
-        j = collapse_json(g, alpha, models, 4.0);
+        j = collapse_json(g, alpha, models, 4.0, why_tau_c_undetermined(true, tcs, se_tcs));
       } else {
         // Not every curve has a fit of its own: a joint fit of the group (psi1, psi2 shared,
         // A and tau_c per Q) gives each curve its tau_c, as the joint fit over slips does.
@@ -365,7 +408,8 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
           models.push_back({jq.A[k], jq.psi1, jq.psi2, jq.tau_c[k]});
           qs.push_back(g[k]->Q);
         }
-        j = collapse_json(g, alpha_of_psi1(jq.psi1), models, 2.0 + 2.0 / double(g.size()));
+        j = collapse_json(g, alpha_of_psi1(jq.psi1), models, 2.0 + 2.0 / double(g.size()),
+                          why_tau_c_undetermined(jq.converged, jq.tau_c, jq.se_tau_c));
         j["joint"] = {{"Q", qs}, {"psi1", jq.psi1}, {"se_psi1", jq.se_psi1}, {"psi2", jq.psi2}, {"se_psi2", jq.se_psi2},
                       {"A", jq.A}, {"se_A", jq.se_A}, {"tau_c", jq.tau_c}, {"se_tau_c", jq.se_tau_c},
                       {"converged", jq.converged}, {"rms_log", jq.rms_log}};

@@ -120,6 +120,21 @@ std::string collapse_verdict(const Collapse& c, const NoiseFloor& n) {
   return "collapse";
 }
 
+std::string why_tau_c_undetermined(bool converged, const std::vector<double>& tau_c,
+                                   const std::vector<double>& se_tau_c) {
+  if (!converged) return "the fit giving tau_c did not converge";
+  if (se_tau_c.size() != tau_c.size()) throw std::invalid_argument("tau_c: one standard error per tau_c");
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < tau_c.size(); ++k) n += !(std::isfinite(tau_c[k]) && tau_c[k] > 0 && se_tau_c[k] < tau_c[k]);
+  if (n == 0) return "";
+  return std::to_string(n) + " of " + std::to_string(tau_c.size()) + " tau_c have a standard error beyond their value";
+}
+
+std::string raw_verdict(double raw_spread, const NoiseFloor& n) {
+  return std::string("tau_c not determined: raw curves ") +
+         (raw_spread <= n.bound ? "agree within noise" : "differ beyond noise");
+}
+
 Collapse collapse_quality(const std::vector<Curve>& curves, const std::vector<double>& tau_c, double alpha) {
   if (tau_c.size() != curves.size()) throw std::invalid_argument("collapse: one tau_c per curve");
   std::vector<std::vector<double>> x, y;

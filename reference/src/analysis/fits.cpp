@@ -47,6 +47,50 @@ PowerLawFit fit_power_law(const std::vector<double>& tau, const std::vector<doub
   return {-l.c1, l.se_c1, std::exp(l.c0), l.n};
 }
 
+JointPowerLaw fit_power_law_joint(const std::vector<Curve>& curves) {
+  const std::size_t m = curves.size();
+  if (m < 1) throw std::invalid_argument("fit_power_law_joint: needs at least one curve");
+  std::vector<std::vector<double>> lx(m), ly(m);
+  std::vector<double> mx(m, 0.0), my(m, 0.0);
+  JointPowerLaw r;
+  for (std::size_t k = 0; k < m; ++k) {
+    const Curve& c = curves[k];
+    if (c.K.size() != c.tau.size()) throw std::invalid_argument("fit_power_law_joint: tau and K differ in length");
+    for (std::size_t i = 0; i < c.tau.size(); ++i) {
+      if (!(c.tau[i] > 0 && c.K[i] > 0)) throw std::invalid_argument("fit_power_law_joint: tau and K must be > 0");
+      lx[k].push_back(std::log(c.tau[i]));
+      ly[k].push_back(std::log(c.K[i]));
+    }
+    if (lx[k].size() < 2) throw std::invalid_argument("fit_power_law_joint: a curve has fewer than 2 points");
+    for (std::size_t i = 0; i < lx[k].size(); ++i) { mx[k] += lx[k][i]; my[k] += ly[k][i]; }
+    mx[k] /= double(lx[k].size());
+    my[k] /= double(lx[k].size());
+    r.n += int(lx[k].size());
+  }
+  double sxx = 0.0, sxy = 0.0;
+  for (std::size_t k = 0; k < m; ++k)
+    for (std::size_t i = 0; i < lx[k].size(); ++i) {
+      sxx += (lx[k][i] - mx[k]) * (lx[k][i] - mx[k]);
+      sxy += (lx[k][i] - mx[k]) * (ly[k][i] - my[k]);
+    }
+  if (!(sxx > 0)) throw std::invalid_argument("fit_power_law_joint: every curve has a single tau");
+  const double slope = sxy / sxx;
+  double rss = 0.0;
+  for (std::size_t k = 0; k < m; ++k) {
+    r.B.push_back(std::exp(my[k] - slope * mx[k]));
+    for (std::size_t i = 0; i < lx[k].size(); ++i) {
+      const double d = ly[k][i] - my[k] - slope * (lx[k][i] - mx[k]);
+      rss += d * d;
+    }
+  }
+  const int dof = r.n - int(m) - 1;
+  if (dof < 1) throw std::invalid_argument("fit_power_law_joint: no more points than parameters");
+  r.psi = -slope;
+  r.se_psi = std::sqrt(rss / dof / sxx);
+  r.rms_log = std::sqrt(rss / r.n);
+  return r;
+}
+
 DecayFit fit_decay(const std::vector<double>& t, const std::vector<double>& K) {
   if (t.size() < 4 || K.size() != t.size()) throw std::invalid_argument("fit_decay: needs >= 4 points");
   std::vector<double> y;

@@ -55,6 +55,19 @@ NoiseFloor noise_floor(const std::vector<Curve>& curves, const std::vector<Eq1Pa
 // the rescaled spread exceeds the noise bound.
 std::string collapse_verdict(const Collapse& c, const NoiseFloor& n);
 
+// Eq. 2's rescaling is set by the data only where every curve's tau_c is: a
+// fit that did not converge, or a tau_c whose standard error exceeds it (a
+// crossover beyond the data, where Eq. 1 is one power law whatever tau_c),
+// leaves the rescaled curves arbitrary, so no verdict on Eq. 2 can be drawn.
+// Returns why, or "" when every tau_c is determined.
+std::string why_tau_c_undetermined(bool converged, const std::vector<double>& tau_c,
+                                   const std::vector<double>& se_tau_c);
+
+// The verdict where tau_c is not determined: the raw curves only, against the
+// noise bound of a model without a crossover (docs/analysis.md).
+//   "tau_c not determined: raw curves agree within noise" | "... differ beyond noise"
+std::string raw_verdict(double raw_spread, const NoiseFloor& n);
+
 // alpha minimising the rescaled spread (GSL Brent minimiser on [lo, hi]).
 double fit_alpha(const std::vector<Curve>& curves, const std::vector<double>& tau_c, double lo = 0.0,
                  double hi = 5.0);

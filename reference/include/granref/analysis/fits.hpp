@@ -58,6 +58,19 @@ struct PowerLawFit {
 PowerLawFit fit_power_law(const std::vector<double>& tau, const std::vector<double>& K, double lo, double hi,
                           const std::vector<double>& s_log = {});
 
+// One power law shared by several curves: K_k(tau) = B_k tau^-psi, psi
+// common, B_k per curve (Eq. 1 with tau_c beyond the data). Linear least
+// squares in (ln tau, ln K), unweighted: with x, y each curve's ln tau, ln K
+// less that curve's means, psi = -sum x y / sum x^2 over all points, and
+// se_psi^2 = s^2 / sum x^2 with s^2 = RSS / (N - m - 1) (N points, m curves,
+// m + 1 parameters). The s_log of the curves are not used.
+struct JointPowerLaw {
+  double psi = 0.0, se_psi = 0.0, rms_log = 0.0;
+  std::vector<double> B;
+  int n = 0;  // points
+};
+JointPowerLaw fit_power_law_joint(const std::vector<Curve>& curves);
+
 // K = A (1 + t/t0)^-psi: the toy model's decay (Eq. 1 with psi1 = 0). For
 // each t0 the rest is a straight line in (ln(1 + t/t0), ln K); t0 is found by
 // minimising the residual over ln t0 (a scan, then golden-section refinement),
