@@ -45,6 +45,15 @@ target_include_directories(granref_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 target_compile_definitions(granref_lib PUBLIC GRANREF_VERSION="${PROJECT_VERSION}")
 # -ffp-contract=off: see the top-level CMakeLists.txt (floating-point policy).
 target_compile_options(granref_lib PRIVATE -ffp-contract=off -Wall -Wextra)
+# The cell list's frictional force loop is vectorised (engine/cell_list_engine.cpp
+# friction_force_loop). Two flags let the compiler do it and change no value:
+# -fno-math-errno (sqrt need not set errno, so it is the sqrt instruction,
+# correctly rounded either way) and -fno-trapping-math (an operation whose
+# result is discarded, e.g. the Coulomb law's limit/F of a sticking contact,
+# may be computed: only floating-point exception flags could differ, and
+# granref reads none). Every result stays bitwise that of the branchy scalar
+# loop (tests/unit/test_threads.cpp, the committed campaign re-runs).
+set_source_files_properties(src/engine/cell_list_engine.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 target_link_libraries(granref_lib PUBLIC Eigen3::Eigen Boost::headers GSL::gsl
   tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
 # OpenMP: the cell-list engine's threaded force path (EngineConfig::threads).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -206,11 +207,29 @@ inline Separation separation(const PairData& a, std::size_t k) {
   return {i, j, dx, dy, dz, dx * dx + dy * dy + dz * dz};
 }
 
-// The terms of a candidate in contact (r^2 < d^2), shared by the serial and
-// the threaded loop (the same arithmetic in both is what makes them bitwise
-// equal): delta = d - r and the contact law's result (contact_law.hpp) for
-// the pair's geometry. At r == 0 the normal is undefined: the pair counts as
-// a contact with no force (c is zero, normal = false) and keeps no history.
+// The contact law of a pair at r > 0 from its separation (dx, dy, dz; r),
+// relative velocity dv = v_j - v_i and, with friction, its spins and
+// history: the arithmetic every force loop shares (the same in all is what
+// makes them bitwise equal).
+template <bool kPowerDashpot, bool kFriction>
+inline contact::PairForce contact_force(const contact::ContactTable& law, double dx, double dy, double dz, double r,
+                                        const double dv[3], double eta, double m_eff, const double* w_i,
+                                        const double* w_j, const double* xi_old, double dt) {
+  const double inv_r = 1.0 / r;
+  contact::PairKinematics kin;
+  kin.n[0] = dx * inv_r; kin.n[1] = dy * inv_r; kin.n[2] = dz * inv_r;
+  kin.delta = law.d - r;
+  kin.dv[0] = dv[0]; kin.dv[1] = dv[1]; kin.dv[2] = dv[2];
+  kin.v_n = kin.dv[0] * kin.n[0] + kin.dv[1] * kin.n[1] + kin.dv[2] * kin.n[2];
+  if constexpr (kFriction) return contact::pair_force<kPowerDashpot, true>(law, kin, eta, m_eff, w_i, w_j, xi_old, dt);
+  return contact::pair_force<kPowerDashpot, false>(law, kin, eta, 0.0, nullptr, nullptr, nullptr, 0.0);
+}
+
+// The terms of a candidate in contact (r^2 < d^2), for the frictionless
+// serial loop and the threaded one: delta = d - r and the contact law's
+// result for the pair's geometry. At r == 0 the normal is undefined: the pair
+// counts as a contact with no force (c is zero, normal = false) and keeps no
+// history.
 struct ContactTerm {
   double delta;
   bool normal;
@@ -228,47 +247,34 @@ inline ContactTerm contact_term(const PairData& a, const contact::ContactTable& 
     return t;
   }
   const int i = s.i, j = s.j;
-  const double inv_r = 1.0 / r;
-  contact::PairKinematics kin;
-  kin.n[0] = s.dx * inv_r; kin.n[1] = s.dy * inv_r; kin.n[2] = s.dz * inv_r;
-  kin.delta = t.delta;
-  kin.dv[0] = a.vx[j] - a.vx[i]; kin.dv[1] = a.vy[j] - a.vy[i]; kin.dv[2] = a.vz[j] - a.vz[i];
-  kin.v_n = kin.dv[0] * kin.n[0] + kin.dv[1] * kin.n[1] + kin.dv[2] * kin.n[2];
+  const double dv[3] = {a.vx[j] - a.vx[i], a.vy[j] - a.vy[i], a.vz[j] - a.vz[i]};
   if constexpr (kFriction) {
     const double w_i[3] = {a.wx[i], a.wy[i], a.wz[i]}, w_j[3] = {a.wx[j], a.wy[j], a.wz[j]};
-    t.c = contact::pair_force<kPowerDashpot, true>(law, kin, a.eta[k], a.m_eff[k], w_i, w_j, xi_old, dt);
+    t.c = contact_force<kPowerDashpot, true>(law, s.dx, s.dy, s.dz, r, dv, a.eta[k], a.m_eff[k], w_i, w_j, xi_old, dt);
   } else {
-    t.c = contact::pair_force<kPowerDashpot, false>(law, kin, a.eta[k], 0.0, nullptr, nullptr, nullptr, 0.0);
+    t.c = contact_force<kPowerDashpot, false>(law, s.dx, s.dy, s.dz, r, dv, a.eta[k], 0.0, nullptr, nullptr, nullptr, 0.0);
   }
   return t;
 }
 
 std::uint64_t key_of(const Separation& s) { return pair_key(std::uint32_t(s.i), std::uint32_t(s.j)); }
 
-// The serial loop: each contact's force added to j and subtracted from i in
-// pair order. (A contact at r == 0 adds zeros, which change no bit: the sums
-// start at +0 and are never -0, and a + (+-0) == a for every other a.) With
-// friction the torques likewise, and each contact's new history appended in
-// pair order (ascending keys).
-template <bool kPowerDashpot, bool kFriction>
-ForceSummary force_loop(Particles& p, const PairData& a, const contact::ContactTable& law_in,
-                        const ContactHistory& history, ContactHistory& next, double dt) {
+// The serial loop without friction: each contact's force added to j and
+// subtracted from i in pair order. (A contact at r == 0 adds zeros, which
+// change no bit: the sums start at +0 and are never -0, and a + (+-0) == a
+// for every other a.)
+template <bool kPowerDashpot>
+ForceSummary force_loop(Particles& p, const PairData& a, const contact::ContactTable& law_in) {
   const contact::ContactTable law = law_in;  // a local copy: the stores into p.f cannot alias it
   double* fx = p.fx.data();
   double* fy = p.fy.data();
   double* fz = p.fz.data();
-  double* tx = p.tx.data();
-  double* ty = p.ty.data();
-  double* tz = p.tz.data();
-  HistoryCursor cursor(history);
-  HistoryWriter writer(next, kFriction ? a.n : 0);
-  double U = 0.0, P = 0.0, max_overlap = 0.0, U_t = 0.0, P_t = 0.0, E_slide = 0.0;
-  std::size_t n_contacts = 0, n_sliding = 0;
+  double U = 0.0, P = 0.0, max_overlap = 0.0;
+  std::size_t n_contacts = 0;
   for (std::size_t k = 0; k < a.n; ++k) {
     const Separation s = separation(a, k);
     if (s.r2 >= a.d2) continue;
-    const double* xi_old = kFriction ? cursor.find(key_of(s)) : nullptr;
-    const ContactTerm t = contact_term<kPowerDashpot, kFriction>(a, law, k, s, xi_old, dt);
+    const ContactTerm t = contact_term<kPowerDashpot, false>(a, law, k, s, nullptr, 0.0);
     ++n_contacts;
     max_overlap = std::max(max_overlap, t.delta);
     const int i = s.i, j = s.j;
@@ -277,11 +283,132 @@ ForceSummary force_loop(Particles& p, const PairData& a, const contact::ContactT
     fx[i] -= c.f[0]; fy[i] -= c.f[1]; fz[i] -= c.f[2];
     U += c.U_n;
     P += c.P_n;
-    if constexpr (kFriction) {
-      tx[i] += c.torque[0]; ty[i] += c.torque[1]; tz[i] += c.torque[2];
-      tx[j] += c.torque[0]; ty[j] += c.torque[1]; tz[j] += c.torque[2];
-      U_t += c.U_t; P_t += c.P_t; E_slide += c.E_slide; n_sliding += c.sliding;
-      if (t.normal) writer.add(key_of(s), c.xi);
+  }
+  ForceSummary sum;
+  sum.U_elastic = U;
+  sum.P_dissipation = P;
+  sum.max_overlap = max_overlap;
+  sum.n_contacts = n_contacts;
+  return sum;
+}
+
+// The serial loop with friction, in blocks of candidates: (1) the block's
+// contacts at r > 0 gathered, in pair order, into arrays (their separation,
+// relative velocity, spins and history; a contact at r == 0 only counted: it
+// adds zeros and keeps no history); (2) the law over the
+// gathered contacts, one independent evaluation each, a loop the compiler
+// vectorises (contact_force's Coulomb step has no branch); (3) each result
+// added in pair order, with torques and the new history (ascending keys).
+// Per contact the same operations on the same numbers, in pair order, as a
+// loop that evaluates and adds one contact at a time (the threaded path's
+// pass 1 and 2): bitwise the same result (tests/unit/test_threads.cpp).
+constexpr std::size_t kBlock = 64;
+struct FrictionBlock {
+  std::int32_t i[kBlock], j[kBlock];
+  double dx[kBlock], dy[kBlock], dz[kBlock], r2[kBlock], eta[kBlock], m_eff[kBlock];
+  double dv[3][kBlock], w_i[3][kBlock], w_j[3][kBlock], xi0[3][kBlock];
+  double f[3][kBlock], torque[3][kBlock], xi[3][kBlock];
+  double delta[kBlock], U_n[kBlock], P_n[kBlock], U_t[kBlock], P_t[kBlock], E_slide[kBlock];
+  double sliding[kBlock];  // 1.0 or 0.0: a double, so that the vectorised loop can store it
+};
+
+// Step (2) of friction_force_loop: the law of each gathered contact, one
+// independent evaluation per contact, a loop the compiler vectorises. Built
+// twice, for AVX2 (4 contacts per instruction) and for baseline x86-64 (2,
+// SSE2); the AVX2 build runs where the CPU has it (law_loop_avx2). The two are
+// bitwise the same: each lane does the IEEE operations of the source (add,
+// multiply, divide, sqrt: correctly rounded at any width) and nothing is fused
+// (-ffp-contract=off; FMA is not among AVX2's instructions).
+template <bool kPowerDashpot>
+inline __attribute__((always_inline)) void law_of_block_impl(const contact::ContactTable& law_in, FrictionBlock& b,
+                                                              std::size_t m, double dt) {
+  const contact::ContactTable law = law_in;  // a local copy: the stores into b cannot alias it
+#pragma GCC ivdep
+  for (std::size_t q = 0; q < m; ++q) {
+    const double r = std::sqrt(b.r2[q]);
+    const double dv[3] = {b.dv[0][q], b.dv[1][q], b.dv[2][q]};
+    const double w_i[3] = {b.w_i[0][q], b.w_i[1][q], b.w_i[2][q]}, w_j[3] = {b.w_j[0][q], b.w_j[1][q], b.w_j[2][q]};
+    const double xi0[3] = {b.xi0[0][q], b.xi0[1][q], b.xi0[2][q]};
+    const contact::PairForce c =
+        contact_force<kPowerDashpot, true>(law, b.dx[q], b.dy[q], b.dz[q], r, dv, b.eta[q], b.m_eff[q], w_i, w_j, xi0, dt);
+    b.delta[q] = law.d - r;
+    for (int d = 0; d < 3; ++d) { b.f[d][q] = c.f[d]; b.torque[d][q] = c.torque[d]; b.xi[d][q] = c.xi[d]; }
+    b.U_n[q] = c.U_n; b.P_n[q] = c.P_n; b.U_t[q] = c.U_t; b.P_t[q] = c.P_t; b.E_slide[q] = c.E_slide;
+    b.sliding[q] = c.sliding ? 1.0 : 0.0;
+  }
+}
+#if defined(__x86_64__)
+template <bool kPowerDashpot>
+__attribute__((target("avx2"))) void law_of_block_avx2(const contact::ContactTable& law, FrictionBlock& b, std::size_t m,
+                                                       double dt) {
+  law_of_block_impl<kPowerDashpot>(law, b, m, dt);
+}
+bool cpu_has_avx2() { return __builtin_cpu_supports("avx2"); }
+#else
+bool cpu_has_avx2() { return false; }
+#endif
+template <bool kPowerDashpot>
+void law_of_block_baseline(const contact::ContactTable& law, FrictionBlock& b, std::size_t m, double dt) {
+  law_of_block_impl<kPowerDashpot>(law, b, m, dt);
+}
+std::atomic<bool> g_law_loop_avx2{cpu_has_avx2()};
+template <bool kPowerDashpot>
+void law_of_block(const contact::ContactTable& law, FrictionBlock& b, std::size_t m, double dt) {
+#if defined(__x86_64__)
+  if (g_law_loop_avx2.load(std::memory_order_relaxed)) return law_of_block_avx2<kPowerDashpot>(law, b, m, dt);
+#endif
+  law_of_block_baseline<kPowerDashpot>(law, b, m, dt);
+}
+
+template <bool kPowerDashpot>
+ForceSummary friction_force_loop(Particles& p, const PairData& a, const contact::ContactTable& law_in,
+                                 const ContactHistory& history, ContactHistory& next, double dt) {
+  FrictionBlock b;  // ~17 KB on the stack: stays in L1
+  const contact::ContactTable law = law_in;  // a local copy: the stores into p.f cannot alias it
+  double* fx = p.fx.data();
+  double* fy = p.fy.data();
+  double* fz = p.fz.data();
+  double* tx = p.tx.data();
+  double* ty = p.ty.data();
+  double* tz = p.tz.data();
+  HistoryCursor cursor(history);
+  HistoryWriter writer(next, a.n);
+  double U = 0.0, P = 0.0, max_overlap = 0.0, U_t = 0.0, P_t = 0.0, E_slide = 0.0;
+  std::size_t n_contacts = 0, n_sliding = 0;
+  for (std::size_t k = 0; k < a.n;) {
+    std::size_t m = 0;
+    for (; k < a.n && m < kBlock; ++k) {  // (1)
+      const Separation s = separation(a, k);
+      if (s.r2 >= a.d2) continue;
+      ++n_contacts;
+      if (s.r2 == 0.0) {  // r == 0: delta = d, no force, no history
+        max_overlap = std::max(max_overlap, law.d - std::sqrt(s.r2));
+        continue;
+      }
+      const int i = s.i, j = s.j;
+      const double* xi_old = cursor.find(key_of(s));
+      b.i[m] = i; b.j[m] = j;
+      b.dx[m] = s.dx; b.dy[m] = s.dy; b.dz[m] = s.dz; b.r2[m] = s.r2;
+      b.dv[0][m] = a.vx[j] - a.vx[i]; b.dv[1][m] = a.vy[j] - a.vy[i]; b.dv[2][m] = a.vz[j] - a.vz[i];
+      b.w_i[0][m] = a.wx[i]; b.w_i[1][m] = a.wy[i]; b.w_i[2][m] = a.wz[i];
+      b.w_j[0][m] = a.wx[j]; b.w_j[1][m] = a.wy[j]; b.w_j[2][m] = a.wz[j];
+      for (int q = 0; q < 3; ++q) b.xi0[q][m] = xi_old ? xi_old[q] : 0.0;  // 0.0 + v dt == v dt: a new contact
+      b.eta[m] = a.eta[k]; b.m_eff[m] = a.m_eff[k];
+      ++m;
+    }
+    law_of_block<kPowerDashpot>(law, b, m, dt);  // (2)
+    for (std::size_t q = 0; q < m; ++q) {  // (3)
+      const int i = b.i[q], j = b.j[q];
+      max_overlap = std::max(max_overlap, b.delta[q]);
+      fx[j] += b.f[0][q]; fy[j] += b.f[1][q]; fz[j] += b.f[2][q];
+      fx[i] -= b.f[0][q]; fy[i] -= b.f[1][q]; fz[i] -= b.f[2][q];
+      U += b.U_n[q];
+      P += b.P_n[q];
+      tx[i] += b.torque[0][q]; ty[i] += b.torque[1][q]; tz[i] += b.torque[2][q];
+      tx[j] += b.torque[0][q]; ty[j] += b.torque[1][q]; tz[j] += b.torque[2][q];
+      U_t += b.U_t[q]; P_t += b.P_t[q]; E_slide += b.E_slide[q]; n_sliding += b.sliding[q] != 0.0;
+      const double xi[3] = {b.xi[0][q], b.xi[1][q], b.xi[2][q]};
+      writer.add(pair_key(std::uint32_t(i), std::uint32_t(j)), xi);
     }
   }
   writer.finish();
@@ -348,13 +475,12 @@ ForceSummary CellListEngine::compute_forces(Particles& p, const ContactHistory& 
   const PairData a = pair_data(p);
   const bool power = table_.dashpot_exponent != 0.0;
   if (!friction)
-    return power ? force_loop<true, false>(p, a, table_, history, next, dt_history)
-                 : force_loop<false, false>(p, a, table_, history, next, dt_history);
+    return power ? force_loop<true>(p, a, table_) : force_loop<false>(p, a, table_);
   std::fill(p.tx.begin(), p.tx.end(), 0.0);
   std::fill(p.ty.begin(), p.ty.end(), 0.0);
   std::fill(p.tz.begin(), p.tz.end(), 0.0);
-  return power ? force_loop<true, true>(p, a, table_, history, next, dt_history)
-               : force_loop<false, true>(p, a, table_, history, next, dt_history);
+  return power ? friction_force_loop<true>(p, a, table_, history, next, dt_history)
+               : friction_force_loop<false>(p, a, table_, history, next, dt_history);
 }
 
 // Pass 1 (threads over pairs): each candidate's terms (contact_term, as the
@@ -446,6 +572,12 @@ std::vector<std::pair<int, int>> CellListEngine::contact_pairs(const Particles& 
     if (s.r2 < a.d2) out.emplace_back(s.i, s.j);
   }
   return out;  // ascending already: the list is kept in canonical (i, j) order
+}
+
+bool law_loop_avx2() { return g_law_loop_avx2.load(); }
+void set_law_loop_avx2(bool on) {
+  if (on && !cpu_has_avx2()) throw std::invalid_argument("cell_list engine: this CPU has no AVX2");
+  g_law_loop_avx2.store(on);
 }
 
 }  // namespace granref

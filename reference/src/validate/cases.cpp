@@ -119,7 +119,7 @@ CaseResult oblique_impact_sliding(Code& code, const std::string& dir) {
     const double v_n = speeds[k], dt = P.integrate.dt;
     // contact point (at +R x, R = d/2 = 0.5) moves along +z at 5 v_n
     const System s0 = grain_on_fixed_sphere(P, v_n, phases[k], P.contact.e, {}, {0.0, -5.0 * v_n / 0.5, 0.0});
-    const double d = s0.contact.d, R = 0.5 * d, m = s0.m, mu = P.contact.mu;
+    const double d = s0.contact.d, m = s0.m, mu = P.contact.mu;
     const double eta = s0.contact.eta_of(Body::grain, Body::fixed);
     const double t_c = contact::contact_time(P.contact.k_n, eta, m);
     const double e_c = contact::restitution_clamped(P.contact.k_n, eta, m);

@@ -28,8 +28,11 @@ struct Evaluation {
 
 inline Evaluation spring_dashpot(double delta, double v_n, double k_n, double eta, bool clamp) {
   const double f_elastic = k_n * delta;
-  double f_n = f_elastic - eta * v_n;
-  if (clamp && f_n < 0.0) f_n = 0.0;
+  const double f_free = f_elastic - eta * v_n;
+  // No branch (a loop over contacts vectorises): the comparison is made
+  // whatever clamp says, and the value selected.
+  const bool attractive = f_free < 0.0;
+  const double f_n = clamp && attractive ? 0.0 : f_free;
   return {f_n, 0.5 * f_elastic * delta, -(f_n - f_elastic) * v_n};
 }
 

@@ -67,27 +67,31 @@ inline TangentialResult tangential_history(const TangentialParams& t, const doub
   r.Fz = -(t.k_t * z + g * vtz);
   const double F = std::sqrt(r.Fx * r.Fx + r.Fy * r.Fy + r.Fz * r.Fz);
   const double limit = t.mu * std::abs(f_n);
-  double scale = 1.0;
-  r.sliding = F > limit;
-  if (r.sliding) {
-    const double proj2 = x * x + y * y + z * z;
-    if (trial2 != 0.0) {
-      scale = limit / F;
-      const double c = g / t.k_t;
-      x = scale * (x + c * vtx) - c * vtx;
-      y = scale * (y + c * vty) - c * vty;
-      z = scale * (z + c * vtz) - c * vtz;
-      r.Fx *= scale; r.Fy *= scale; r.Fz *= scale;
-    } else {  // no displacement yet and still over the limit (only the dashpot): no force
-      scale = 0.0;
-      r.Fx = r.Fy = r.Fz = 0.0;
-    }
-    r.E_slide = 0.5 * t.k_t * (proj2 - (x * x + y * y + z * z));
-  } else {
-    r.E_slide = 0.0;
-  }
+  // Coulomb, written without branches so that a loop over contacts
+  // vectorises (the cell list's): both outcomes are computed and the law's
+  // one is selected, the arithmetic of each exactly the branchy form's
+  //   sliding, trial2 != 0: scale = limit/F, xi cut back, F_t *= scale
+  //   sliding, trial2 == 0: no displacement yet, only the dashpot over the
+  //                         limit: scale = 0, F_t = 0, xi kept
+  //   sticking:             scale = 1
+  // (an unselected limit/F or g/k_t may be inf or NaN; it is never used).
+  const bool sliding = F > limit;
+  const bool displaced = trial2 != 0.0;
+  const bool cut = sliding && displaced;
+  r.sliding = sliding;
+  const double proj2 = x * x + y * y + z * z;
+  const double q = limit / F, c = g / t.k_t;
+  const double scale = sliding ? (cut ? q : 0.0) : 1.0;
+  x = cut ? scale * (x + c * vtx) - c * vtx : x;
+  y = cut ? scale * (y + c * vty) - c * vty : y;
+  z = cut ? scale * (z + c * vtz) - c * vtz : z;
+  r.Fx = sliding ? (cut ? r.Fx * scale : 0.0) : r.Fx;
+  r.Fy = sliding ? (cut ? r.Fy * scale : 0.0) : r.Fy;
+  r.Fz = sliding ? (cut ? r.Fz * scale : 0.0) : r.Fz;
+  const double kept2 = x * x + y * y + z * z;
+  r.E_slide = sliding ? 0.5 * t.k_t * (proj2 - kept2) : 0.0;
   r.xi[0] = x; r.xi[1] = y; r.xi[2] = z;
-  r.U_t = 0.5 * t.k_t * (x * x + y * y + z * z);
+  r.U_t = 0.5 * t.k_t * kept2;
   r.P_t = scale * g * (vtx * vtx + vty * vty + vtz * vtz);
   return r;
 }

@@ -39,6 +39,13 @@ struct PairBuffers {
 };
 }  // namespace detail
 
+// The frictional force loop's law step is built for AVX2 and for baseline
+// x86-64 and runs the AVX2 build where the CPU has it; both give the same
+// bits. For tests that compare the two: which one runs, and a switch
+// (set_law_loop_avx2(true) throws where the CPU has no AVX2).
+bool law_loop_avx2();
+void set_law_loop_avx2(bool on);
+
 class CellListEngine final : public Engine {
  public:
   explicit CellListEngine(const EngineConfig& config);
