@@ -343,7 +343,10 @@ __attribute__((target("avx2"))) void law_of_block_avx2(const contact::ContactTab
                                                        double dt) {
   law_of_block_impl<kPowerDashpot>(law, b, m, dt);
 }
-bool cpu_has_avx2() { return __builtin_cpu_supports("avx2"); }
+bool cpu_has_avx2() {
+  __builtin_cpu_init();  // it may run from a static initialiser, before libgcc's own
+  return __builtin_cpu_supports("avx2");
+}
 #else
 bool cpu_has_avx2() { return false; }
 #endif
