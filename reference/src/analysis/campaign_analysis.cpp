@@ -77,9 +77,7 @@ nlohmann::json raw_collapse_json(const std::vector<Curve>& curves, nlohmann::jso
   const double m = double(curves.size());
   std::vector<Eq1Params> models;
   for (double B : pl.B) models.push_back({B, pl.psi, pl.psi, INFINITY});  // Eq. 1 with tau_c -> infinity
-  std::vector<std::vector<double>> x, y;
-  for (const auto& c : curves) { x.push_back(c.tau); y.push_back(c.K); }
-  const double raw = spread(x, y);
+  const double raw = raw_spread(curves);
   const NoiseFloor noise = noise_floor(curves, models, 1.0 + 1.0 / m, std::vector<double>(curves.size(), 1.0), 0.0);
   j.update({{"power_law", {{"psi", pl.psi}, {"se_psi", pl.se_psi}, {"B", pl.B}, {"rms_log", pl.rms_log}, {"n_bins", pl.n}}},
             {"raw_spread", raw}, {"noise_floor", noise.floor}, {"noise_bound", noise.bound},
@@ -234,7 +232,7 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
                     {"quiet_factor", opt.quiet_factor}, {"exclude_slipping", opt.exclude_slipping},
                     {"from_last_slip", opt.from_last_slip}};
   std::vector<const Replica*> q1;
-  std::map<const Replica*, Eq1Params> joint_model;  // each Q = 1 curve's Eq. 1 curve in the joint fit
+  std::map<const Replica*, std::size_t> joint_index;  // each Q = 1 curve's place in the joint fit
   std::ostringstream tab;
   tab << fmt::format("{:<16} {:>8} {:>6} {:>10} {:>14} {:>14} {:>16} {:>8}  {}\n", "replica", "delta", "Q", "A",
                      "psi1", "psi2", "tau_c", "rms_ln", "note");
@@ -283,7 +281,7 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
                     {"rms_log", jf.rms_log}, {"converged", jf.converged}, {"message", jf.message}};
     out["mean_over_replicas"] = {{"n", nf}, {"psi1", m1}, {"sd_psi1", s1}, {"psi2", m2}, {"sd_psi2", s2}};
     out["joint"]["A"] = jf.A;
-    for (std::size_t k = 0; k < q1.size(); ++k) joint_model[q1[k]] = {jf.A[k], jf.psi1, jf.psi2, jf.tau_c[k]};
+    for (std::size_t k = 0; k < q1.size(); ++k) joint_index[q1[k]] = k;
     // A replica without a converged fit of its own gets the loss scaling
     // (Fig. 4) split at its tau_c from the joint fit.
     for (auto& j : out["replicas"])
@@ -327,9 +325,9 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
       for (const auto& [k, r] : per_slip) g.push_back(r);
       std::vector<Eq1Params> models;
       std::vector<double> tcs, se_tcs;
-      for (const auto* r : g) {
-        models.push_back(joint_model.at(r));
-        const std::size_t k = std::size_t(std::find(q1.begin(), q1.end(), r) - q1.begin());
+      for (const auto* r : g) {  // each curve's share of the joint fit
+        const std::size_t k = joint_index.at(r);
+        models.push_back({jf.A[k], jf.psi1, jf.psi2, jf.tau_c[k]});
         tcs.push_back(jf.tau_c[k]);
         se_tcs.push_back(jf.se_tau_c[k]);
       }

@@ -135,12 +135,16 @@ std::string raw_verdict(double raw_spread, const NoiseFloor& n) {
          (raw_spread <= n.bound ? "agree within noise" : "differ beyond noise");
 }
 
-Collapse collapse_quality(const std::vector<Curve>& curves, const std::vector<double>& tau_c, double alpha) {
-  if (tau_c.size() != curves.size()) throw std::invalid_argument("collapse: one tau_c per curve");
+double raw_spread(const std::vector<Curve>& curves) {
   std::vector<std::vector<double>> x, y;
   for (const auto& c : curves) { x.push_back(c.tau); y.push_back(c.K); }
+  return spread(x, y);
+}
+
+Collapse collapse_quality(const std::vector<Curve>& curves, const std::vector<double>& tau_c, double alpha) {
+  if (tau_c.size() != curves.size()) throw std::invalid_argument("collapse: one tau_c per curve");
   Collapse r;
-  r.raw_spread = spread(x, y);
+  r.raw_spread = raw_spread(curves);
   const auto [xs, ys] = rescaled(curves, tau_c, alpha);
   r.rescaled_spread = spread(xs, ys);
   r.quality = r.raw_spread > 0 ? r.rescaled_spread / r.raw_spread : 0.0;

@@ -350,17 +350,13 @@ bool cpu_has_avx2() {
 #else
 bool cpu_has_avx2() { return false; }
 #endif
-template <bool kPowerDashpot>
-void law_of_block_baseline(const contact::ContactTable& law, FrictionBlock& b, std::size_t m, double dt) {
-  law_of_block_impl<kPowerDashpot>(law, b, m, dt);
-}
 std::atomic<bool> g_law_loop_avx2{cpu_has_avx2()};
 template <bool kPowerDashpot>
 void law_of_block(const contact::ContactTable& law, FrictionBlock& b, std::size_t m, double dt) {
 #if defined(__x86_64__)
   if (g_law_loop_avx2.load(std::memory_order_relaxed)) return law_of_block_avx2<kPowerDashpot>(law, b, m, dt);
 #endif
-  law_of_block_baseline<kPowerDashpot>(law, b, m, dt);
+  law_of_block_impl<kPowerDashpot>(law, b, m, dt);  // baseline x86-64
 }
 
 template <bool kPowerDashpot>
@@ -385,7 +381,7 @@ ForceSummary friction_force_loop(Particles& p, const PairData& a, const contact:
       if (s.r2 >= a.d2) continue;
       ++n_contacts;
       if (s.r2 == 0.0) {  // r == 0: delta = d, no force, no history
-        max_overlap = std::max(max_overlap, law.d - std::sqrt(s.r2));
+        max_overlap = std::max(max_overlap, law.d);
         continue;
       }
       const int i = s.i, j = s.j;

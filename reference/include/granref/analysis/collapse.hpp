@@ -22,6 +22,9 @@ double alpha_of_psi1(double psi1);
 // Throws if the curves share no range of x.
 double spread(const std::vector<std::vector<double>>& x, const std::vector<std::vector<double>>& y);
 
+// The spread of the curves as they are, (tau, K).
+double raw_spread(const std::vector<Curve>& curves);
+
 struct Collapse {
   double raw_spread = 0.0;       // curves in (tau, K)
   double rescaled_spread = 0.0;  // curves in (tau/tau_c, tau_c^alpha K)
