@@ -49,8 +49,7 @@ void CellListEngine::rebuild(const Particles& p) {
   const std::size_t n = p.size();
   x0_ = p.x; y0_ = p.y; z0_ = p.z;
   pair_i_.clear(); pair_j_.clear(); shift_x_.clear(); shift_y_.clear(); shift_z_.clear();
-  pair_eta_.clear(); pair_m_eff_.clear(); pair_key_.clear();
-  n_written_ = 0;  // no history maps onto the new list by index
+  pair_eta_.clear(); pair_m_eff_.clear();
   if (n == 0) { valid_ = true; ++n_builds_; return; }
 
   // Cells: at least r_list wide, periodic in x and y; in z periodic when the
@@ -153,7 +152,6 @@ void CellListEngine::rebuild(const Particles& p) {
       for (std::size_t v = u; v > 0 && row[v - 1].j > row[v].j; --v) std::swap(row[v - 1], row[v]);
     for (const auto& cand : row) {
       pair_i_.push_back(a); pair_j_.push_back(cand.j);
-      pair_key_.push_back(pair_key(std::uint32_t(a), std::uint32_t(cand.j)));
       shift_x_.push_back(cand.sx); shift_y_.push_back(cand.sy); shift_z_.push_back(cand.sz);
       pair_eta_.push_back(table_.eta_of(p.body[a], p.body[std::size_t(cand.j)]));
       pair_m_eff_.push_back(table_.m_eff_of(p.body[a], p.body[std::size_t(cand.j)]));
@@ -294,21 +292,19 @@ ForceSummary force_loop(Particles& p, const PairData& a, const contact::ContactT
   return sum;
 }
 
-// The serial loop with friction, in blocks of kBlock candidates: (1) the
-// block's contacts at r > 0 gathered, in pair order, into arrays (their
-// separation, relative velocity, spins and history), without a branch on
-// contact: every candidate's terms are stored at the next free slot and the
-// slot is kept only for a contact (a contact at r == 0 is only counted: it
-// adds zeros and keeps no history); (2) the law over the gathered contacts,
-// one independent evaluation each, a loop the compiler vectorises
-// (contact_force's Coulomb step has no branch); (3) each result added in pair
-// order, with torques and the new history (ascending keys). Per contact the
-// same operations on the same numbers, in pair order, as a loop that
-// evaluates and adds one contact at a time (the threaded path's pass 1 and
-// 2): bitwise the same result (tests/unit/test_threads.cpp).
+// The serial loop with friction, in blocks of candidates: (1) the block's
+// contacts at r > 0 gathered, in pair order, into arrays (their separation,
+// relative velocity, spins and history; a contact at r == 0 only counted: it
+// adds zeros and keeps no history); (2) the law over the
+// gathered contacts, one independent evaluation each, a loop the compiler
+// vectorises (contact_force's Coulomb step has no branch); (3) each result
+// added in pair order, with torques and the new history (ascending keys).
+// Per contact the same operations on the same numbers, in pair order, as a
+// loop that evaluates and adds one contact at a time (the threaded path's
+// pass 1 and 2): bitwise the same result (tests/unit/test_threads.cpp).
 constexpr std::size_t kBlock = 64;
 struct FrictionBlock {
-  std::int32_t i[kBlock], j[kBlock], k[kBlock];
+  std::int32_t i[kBlock], j[kBlock];
   double dx[kBlock], dy[kBlock], dz[kBlock], r2[kBlock], eta[kBlock], m_eff[kBlock];
   double dv[3][kBlock], w_i[3][kBlock], w_j[3][kBlock], xi0[3][kBlock];
   double f[3][kBlock], torque[3][kBlock], xi[3][kBlock];
@@ -363,14 +359,10 @@ void law_of_block(const contact::ContactTable& law, FrictionBlock& b, std::size_
   law_of_block_impl<kPowerDashpot>(law, b, m, dt);  // baseline x86-64
 }
 
-// hist_at[k]: the index of candidate k's entry in `history`, -1 for none
-// (CellListEngine::map_history). written_from: filled with the candidate of
-// each entry of `next`, for the next evaluation's map.
 template <bool kPowerDashpot>
 ForceSummary friction_force_loop(Particles& p, const PairData& a, const contact::ContactTable& law_in,
-                                 const ContactHistory& history, const std::int32_t* hist_at, ContactHistory& next,
-                                 std::int32_t* written_from, double dt) {
-  FrictionBlock b;  // ~18 KB on the stack: stays in L1
+                                 const ContactHistory& history, ContactHistory& next, double dt) {
+  FrictionBlock b;  // ~17 KB on the stack: stays in L1
   const contact::ContactTable law = law_in;  // a local copy: the stores into p.f cannot alias it
   double* fx = p.fx.data();
   double* fy = p.fy.data();
@@ -378,32 +370,30 @@ ForceSummary friction_force_loop(Particles& p, const PairData& a, const contact:
   double* tx = p.tx.data();
   double* ty = p.ty.data();
   double* tz = p.tz.data();
-  const double* xi_hist = history.xi.data();
-  static constexpr double kNoHistory[3] = {0.0, 0.0, 0.0};  // 0.0 + v dt == v dt: a new contact
+  HistoryCursor cursor(history);
   HistoryWriter writer(next, a.n);
   double U = 0.0, P = 0.0, max_overlap = 0.0, U_t = 0.0, P_t = 0.0, E_slide = 0.0;
-  std::size_t n_contacts = 0, n_sliding = 0, n_written = 0;
-  bool touching_at_r0 = false;
-  for (std::size_t k0 = 0; k0 < a.n; k0 += kBlock) {
-    const std::size_t k1 = std::min(a.n, k0 + kBlock);
+  std::size_t n_contacts = 0, n_sliding = 0;
+  for (std::size_t k = 0; k < a.n;) {
     std::size_t m = 0;
-    for (std::size_t k = k0; k < k1; ++k) {  // (1)
+    for (; k < a.n && m < kBlock; ++k) {  // (1)
       const Separation s = separation(a, k);
-      const bool touching = s.r2 < a.d2;
-      const bool at_r0 = touching & (s.r2 == 0.0);  // r == 0: delta = d, no force, no history
-      n_contacts += touching;
-      touching_at_r0 |= at_r0;
+      if (s.r2 >= a.d2) continue;
+      ++n_contacts;
+      if (s.r2 == 0.0) {  // r == 0: delta = d, no force, no history
+        max_overlap = std::max(max_overlap, law.d);
+        continue;
+      }
       const int i = s.i, j = s.j;
-      const std::int32_t h = hist_at[k];
-      const double* xi_old = h >= 0 ? xi_hist + 3 * std::size_t(h) : kNoHistory;
-      b.i[m] = i; b.j[m] = j; b.k[m] = std::int32_t(k);
+      const double* xi_old = cursor.find(key_of(s));
+      b.i[m] = i; b.j[m] = j;
       b.dx[m] = s.dx; b.dy[m] = s.dy; b.dz[m] = s.dz; b.r2[m] = s.r2;
       b.dv[0][m] = a.vx[j] - a.vx[i]; b.dv[1][m] = a.vy[j] - a.vy[i]; b.dv[2][m] = a.vz[j] - a.vz[i];
       b.w_i[0][m] = a.wx[i]; b.w_i[1][m] = a.wy[i]; b.w_i[2][m] = a.wz[i];
       b.w_j[0][m] = a.wx[j]; b.w_j[1][m] = a.wy[j]; b.w_j[2][m] = a.wz[j];
-      b.xi0[0][m] = xi_old[0]; b.xi0[1][m] = xi_old[1]; b.xi0[2][m] = xi_old[2];
+      for (int q = 0; q < 3; ++q) b.xi0[q][m] = xi_old ? xi_old[q] : 0.0;  // 0.0 + v dt == v dt: a new contact
       b.eta[m] = a.eta[k]; b.m_eff[m] = a.m_eff[k];
-      m += std::size_t(touching & !at_r0);  // the slot is kept only for a contact with a force
+      ++m;
     }
     law_of_block<kPowerDashpot>(law, b, m, dt);  // (2)
     for (std::size_t q = 0; q < m; ++q) {  // (3)
@@ -418,11 +408,9 @@ ForceSummary friction_force_loop(Particles& p, const PairData& a, const contact:
       U_t += b.U_t[q]; P_t += b.P_t[q]; E_slide += b.E_slide[q]; n_sliding += b.sliding[q] != 0.0;
       const double xi[3] = {b.xi[0][q], b.xi[1][q], b.xi[2][q]};
       writer.add(pair_key(std::uint32_t(i), std::uint32_t(j)), xi);
-      written_from[n_written++] = b.k[q];
     }
   }
   writer.finish();
-  if (touching_at_r0) max_overlap = std::max(max_overlap, law.d);
   ForceSummary sum;
   sum.U_elastic = U;
   sum.P_dissipation = P;
@@ -477,8 +465,8 @@ detail::PairData CellListEngine::pair_data(const Particles& p) const {
 ForceSummary CellListEngine::compute_forces(Particles& p, const ContactHistory& history, ContactHistory& next,
                                             double dt_history) {
   if (needs_rebuild(p)) rebuild(p);
+  next.clear();
   const bool friction = table_.friction();
-  if (threads_ > 1 || !friction) next.clear();  // the serial frictional loop overwrites it (HistoryWriter)
   if (threads_ > 1) return compute_forces_threaded(p, history, next, dt_history);
   std::fill(p.fx.begin(), p.fx.end(), 0.0);
   std::fill(p.fy.begin(), p.fy.end(), 0.0);
@@ -490,35 +478,8 @@ ForceSummary CellListEngine::compute_forces(Particles& p, const ContactHistory& 
   std::fill(p.tx.begin(), p.tx.end(), 0.0);
   std::fill(p.ty.begin(), p.ty.end(), 0.0);
   std::fill(p.tz.begin(), p.tz.end(), 0.0);
-  map_history(history);
-  written_from_.resize(pair_i_.size());
-  const ForceSummary sum =
-      power ? friction_force_loop<true>(p, a, table_, history, hist_at_.data(), next, written_from_.data(), dt_history)
-            : friction_force_loop<false>(p, a, table_, history, hist_at_.data(), next, written_from_.data(), dt_history);
-  n_written_ = next.size();
-  return sum;
-}
-
-// hist_at_[k] = the index of candidate k's entry in h, -1 for none. A history
-// this engine wrote from the current list (the usual case: the last step's)
-// is mapped by the candidates its entries came from, after checking that
-// every entry's key is that candidate's; any other (after a rebuild, a
-// restart, another engine's) by one merge walk (both are ascending). Either
-// way the map is a function of h's keys alone.
-void CellListEngine::map_history(const ContactHistory& h) {
-  const std::size_t np = pair_i_.size(), nh = h.size();
-  hist_at_.assign(np, -1);
-  bool ours = n_written_ == nh;
-  for (std::size_t n = 0; ours && n < nh; ++n) ours = h.pair[n] == pair_key_[std::size_t(written_from_[n])];
-  if (ours) {
-    for (std::size_t n = 0; n < nh; ++n) hist_at_[std::size_t(written_from_[n])] = std::int32_t(n);
-    return;
-  }
-  std::size_t n = 0;
-  for (std::size_t k = 0; k < np && n < nh; ++k) {
-    while (n < nh && h.pair[n] < pair_key_[k]) ++n;
-    if (n < nh && h.pair[n] == pair_key_[k]) hist_at_[k] = std::int32_t(n);
-  }
+  return power ? friction_force_loop<true>(p, a, table_, history, next, dt_history)
+               : friction_force_loop<false>(p, a, table_, history, next, dt_history);
 }
 
 // Pass 1 (threads over pairs): each candidate's terms (contact_term, as the

@@ -93,13 +93,6 @@ class CellListEngine final : public Engine {
   std::vector<double> inc_sign_;
   detail::PairBuffers buffers_;
   std::vector<const double*> hist_of_pair_;  // with friction: each candidate's history in the evaluated state
-  // serial frictional path: each candidate's key, the index of its entry in
-  // the evaluated history (-1: none), and the candidate of each entry of the
-  // last history written (n_written_ of them; 0 after a rebuild)
-  void map_history(const ContactHistory& h);
-  std::vector<std::uint64_t> pair_key_;
-  std::vector<std::int32_t> hist_at_, written_from_;
-  std::size_t n_written_ = 0;
 };
 
 }  // namespace granref
