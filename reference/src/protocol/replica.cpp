@@ -102,8 +102,9 @@ nlohmann::json start_from_slip(Checkpoint& c, Engine& engine, Integrator& integ,
                                const std::string& stem, ReplicaReport& rep, std::vector<int>& is_rattler) {
   System& s = c.system;
   const StepConfig& cfg = integ.config();
-  const long long window_steps = Cadence(cfg.dt).steps_of(P.rattler.window);
-  const long long contact_steps = Cadence(cfg.dt).steps_of(P.rattler.sample_every);
+  Cadence cadence(cfg.dt);
+  const long long window_steps = cadence.steps_of(P.rattler.window);
+  const long long contact_steps = cadence.steps_of(P.rattler.sample_every);
   const int z_min = rattler_min_contacts(P);
   nlohmann::json start_proto;
   rep.slip = c.protocol.at("slip").get<Slip>();
@@ -115,7 +116,6 @@ nlohmann::json start_from_slip(Checkpoint& c, Engine& engine, Integrator& integ,
   // 1. Keep driving to t_c, sampling contacts over the last window.
   const long long n_pre = std::llround(rep.delta / cfg.dt);
   PersistentContacts window;
-  Cadence cadence(cfg.dt);
   cadence.each_step([&](long long k) {
     const long long left = n_pre - k;
     if (left < window_steps && left % contact_steps == 0) window.add_sample(engine.contact_pairs(s.p));
@@ -266,8 +266,9 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
   const StepConfig cfg{P.integrate.dt, P.integrate.max_overlap};
   auto integ = make_integrator(parse_method(P.integrate.method), cfg, P.integrate.tolerance);
   integ->assume_forces_current();  // a checkpoint holds the forces of its state
-  const long long window_steps = Cadence(cfg.dt).steps_of(P.rattler.window);
-  const long long contact_steps = Cadence(cfg.dt).steps_of(P.rattler.sample_every);
+  Cadence cadence(cfg.dt);
+  const long long window_steps = cadence.steps_of(P.rattler.window);
+  const long long contact_steps = cadence.steps_of(P.rattler.sample_every);
   const int z_min = rattler_min_contacts(P);  // P.contact is the checkpoint's
 
   fs::create_directories(P.output.dir);
@@ -372,7 +373,6 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
     if (!have_contacts) { contacts = engine->contact_pairs(s.p); have_contacts = true; }
     return contacts;
   };
-  Cadence cadence(cfg.dt);
   cadence
       .each_step([&](long long) {
         tau = s.t - rep.t_s;
