@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
 
+#include <array>
 #include <cmath>
 
 #include "granref/analysis/collapse.hpp"
@@ -184,17 +185,26 @@ TEST_CASE("the shared power law is exact on exact curves and its error bar cover
   CHECK(f.psi == Approx(1.8).epsilon(1e-12));
   for (std::size_t k = 0; k < B.size(); ++k) CHECK(f.B[k] == Approx(B[k]).epsilon(1e-10));
   CHECK(f.rms_log < 1e-10);
-  // With noise sigma = 0.1 in ln K, the 1.96-se interval covers psi in 95% of
-  // 400 seeds: binomial mean 380, sd 4.4; accept +- 3 sd.
+  for (std::size_t k = 0; k < B.size(); ++k) CHECK(f.se_ln_B[k] < 1e-10);
+  // With noise sigma = 0.1 in ln K, the 1.96-se interval covers psi, and
+  // each curve's ln B_k, in 95% of 400 seeds: binomial mean 380, sd 4.4;
+  // accept +- 3 sd (each curve's count on its own: the four share the slope).
   int hits = 0;
+  std::array<int, 4> hits_B{};
   for (std::uint64_t seed = 1; seed <= 400; ++seed) {
     std::vector<Curve> noisy;
     for (std::size_t k = 0; k < 4; ++k) noisy.push_back(synthetic({0.1 * double(k + 1), 1.8, 1.8, 1e3}, 0.1, seed * 10 + k, 30));
     const JointPowerLaw g = fit_power_law_joint(noisy);
     hits += std::abs(g.psi - 1.8) <= 1.96 * g.se_psi;
+    for (std::size_t k = 0; k < 4; ++k)
+      hits_B[k] += std::abs(std::log(g.B[k]) - std::log(0.1 * double(k + 1))) <= 1.96 * g.se_ln_B[k];
   }
   CHECK(hits >= 367);
   CHECK(hits <= 393);
+  for (int h : hits_B) {
+    CHECK(h >= 367);
+    CHECK(h <= 393);
+  }
   CHECK_THROWS(fit_power_law_joint({}));
   Curve one_point;
   one_point.tau = {10.0};

@@ -37,6 +37,27 @@ def eps(r, reading, window, key="epsilon"):
     return None if d is None else d.get(key)
 
 
+def q_dependence(entry, reps):
+    """tau_c and the amplitude of each curve of a Q sweep: from the joint Eq. 1
+    fit where tau_c is determined, else the amplitude B of the power law the
+    curves share (K = B tau^-psi) with the standard error of ln B."""
+    Q = {r["id"]: r["Q"] for r in reps}
+    where = f"slip {entry['slip']}: " if "slip" in entry else ""
+    if "error" in entry:
+        return where + "not computed"
+    order = sorted(range(len(entry["replicas"])), key=lambda k: Q[entry["replicas"][k]])
+    if "tau_c_not_determined" in entry:
+        pl = entry["power_law"]
+        return where + "tau_c not determined; amplitude B of the shared power law (se of ln B): " + ", ".join(
+            f"Q = {Q[entry['replicas'][k]]:g}: {pl['B'][k]:.3g} ({pl['se_ln_B'][k]:.2g})" for k in order)
+    j = entry.get("joint")
+    if not j:
+        return where + "-"
+    return where + "joint Eq. 1 fit, tau_c and A: " + ", ".join(
+        f"Q = {Q[entry['replicas'][k]]:g}: {j['tau_c'][k]:.3g} +- {j['se_tau_c'][k]:.2g}, {j['A'][k]:.3g} +- {j['se_A'][k]:.2g}"
+        for k in order)
+
+
 def rows(folder):
     """(quantity, paper, granref) rows of one analysed campaign folder."""
     A = json.load(open(os.path.join(folder, "analysis.json")))
@@ -102,6 +123,9 @@ def rows(folder):
                 texts.append(f"slip {entry['slip']}: spread {entry['spread_in_t_minus_t_s']:.3g} in t - t_s, "
                              f"{entry['spread_in_t_minus_t_c']:.3g} in t - t_c")
         out.append((f"collapse {name}", "collapse", " // ".join(texts) if texts else "-"))
+        if key == "across_Q":
+            out.append(("tau_c and amplitude against Q (one slip, Delta fixed)", "tau_c falls as Q grows",
+                        " // ".join(q_dependence(entry, reps) for entry in entries) if entries else "-"))
     out.append(("top plate: mean speed, first / last quarter of the replica", "damped oscillations that come to rest",
                 f"{ms([x['plate']['mean_speed_first_quarter'] for x in fr if x.get('plate')])} / "
                 f"{ms([x['plate']['mean_speed_last_quarter'] for x in fr if x.get('plate')])}"))

@@ -79,7 +79,7 @@ nlohmann::json raw_collapse_json(const std::vector<Curve>& curves, nlohmann::jso
   for (double B : pl.B) models.push_back({B, pl.psi, pl.psi, INFINITY});  // Eq. 1 with tau_c -> infinity
   const double raw = raw_spread(curves);
   const NoiseFloor noise = noise_floor(curves, models, 1.0 + 1.0 / m, std::vector<double>(curves.size(), 1.0), 0.0);
-  j.update({{"power_law", {{"psi", pl.psi}, {"se_psi", pl.se_psi}, {"B", pl.B}, {"rms_log", pl.rms_log}, {"n_bins", pl.n}}},
+  j.update({{"power_law", {{"psi", pl.psi}, {"se_psi", pl.se_psi}, {"B", pl.B}, {"se_ln_B", pl.se_ln_B}, {"rms_log", pl.rms_log}, {"n_bins", pl.n}}},
             {"raw_spread", raw}, {"noise_floor", noise.floor}, {"noise_bound", noise.bound},
             {"noise_points", noise.n_points}, {"verdict", raw_verdict(raw, noise)}});
   return j;

@@ -87,6 +87,7 @@ JointPowerLaw fit_power_law_joint(const std::vector<Curve>& curves) {
   if (dof < 1) throw std::invalid_argument("fit_power_law_joint: no more points than parameters");
   r.psi = -slope;
   r.se_psi = std::sqrt(rss / dof / sxx);
+  for (std::size_t k = 0; k < m; ++k) r.se_ln_B.push_back(std::sqrt(rss / dof * (1.0 / double(lx[k].size()) + mx[k] * mx[k] / sxx)));
   r.rms_log = std::sqrt(rss / r.n);
   return r;
 }

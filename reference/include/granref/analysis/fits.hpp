@@ -63,10 +63,14 @@ PowerLawFit fit_power_law(const std::vector<double>& tau, const std::vector<doub
 // squares in (ln tau, ln K), unweighted: with x, y each curve's ln tau, ln K
 // less that curve's means, psi = -sum x y / sum x^2 over all points, and
 // se_psi^2 = s^2 / sum x^2 with s^2 = RSS / (N - m - 1) (N points, m curves,
-// m + 1 parameters). The s_log of the curves are not used.
+// m + 1 parameters). ln B_k = ybar_k + psi xbar_k (ybar_k, xbar_k: curve
+// k's mean ln K and ln tau), and since ybar_k and the slope are uncorrelated
+// (the slope is fitted to centred data), se(ln B_k)^2 = s^2 (1/n_k +
+// xbar_k^2 / sum x^2), n_k the curve's points. The s_log of the curves are
+// not used.
 struct JointPowerLaw {
   double psi = 0.0, se_psi = 0.0, rms_log = 0.0;
-  std::vector<double> B;
+  std::vector<double> B, se_ln_B;
   int n = 0;  // points
 };
 JointPowerLaw fit_power_law_joint(const std::vector<Curve>& curves);
