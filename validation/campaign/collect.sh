@@ -18,8 +18,15 @@ done
 [ -f "$src/replicas/s0003-d10-q1.rattlers.tsv" ] && cp "$src/replicas/s0003-d10-q1.rattlers.tsv" "$dst/replicas/"
 # The engine-drift tests (tests/CMakeLists.txt) re-simulate one replica of each
 # paper campaign from its start: s0003-d10-q1 (frictionless), s0013-d2-q1 (frictional).
+# A campaign folder seeded with the committed replicas' summaries (to run only
+# the missing ones) does not hold that checkpoint: the committed one is kept.
+keep_start() {
+  if [ -f "$src/replicas/$1.start.ckpt" ]; then cp "$src/replicas/$1.start.ckpt" "$dst/replicas/"
+  elif [ ! -f "$dst/replicas/$1.start.ckpt" ]; then echo "collect.sh: $src/replicas/$1.start.ckpt is missing" >&2; exit 1
+  fi
+}
 case "$(basename "$dst")" in
-  paper) cp "$src/replicas/s0003-d10-q1.start.ckpt" "$dst/replicas/" ;;
-  paper-friction) cp "$src/replicas/s0013-d2-q1.start.ckpt" "$dst/replicas/" ;;
+  paper) keep_start s0003-d10-q1 ;;
+  paper-friction) keep_start s0013-d2-q1 ;;
 esac
 echo "collected $(ls "$dst"/replicas/*.bins.tsv | wc -l) replicas into $dst"
