@@ -29,6 +29,7 @@ add_executable(granref_tests
   unit/test_friction.cpp
   unit/test_integrators.cpp
   unit/test_threads.cpp
+  unit/test_cell_grid.cpp
   unit/test_tile.cpp
 )
 target_include_directories(granref_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

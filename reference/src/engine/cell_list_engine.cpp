@@ -24,15 +24,39 @@ inline double round_half_away(double v) {
 }
 }  // namespace
 
-CellListEngine::CellListEngine(const EngineConfig& config)
+CellListEngine::CellListEngine(const EngineConfig& config, CellCap cap)
     : box_(config.box), table_(config.table), skin_(config.skin), r_list_(config.table.d + config.skin),
-      threads_(config.threads) {
+      cell_cap_(cap), threads_(config.threads) {
   if (!(skin_ > 0.0)) throw std::invalid_argument("cell_list engine: skin must be > 0");
   if (threads_ < 1) throw std::invalid_argument("cell_list engine: threads must be >= 1");
   // One periodic image per pair within r_list: needs L > 2 r_list.
   if (box_.Lx <= 2.0 * r_list_ || box_.Ly <= 2.0 * r_list_ || (box_.periodic_z() && box_.Lz <= 2.0 * r_list_))
     throw std::invalid_argument(std::string("cell_list engine: Lx, Ly") + (box_.periodic_z() ? " and Lz" : " and") +
                                 " must exceed 2 (d + skin) = " + std::to_string(2.0 * r_list_));
+}
+
+std::array<int, 3> CellListEngine::cell_grid(const Box& box, double r_list, double zspan, std::size_t n,
+                                             CellCap cap) {
+  const bool pz = box.periodic_z();
+  // Open in z the particles' extent sets the cells; 4 n + 1 bounds them when
+  // the extent is huge (a grain far away) whatever the cap.
+  const int ncz_max = pz ? (1 << 20) : int(std::min<std::size_t>(4 * n + 1, 1u << 20));
+  std::array<int, 3> nc{std::max(1, int(std::floor(box.Lx / r_list))), std::max(1, int(std::floor(box.Ly / r_list))),
+                        std::max(1, std::min(ncz_max, int(std::floor(zspan / r_list))))};
+  if (cap == CellCap::none) return nc;
+  // Coarser cells are as correct as fine ones (any cell at least r_list wide
+  // holds every partner of its particles in its 27 neighbours) and the pair
+  // list is sorted into canonical order whatever the cells, so the cap changes
+  // no force, only what a rebuild costs: with at most 8 n + 27 cells the cell
+  // table and the neighbour table are O(n), like the particle loop. Without
+  // it a sparse scene (two grains in a 40 x 40 box) rebuilt ~700 cells per
+  // particle. Halving the axis with the most cells keeps the cells near cubic.
+  const std::size_t max_cells = 8 * n + 27;
+  while (std::size_t(nc[0]) * std::size_t(nc[1]) * std::size_t(nc[2]) > max_cells) {
+    const auto axis = std::size_t(std::max_element(nc.begin(), nc.end()) - nc.begin());  // ties: x, then y
+    nc[axis] = std::max(1, nc[axis] / 2);
+  }
+  return nc;
 }
 
 bool CellListEngine::needs_rebuild(const Particles& p) const {
@@ -55,13 +79,11 @@ void CellListEngine::rebuild(const Particles& p) {
   // Cells: at least r_list wide, periodic in x and y; in z periodic when the
   // box is, else spanning the particles' extent.
   const bool pz = box_.periodic_z();
-  const int ncx = std::max(1, int(std::floor(box_.Lx / r_list_)));
-  const int ncy = std::max(1, int(std::floor(box_.Ly / r_list_)));
   const auto [zlo_it, zhi_it] = std::minmax_element(p.z.begin(), p.z.end());
   const double zlo = pz ? 0.0 : *zlo_it, zspan = pz ? box_.Lz : *zhi_it - zlo;
   if (!std::isfinite(*zhi_it - *zlo_it)) throw std::runtime_error("cell_list engine: non-finite particle position");
-  const int ncz_max = pz ? (1 << 20) : int(std::min<std::size_t>(4 * n + 1, 1u << 20));
-  const int ncz = std::max(1, std::min(ncz_max, int(std::floor(zspan / r_list_))));
+  const std::array<int, 3> grid = cell_grid(box_, r_list_, zspan, n, cell_cap_);
+  const int ncx = grid[0], ncy = grid[1], ncz = grid[2];  // named: a lambda below captures them
   const double cx = box_.Lx / ncx, cy = box_.Ly / ncy, cz = pz ? box_.Lz / ncz : std::max(r_list_, zspan / ncz);
 
   auto cell_of = [&](std::size_t i) {
@@ -88,8 +110,8 @@ void CellListEngine::rebuild(const Particles& p) {
   // Each cell's neighbour cells (kept while the grid stays the same),
   // de-duplicated: with fewer than 3 cells along a periodic axis two offsets
   // wrap onto the same cell.
-  if (grid_ != std::array<int, 3>{ncx, ncy, ncz} || grid_periodic_z_ != pz) {
-    grid_ = {ncx, ncy, ncz};
+  if (grid_ != grid || grid_periodic_z_ != pz) {
+    grid_ = grid;
     grid_periodic_z_ = pz;
     cell_nbr_.resize(27 * n_cells);
     cell_nbr_count_.resize(n_cells);

@@ -46,9 +46,14 @@ struct PairBuffers {
 bool law_loop_avx2();
 void set_law_loop_avx2(bool on);
 
+// How fine the cell grid may be: by_particles (the engine's rule) caps it at
+// 8 n + 27 cells for n particles, so that a sparse scene's rebuild costs O(n);
+// none keeps cells as close to r_list as the box allows (tests compare the two).
+enum class CellCap { by_particles, none };
+
 class CellListEngine final : public Engine {
  public:
-  explicit CellListEngine(const EngineConfig& config);
+  explicit CellListEngine(const EngineConfig& config, CellCap cap = CellCap::by_particles);
   static constexpr const char* kind = "cell_list";  // make_engine() key
   const char* name() const override { return kind; }
   using Engine::compute_forces;
@@ -58,6 +63,11 @@ class CellListEngine final : public Engine {
 
   std::size_t n_candidates() const { return pair_i_.size(); }
   long long n_builds() const { return n_builds_; }
+  // Cells along x, y, z of the last build.
+  std::array<int, 3> grid() const { return grid_; }
+  // The grid for n particles in box with cells at least r_list wide; open in
+  // z, zspan is the particles' extent (with a periodic z, Lz).
+  static std::array<int, 3> cell_grid(const Box& box, double r_list, double zspan, std::size_t n, CellCap cap);
   // Forces the next evaluation to rebuild (after positions jump, e.g. a restart).
   void invalidate() { valid_ = false; }
 
@@ -72,6 +82,7 @@ class CellListEngine final : public Engine {
   contact::ContactTable table_;
   double skin_;
   double r_list_;  // d + skin
+  CellCap cell_cap_;
   bool valid_ = false;
   long long n_builds_ = 0;
   // candidate pairs (structure of arrays)
