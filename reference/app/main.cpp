@@ -66,10 +66,18 @@ struct ReplicaFlags {
   bool snapshots = false;
 };
 
+// The case file's parameters, or the built-in defaults for an empty path.
+// (Not a ?: between a temporary Params{} and load_case(): GCC 12 warned,
+// falsely, that the temporary's vectors might be used uninitialised.)
+granref::Params case_or_default(const std::string& path) {
+  if (path.empty()) return granref::Params{};
+  return granref::load_case(path);
+}
+
 int cmd_replica(const ReplicaFlags& f) {
   granref::Params P;
   try {
-    P = f.case_path.empty() ? granref::Params{} : granref::load_case(f.case_path);
+    P = case_or_default(f.case_path);
     if (!f.out_dir.empty()) P.output.dir = f.out_dir;
     P.output.prefix = f.prefix.empty() ? "replica" : f.prefix;
     if (!std::isnan(f.delta)) P.replica.delta = f.delta;
@@ -102,7 +110,7 @@ int cmd_replica(const ReplicaFlags& f) {
 int cmd_campaign(const std::string& case_path, const std::string& out_dir, int workers) {
   granref::Params P;
   try {
-    P = case_path.empty() ? granref::Params{} : granref::load_case(case_path);
+    P = case_or_default(case_path);
     if (!out_dir.empty()) P.output.dir = out_dir;
     if (workers > 0) P.campaign.workers = workers;
     granref::validate(P, case_path.empty() ? "built-in default case" : case_path);
@@ -185,7 +193,7 @@ int cmd_toy(const granref::ToySpec& spec, const std::string& out_dir, int seeds)
 int cmd_export_lammps(const std::string& case_path, const std::string& from, const std::string& dir, long long steps,
                       long long dump_every, double agitate) {
   try {
-    const granref::Params P = case_path.empty() ? granref::Params{} : granref::load_case(case_path);
+    const granref::Params P = case_or_default(case_path);
     if (from.empty()) std::cerr << "preparing the packing (as granref run does)...\n";
     const auto e = granref::export_lammps_state(P, from, dir, steps, dump_every, agitate);
     if (e.histories_dropped)
@@ -224,7 +232,7 @@ int cmd_tile(const std::string& from, const std::string& out, int nx, int ny) {
 int cmd_run(const std::string& case_path, const std::string& out_dir) {
   granref::Params P;
   try {
-    P = case_path.empty() ? granref::Params{} : granref::load_case(case_path);
+    P = case_or_default(case_path);
     if (!out_dir.empty()) P.output.dir = out_dir;
     granref::validate(P, case_path.empty() ? "built-in default case" : case_path);
   } catch (const granref::CaseError& e) {
@@ -397,7 +405,7 @@ int main(int argc, char** argv) {
     if (*bench) return cmd_bench(bench_ckpts, bench_engine, bench_steps, bench_threads, bench_skin, bench_rounds);
     if (*tile) return cmd_tile(tile_from, tile_out, tile_nx, tile_ny);
     if (*importer) {
-      const auto P = case_path.empty() ? granref::Params{} : granref::load_case(case_path);
+      const auto P = case_or_default(case_path);
       const std::size_t n = granref::import_lammps_checkpoint(import_data, P, import_out);
       std::cout << fmt::format("read {} particles from {}; wrote {}\n", n, import_data, import_out);
       return 0;
