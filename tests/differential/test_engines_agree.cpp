@@ -12,17 +12,15 @@
 #include "granref/engine/reference_engine.hpp"
 #include "granref/integrate/velocity_verlet.hpp"
 #include "granref/observe/ledger.hpp"
+#include "support/generators.hpp"
 #include "support/scenes.hpp"
 #include "support/tolerances.hpp"
 
 using namespace granref;
 
-namespace {
+using test::in;
 
-double unit(int k) { return k / 1e6; }
-rc::Gen<double> in(double lo, double hi) {
-  return rc::gen::map(rc::gen::inRange(0, 1000001), [lo, hi](int k) { return lo + (hi - lo) * unit(k); });
-}
+namespace {
 
 struct Config {
   Box box;

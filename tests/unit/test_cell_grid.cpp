@@ -8,23 +8,20 @@
 
 #include <algorithm>
 #include <array>
-#include <cstring>
 
 #include "granref/engine/cell_list_engine.hpp"
 #include "granref/integrate/velocity_verlet.hpp"
 #include "granref/io/checkpoint.hpp"
 #include "granref/scene/binary_collision.hpp"
+#include "support/bits.hpp"
+#include "support/generators.hpp"
 
 using namespace granref;
+using test::in;
+using test::same_bits;
 
 namespace {
-rc::Gen<double> in(double lo, double hi) {
-  return rc::gen::map(rc::gen::inRange(0, 1000001), [lo, hi](int k) { return lo + (hi - lo) * (k / 1e6); });
-}
 std::size_t cells(const std::array<int, 3>& g) { return std::size_t(g[0]) * std::size_t(g[1]) * std::size_t(g[2]); }
-bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
-}
 }  // namespace
 
 TEST_CASE("the capped cell grid keeps cells at least r_list wide and at most 8 n + 27 of them", "[engine][cells]") {

@@ -4,21 +4,17 @@
 // does), and so does a trajectory of many steps.
 #include <catch2/catch.hpp>
 
-#include <cstring>
-
 #include "granref/engine/cell_list_engine.hpp"
 #include "granref/integrate/velocity_verlet.hpp"
 #include "granref/io/checkpoint.hpp"
+#include "support/bits.hpp"
 #include "support/scenes.hpp"
 
 using namespace granref;
 
+using test::same_bits;
+
 namespace {
-bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-  // (an empty vector's data() may be null, which memcmp may not be given)
-  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
-}
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 // Heats the grains (speeds ~0.3 along x and along `v2`, overlaps stay ~v/omega =
 // 0.007 d) so that they travel beyond skin/2 and the lists are rebuilt.
 void heat(System& s, std::vector<double>& v2) {
