@@ -37,6 +37,7 @@ add_library(granref_lib
   src/protocol/campaign.cpp
   src/analysis/fits.cpp
   src/analysis/collapse.cpp
+  src/analysis/running_exponent.cpp
   src/analysis/campaign_analysis.cpp
   src/protocol/toy.cpp
   src/protocol/tools.cpp

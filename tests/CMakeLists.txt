@@ -24,6 +24,7 @@ add_executable(granref_tests
   unit/test_lammps_import.cpp
   unit/test_campaign.cpp
   analysis/test_fits.cpp
+  analysis/test_running_exponent.cpp
   unit/test_tsv_reader.cpp
   toy/test_toy.cpp
   unit/test_friction.cpp

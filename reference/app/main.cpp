@@ -301,6 +301,8 @@ int main(int argc, char** argv) {
   analyze->add_flag("--from-last-slip", aopt.from_last_slip,
                     "fit against tau' = tau - (end of the replica's last slip): the last slip as the origin");
   analyze->add_flag("--exclude-slipping", aopt.exclude_slipping, "leave out every replica whose plate slipped again");
+  analyze->add_flag("--with-rotation", aopt.with_rotation,
+                    "K is the grains' translational plus rotational kinetic energy (K + K_rot; frictional bins only)");
   analyze->add_flag("--no-plots", no_plots, "skip the figures");
   granref::ToySpec toy_spec;
   std::string toy_out;

@@ -149,3 +149,39 @@ TEST_CASE("a campaign refuses a results folder that holds another case", "[e2e]"
   P.contact.e = 0.5;
   CHECK_THROWS_WITH(run_campaign(P), Catch::Contains("holds a campaign of a different case"));
 }
+
+TEST_CASE("a replica set selects slips by size range and order", "[campaign]") {
+  std::vector<Slip> slips;
+  const double sizes[] = {0.05, 3.0, 0.02, 7.0, 1.0, 7.0, 0.5};
+  for (int k = 0; k < 7; ++k) {
+    Slip s;
+    s.index = k;
+    s.S = sizes[k];
+    slips.push_back(s);
+  }
+  ReplicaSet set;
+  SECTION("explicit indices, those that occurred") {
+    set.slips = {3, 9, 0};
+    CHECK(select_slips(set, slips) == std::vector<int>{3, 0});
+  }
+  SECTION("S >= min in time order, at most max_slips") {
+    set.min_slip_size = 1.0;
+    set.max_slips = 2;
+    CHECK(select_slips(set, slips) == std::vector<int>{1, 3});
+  }
+  SECTION("the largest first, equal sizes in time order") {
+    set.min_slip_size = 1.0;
+    set.order = "size";
+    set.max_slips = 2;
+    CHECK(select_slips(set, slips) == std::vector<int>{3, 5});
+    set.max_slips = 0;
+    CHECK(select_slips(set, slips) == std::vector<int>{3, 5, 1, 4});
+  }
+  SECTION("an upper bound is exclusive: the small slips") {
+    set.max_slip_size = 0.1;
+    CHECK(select_slips(set, slips) == std::vector<int>{0, 2});
+    set.max_slip_size = 1.0;
+    set.min_slip_size = 0.5;
+    CHECK(select_slips(set, slips) == std::vector<int>{6});
+  }
+}

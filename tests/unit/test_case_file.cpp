@@ -106,6 +106,22 @@ TEST_CASE("bad case files are refused with the key and the accepted range", "[ca
   check_refused("[[campaign.set]]\ndeltas = [10.0]\ntau_max = 5.0\n", {"campaign.set[0].deltas", "tau_max = 5"});
   check_refused("[[campaign.set]]\ntau_max = -1.0\n", {"campaign.set[0].tau_max", "[0, inf)"});
   check_refused("[replica]\ncheckpoint_every = -1.0\n", {"replica.checkpoint_every", "[0, inf)"});
+  check_refused("[[campaign.set]]\nmax_slip_size = -0.1\n", {"campaign.set[0].max_slip_size", "[0, inf)"});
+  check_refused("[[campaign.set]]\norder = \"biggest\"\n", {"campaign.set[0].order", "\"time\" \"size\""});
+}
+
+TEST_CASE("a campaign set's size range and order round-trip and are written to JSON only when set", "[case]") {
+  const Params P = parse_case("[[campaign.set]]\nmax_slip_size = 0.1\norder = \"size\"\n[[campaign.set]]\n");
+  REQUIRE(P.campaign.sets.size() == 2);
+  CHECK(P.campaign.sets[0].max_slip_size == 0.1);
+  CHECK(P.campaign.sets[0].order == "size");
+  CHECK(P.campaign.sets[1].max_slip_size == 0.0);
+  CHECK(P.campaign.sets[1].order == "time");
+  const auto j = params_to_json(P);
+  CHECK(j["campaign"]["set"][0]["order"] == "size");
+  CHECK(!j["campaign"]["set"][1].contains("order"));  // manifests of older campaigns stay as they were
+  CHECK(!j["campaign"]["set"][1].contains("max_slip_size"));
+  CHECK(params_to_json(parse_case(params_to_toml(P))) == j);
 }
 
 TEST_CASE("a campaign set's own tau_max round-trips and is written only when set", "[case]") {

@@ -157,7 +157,8 @@ TEST_CASE("replica bins hold every sample once and share their edges across delt
   R.replica.bins_per_decade = 8;
   REQUIRE(run_replica(start, R).error.empty());
   const Table t = read_tsv(R.output.dir + "/bins.bins.tsv");  // columns by name
-  CHECK(t.columns.size() == (mu > 0 ? 21u : 19u));               // with friction: K_rot, K_rot_rattlers
+  // with friction: K_rot, K_rot_rattlers, K_rot_backbone, n_contacts, n_sliding, n_near_limit
+  CHECK(t.columns.size() == (mu > 0 ? 25u : 19u));
   const auto &lo = t.col("tau_lo"), &hi = t.col("tau_hi"), &tau_mean = t.col("tau_mean");
   const auto &n = t.col("n"), &n_dk = t.col("n_dK"), &K = t.col("K"), &n_coll = t.col("n_coll");
   const auto &K_r = t.col("K_rattlers"), &K_b = t.col("K_backbone");
@@ -177,6 +178,13 @@ TEST_CASE("replica bins hold every sample once and share their edges across delt
       CHECK(K_rot[r] > 0);            // the grains spin: rotational K
       CHECK(K_rot_r[r] >= 0);
       CHECK(K_rot_r[r] <= K_rot[r]);  // the rattlers' share of it
+      // the backbone's share is the rest (a sum over the other grains: to round-off)
+      CHECK(K_rot_r[r] + t.col("K_rot_backbone")[r] == Approx(K_rot[r]).epsilon(1e-12));
+      // sample means of counts: sliding contacts are near their limit, and contacts
+      const double n_c = t.col("n_contacts")[r], n_s = t.col("n_sliding")[r], n_near = t.col("n_near_limit")[r];
+      CHECK(n_c > 0);
+      CHECK(n_s <= n_near);
+      CHECK(n_near <= n_c);
     }
   }
   CHECK(n_total == std::llround((53.0 - 3.0) / R.replica.sample_every));

@@ -5,6 +5,10 @@ digit (17 significant digits), for every bin that ends by tau_max.
 
     check_replica_prefix.py COMMITTED.bins.tsv NEW.bins.tsv TAU_MAX
 
+Columns are matched by name: every column of the committed file must be in
+the new one with the same digits; columns a newer granref adds beside them
+(observables the committed run did not record) are not compared.
+
 Exact equality is the right tolerance: the engines are deterministic and the
 pile is chaotic, so any change to the arithmetic of a step (an operation
 reordered, a flag, a contraction) shows within a few time units as O(1)
@@ -29,9 +33,11 @@ def rows(path, tau_max):
 def main(committed, new, tau_max):
     hc, rc = rows(committed, tau_max)
     hn, rn = rows(new, tau_max)
-    if hc != hn:
-        print(f"columns differ:\n  committed {hc}\n  new       {hn}")
+    missing = [c for c in hc if c not in hn]
+    if missing:
+        print(f"columns of the committed file missing from the new one: {missing}")
         return 1
+    at = [hn.index(c) for c in hc]
     if not rc:
         print(f"no committed bin ends by tau = {tau_max}")
         return 1
@@ -41,7 +47,8 @@ def main(committed, new, tau_max):
             print(f"bin tau_lo = {key}: missing from the new run")
             bad += 1
             continue
-        for name, a, b in zip(hc, cells, rn[key]):
+        new_cells = rn[key]
+        for name, a, b in zip(hc, cells, [new_cells[k] for k in at]):
             if a != b:
                 print(f"bin tau_lo = {key}, {name}: committed {a}, new {b}")
                 bad += 1

@@ -33,8 +33,28 @@ struct Replica {
   bool fitted = false;
   bool usable = false;                  // enough bins and not excluded: joins the joint fit and the collapses
   PowerLawFit power;                    // one power law over the same bins (always; the fallback)
+  Crossover crossover;                  // psi(tau), psi early and late, tau_x
   std::string why_not;
 };
+
+nlohmann::json running_json(const RunningExponent& r) {
+  return {{"tau", r.tau}, {"psi", r.psi}, {"se", r.se}, {"n", r.n}};
+}
+nlohmann::json crossover_json(const Crossover& c) {
+  auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
+  nlohmann::json j = {{"psi_early", num(c.psi_early)}, {"se_psi_early", num(c.se_psi_early)},
+                      {"psi_late", num(c.psi_late)}, {"se_psi_late", num(c.se_psi_late)}, {"tau_x", num(c.tau_x)},
+                      {"se_ln_tau_x", num(c.se_ln_tau_x)}, {"why_not", c.why_not},
+                      {"running_exponent", running_json(c.curve)}};
+  return j;
+}
+nlohmann::json verdict_json(const EarlyRegimeVerdict& v) {
+  return {{"plateau_decades", v.plateau_decades}, {"plateau_from", v.plateau_from}, {"plateau_to", v.plateau_to},
+          {"psi_max_after_tau_x", std::isfinite(v.psi_max_after_tau_x) ? nlohmann::json(v.psi_max_after_tau_x)
+                                                                        : nlohmann::json(nullptr)},
+          {"plateau", v.plateau}, {"crossover_in_range", v.crossover_in_range}, {"rises", v.rises},
+          {"meets", v.meets}};
+}
 
 nlohmann::json fit_json(const Eq1Fit& f) {
   return {{"A", f.value.A}, {"psi1", f.value.psi1}, {"psi2", f.value.psi2}, {"tau_c", f.value.tau_c},
@@ -198,7 +218,12 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
     }
     const double lo = std::max({opt.tau_min, opt.tau_min_factor * r.delta, opt.quiet_factor * r.tau_last_slip});
     r.tau_fit_from = lo;
-    const auto &tau = t.col("tau_mean"), &K = t.col("K"), &n = t.col("n");
+    const auto &tau = t.col("tau_mean"), &K_trans = t.col("K"), &n = t.col("n");
+    if (opt.with_rotation && !t.data.count("K_rot"))
+      throw std::runtime_error(id + ": K with rotation asked for, but its bins have no K_rot (a frictionless replica)");
+    std::vector<double> K = K_trans;
+    if (opt.with_rotation)
+      for (std::size_t i = 0; i < K.size(); ++i) K[i] += t.col("K_rot")[i];
     for (std::size_t i = 0; i < t.rows(); ++i)
       if (tau[i] >= lo && K[i] > 0 && n[i] >= 2) {
         r.curve.tau.push_back(opt.from_last_slip ? tau[i] - r.tau_last_slip : tau[i]);
@@ -216,6 +241,7 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
     else if (r.curve.tau.size() < 8) r.why_not = "fewer than 8 bins beyond tau_min";
     else {
       r.usable = true;
+      r.crossover = crossover_of_curve(r.curve.tau, r.curve.K, opt.windows);
       r.power = fit_power_law(r.curve.tau, r.curve.K, 0.0, INFINITY);
       r.fit = fit_eq1(r.curve.tau, r.curve.K);
       r.fitted = r.fit.converged;
@@ -231,6 +257,7 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
   out["options"] = {{"tau_min", opt.tau_min}, {"tau_min_factor", opt.tau_min_factor},
                     {"quiet_factor", opt.quiet_factor}, {"exclude_slipping", opt.exclude_slipping},
                     {"from_last_slip", opt.from_last_slip}};
+  if (opt.with_rotation) out["options"]["with_rotation"] = true;  // written only when set: older summaries stay as they were
   std::vector<const Replica*> q1;
   std::map<const Replica*, std::size_t> joint_index;  // each Q = 1 curve's place in the joint fit
   std::ostringstream tab;
@@ -244,6 +271,10 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
     if (r.power.n > 0)
       j["power_law"] = {{"psi", r.power.psi}, {"se_psi", r.power.se_psi}, {"B", r.power.B}, {"n_bins", r.power.n},
                         {"tau_from", r.curve.tau.front()}, {"tau_to", r.curve.tau.back()}};
+    if (r.usable) {
+      j["crossover"] = crossover_json(r.crossover);
+      j["early_regime"] = verdict_json(early_regime(r.crossover, opt.criterion));
+    }
     if (r.fitted) {
       j["eq1"] = fit_json(r.fit);
       const double tc = r.fit.value.tau_c;
@@ -260,6 +291,39 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
     }
     out["replicas"].push_back(j);
     if (r.usable && r.Q == 1.0) q1.push_back(&r);
+  }
+
+  // The running exponent over the Q = 1 replicas that reach into both windows.
+  {
+    std::vector<CurvePoints> pts;
+    std::vector<std::string> ids;
+    std::map<double, int> at_delta;  // the Delta most of them share (ties: the smaller), so that curves start alike
+    for (const auto* r : q1)
+      if (r->crossover.covers_windows) ++at_delta[r->delta];
+    double delta = NAN;
+    int most = 0;
+    for (const auto& [d, k] : at_delta)
+      if (k > most) { most = k; delta = d; }
+    for (const auto* r : q1)
+      if (r->crossover.covers_windows && r->delta == delta) {
+        pts.push_back({r->curve.tau, r->curve.K});
+        ids.push_back(r->id);
+      }
+    if (!pts.empty()) {
+      const Crossover c = crossover_over_replicas(pts, opt.windows);
+      out["running_exponent"] = crossover_json(c);
+      out["running_exponent"]["replicas"] = ids;
+      out["running_exponent"]["delta"] = delta;
+      out["running_exponent"]["windows"] = {{"early", {opt.windows.early_lo, opt.windows.early_hi}},
+                                            {"late", {opt.windows.late_lo, opt.windows.late_hi}},
+                                            {"width_decades", opt.windows.width_decades}};
+      tab << fmt::format("\nrunning exponent over {} Q = 1 replicas at Delta = {:g}: psi on [{:g}, {:g}] = {:.3f} +- {:.3f}, on [{:g}, {:g}] = "
+                         "{:.3f} +- {:.3f}; tau_x = {}\n",
+                         pts.size(), delta, opt.windows.early_lo, opt.windows.early_hi, c.psi_early, c.se_psi_early,
+                         opt.windows.late_lo, opt.windows.late_hi, c.psi_late, c.se_psi_late,
+                         std::isfinite(c.tau_x) ? fmt::format("{:.4g} (ln tau_x +- {:.2g})", c.tau_x, c.se_ln_tau_x)
+                                                : "none (" + c.why_not + ")");
+    }
   }
 
   // Joint fit over the Q = 1 replicas, and the averages the paper reports.

@@ -331,7 +331,7 @@ struct FrictionBlock {
   double dv[3][kBlock], w_i[3][kBlock], w_j[3][kBlock], xi0[3][kBlock];
   double f[3][kBlock], torque[3][kBlock], xi[3][kBlock];
   double delta[kBlock], U_n[kBlock], P_n[kBlock], U_t[kBlock], P_t[kBlock], E_slide[kBlock];
-  double sliding[kBlock];  // 1.0 or 0.0: a double, so that the vectorised loop can store it
+  double sliding[kBlock], near_limit[kBlock];  // 1.0 or 0.0: doubles, so that the vectorised loop can store them
 };
 
 // Step (2) of friction_force_loop: the law of each gathered contact, one
@@ -357,6 +357,7 @@ inline __attribute__((always_inline)) void law_of_block_impl(const contact::Cont
     for (int d = 0; d < 3; ++d) { b.f[d][q] = c.f[d]; b.torque[d][q] = c.torque[d]; b.xi[d][q] = c.xi[d]; }
     b.U_n[q] = c.U_n; b.P_n[q] = c.P_n; b.U_t[q] = c.U_t; b.P_t[q] = c.P_t; b.E_slide[q] = c.E_slide;
     b.sliding[q] = c.sliding ? 1.0 : 0.0;
+    b.near_limit[q] = c.near_limit ? 1.0 : 0.0;
   }
 }
 #if defined(__x86_64__)
@@ -395,7 +396,7 @@ ForceSummary friction_force_loop(Particles& p, const PairData& a, const contact:
   HistoryCursor cursor(history);
   HistoryWriter writer(next, a.n);
   double U = 0.0, P = 0.0, max_overlap = 0.0, U_t = 0.0, P_t = 0.0, E_slide = 0.0;
-  std::size_t n_contacts = 0, n_sliding = 0;
+  std::size_t n_contacts = 0, n_sliding = 0, n_near_limit = 0;
   for (std::size_t k = 0; k < a.n;) {
     std::size_t m = 0;
     for (; k < a.n && m < kBlock; ++k) {  // (1)
@@ -428,6 +429,7 @@ ForceSummary friction_force_loop(Particles& p, const PairData& a, const contact:
       tx[i] += b.torque[0][q]; ty[i] += b.torque[1][q]; tz[i] += b.torque[2][q];
       tx[j] += b.torque[0][q]; ty[j] += b.torque[1][q]; tz[j] += b.torque[2][q];
       U_t += b.U_t[q]; P_t += b.P_t[q]; E_slide += b.E_slide[q]; n_sliding += b.sliding[q] != 0.0;
+      n_near_limit += b.near_limit[q] != 0.0;
       const double xi[3] = {b.xi[0][q], b.xi[1][q], b.xi[2][q]};
       writer.add(pair_key(std::uint32_t(i), std::uint32_t(j)), xi);
     }
@@ -439,6 +441,7 @@ ForceSummary friction_force_loop(Particles& p, const PairData& a, const contact:
   sum.max_overlap = max_overlap;
   sum.n_contacts = n_contacts;
   sum.U_tangential = U_t; sum.P_tangential = P_t; sum.E_slide = E_slide; sum.n_sliding = n_sliding;
+  sum.n_near_limit = n_near_limit;
   return sum;
 }
 
@@ -472,6 +475,7 @@ void pair_terms_parallel(const PairData& a, const contact::ContactTable& law_in,
         g.xi[3 * k + q] = c.xi[q];
       }
       g.U_t[k] = c.U_t; g.P_t[k] = c.P_t; g.E_slide[k] = c.E_slide; g.sliding[k] = c.sliding;
+      g.near_limit[k] = c.near_limit;
     }
   }
 }
@@ -577,6 +581,7 @@ ForceSummary CellListEngine::compute_forces_threaded(Particles& p, const Contact
       if (g.state[k] != 1) continue;
       sum.U_tangential += g.U_t[k]; sum.P_tangential += g.P_t[k]; sum.E_slide += g.E_slide[k];
       sum.n_sliding += g.sliding[k];
+      sum.n_near_limit += g.near_limit[k];
       next.push_back(pair_key(std::uint32_t(pair_i_[k]), std::uint32_t(pair_j_[k])), g.xi[3 * k], g.xi[3 * k + 1],
                      g.xi[3 * k + 2]);
     }

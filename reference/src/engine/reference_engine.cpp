@@ -53,6 +53,7 @@ ForceSummary all_pairs(Particles& p, const Box& box, const contact::ContactTable
         sum.P_tangential += c.P_t;
         sum.E_slide += c.E_slide;
         sum.n_sliding += c.sliding;
+        sum.n_near_limit += c.near_limit;
         next.push_back(key, c.xi[0], c.xi[1], c.xi[2]);
       }
     }

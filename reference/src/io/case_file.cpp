@@ -180,6 +180,15 @@ ReplicaSet parse_replica_set(const toml::table& t, const std::string& src, std::
       if (!node.is_number() || !(*node.value<double>() >= 0))
         fail(src, "key '" + name + "' must be a number in [0, inf)");
       r.min_slip_size = *node.value<double>();
+    } else if (key == "max_slip_size") {
+      if (!node.is_number() || !(*node.value<double>() >= 0) || !std::isfinite(*node.value<double>()))
+        fail(src, "key '" + name + "' must be a number in [0, inf) (0: no upper limit)");
+      r.max_slip_size = *node.value<double>();
+    } else if (key == "order") {
+      const auto v = node.value<std::string>();
+      if (!v || (*v != "time" && *v != "size"))
+        fail(src, "key '" + name + "' must be one of \"time\" \"size\"");
+      r.order = *v;
     } else if (key == "max_slips") {
       if (!node.is_integer() || *node.value<std::int64_t>() < 0)
         fail(src, "key '" + name + "' must be an integer in [0, 1000000]");
@@ -195,7 +204,7 @@ ReplicaSet parse_replica_set(const toml::table& t, const std::string& src, std::
         fail(src, "key '" + name + "' must be a number in [0, inf) (0: replica.tau_max)");
       r.tau_max = *node.value<double>();
     } else {
-      fail(src, "unknown key '" + name + "' (accepted: slips, min_slip_size, max_slips, deltas, qs, tau_max)");
+      fail(src, "unknown key '" + name + "' (accepted: slips, min_slip_size, max_slip_size, order, max_slips, deltas, qs, tau_max)");
     }
   }
   return r;
@@ -315,8 +324,12 @@ nlohmann::json params_to_json(const Params& P0) {
   for (const auto& r : P.campaign.sets)
     j["campaign"]["set"].push_back({{"slips", r.slips}, {"min_slip_size", r.min_slip_size}, {"max_slips", r.max_slips},
                                     {"deltas", r.deltas}, {"qs", r.qs}});
-  for (std::size_t n = 0; n < P.campaign.sets.size(); ++n)  // written only when set: older manifests stay as they were
-    if (P.campaign.sets[n].tau_max > 0) j["campaign"]["set"][n]["tau_max"] = P.campaign.sets[n].tau_max;
+  for (std::size_t n = 0; n < P.campaign.sets.size(); ++n) {  // written only when set: older manifests stay as they were
+    const ReplicaSet& r = P.campaign.sets[n];
+    if (r.tau_max > 0) j["campaign"]["set"][n]["tau_max"] = r.tau_max;
+    if (r.max_slip_size > 0) j["campaign"]["set"][n]["max_slip_size"] = r.max_slip_size;
+    if (r.order != "time") j["campaign"]["set"][n]["order"] = r.order;
+  }
   return j;
 }
 
@@ -357,6 +370,8 @@ std::string params_to_toml(const Params& P0) {
     out += "\n[[campaign.set]]    # one replica per (slip, delta, Q); slips empty: every slip of size >= min_slip_size\n";
     out += "slips = [" + slips + "]\n";
     out += "min_slip_size = " + num(r.min_slip_size) + "\n";
+    out += "max_slip_size = " + num(r.max_slip_size) + "    # 0: no upper limit; else S < this\n";
+    out += "order = \"" + r.order + "\"    # \"time\": the first max_slips; \"size\": the largest max_slips\n";
     out += fmt::format("max_slips = {}    # 0: no limit\n", r.max_slips);
     out += "deltas = " + list(r.deltas) + "\n";
     out += "qs = " + list(r.qs) + "\n";

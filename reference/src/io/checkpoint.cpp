@@ -99,7 +99,7 @@ nlohmann::json scalars_of(const System& s) {
           {"last", {{"U_elastic", s.last.U_elastic}, {"P_dissipation", s.last.P_dissipation},
                     {"max_overlap", s.last.max_overlap}, {"n_contacts", s.last.n_contacts},
                     {"U_tangential", s.last.U_tangential}, {"P_tangential", s.last.P_tangential},
-                    {"E_slide", s.last.E_slide}, {"n_sliding", s.last.n_sliding}}}};
+                    {"E_slide", s.last.E_slide}, {"n_sliding", s.last.n_sliding}, {"n_near_limit", s.last.n_near_limit}}}};
   if (s.box.periodic_z()) j["Lz"] = s.box.Lz;  // version 3 only
   j["scene"] = scene_name(s.scene);
   j["contact_table"] = contact_table_json(s.contact);
@@ -128,6 +128,7 @@ void restore_scalars(System& s, const nlohmann::json& j) {
   s.last.max_overlap = l.at("max_overlap"); s.last.n_contacts = l.at("n_contacts");
   s.last.U_tangential = l.value("U_tangential", 0.0); s.last.P_tangential = l.value("P_tangential", 0.0);
   s.last.E_slide = l.value("E_slide", 0.0); s.last.n_sliding = l.value("n_sliding", std::size_t(0));
+  s.last.n_near_limit = l.value("n_near_limit", std::size_t(0));
 }
 
 [[noreturn]] void refuse(const std::string& source, const std::string& why) {

@@ -40,6 +40,23 @@ struct Job {
 
 }  // namespace
 
+std::vector<int> select_slips(const ReplicaSet& set, const std::vector<Slip>& slips) {
+  std::vector<int> chosen;
+  if (!set.slips.empty()) {
+    for (int k : set.slips)
+      if (k < int(slips.size())) chosen.push_back(k);
+    return chosen;
+  }
+  std::vector<Slip> eligible;
+  for (const auto& sl : slips)
+    if (sl.S >= set.min_slip_size && (set.max_slip_size == 0 || sl.S < set.max_slip_size)) eligible.push_back(sl);
+  if (set.order == "size")
+    std::stable_sort(eligible.begin(), eligible.end(), [](const Slip& a, const Slip& b) { return a.S > b.S; });
+  for (const auto& sl : eligible)
+    if (set.max_slips == 0 || int(chosen.size()) < set.max_slips) chosen.push_back(sl.index);
+  return chosen;
+}
+
 CampaignReport run_campaign(const Params& P0, std::ostream* log) {
   const auto wall0 = std::chrono::steady_clock::now();
   CampaignReport rep;
@@ -125,16 +142,10 @@ CampaignReport run_campaign(const Params& P0, std::ostream* log) {
   // 2. The replicas every set asks for.
   std::vector<Job> jobs;
   for (const auto& set : P0.campaign.sets) {
-    std::vector<int> chosen;
-    if (!set.slips.empty()) {
-      for (int k : set.slips)
-        if (k < int(slips.size())) chosen.push_back(k);
-        else say(fmt::format("slip {} did not occur (only {} found): its replicas are skipped", k, slips.size()));
-    } else {
-      for (const auto& sl : slips)
-        if (sl.S >= set.min_slip_size && (set.max_slips == 0 || int(chosen.size()) < set.max_slips))
-          chosen.push_back(sl.index);
-    }
+    for (int k : set.slips)
+      if (k >= int(slips.size()))
+        say(fmt::format("slip {} did not occur (only {} found): its replicas are skipped", k, slips.size()));
+    const std::vector<int> chosen = select_slips(set, slips);
     const double tau_max = set.tau_max > 0 ? set.tau_max : P0.replica.tau_max;
     for (int k : chosen)
       for (double delta : set.deltas)

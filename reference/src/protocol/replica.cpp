@@ -28,13 +28,15 @@ namespace {
 // K is the grains' translational kinetic energy (the paper's, and what is
 // fitted); with friction the rotational one is binned beside it.
 enum Q_ : std::size_t { tau_mean, K, K_rattlers, K_backbone, K_plate, VX, dX, U_backbone, n_rattlers,
-                        sigma_U, dK, K_dK, n_coll, K_rot, K_rot_rattlers, n_quantities };
+                        sigma_U, dK, K_dK, n_coll, K_rot, K_rot_rattlers, K_rot_backbone, n_contacts, n_sliding,
+                        n_near_limit, n_quantities };
 // Columns of <prefix>.rattlers.tsv, one row per re-classification.
 const std::vector<std::string> kRattlerColumns = {"t", "tau", "n_samples", "n_rattlers", "fraction", "n_changed",
                                                   "jaccard", "K_share"};
 const std::vector<std::string> kQuantities = {"tau_mean", "K", "K_rattlers", "K_backbone", "K_plate", "VX", "dX",
                                               "U_backbone", "n_rattlers", "sigma_U", "dK", "K_dK", "n_coll",
-                                              "K_rot", "K_rot_rattlers"};
+                                              "K_rot", "K_rot_rattlers", "K_rot_backbone", "n_contacts",
+                                              "n_sliding", "n_near_limit"};
 
 // Contacts that involve a rattler (collisions are their onsets).
 std::vector<std::pair<int, int>> rattler_contacts(const std::vector<std::pair<int, int>>& contacts,
@@ -172,7 +174,10 @@ std::string write_bins(const std::string& stem, const LogBins& bins, bool fricti
   std::vector<std::string> columns = {"tau_lo", "tau_hi", "tau_mean", "n", "K", "K_sem", "K_rattlers", "K_backbone",
                                       "K_plate", "VX", "dX", "U_backbone", "n_rattlers", "n_sigma", "sigma_U", "n_dK",
                                       "dK", "K_dK", "n_coll"};
-  if (friction) columns.insert(columns.end(), {"K_rot", "K_rot_rattlers"});  // frictionless bins as they always were
+  // With friction: the rotational energies and the contacts' state (the backbone's
+  // yielding: how many contacts slide, how many are near their Coulomb limit).
+  if (friction)
+    columns.insert(columns.end(), {"K_rot", "K_rot_rattlers", "K_rot_backbone", "n_contacts", "n_sliding", "n_near_limit"});
   TsvWriter out(stem + ".bins.tsv",
                 {"granref " GRANREF_VERSION " replica: log bins of tau = t - t_s, " +
                      std::to_string(P.replica.bins_per_decade) + " per decade; parameters in " + P.output.prefix +
@@ -180,7 +185,8 @@ std::string write_bins(const std::string& stem, const LogBins& bins, bool fricti
                  "n: samples behind K..n_rattlers; n_sigma: windows of t_ave behind sigma_U; n_dK: intervals dtau "
                  "behind dK, K_dK and n_coll (dK = K(tau+dtau) - K(tau), K_dK = K(tau), n_coll = collisions of "
                  "rattlers, i.e. onsets of their contacts, in the interval); energies in k_m d^2; K is "
-                 "translational, K_rot (with friction) the grains' rotational kinetic energy"},
+                 "translational, K_rot (with friction) the grains' rotational kinetic energy; n_contacts, n_sliding, "
+                 "n_near_limit: contacts, those at the Coulomb limit, those above 0.9 of it (sample means)"},
                 columns);
   for (int b : bins.bins()) {
     const auto st = [&](std::size_t q) { return bins.stat(b, q); };
@@ -191,7 +197,9 @@ std::string write_bins(const std::string& stem, const LogBins& bins, bool fricti
                                double(st(sigma_U).n), st(sigma_U).n ? st(sigma_U).mean : NAN, double(st(dK).n),
                                st(dK).n ? st(dK).mean : NAN, st(dK).n ? st(K_dK).mean : NAN,
                                st(n_coll).n ? st(n_coll).mean : NAN};
-    if (friction) row.insert(row.end(), {st(K_rot).mean, st(K_rot_rattlers).mean});
+    if (friction)
+      row.insert(row.end(), {st(K_rot).mean, st(K_rot_rattlers).mean, st(K_rot_backbone).mean, st(n_contacts).mean,
+                             st(n_sliding).mean, st(n_near_limit).mean});
     out.row(row);
   }
   out.commit();
@@ -404,6 +412,10 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
         if (friction) {
           bins.add(tau, K_rot, rotational_energy_grains(s));
           bins.add(tau, K_rot_rattlers, rotational_energy_of(s, L.is_rattler, GrainSet::rattlers));
+          bins.add(tau, K_rot_backbone, rotational_energy_of(s, L.is_rattler, GrainSet::backbone));
+          bins.add(tau, n_contacts, double(s.last.n_contacts));  // of the step's force evaluation
+          bins.add(tau, n_sliding, double(s.last.n_sliding));
+          bins.add(tau, n_near_limit, double(s.last.n_near_limit));
         }
         L.U_sum += U; L.U_sum2 += U * U; ++L.U_n;
         if (4 * k <= n_steps) { L.speed_first += std::abs(s.top.VX); ++L.n_first; }

@@ -11,7 +11,11 @@
 //    reported with both readings and the psi = 2/(1+2 eps) it predicts;
 //  - collapses (Eq. 2): across slips (alpha derived from the joint psi1 and
 //    alpha fitted), across Q, and across Delta in tau = t - t_s against
-//    t - t_c (Figs. 1-2).
+//    t - t_c (Figs. 1-2);
+//  - the running exponent psi(tau) = -d ln K / d ln tau of every replica and
+//    its mean over the Q = 1 replicas, the crossover time tau_x it gives
+//    without a fit, and the early-regime criterion per replica
+//    (running_exponent.hpp).
 // Bins are fitted from tau_min = max(tau_min_factor * Delta, tau_min,
 // quiet_factor * tau_last) on, tau_last being the end of the last slip the
 // plate made during the replica (its <id>.json): the frozen spring's
@@ -23,6 +27,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "granref/analysis/running_exponent.hpp"
+
 namespace granref::analysis {
 
 struct AnalyzeOptions {
@@ -31,6 +37,9 @@ struct AnalyzeOptions {
   double quiet_factor = 2.0;      // fit from quiet_factor x the end of the replica's last slip
   bool exclude_slipping = false;  // leave out every replica whose plate slipped again
   bool from_last_slip = false;    // fit K against tau' = tau - tau_last (the last slip during the replica as the origin)
+  bool with_rotation = false;     // K is the translational plus the rotational kinetic energy (K + K_rot)
+  CrossoverWindows windows;       // the running exponent psi(tau) and tau_x (running_exponent.hpp)
+  EarlyRegimeCriterion criterion; // the paper's early regime, judged on each replica's psi(tau)
 };
 
 // Reads <dir>/manifest.json and the replicas' bins; returns the summary and

@@ -34,6 +34,7 @@ struct PairForce {
   double U_t, P_t, E_slide;          // with friction only
   double xi[3];                      // with friction only: the pair's history after this evaluation
   bool sliding;                      // with friction only
+  bool near_limit;                   // with friction only: |F_t| > near_limit_share mu |f_n|
 };
 // The result of a pair with no force (coincident centres): every field zero.
 inline PairForce zero_pair_force() {
@@ -68,6 +69,7 @@ inline PairForce pair_force(const ContactTable& law, const PairKinematics& k, do
     out.U_t = t.U_t; out.P_t = t.P_t; out.E_slide = t.E_slide;
     out.xi[0] = t.xi[0]; out.xi[1] = t.xi[1]; out.xi[2] = t.xi[2];
     out.sliding = t.sliding;
+    out.near_limit = t.near_limit;
   }
   return out;
 }

@@ -23,6 +23,9 @@
 //            (scaled like F_t when sliding), the dashpot's dissipation rate;
 //            E_slide = k_t (|xi_p|^2 - |xi|^2) / 2, xi_p the projected trial:
 //            the spring energy the Coulomb cut removed in this evaluation
+//   near     |F_t| (before the cut) > near_limit_share mu |f_n|: a contact at or
+//            near its Coulomb limit (sliding ones included), an observable of
+//            how close the backbone is to yielding
 //
 // Units: k_t in k_m/d, gamma_t in 1/time (per unit reduced mass, as LAMMPS),
 // xi in d. Valid while the contact turns little per step (theta << 1) and
@@ -38,11 +41,15 @@ struct TangentialParams {
   double gamma_t = 0.0;  // shear damping per unit reduced mass
 };
 
+// A contact counts as near its Coulomb limit when |F_t| > this share of mu |f_n|.
+inline constexpr double near_limit_share = 0.9;
+
 struct TangentialResult {
   double Fx, Fy, Fz;     // force on j
   double xi[3];          // the contact's history after this evaluation
   double U_t, P_t, E_slide;
   bool sliding;
+  bool near_limit;       // |F_t| > near_limit_share mu |f_n| (sliding contacts included)
 };
 
 // n: unit normal i -> j; dv: v_j - v_i; wsum: R_i w_i + R_j w_j; f_n: the
@@ -79,6 +86,7 @@ inline TangentialResult tangential_history(const TangentialParams& t, const doub
   const bool displaced = trial2 != 0.0;
   const bool cut = sliding && displaced;
   r.sliding = sliding;
+  r.near_limit = F > near_limit_share * limit;
   const double proj2 = x * x + y * y + z * z;
   const double q = limit / F, c = g / t.k_t;
   const double scale = sliding ? (cut ? q : 0.0) : 1.0;

@@ -104,10 +104,13 @@ struct ReplicaParams {
 };
 
 // Which replicas a campaign makes: for each listed slip (or each slip of size
-// >= min_slip_size, up to max_slips), one replica per (delta, Q).
+// S in [min_slip_size, max_slip_size), the first max_slips of them in time or
+// in size order), one replica per (delta, Q).
 struct ReplicaSet {
   std::vector<int> slips;          // explicit slip indices (empty: select by size)
   double min_slip_size = 0.0;
+  double max_slip_size = 0.0;      // 0: no upper limit; else only slips with S < this
+  std::string order = "time";      // "time": the first max_slips slips; "size": the largest max_slips
   int max_slips = 0;               // 0: no limit
   std::vector<double> deltas = {10.0};
   std::vector<double> qs = {1.0};

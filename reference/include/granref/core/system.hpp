@@ -25,11 +25,13 @@ struct ForceSummary {
   std::size_t n_contacts = 0;
   // Friction (zero without): sum of k_t |xi|^2 / 2, of the tangential
   // dashpot's rate, of the spring energy the Coulomb cut removed in this
-  // evaluation, and the number of contacts at the Coulomb limit.
+  // evaluation, the number of contacts at the Coulomb limit, and of those
+  // near it (|F_t| > 0.9 mu f_n, sliding ones included).
   double U_tangential = 0.0;
   double P_tangential = 0.0;
   double E_slide = 0.0;
   std::size_t n_sliding = 0;
+  std::size_t n_near_limit = 0;
 };
 
 // The top plate: a rigid body translating in x and z (y held). Its member

@@ -29,12 +29,12 @@ struct PairBuffers {
   std::vector<double> U, P, delta;
   std::vector<std::uint8_t> state;  // 0: not in contact, 1: in contact, 2: in contact at r = 0 (no force)
   std::vector<double> torque, xi, U_t, P_t, E_slide;  // with friction only
-  std::vector<std::uint8_t> sliding;
+  std::vector<std::uint8_t> sliding, near_limit;
   void resize(std::size_t np, bool friction) {
     f.resize(3 * np); U.resize(np); P.resize(np); delta.resize(np); state.resize(np);
     if (!friction) return;
     torque.resize(3 * np); xi.resize(3 * np);
-    U_t.resize(np); P_t.resize(np); E_slide.resize(np); sliding.resize(np);
+    U_t.resize(np); P_t.resize(np); E_slide.resize(np); sliding.resize(np); near_limit.resize(np);
   }
 };
 }  // namespace detail

@@ -16,7 +16,10 @@
 #include <ostream>
 #include <string>
 
+#include <vector>
+
 #include "granref/core/params.hpp"
+#include "granref/observe/slip_detector.hpp"
 
 namespace granref {
 
@@ -32,5 +35,12 @@ struct CampaignReport {
 CampaignReport run_campaign(const Params& P, std::ostream* log = nullptr);
 
 std::string replica_id(int slip, double delta, double Q);
+
+// The slips a set names, from the driven run's catalogue: its explicit
+// indices (those that occurred), or the slips with S in [min_slip_size,
+// max_slip_size) (no upper limit at 0), in time order or, with order =
+// "size", the largest first (equal sizes in time order), at most max_slips
+// of them (0: all).
+std::vector<int> select_slips(const ReplicaSet& set, const std::vector<Slip>& slips);
 
 }  // namespace granref
