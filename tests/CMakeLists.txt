@@ -5,6 +5,7 @@ include(Catch)
 add_executable(granref_tests
   main.cpp
   unit/test_contact.cpp
+  unit/test_contact_models.cpp
   property/test_restitution.cpp
   unit/test_ledger.cpp
   differential/test_engines_agree.cpp
@@ -166,8 +167,9 @@ add_test(NAME cli_tile_and_bench
           -DDIR=${CMAKE_CURRENT_BINARY_DIR}/cli-tile -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/tile_and_bench.cmake)
 set_tests_properties(cli_tile_and_bench PROPERTIES LABELS "cli")
 # granref and LAMMPS, force by force over 40 steps: with friction (gran/hooke/history,
+# gran/hertz/history for Silbert's model H, pair granular for the rolling model;
 # LAMMPS' damping convention, tangential dashpot on) and without (gran/hooke).
-foreach(kind tiny_friction tiny_lammps_damping)
+foreach(kind tiny_friction tiny_lammps_damping tiny_hertz tiny_rolling)
   add_test(NAME cli_lammps_forces_agree_${kind}
     COMMAND ${CMAKE_COMMAND} -DGRANREF=$<TARGET_FILE:granref> -DCASE=${CASES}/${kind}.toml
             -DDIR=${CMAKE_CURRENT_BINARY_DIR}/cli-lammps-forces-${kind}

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "granref/contact/dispatch.hpp"
 #include "granref/core/random.hpp"
 #include "granref/engine/cell_list_engine.hpp"
 #include "granref/engine/reference_engine.hpp"
@@ -70,12 +71,20 @@ Config random_config() {
 
 // A history for some nearby pairs (in contact or not: the engines must keep
 // exactly those of pairs in contact), |xi| up to 0.02 d, ascending keys.
-ContactHistory random_history(std::size_t n) {
+// With rolling, a rolling displacement beside each xi (|psi| up to 0.02 d too).
+ContactHistory random_history(std::size_t n, bool rolling) {
   ContactHistory h;
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < std::min(n, i + 40); ++j)
-      if (*rc::gen::inRange(0, 3) == 0)
-        h.push_back(pair_key(std::uint32_t(i), std::uint32_t(j)), *in(-0.02, 0.02), *in(-0.02, 0.02), *in(-0.02, 0.02));
+      if (*rc::gen::inRange(0, 3) == 0) {
+        const double xi[3] = {*in(-0.02, 0.02), *in(-0.02, 0.02), *in(-0.02, 0.02)};
+        if (rolling) {
+          const double psi[3] = {*in(-0.02, 0.02), *in(-0.02, 0.02), *in(-0.02, 0.02)};
+          h.push_back(pair_key(std::uint32_t(i), std::uint32_t(j)), xi, psi);
+        } else {
+          h.push_back(pair_key(std::uint32_t(i), std::uint32_t(j)), xi[0], xi[1], xi[2]);
+        }
+      }
   return h;
 }
 
@@ -84,17 +93,22 @@ ContactHistory random_history(std::size_t n) {
 TEST_CASE("cell list matches reference on random configurations", "[engines]") {
   rc::prop("forces, torques, histories, contacts, third law", [] {
     Config c = random_config();
-    auto table = contact::ContactTable::make(1.0, 1000.0, 0.88, *rc::gen::arbitrary<bool>(), {1.0, 0.0, 0.01});
+    auto table = contact::make_model(1.0, 1000.0, 0.88, *rc::gen::arbitrary<bool>(), {1.0, 0.0, 0.01});
     const double mu = *rc::gen::element(0.0, 0.3, 0.5, 1.0);
     table.with_friction(mu, 2.0 / 7.0, *rc::gen::element(0.0, 5.0));
-    // The normal dashpot: linear (the paper's), or the toy model's power law
-    // (eps = 0.3), whose cell-list path no other test runs.
-    table.dashpot_exponent = *rc::gen::element(0.0, 0.6);
+    // The normal law: hooke with the linear dashpot (the paper's) or the toy
+    // model's power law (eps = 0.3, whose cell-list path no other test runs),
+    // or hertz; with friction, rolling sds or none.
+    const int normal = *rc::gen::inRange(0, 3);
+    if (normal == 1) table.with_power_dashpot(0.6);
+    if (normal == 2) table.normal = contact::Normal::hertz;
+    const bool rolling = mu > 0 && *rc::gen::arbitrary<bool>();
+    if (rolling) table.with_rolling(*rc::gen::element(0.01, 0.1, 1.0), 0.0, *rc::gen::element(0.0, 2.0));
     const EngineConfig cfg{c.box, table, c.skin};
     ReferenceEngine ref(cfg);
     CellListEngine cell(cfg);
     Particles a = c.p, b = c.p;
-    const ContactHistory history = random_history(c.p.size());
+    const ContactHistory history = random_history(c.p.size(), rolling);
     const double dt = *rc::gen::element(0.0, 5e-3);
     ContactHistory next_a, next_b;
     const ForceSummary sa = ref.compute_forces(a, history, next_a, dt);
@@ -137,6 +151,11 @@ TEST_CASE("cell list matches reference on random configurations", "[engines]") {
     }
     RC_ASSERT(next_a.size() == (mu > 0 ? with_normal : 0u));
     for (std::size_t k = 0; k < next_a.xi.size(); ++k) RC_ASSERT(std::abs(next_a.xi[k] - next_b.xi[k]) <= 1e-15);
+    // the rolling histories likewise (|psi| <= 0.02 + |v_r| dt: 1e-15 is a few ulps of it)
+    RC_ASSERT(next_a.roll.size() == (rolling ? next_a.xi.size() : 0u));
+    RC_ASSERT(next_b.roll.size() == next_a.roll.size());
+    for (std::size_t k = 0; k < next_a.roll.size(); ++k) RC_ASSERT(std::abs(next_a.roll[k] - next_b.roll[k]) <= 1e-15);
+    RC_ASSERT(std::abs(sa.U_rolling - sb.U_rolling) <= 1e-12 * std::max(1.0, sa.U_rolling));
     RC_ASSERT(sa.n_sliding == sb.n_sliding);
     RC_ASSERT(std::abs(sa.U_tangential - sb.U_tangential) <= 1e-12 * std::max(1.0, sa.U_tangential));
     RC_ASSERT(std::abs(sa.U_elastic - sb.U_elastic) <= 1e-12 * std::max(1.0, sa.U_elastic));

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 
+#include "granref/contact/dispatch.hpp"
 #include "granref/engine/cell_list_engine.hpp"
 #include "granref/integrate/velocity_verlet.hpp"
 #include "granref/io/checkpoint.hpp"
@@ -57,7 +58,7 @@ TEST_CASE("a capped cell grid gives the uncapped one's forces bit for bit", "[en
     const bool periodic_z = *rc::gen::inRange(0, 3) == 0;
     if (periodic_z) box.Lz = *in(12.0, 60.0);
     const double skin = *in(0.01, 1.0);
-    auto table = contact::ContactTable::make(1.0, 1000.0, 0.88, false, {1.0, 0.0, 0.01});
+    auto table = contact::make_model(1.0, 1000.0, 0.88, false, {1.0, 0.0, 0.01});
     table.with_friction(*rc::gen::element(0.0, 0.5), 2.0 / 7.0, 0.0);
     Particles p;
     const int n = *rc::gen::inRange(2, 40);

@@ -51,7 +51,17 @@ void reseal(std::string& b) {
 TEMPLATE_LIST_TEST_CASE("resuming from a checkpoint reproduces the uninterrupted run bitwise", "[checkpoint]",
                         test::EngineTypes) {
   Params P = test::small_cell(120);
-  P.contact.mu = GENERATE(0.0, 0.5);  // with friction the histories and spins are state too
+  // with friction the histories and spins are state too; with rolling the rolling histories; hertz
+  // changes the law only
+  const std::string model = GENERATE("frictionless", "friction", "hertz", "rolling");
+  INFO(model);
+  P.contact.mu = model == "frictionless" ? 0.0 : 0.5;
+  if (model == "hertz") P.contact.normal = "hertz";
+  if (model == "rolling") {
+    P.contact.rolling = "sds";
+    P.contact.mu_r = 0.1;
+    P.contact.gamma_r = 1.0;
+  }
   System start = test::prepared<TestType>(P);
   // Stirred (rms grain speed 0.3): grains cross cells and the neighbour list is
   // rebuilt often, so the list the resumed engine builds at step n differs
@@ -70,6 +80,9 @@ TEMPLATE_LIST_TEST_CASE("resuming from a checkpoint reproduces the uninterrupted
   Checkpoint c = parse_checkpoint(checkpoint_bytes(first, P, {{"kind", "test"}}), "memory");
   CHECK(first_difference(first, c.system).empty());  // the file holds the whole state
   if (P.contact.mu > 0) CHECK(c.system.history.size() > 50);  // ... histories included
+  if (model == "rolling") CHECK(c.system.history.roll.size() == 3 * c.system.history.size());
+  if (model == "rolling") CHECK(c.system.contact.rolling_on());  // ... and the sub-models
+  if (model == "hertz") CHECK(c.system.contact.normal == contact::Normal::hertz);
   TestType e3(engine_config_for(c.params));           // a fresh engine: its list is built at step n
   run_steps(c.system, e3, c.params, n);
 

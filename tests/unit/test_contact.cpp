@@ -4,7 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "granref/contact/contact_table.hpp"
+#include "granref/contact/dispatch.hpp"
 #include "granref/contact/spring_dashpot.hpp"
 
 using namespace granref;
@@ -87,7 +87,7 @@ TEST_CASE("spring-dashpot signs and clamping", "[contact]") {
 
 TEST_CASE("contact table: reduced masses and who interacts", "[contact]") {
   const double M = 100.0;
-  const auto t = ContactTable::make(1.0, 1000.0, 0.88, false, {1.0, 0.0, 1.0 / M});
+  const auto t = make_model(1.0, 1000.0, 0.88, false, {1.0, 0.0, 1.0 / M});
   CHECK(t.m_eff_of(Body::grain, Body::grain) == Approx(0.5));
   CHECK(t.m_eff_of(Body::grain, Body::fixed) == Approx(1.0));
   CHECK(t.m_eff_of(Body::grain, Body::top_plate) == Approx(M / (1.0 + M)));

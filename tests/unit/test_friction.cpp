@@ -13,6 +13,7 @@
 #include <cmath>
 #include <vector>
 
+#include "granref/contact/dispatch.hpp"
 #include "granref/integrate/integrator.hpp"
 #include "granref/io/case_file.hpp"
 #include "granref/scene/binary_collision.hpp"
@@ -278,7 +279,7 @@ TEMPLATE_LIST_TEST_CASE("a pair's torques and forces change angular momentum onl
   // -delta n x F_t otherwise (the same in LAMMPS' law); linear momentum is exact.
   // Round-off: a few eps of |x| |F|.
   rc::prop("torque identity", [] {
-    auto table = contact::ContactTable::make(1.0, 1000.0, 0.88, false, {1.0, 0.0, 0.0});
+    auto table = contact::make_model(1.0, 1000.0, 0.88, false, {1.0, 0.0, 0.0});
     table.with_friction(*rc::gen::element(0.3, 0.5, 1.0), 2.0 / 7.0, *rc::gen::element(0.0, 5.0));
     auto u = [](double lo, double hi) {
       return lo + (hi - lo) * *rc::gen::inRange(0, 1000001) / 1e6;

@@ -53,7 +53,7 @@ struct Books {
 template <class E>
 Books run_books(System s, const Params& P, double T, double dt) {
   E engine(engine_config_for(P));
-  s.contact = contact_table_for(P);
+  s.contact = contact_model_for(P);
   s.k_m = P.drive.k_m;
   s.V_d = P.drive.V_d;
   s.history.clear();

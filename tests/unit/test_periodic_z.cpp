@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "granref/contact/dispatch.hpp"
 #include "granref/engine/cell_list_engine.hpp"
 #include "granref/engine/reference_engine.hpp"
 #include "granref/integrate/velocity_verlet.hpp"
@@ -62,7 +63,7 @@ TEMPLATE_LIST_TEST_CASE("a collision across the periodic z face is the interior 
 }
 
 TEST_CASE("the cell list refuses a periodic z shorter than two list radii", "[periodic_z]") {
-  const auto table = contact::ContactTable::make(1.0, 1000.0, 0.88, false, {1.0, 0.0, 0.0});
+  const auto table = contact::make_model(1.0, 1000.0, 0.88, false, {1.0, 0.0, 0.0});
   CHECK_THROWS_WITH(CellListEngine(EngineConfig{Box{8.0, 8.0, 2.0}, table, 0.1}),
                     Catch::Contains("Lx, Ly and Lz must exceed 2 (d + skin)"));
   CHECK_NOTHROW(CellListEngine(EngineConfig{Box{8.0, 8.0, 2.3}, table, 0.1}));

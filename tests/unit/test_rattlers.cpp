@@ -58,7 +58,7 @@ TEST_CASE("a grain in a slightly expanded cage inside a compressed crystal is th
   P.scene.Lx = P.scene.Ly = nc * c;
   System s;
   s.box = {P.scene.Lx, P.scene.Ly};
-  s.contact = contact_table_for(P);
+  s.contact = contact_model_for(P);
   const double basis[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
   for (int iz = 0; iz < nc; ++iz)
     for (int iy = 0; iy < nc; ++iy)

@@ -45,7 +45,7 @@ TEST_CASE("tools: tile, bench and export on a checkpoint", "[tools]") {
   Checkpoint f = c;
   f.params.contact.mu = 0.0;
   f.system.history.clear();
-  f.system.contact = contact_table_for(f.params);
+  f.system.contact = contact_model_for(f.params);
   const std::string frictionless = (dir / "frictionless.ckpt").string();
   write_checkpoint(frictionless, f.system, f.params, {{"kind", "test"}});
   const TiledState t = tile_checkpoint(frictionless, 2, 1);

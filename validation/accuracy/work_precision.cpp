@@ -124,7 +124,7 @@ System scene_system(const Scene& sc, double e, double V_d) {
   System s = sc.c.system;  // the clock re-origins itself at the first step of another dt
   Params P = sc.c.params;
   P.contact.e = e;
-  s.contact = contact_table_for(P);
+  s.contact = contact_model_for(P);
   s.V_d = V_d;
   return s;
 }

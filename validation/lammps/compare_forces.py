@@ -21,6 +21,24 @@ the linearised step's growth; a factor 10 for the components. Plate atoms are
 compared by position and velocity only (LAMMPS adds the drive and pressure to
 the top plate's atoms' forces and zeroes the frozen bottom plate's). Exit 1
 on any excess, naming the step, the atom, the quantity and both values.
+
+A deck of pair granular (granref's rolling model) differs by design in one
+respect that the tolerance then adds: pair granular rotates a history onto
+the contact's new tangent plane keeping its length, granref projects it
+(docs/model.md "Rolling resistance"). The projection shortens a history of
+length h by at most h theta^2 / 2 per step, theta the normal's turn in a step,
+theta <= (2 v_max + d w_max) dt / (d - delta_max) (the relative speed of the
+two surfaces over the centre distance), so the histories and the torques
+they make part by at most K theta^2 / 2 relative after K steps: that is added
+to the spins' and torques' tolerance. (pair
+granular also puts the tangential torque's lever at R - delta/2 where granref
+uses R; the rolling case has mu = 1e-9, so that part is below round-off.)
+Such a deck must run without a neighbour-list rebuild (its case sets a large
+skin; the log must say "Neighbor list builds = 0"): Debian's LAMMPS (29 Sep
+2021) negates every history entry of a pair whose owning atom changes at a
+rebuild, and the rolling displacement R_eff (w_i - w_j) x n_ij does not change
+sign when i and j swap, so after such a rebuild LAMMPS' rolling torque of that
+pair has the wrong sign.
 """
 import math
 import re
@@ -66,7 +84,12 @@ def frames(path):
 
 def main(d):
     deck = open(f"{d}/in.granref").read()
-    k_n = float(re.search(r"^pair_style gran/hooke\S* (\S+)", deck, re.M).group(1))
+    # The stiffness behind the growth bound: gran/hooke's k_n; gran/hertz/history's
+    # kn is granref's k_n times 2/d (d = 1 here), and the Hertzian stiffness
+    # dF/d delta = (3/2) k_n sqrt(delta/d) stays below k_n for delta < 0.44 d, so
+    # k_n bounds it; pair granular's is its hooke kn.
+    m = re.search(r"^pair_style gran/(hooke|hertz)\S* (\S+)", deck, re.M) or re.search(r"^pair_coeff \* \* (hooke) (\S+)", deck, re.M)
+    k_n = float(m.group(2)) / (2.0 if m.group(1) == "hertz" else 1.0)
     dt = float(re.search(r"^timestep (\S+)", deck, re.M).group(1))
     box = [float(x) for x in re.search(r"^variable L equal (\S+) (\S+)", deck, re.M).groups()] if "variable L" in deck else None
     data = open(f"{d}/scene.data").read()
@@ -77,6 +100,20 @@ def main(d):
     if len(common) < 2:
         raise SystemExit(f"fewer than two common frames (LAMMPS {sorted(lmp)}, granref {sorted(gr)})")
     omega = math.sqrt(k_n / 0.5)
+    granular = "pair_style granular" in deck
+    theta = 0.0
+    if granular:
+        log = open(f"{d}/log.lammps").read()
+        builds = re.search(r"Neighbor list builds = (\d+)", log)
+        if not builds or int(builds.group(1)) != 0:
+            raise SystemExit("pair granular deck: LAMMPS rebuilt its neighbour list (histories of pairs whose owner "
+                             "changed are negated there): raise integrate.skin in the case")
+        d_diam = float(re.search(r"^1 1 (\S+)", data, re.M).group(1))
+        for frame in lmp.values():
+            grains = [a for a in frame.values() if a["type"] == 1]
+            v_max = max(math.sqrt(a["vx"] ** 2 + a["vy"] ** 2 + a["vz"] ** 2) for a in grains)
+            w_max = max(math.sqrt(a["omegax"] ** 2 + a["omegay"] ** 2 + a["omegaz"] ** 2) for a in grains)
+            theta = max(theta, (2 * v_max + d_diam * w_max) * dt / (0.9 * d_diam))  # delta_max < 0.1 d: the run's guard
     groups = {"x": ("x", "y", "z"), "v": ("vx", "vy", "vz"), "omega": ("omegax", "omegay", "omegaz"),
               "f": ("fx", "fy", "fz"), "torque": ("tqx", "tqy", "tqz")}
     bad = 0
@@ -84,9 +121,11 @@ def main(d):
         a, b = lmp[step], gr[step]
         if set(a) != set(b):
             raise SystemExit(f"step {step}: the two codes hold different atoms")
-        tol = 1e-12 * (1.0 + omega * dt) ** (2 * step)
+        tol_all = 1e-12 * (1.0 + omega * dt) ** (2 * step)
         report = []
         for name, cols in groups.items():
+            # the histories' rotation reaches the spins and torques only (mu = 1e-9: no tangential force)
+            tol = tol_all + (step * theta ** 2 / 2 if name in ("omega", "torque") else 0.0)
             ids = [i for i in a if a[i]["type"] == 1 or name in ("x", "v")]
             scale = max(max(abs(a[i][c]) for i in ids for c in cols), 1e-300)
             if name == "x":
@@ -108,7 +147,8 @@ def main(d):
                 print(f"step {step}: atom {i} {c}: LAMMPS {a[i][c]!r}, granref {b[i][c]!r} "
                       f"(relative {rel:.3e} > tolerance {tol:.3e})")
                 bad += 1
-        print(f"step {step}: largest relative differences: " + ", ".join(report) + f"; tolerance {tol:.2e}")
+        extra = f" (spins and torques {tol_all + step * theta ** 2 / 2:.2e})" if granular else ""
+        print(f"step {step}: largest relative differences: " + ", ".join(report) + f"; tolerance {tol_all:.2e}{extra}")
     if bad:
         return 1
     print(f"granref and LAMMPS agree on {len(common)} frames of {len(lmp[common[0]])} atoms")

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "granref/contact/contact_law.hpp"
 
@@ -25,7 +26,7 @@ inline double round_half_away(double v) {
 }  // namespace
 
 CellListEngine::CellListEngine(const EngineConfig& config, CellCap cap)
-    : box_(config.box), table_(config.table), skin_(config.skin), r_list_(config.table.d + config.skin),
+    : box_(config.box), model_(config.model), skin_(config.skin), r_list_(config.model.d + config.skin),
       cell_cap_(cap), threads_(config.threads) {
   if (!(skin_ > 0.0)) throw std::invalid_argument("cell_list engine: skin must be > 0");
   if (threads_ < 1) throw std::invalid_argument("cell_list engine: threads must be >= 1");
@@ -153,7 +154,7 @@ void CellListEngine::rebuild(const Particles& p) {
       const std::size_t nc = std::size_t(cell_nbr_[27 * c + std::size_t(k)]);
       for (std::int32_t m = cell_start_[nc]; m < cell_start_[nc + 1]; ++m) {
         const int b = cell_particles_[std::size_t(m)];
-        if (b <= a || !table_.interacts_of(p.body[a], p.body[b])) continue;
+        if (b <= a || !model_.interacts_of(p.body[a], p.body[b])) continue;
         // The nearest image: for a pair within r_list < L/2, raw * (1/L) and
         // raw / L round to the same integer, the one std::round would give.
         // Open in z the shift is +0, and raw_z + 0 is raw_z bit for bit.
@@ -175,8 +176,8 @@ void CellListEngine::rebuild(const Particles& p) {
     for (const auto& cand : row) {
       pair_i_.push_back(a); pair_j_.push_back(cand.j);
       shift_x_.push_back(cand.sx); shift_y_.push_back(cand.sy); shift_z_.push_back(cand.sz);
-      pair_eta_.push_back(table_.eta_of(p.body[a], p.body[std::size_t(cand.j)]));
-      pair_m_eff_.push_back(table_.m_eff_of(p.body[a], p.body[std::size_t(cand.j)]));
+      pair_eta_.push_back(model_.eta_of(p.body[a], p.body[std::size_t(cand.j)]));
+      pair_m_eff_.push_back(model_.m_eff_of(p.body[a], p.body[std::size_t(cand.j)]));
     }
   }
   if (threads_ > 1) build_incidence(n);
@@ -231,20 +232,20 @@ inline Separation separation(const PairData& a, std::size_t k) {
 
 // The contact law of a pair at r > 0 from its separation (dx, dy, dz; r),
 // relative velocity dv = v_j - v_i and, with friction, its spins and
-// history: the arithmetic every force loop shares (the same in all is what
+// histories: the arithmetic every force loop shares (the same in all is what
 // makes them bitwise equal).
-template <bool kPowerDashpot, bool kFriction>
-inline contact::PairForce contact_force(const contact::ContactTable& law, double dx, double dy, double dz, double r,
+template <class L>
+inline contact::PairForce contact_force(const contact::ContactModel& law, double dx, double dy, double dz, double r,
                                         const double dv[3], double eta, double m_eff, const double* w_i,
-                                        const double* w_j, const double* xi_old, double dt) {
+                                        const double* w_j, const double* xi_old, const double* roll_old, double dt) {
   const double inv_r = 1.0 / r;
   contact::PairKinematics kin;
   kin.n[0] = dx * inv_r; kin.n[1] = dy * inv_r; kin.n[2] = dz * inv_r;
   kin.delta = law.d - r;
   kin.dv[0] = dv[0]; kin.dv[1] = dv[1]; kin.dv[2] = dv[2];
   kin.v_n = kin.dv[0] * kin.n[0] + kin.dv[1] * kin.n[1] + kin.dv[2] * kin.n[2];
-  if constexpr (kFriction) return contact::pair_force<kPowerDashpot, true>(law, kin, eta, m_eff, w_i, w_j, xi_old, dt);
-  return contact::pair_force<kPowerDashpot, false>(law, kin, eta, 0.0, nullptr, nullptr, nullptr, 0.0);
+  if constexpr (L::friction) return contact::pair_force<L>(law, kin, eta, m_eff, w_i, w_j, xi_old, roll_old, dt);
+  return contact::pair_force<L>(law, kin, eta, 0.0, nullptr, nullptr, nullptr, nullptr, 0.0);
 }
 
 // The terms of a candidate in contact (r^2 < d^2), for the frictionless
@@ -257,9 +258,9 @@ struct ContactTerm {
   bool normal;
   contact::PairForce c;
 };
-template <bool kPowerDashpot, bool kFriction>
-inline ContactTerm contact_term(const PairData& a, const contact::ContactTable& law, std::size_t k, const Separation& s,
-                                const double* xi_old, double dt) {
+template <class L>
+inline ContactTerm contact_term(const PairData& a, const contact::ContactModel& law, std::size_t k, const Separation& s,
+                                const HistoryEntry& old, double dt) {
   const double r = std::sqrt(s.r2);
   ContactTerm t;
   t.delta = law.d - r;
@@ -270,11 +271,12 @@ inline ContactTerm contact_term(const PairData& a, const contact::ContactTable& 
   }
   const int i = s.i, j = s.j;
   const double dv[3] = {a.vx[j] - a.vx[i], a.vy[j] - a.vy[i], a.vz[j] - a.vz[i]};
-  if constexpr (kFriction) {
+  if constexpr (L::friction) {
     const double w_i[3] = {a.wx[i], a.wy[i], a.wz[i]}, w_j[3] = {a.wx[j], a.wy[j], a.wz[j]};
-    t.c = contact_force<kPowerDashpot, true>(law, s.dx, s.dy, s.dz, r, dv, a.eta[k], a.m_eff[k], w_i, w_j, xi_old, dt);
+    t.c = contact_force<L>(law, s.dx, s.dy, s.dz, r, dv, a.eta[k], a.m_eff[k], w_i, w_j, old.xi, old.roll, dt);
   } else {
-    t.c = contact_force<kPowerDashpot, false>(law, s.dx, s.dy, s.dz, r, dv, a.eta[k], 0.0, nullptr, nullptr, nullptr, 0.0);
+    (void)old;
+    t.c = contact_force<L>(law, s.dx, s.dy, s.dz, r, dv, a.eta[k], 0.0, nullptr, nullptr, nullptr, nullptr, 0.0);
   }
   return t;
 }
@@ -285,9 +287,10 @@ std::uint64_t key_of(const Separation& s) { return pair_key(std::uint32_t(s.i), 
 // subtracted from i in pair order. (A contact at r == 0 adds zeros, which
 // change no bit: the sums start at +0 and are never -0, and a + (+-0) == a
 // for every other a.)
-template <bool kPowerDashpot>
-ForceSummary force_loop(Particles& p, const PairData& a, const contact::ContactTable& law_in) {
-  const contact::ContactTable law = law_in;  // a local copy: the stores into p.f cannot alias it
+template <class L>
+ForceSummary force_loop(Particles& p, const PairData& a, const contact::ContactModel& law_in) {
+  static_assert(!L::friction, "force_loop is the frictionless loop");
+  const contact::ContactModel law = law_in;  // a local copy: the stores into p.f cannot alias it
   double* fx = p.fx.data();
   double* fy = p.fy.data();
   double* fz = p.fz.data();
@@ -296,7 +299,7 @@ ForceSummary force_loop(Particles& p, const PairData& a, const contact::ContactT
   for (std::size_t k = 0; k < a.n; ++k) {
     const Separation s = separation(a, k);
     if (s.r2 >= a.d2) continue;
-    const ContactTerm t = contact_term<kPowerDashpot, false>(a, law, k, s, nullptr, 0.0);
+    const ContactTerm t = contact_term<L>(a, law, k, s, HistoryEntry{}, 0.0);
     ++n_contacts;
     max_overlap = std::max(max_overlap, t.delta);
     const int i = s.i, j = s.j;
@@ -316,11 +319,11 @@ ForceSummary force_loop(Particles& p, const PairData& a, const contact::ContactT
 
 // The serial loop with friction, in blocks of candidates: (1) the block's
 // contacts at r > 0 gathered, in pair order, into arrays (their separation,
-// relative velocity, spins and history; a contact at r == 0 only counted: it
+// relative velocity, spins and histories; a contact at r == 0 only counted: it
 // adds zeros and keeps no history); (2) the law over the
 // gathered contacts, one independent evaluation each, a loop the compiler
 // vectorises (contact_force's Coulomb step has no branch); (3) each result
-// added in pair order, with torques and the new history (ascending keys).
+// added in pair order, with torques and the new histories (ascending keys).
 // Per contact the same operations on the same numbers, in pair order, as a
 // loop that evaluates and adds one contact at a time (the threaded path's
 // pass 1 and 2): bitwise the same result (tests/unit/test_threads.cpp).
@@ -333,6 +336,14 @@ struct FrictionBlock {
   double delta[kBlock], U_n[kBlock], P_n[kBlock], U_t[kBlock], P_t[kBlock], E_slide[kBlock];
   double sliding[kBlock], near_limit[kBlock];  // 1.0 or 0.0: doubles, so that the vectorised loop can store them
 };
+// With a rolling sub-model, beside it: the rolling histories and results.
+struct RollingBlock {
+  double roll0[3][kBlock], roll[3][kBlock], torque_roll[3][kBlock];
+  double U_r[kBlock], P_r[kBlock], E_slide_r[kBlock];
+};
+struct NoRollingBlock {};
+template <class L>
+using RollingBlockOf = std::conditional_t<L::rolling, RollingBlock, NoRollingBlock>;
 
 // Step (2) of friction_force_loop: the law of each gathered contact, one
 // independent evaluation per contact, a loop the compiler vectorises. Built
@@ -341,30 +352,42 @@ struct FrictionBlock {
 // bitwise the same: each lane does the IEEE operations of the source (add,
 // multiply, divide, sqrt: correctly rounded at any width) and nothing is fused
 // (-ffp-contract=off; FMA is not among AVX2's instructions).
-template <bool kPowerDashpot>
-inline __attribute__((always_inline)) void law_of_block_impl(const contact::ContactTable& law_in, FrictionBlock& b,
-                                                              std::size_t m, double dt) {
-  const contact::ContactTable law = law_in;  // a local copy: the stores into b cannot alias it
+template <class L>
+inline __attribute__((always_inline)) void law_of_block_impl(const contact::ContactModel& law_in, FrictionBlock& b,
+                                                              RollingBlockOf<L>& rb, std::size_t m, double dt) {
+  const contact::ContactModel law = law_in;  // a local copy: the stores into b cannot alias it
 #pragma GCC ivdep
   for (std::size_t q = 0; q < m; ++q) {
     const double r = std::sqrt(b.r2[q]);
     const double dv[3] = {b.dv[0][q], b.dv[1][q], b.dv[2][q]};
     const double w_i[3] = {b.w_i[0][q], b.w_i[1][q], b.w_i[2][q]}, w_j[3] = {b.w_j[0][q], b.w_j[1][q], b.w_j[2][q]};
     const double xi0[3] = {b.xi0[0][q], b.xi0[1][q], b.xi0[2][q]};
+    const double* roll0 = nullptr;
+    double roll0_q[3];
+    if constexpr (L::rolling) {
+      for (int d = 0; d < 3; ++d) roll0_q[d] = rb.roll0[d][q];
+      roll0 = roll0_q;
+    } else {
+      (void)rb; (void)roll0_q;
+    }
     const contact::PairForce c =
-        contact_force<kPowerDashpot, true>(law, b.dx[q], b.dy[q], b.dz[q], r, dv, b.eta[q], b.m_eff[q], w_i, w_j, xi0, dt);
+        contact_force<L>(law, b.dx[q], b.dy[q], b.dz[q], r, dv, b.eta[q], b.m_eff[q], w_i, w_j, xi0, roll0, dt);
     b.delta[q] = law.d - r;
     for (int d = 0; d < 3; ++d) { b.f[d][q] = c.f[d]; b.torque[d][q] = c.torque[d]; b.xi[d][q] = c.xi[d]; }
     b.U_n[q] = c.U_n; b.P_n[q] = c.P_n; b.U_t[q] = c.U_t; b.P_t[q] = c.P_t; b.E_slide[q] = c.E_slide;
     b.sliding[q] = c.sliding ? 1.0 : 0.0;
     b.near_limit[q] = c.near_limit ? 1.0 : 0.0;
+    if constexpr (L::rolling) {
+      for (int d = 0; d < 3; ++d) { rb.roll[d][q] = c.roll[d]; rb.torque_roll[d][q] = c.torque_roll[d]; }
+      rb.U_r[q] = c.U_r; rb.P_r[q] = c.P_r; rb.E_slide_r[q] = c.E_slide_r;
+    }
   }
 }
 #if defined(__x86_64__)
-template <bool kPowerDashpot>
-__attribute__((target("avx2"))) void law_of_block_avx2(const contact::ContactTable& law, FrictionBlock& b, std::size_t m,
-                                                       double dt) {
-  law_of_block_impl<kPowerDashpot>(law, b, m, dt);
+template <class L>
+__attribute__((target("avx2"))) void law_of_block_avx2(const contact::ContactModel& law, FrictionBlock& b,
+                                                       RollingBlockOf<L>& rb, std::size_t m, double dt) {
+  law_of_block_impl<L>(law, b, rb, m, dt);
 }
 bool cpu_has_avx2() {
   __builtin_cpu_init();  // it may run from a static initialiser, before libgcc's own
@@ -374,19 +397,20 @@ bool cpu_has_avx2() {
 bool cpu_has_avx2() { return false; }
 #endif
 std::atomic<bool> g_law_loop_avx2{cpu_has_avx2()};
-template <bool kPowerDashpot>
-void law_of_block(const contact::ContactTable& law, FrictionBlock& b, std::size_t m, double dt) {
+template <class L>
+void law_of_block(const contact::ContactModel& law, FrictionBlock& b, RollingBlockOf<L>& rb, std::size_t m, double dt) {
 #if defined(__x86_64__)
-  if (g_law_loop_avx2.load(std::memory_order_relaxed)) return law_of_block_avx2<kPowerDashpot>(law, b, m, dt);
+  if (g_law_loop_avx2.load(std::memory_order_relaxed)) return law_of_block_avx2<L>(law, b, rb, m, dt);
 #endif
-  law_of_block_impl<kPowerDashpot>(law, b, m, dt);  // baseline x86-64
+  law_of_block_impl<L>(law, b, rb, m, dt);  // baseline x86-64
 }
 
-template <bool kPowerDashpot>
-ForceSummary friction_force_loop(Particles& p, const PairData& a, const contact::ContactTable& law_in,
+template <class L>
+ForceSummary friction_force_loop(Particles& p, const PairData& a, const contact::ContactModel& law_in,
                                  const ContactHistory& history, ContactHistory& next, double dt) {
   FrictionBlock b;  // ~17 KB on the stack: stays in L1
-  const contact::ContactTable law = law_in;  // a local copy: the stores into p.f cannot alias it
+  RollingBlockOf<L> rb;
+  const contact::ContactModel law = law_in;  // a local copy: the stores into p.f cannot alias it
   double* fx = p.fx.data();
   double* fy = p.fy.data();
   double* fz = p.fz.data();
@@ -394,8 +418,9 @@ ForceSummary friction_force_loop(Particles& p, const PairData& a, const contact:
   double* ty = p.ty.data();
   double* tz = p.tz.data();
   HistoryCursor cursor(history);
-  HistoryWriter writer(next, a.n);
+  HistoryWriter writer(next, a.n, L::rolling);
   double U = 0.0, P = 0.0, max_overlap = 0.0, U_t = 0.0, P_t = 0.0, E_slide = 0.0;
+  double U_r = 0.0, P_r = 0.0, E_slide_r = 0.0;
   std::size_t n_contacts = 0, n_sliding = 0, n_near_limit = 0;
   for (std::size_t k = 0; k < a.n;) {
     std::size_t m = 0;
@@ -408,17 +433,19 @@ ForceSummary friction_force_loop(Particles& p, const PairData& a, const contact:
         continue;
       }
       const int i = s.i, j = s.j;
-      const double* xi_old = cursor.find(key_of(s));
+      const HistoryEntry old = cursor.find_entry(key_of(s));
       b.i[m] = i; b.j[m] = j;
       b.dx[m] = s.dx; b.dy[m] = s.dy; b.dz[m] = s.dz; b.r2[m] = s.r2;
       b.dv[0][m] = a.vx[j] - a.vx[i]; b.dv[1][m] = a.vy[j] - a.vy[i]; b.dv[2][m] = a.vz[j] - a.vz[i];
       b.w_i[0][m] = a.wx[i]; b.w_i[1][m] = a.wy[i]; b.w_i[2][m] = a.wz[i];
       b.w_j[0][m] = a.wx[j]; b.w_j[1][m] = a.wy[j]; b.w_j[2][m] = a.wz[j];
-      for (int q = 0; q < 3; ++q) b.xi0[q][m] = xi_old ? xi_old[q] : 0.0;  // 0.0 + v dt == v dt: a new contact
+      for (int q = 0; q < 3; ++q) b.xi0[q][m] = old.xi ? old.xi[q] : 0.0;  // 0.0 + v dt == v dt: a new contact
+      if constexpr (L::rolling)
+        for (int q = 0; q < 3; ++q) rb.roll0[q][m] = old.roll ? old.roll[q] : 0.0;
       b.eta[m] = a.eta[k]; b.m_eff[m] = a.m_eff[k];
       ++m;
     }
-    law_of_block<kPowerDashpot>(law, b, m, dt);  // (2)
+    law_of_block<L>(law, b, rb, m, dt);  // (2)
     for (std::size_t q = 0; q < m; ++q) {  // (3)
       const int i = b.i[q], j = b.j[q];
       max_overlap = std::max(max_overlap, b.delta[q]);
@@ -431,7 +458,15 @@ ForceSummary friction_force_loop(Particles& p, const PairData& a, const contact:
       U_t += b.U_t[q]; P_t += b.P_t[q]; E_slide += b.E_slide[q]; n_sliding += b.sliding[q] != 0.0;
       n_near_limit += b.near_limit[q] != 0.0;
       const double xi[3] = {b.xi[0][q], b.xi[1][q], b.xi[2][q]};
-      writer.add(pair_key(std::uint32_t(i), std::uint32_t(j)), xi);
+      if constexpr (L::rolling) {
+        tx[i] += rb.torque_roll[0][q]; ty[i] += rb.torque_roll[1][q]; tz[i] += rb.torque_roll[2][q];
+        tx[j] -= rb.torque_roll[0][q]; ty[j] -= rb.torque_roll[1][q]; tz[j] -= rb.torque_roll[2][q];
+        U_r += rb.U_r[q]; P_r += rb.P_r[q]; E_slide_r += rb.E_slide_r[q];
+        const double roll[3] = {rb.roll[0][q], rb.roll[1][q], rb.roll[2][q]};
+        writer.add(pair_key(std::uint32_t(i), std::uint32_t(j)), xi, roll);
+      } else {
+        writer.add(pair_key(std::uint32_t(i), std::uint32_t(j)), xi);
+      }
     }
   }
   writer.finish();
@@ -442,16 +477,17 @@ ForceSummary friction_force_loop(Particles& p, const PairData& a, const contact:
   sum.n_contacts = n_contacts;
   sum.U_tangential = U_t; sum.P_tangential = P_t; sum.E_slide = E_slide; sum.n_sliding = n_sliding;
   sum.n_near_limit = n_near_limit;
+  sum.U_rolling = U_r; sum.P_rolling = P_r; sum.E_slide_rolling = E_slide_r;
   return sum;
 }
 
 // Pass 1 of the threaded path: every candidate's terms into per-pair
 // buffers, zeros for a candidate out of contact. hist[k]: candidate k's
-// history (nullptr: none), found by a serial walk before.
-template <bool kPowerDashpot, bool kFriction>
-void pair_terms_parallel(const PairData& a, const contact::ContactTable& law_in, int threads, const double* const* hist,
+// histories (nullptrs: none), found by a serial walk before.
+template <class L>
+void pair_terms_parallel(const PairData& a, const contact::ContactModel& law_in, int threads, const HistoryEntry* hist,
                          double dt, detail::PairBuffers& g) {
-  const contact::ContactTable law = law_in;
+  const contact::ContactModel law = law_in;
   const long long np = (long long)a.n;
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (long long kk = 0; kk < np; ++kk) {
@@ -460,7 +496,7 @@ void pair_terms_parallel(const PairData& a, const contact::ContactTable& law_in,
     ContactTerm t;
     g.state[k] = 0;
     if (s.r2 < a.d2) {
-      t = contact_term<kPowerDashpot, kFriction>(a, law, k, s, kFriction ? hist[k] : nullptr, dt);
+      t = contact_term<L>(a, law, k, s, L::friction ? hist[k] : HistoryEntry{}, dt);
       g.state[k] = t.normal ? 1 : 2;
     } else {  // zeros: change no bit of the sums (see compute_forces_threaded)
       t.delta = 0.0;
@@ -469,13 +505,20 @@ void pair_terms_parallel(const PairData& a, const contact::ContactTable& law_in,
     const contact::PairForce& c = t.c;
     g.f[3 * k] = c.f[0]; g.f[3 * k + 1] = c.f[1]; g.f[3 * k + 2] = c.f[2];
     g.U[k] = c.U_n; g.P[k] = c.P_n; g.delta[k] = t.delta;
-    if constexpr (kFriction) {
+    if constexpr (L::friction) {
       for (int q = 0; q < 3; ++q) {
         g.torque[3 * k + q] = c.torque[q];
         g.xi[3 * k + q] = c.xi[q];
       }
       g.U_t[k] = c.U_t; g.P_t[k] = c.P_t; g.E_slide[k] = c.E_slide; g.sliding[k] = c.sliding;
       g.near_limit[k] = c.near_limit;
+    }
+    if constexpr (L::rolling) {
+      for (int q = 0; q < 3; ++q) {
+        g.torque_roll[3 * k + q] = c.torque_roll[q];
+        g.roll[3 * k + q] = c.roll[q];
+      }
+      g.U_r[k] = c.U_r; g.P_r[k] = c.P_r; g.E_slide_r[k] = c.E_slide_r;
     }
   }
 }
@@ -485,27 +528,28 @@ detail::PairData CellListEngine::pair_data(const Particles& p) const {
   return PairData{p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(),
                   p.wx.data(), p.wy.data(), p.wz.data(),
                   pair_i_.data(), pair_j_.data(), shift_x_.data(), shift_y_.data(), shift_z_.data(), pair_eta_.data(),
-                  pair_m_eff_.data(), table_.d * table_.d, pair_i_.size()};
+                  pair_m_eff_.data(), model_.d * model_.d, pair_i_.size()};
 }
 
 ForceSummary CellListEngine::compute_forces(Particles& p, const ContactHistory& history, ContactHistory& next,
                                             double dt_history) {
   if (needs_rebuild(p)) rebuild(p);
   next.clear();
-  const bool friction = table_.friction();
   if (threads_ > 1) return compute_forces_threaded(p, history, next, dt_history);
   std::fill(p.fx.begin(), p.fx.end(), 0.0);
   std::fill(p.fy.begin(), p.fy.end(), 0.0);
   std::fill(p.fz.begin(), p.fz.end(), 0.0);
+  if (model_.friction()) {
+    std::fill(p.tx.begin(), p.tx.end(), 0.0);
+    std::fill(p.ty.begin(), p.ty.end(), 0.0);
+    std::fill(p.tz.begin(), p.tz.end(), 0.0);
+  }
   const PairData a = pair_data(p);
-  const bool power = table_.dashpot_exponent != 0.0;
-  if (!friction)
-    return power ? force_loop<true>(p, a, table_) : force_loop<false>(p, a, table_);
-  std::fill(p.tx.begin(), p.tx.end(), 0.0);
-  std::fill(p.ty.begin(), p.ty.end(), 0.0);
-  std::fill(p.tz.begin(), p.tz.end(), 0.0);
-  return power ? friction_force_loop<true>(p, a, table_, history, next, dt_history)
-               : friction_force_loop<false>(p, a, table_, history, next, dt_history);
+  return contact::dispatch(model_, [&](auto law) {
+    using L = decltype(law);
+    if constexpr (L::friction) return friction_force_loop<L>(p, a, model_, history, next, dt_history);
+    else return force_loop<L>(p, a, model_);
+  });
 }
 
 // Pass 1 (threads over pairs): each candidate's terms (contact_term, as the
@@ -513,7 +557,8 @@ ForceSummary CellListEngine::compute_forces(Particles& p, const ContactHistory& 
 // (threads over particles): each particle adds its pairs' forces in ascending
 // pair order with their signs, the serial loop's additions in the serial
 // loop's order (fx[j] += g for the pair's j, fx[i] -= g, i.e. += (-1) g, for
-// its i), and likewise the torques (the same on both spheres of a pair). The
+// its i), and likewise the torques (the tangential one the same on both
+// spheres of a pair, the rolling one added on i and subtracted on j). The
 // zeros of pairs out of contact change no bit (as in the serial loop). Pass
 // 3 (serial, over pairs): U, P, the largest overlap, the counts and the new
 // histories in pair order, zeros again changing nothing. No branch on
@@ -521,27 +566,20 @@ ForceSummary CellListEngine::compute_forces(Particles& p, const ContactHistory& 
 ForceSummary CellListEngine::compute_forces_threaded(Particles& p, const ContactHistory& history, ContactHistory& next,
                                                      double dt) {
   const std::size_t np = pair_i_.size(), n = p.size();
-  const bool friction = table_.friction();
+  const bool friction = model_.friction(), rolling = model_.rolling_on();
   detail::PairBuffers& g = buffers_;
-  g.resize(np, friction);
+  g.resize(np, friction, rolling);
   const PairData a = pair_data(p);
-  if (friction) {  // each candidate's history, by one walk in pair order
-    hist_of_pair_.assign(np, nullptr);
+  if (friction) {  // each candidate's histories, by one walk in pair order
+    hist_of_pair_.assign(np, HistoryEntry{});
     HistoryCursor cursor(history);
     for (std::size_t k = 0; k < np; ++k) {
       const Separation s = separation(a, k);
-      if (s.r2 < a.d2) hist_of_pair_[k] = cursor.find(key_of(s));
+      if (s.r2 < a.d2) hist_of_pair_[k] = cursor.find_entry(key_of(s));
     }
   }
-  const bool power = table_.dashpot_exponent != 0.0;
-  const double* const* hist = hist_of_pair_.data();
-  if (!friction) {
-    if (power) pair_terms_parallel<true, false>(a, table_, threads_, hist, dt, g);
-    else pair_terms_parallel<false, false>(a, table_, threads_, hist, dt, g);
-  } else {
-    if (power) pair_terms_parallel<true, true>(a, table_, threads_, hist, dt, g);
-    else pair_terms_parallel<false, true>(a, table_, threads_, hist, dt, g);
-  }
+  const HistoryEntry* hist = hist_of_pair_.data();
+  contact::dispatch(model_, [&](auto law) { pair_terms_parallel<decltype(law)>(a, model_, threads_, hist, dt, g); });
   double* fx = p.fx.data(); double* fy = p.fy.data(); double* fz = p.fz.data();
   double* tx = p.tx.data(); double* ty = p.ty.data(); double* tz = p.tz.data();
   const long long n_ll = (long long)n;
@@ -562,6 +600,11 @@ ForceSummary CellListEngine::compute_forces_threaded(Particles& p, const Contact
         const std::size_t k = std::size_t(inc_pair_[std::size_t(m)]);
         const double* t = &g.torque[3 * k];
         bx += t[0]; by += t[1]; bz += t[2];
+        if (rolling) {  // on the pair's i (sign -1): + torque_roll; on its j: - torque_roll
+          const double* tr = &g.torque_roll[3 * k];
+          if (inc_sign_[std::size_t(m)] < 0) { bx += tr[0]; by += tr[1]; bz += tr[2]; }
+          else { bx -= tr[0]; by -= tr[1]; bz -= tr[2]; }
+        }
       }
       tx[i] = bx; ty[i] = by; tz[i] = bz;
     }
@@ -582,8 +625,13 @@ ForceSummary CellListEngine::compute_forces_threaded(Particles& p, const Contact
       sum.U_tangential += g.U_t[k]; sum.P_tangential += g.P_t[k]; sum.E_slide += g.E_slide[k];
       sum.n_sliding += g.sliding[k];
       sum.n_near_limit += g.near_limit[k];
-      next.push_back(pair_key(std::uint32_t(pair_i_[k]), std::uint32_t(pair_j_[k])), g.xi[3 * k], g.xi[3 * k + 1],
-                     g.xi[3 * k + 2]);
+      const std::uint64_t key = pair_key(std::uint32_t(pair_i_[k]), std::uint32_t(pair_j_[k]));
+      if (rolling) {
+        sum.U_rolling += g.U_r[k]; sum.P_rolling += g.P_r[k]; sum.E_slide_rolling += g.E_slide_r[k];
+        next.push_back(key, &g.xi[3 * k], &g.roll[3 * k]);
+      } else {
+        next.push_back(key, g.xi[3 * k], g.xi[3 * k + 1], g.xi[3 * k + 2]);
+      }
     }
   }
   return sum;

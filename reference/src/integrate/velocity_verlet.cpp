@@ -117,18 +117,25 @@ void accumulate_dissipation_rates(System& s, double dt) {
   s.D_normal += dt * s.last.P_dissipation;
   s.D_tangential += dt * s.last.P_tangential;
   s.D_slide += s.last.E_slide;
+  if (s.contact.rolling_on()) s.D_rolling += dt * s.last.P_rolling + s.last.E_slide_rolling;
 }
 
 void velocity_verlet_step(System& s, Engine& engine, const StepConfig& config) {
   const double dt = config.dt;
-  const double U0 = s.last.U_elastic + s.last.U_tangential;
+  // the contacts' stored energy: normal and tangential springs, and the rolling
+  // springs with a rolling model (added only then, so that without one the sums are as they were)
+  auto stored = [&] {
+    const double U = s.last.U_elastic + s.last.U_tangential;
+    return s.contact.rolling_on() ? U + s.last.U_rolling : U;
+  };
+  const double U0 = stored();
   kick(s, 0.5 * dt);
   const double P0 = drift_pass<true>(s, dt);  // F(t) . v(t + dt/2), read as the drift reads v
   evaluate_forces(s, engine, dt);  // members get the half-step plate velocity for their dashpots
   const double P1 = kick_pass<true>(s, 0.5 * dt);  // F(t + dt) . v(t + dt/2), before the kick
   // The contacts' work over the step's displacement x(t+dt) - x(t) = v(t+dt/2) dt
   // by the trapezoid (F(t) + F(t+dt))/2, less what their elastic energy gained.
-  s.D += -0.5 * dt * (P0 + P1) - (s.last.U_elastic + s.last.U_tangential - U0);
+  s.D += -0.5 * dt * (P0 + P1) - (stored() - U0);
   accumulate_dissipation_rates(s, dt);
   advance_clock(s, dt);
   check_stability(s, config);

@@ -63,6 +63,7 @@ std::vector<Field> schema(Params& P) {
       {"scene", "top_plate_mass", &sc.top_plate_mass, 0, inf, true, true},
       {"scene", "pressure", &sc.pressure, 0, inf, true, true},
       {"scene", "seed", &sc.seed, 0, 9.2e18},
+      {"contact", "normal", &c.normal, 0, 0, false, false, {"hooke", "hertz"}},
       {"contact", "k_n", &c.k_n, 0, inf, true, true},
       {"contact", "e", &c.e, 0, 1, true, false},
       {"contact", "clamp", &c.clamp},
@@ -70,6 +71,10 @@ std::vector<Field> schema(Params& P) {
       {"contact", "mu", &c.mu, 0, 10},
       {"contact", "kt_over_kn", &c.kt_over_kn, 0, 10, true, false},
       {"contact", "gamma_t", &c.gamma_t, 0, inf, false, true},
+      {"contact", "rolling", &c.rolling, 0, 0, false, false, {"none", "sds"}},
+      {"contact", "mu_r", &c.mu_r, 0, 10},
+      {"contact", "k_r", &c.k_r, 0, inf, false, true},
+      {"contact", "gamma_r", &c.gamma_r, 0, inf, false, true},
       {"drive", "k_m", &dr.k_m, 0, inf, false, true},
       {"drive", "V_d", &dr.V_d, 0, inf, false, true},
       {"integrate", "dt", &in.dt, 0, inf, true, true},
@@ -237,6 +242,9 @@ void validate(const Params& P, const std::string& src) {
                           P.integrate.max_overlap, P.scene.plate_block_overlap));
   if (0.5 * P.scene.plate_roughness >= P.scene.d - P.scene.plate_block_overlap)
     fail(src, "scene.plate_roughness / 2 must be below scene.d - scene.plate_block_overlap");
+  if (P.contact.rolling == "sds" && !(P.contact.mu > 0))
+    fail(src, "contact.rolling = \"sds\" needs contact.mu > 0: the rolling law acts on spins, and grains spin only "
+              "with the tangential history");
   if (P.prepare.spacing <= P.scene.d)
     fail(src, fmt::format("prepare.spacing = {} must exceed scene.d = {} (grains may not start overlapping)",
                           P.prepare.spacing, P.scene.d));

@@ -67,21 +67,36 @@ std::vector<ArraySpec<S>> arrays_of(S& s, std::uint32_t version = kCheckpointVer
     a.push_back(A{"history_pair", nullptr, nullptr, &s.history.pair});
     a.push_back(A{"history_xi", &s.history.xi});
   }
+  if (s.contact.rolling_on()) a.push_back(A{"history_roll", &s.history.roll});  // a rolling model's psi
   return a;
 }
 
 // The contact table, every constant (doubles round-trip exactly through JSON).
-nlohmann::json contact_table_json(const contact::ContactTable& c) {
-  return {{"d", c.d}, {"k_n", c.k_n}, {"clamp", c.clamp}, {"dashpot_exponent", c.dashpot_exponent},
-          {"v_ref", c.v_ref}, {"mu", c.tangential.mu}, {"k_t", c.tangential.k_t}, {"gamma_t", c.tangential.gamma_t},
-          {"eta", c.eta}, {"m_eff", c.m_eff}, {"interacts", c.interacts}};
+// The contact model, its sub-models and every constant (doubles round-trip
+// exactly through JSON). The sub-models' names were added later: a file
+// without them holds hooke, no rolling, and the damping its eta table was
+// built with (power where it has a dashpot exponent, else restitution: the
+// label only, eta itself is stored).
+nlohmann::json contact_table_json(const contact::ContactModel& c) {
+  nlohmann::json j = {{"d", c.d}, {"k_n", c.k_n}, {"clamp", c.clamp}, {"dashpot_exponent", c.dashpot_exponent},
+                      {"v_ref", c.v_ref}, {"mu", c.tangential.mu}, {"k_t", c.tangential.k_t},
+                      {"gamma_t", c.tangential.gamma_t}, {"eta", c.eta}, {"m_eff", c.m_eff}, {"interacts", c.interacts},
+                      {"normal", contact::name_of(c.normal)}, {"damping", contact::name_of(c.damping)},
+                      {"rolling", contact::name_of(c.rolling)}};
+  if (c.rolling_on()) j["roll"] = {{"mu_r", c.roll.mu_r}, {"k_r", c.roll.k_r}, {"gamma_r", c.roll.gamma_r}};
+  return j;
 }
-contact::ContactTable contact_table_from_json(const nlohmann::json& j) {
-  contact::ContactTable c;
+contact::ContactModel contact_table_from_json(const nlohmann::json& j) {
+  contact::ContactModel c;
   c.d = j.at("d"); c.k_n = j.at("k_n"); c.clamp = j.at("clamp"); c.dashpot_exponent = j.at("dashpot_exponent");
   c.v_ref = j.at("v_ref");
   c.tangential = {j.at("mu"), j.at("k_t"), j.at("gamma_t")};
   j.at("eta").get_to(c.eta); j.at("m_eff").get_to(c.m_eff); j.at("interacts").get_to(c.interacts);
+  c.normal = contact::parse_normal(j.value("normal", "hooke"));
+  c.damping = contact::parse_damping(j.value("damping", c.dashpot_exponent != 0.0 ? "power" : "restitution"));
+  c.rolling = contact::parse_rolling(j.value("rolling", "none"));
+  if (c.rolling_on()) c.roll = {j.at("roll").at("mu_r"), j.at("roll").at("k_r"), j.at("roll").at("gamma_r")};
+  c.check();
   return c;
 }
 
@@ -95,11 +110,14 @@ nlohmann::json scalars_of(const System& s) {
           {"m", s.m}, {"pressure_force", s.pressure_force}, {"k_m", s.k_m}, {"V_d", s.V_d}, {"X_end", s.X_end},
           {"t", s.t}, {"step", s.step}, {"t_origin", s.t_origin}, {"step_origin", s.step_origin},
           {"D", s.D}, {"D_normal", s.D_normal}, {"D_tangential", s.D_tangential}, {"D_slide", s.D_slide},
+          {"D_rolling", s.D_rolling},
           {"W_drive", s.W_drive}, {"E0", s.E0}, {"n_history", s.history.size()},
           {"last", {{"U_elastic", s.last.U_elastic}, {"P_dissipation", s.last.P_dissipation},
                     {"max_overlap", s.last.max_overlap}, {"n_contacts", s.last.n_contacts},
                     {"U_tangential", s.last.U_tangential}, {"P_tangential", s.last.P_tangential},
-                    {"E_slide", s.last.E_slide}, {"n_sliding", s.last.n_sliding}, {"n_near_limit", s.last.n_near_limit}}}};
+                    {"E_slide", s.last.E_slide}, {"n_sliding", s.last.n_sliding}, {"n_near_limit", s.last.n_near_limit},
+                    {"U_rolling", s.last.U_rolling}, {"P_rolling", s.last.P_rolling},
+                    {"E_slide_rolling", s.last.E_slide_rolling}}}};
   if (s.box.periodic_z()) j["Lz"] = s.box.Lz;  // version 3 only
   j["scene"] = scene_name(s.scene);
   j["contact_table"] = contact_table_json(s.contact);
@@ -123,12 +141,15 @@ void restore_scalars(System& s, const nlohmann::json& j) {
   s.step_origin = j.at("step_origin"); s.D = j.at("D"); s.W_drive = j.at("W_drive"); s.E0 = j.at("E0");
   s.D_normal = j.value("D_normal", s.D); s.D_tangential = j.value("D_tangential", 0.0);
   s.D_slide = j.value("D_slide", 0.0);
+  s.D_rolling = j.value("D_rolling", 0.0);
   const auto& l = j.at("last");
   s.last.U_elastic = l.at("U_elastic"); s.last.P_dissipation = l.at("P_dissipation");
   s.last.max_overlap = l.at("max_overlap"); s.last.n_contacts = l.at("n_contacts");
   s.last.U_tangential = l.value("U_tangential", 0.0); s.last.P_tangential = l.value("P_tangential", 0.0);
   s.last.E_slide = l.value("E_slide", 0.0); s.last.n_sliding = l.value("n_sliding", std::size_t(0));
   s.last.n_near_limit = l.value("n_near_limit", std::size_t(0));
+  s.last.U_rolling = l.value("U_rolling", 0.0); s.last.P_rolling = l.value("P_rolling", 0.0);
+  s.last.E_slide_rolling = l.value("E_slide_rolling", 0.0);
 }
 
 [[noreturn]] void refuse(const std::string& source, const std::string& why) {
@@ -192,6 +213,16 @@ Checkpoint parse_checkpoint(const std::string& b, const std::string& src) {
     c.params = parse_stored_case(c.header.at("parameters_toml").get<std::string>(), src + " (stored parameters)");
     System& s = c.system;
     restore_scalars(s, c.header.at("system"));
+    // The contact model first: it says which arrays the file holds (a rolling
+    // model's histories). Files written before it was recorded hold the
+    // stick-slip scene of their parameters.
+    const auto& sys = c.header.at("system");
+    try {
+      s.contact = sys.contains("contact_table") ? contact_table_from_json(sys.at("contact_table"))
+                                                : contact_model_for(c.params);
+    } catch (const std::invalid_argument& e) {
+      refuse(src, std::string("contact model: ") + e.what());
+    }
     const std::size_t n = c.header.at("system").at("n_particles");
     const std::size_t n_top = s.top.end - s.top.begin;
     const std::size_t n_hist = c.header.at("system").value("n_history", std::size_t(0));
@@ -205,8 +236,8 @@ Checkpoint parse_checkpoint(const std::string& b, const std::string& src) {
       const std::string name = a.name;
       const std::size_t expect = name.rfind("top_", 0) == 0 ? n_top
                                  : name == "history_pair" ? n_hist
-                                 : name == "history_xi"   ? 3 * n_hist
-                                                          : n;
+                                 : name == "history_xi" || name == "history_roll" ? 3 * n_hist
+                                                                                  : n;
       if (listed[k].at("name") != a.name || listed[k].at("type") != a.type() || count != expect)
         refuse(src, fmt::format("array '{}' has {} entries, expected {}", a.name, count, expect));
       const std::size_t bytes = count * a.element_bytes();
@@ -236,16 +267,12 @@ Checkpoint parse_checkpoint(const std::string& b, const std::string& src) {
     if ((version >= 3) != s.box.periodic_z() || !std::isfinite(s.box.Lz))
       refuse(src, fmt::format("format version {} with Lz = {} (version 3 holds a periodic z, Lz > 0; versions 1 and 2 "
                               "an open one)", version, s.box.Lz));
-    // The scene and its contact constants; files written before they were
-    // recorded hold the stick-slip scene of their parameters.
-    const auto& sys = c.header.at("system");
+    // The scene; files written before it was recorded hold the stick-slip scene.
     try {
       s.scene = parse_scene_kind(sys.value("scene", std::string("stick_slip")));
     } catch (const std::invalid_argument& e) {
       refuse(src, e.what());
     }
-    s.contact = sys.contains("contact_table") ? contact_table_from_json(sys.at("contact_table"))
-                                              : contact_table_for(c.params);
     try {
       check_scene_state(s, s.scene);
     } catch (const std::logic_error& e) {

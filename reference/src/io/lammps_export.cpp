@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -116,6 +117,36 @@ LammpsExport write_scene(const System& s, const std::string& dir, const std::str
   return out;
 }
 
+// The pair style of granref's contact model in LAMMPS. gran/hooke(/history)
+// and gran/hertz/history take one gamma_n (granref's mass_velocity damping);
+// gran/hertz/history writes the Hertzian factor as sqrt(delta R_i R_j /
+// (R_i + R_j)) = sqrt(delta d / 4), granref as sqrt(delta / d), so every
+// coefficient is granref's times 2/d (contact/hertz.hpp). A rolling model
+// needs pair granular: hooke with mass_velocity damping, the tangential
+// linear_history (its damping as a multiple of the normal one:
+// gamma_t / gamma_n) and rolling sds (k_r, gamma_r, mu_r); it rotates the
+// histories and puts the tangential torque's lever at R - delta/2 where
+// granref projects and uses R (docs/model.md "Rolling resistance").
+std::string pair_style(const contact::ContactModel& c, double gamma_n) {
+  const auto& tan = c.tangential;
+  if (c.rolling_on()) {
+    if (c.normal != contact::Normal::hooke)
+      throw std::invalid_argument("export-lammps: a rolling model is exported with pair granular's hooke only");
+    return fmt::format("pair_style granular\npair_coeff * * hooke {} {} tangential linear_history {} {} {} "
+                       "damping mass_velocity rolling sds {} {} {}\n",
+                       c.k_n, gamma_n, tan.k_t, tan.gamma_t / gamma_n, tan.mu, c.roll.k_r, c.roll.gamma_r, c.roll.mu_r);
+  }
+  if (c.normal == contact::Normal::hertz) {
+    const double f = 2.0 / c.d;
+    return fmt::format("pair_style gran/hertz/history {} {} {} {} {} 1\npair_coeff * *\n", f * c.k_n, f * tan.k_t,
+                       f * gamma_n, f * tan.gamma_t, tan.mu);
+  }
+  if (c.friction())  // Silbert's law: shear history, k_t, gamma_t per unit m_eff, Coulomb mu (dampflag 1)
+    return fmt::format("pair_style gran/hooke/history {} {} {} {} {} 1\npair_coeff * *\n", c.k_n, tan.k_t, gamma_n,
+                       tan.gamma_t, tan.mu);
+  return fmt::format("pair_style gran/hooke {} 0.0 {} 0.0 0.0 0\npair_coeff * *\n", c.k_n, gamma_n);
+}
+
 }  // namespace
 
 LammpsExport export_lammps(const System& s, const Params& P, const std::string& dir, long long steps,
@@ -125,12 +156,7 @@ LammpsExport export_lammps(const System& s, const Params& P, const std::string& 
   deck += fmt::format("# granref {}: a granref state, for LAMMPS (docs/validation-of-other-codes.md)\n", GRANREF_VERSION);
   deck += "units lj\natom_style sphere\ndimension 3\n" + boundary(s) + "newton on\ncomm_modify vel yes\n";
   deck += read_and_group;
-  const auto& tan = s.contact.tangential;
-  if (s.contact.friction())  // Silbert's law: shear history, k_t, gamma_t per unit m_eff, Coulomb mu (dampflag 1)
-    deck += fmt::format("pair_style gran/hooke/history {} {} {} {} {} 1\npair_coeff * *\n", s.contact.k_n, tan.k_t,
-                        gamma_n, tan.gamma_t, tan.mu);
-  else
-    deck += fmt::format("pair_style gran/hooke {} 0.0 {} 0.0 0.0 0\npair_coeff * *\n", s.contact.k_n, gamma_n);
+  deck += pair_style(s.contact, gamma_n);
   deck += deck_tail(s, P, steps, dump_every, series_every, false);
   LammpsExport out = write_scene(s, dir, deck);
   out.gamma_n = gamma_n;
@@ -159,6 +185,8 @@ LammpsExport export_liggghts(const System& s, const Params& P, const std::string
   deck += matrix("coefficientFriction", [&](int, int) { return t.tangential.mu; });
   // hooke/stiffness with absolute damping: f_n = k_n delta - eta v_n with eta per type
   // pair, granref's restitution damping exactly; the history's tangential spring.
+  if (t.normal != contact::Normal::hooke || t.rolling_on())
+    throw std::invalid_argument("export-liggghts: only the hooke normal model without rolling is exported to LIGGGHTS");
   deck += fmt::format("pair_style gran model hooke/stiffness tangential history absolute_damping on "
                       "tangential_damping {} limitForce {}\npair_coeff * *\n",
                       t.tangential.gamma_t > 0.0 ? "on" : "off", t.clamp ? "on" : "off");

@@ -139,7 +139,7 @@ ImportedState import_lammps_data(const std::string& path, const Params& P0) {
   System& s = out.system;
   s.box = box_for(P);
   s.m = m;
-  s.contact = contact_table_for(P);
+  s.contact = contact_model_for(P);
   s.scene = SceneKind::imported;
   // granref's order: grains, fixed spheres, top plate.
   for (int type = 1; type <= 3; ++type) {

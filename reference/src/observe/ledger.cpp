@@ -33,13 +33,18 @@ Ledger ledger(const System& s) {
   l.D_t = s.D_tangential;
   l.D_slide = s.D_slide;
   l.W_drive = s.W_drive;
+  l.D_r = s.D_rolling;
   l.E_total = l.K_grains + l.K_rot + l.K_plate + l.U_elastic + l.U_t + l.U_spring + l.U_pressure + l.D - l.W_drive;
+  if (s.contact.rolling_on()) {  // added only with a rolling model: without one the total is as it was
+    l.U_r = s.last.U_rolling;
+    l.E_total += l.U_r;
+  }
   l.residual = l.E_total - s.E0;
   return l;
 }
 
 void reset_ledger(System& s) {
-  s.D = s.D_normal = s.D_tangential = s.D_slide = 0.0;
+  s.D = s.D_normal = s.D_tangential = s.D_slide = s.D_rolling = 0.0;
   s.W_drive = 0.0;
   s.E0 = 0.0;
   s.E0 = ledger(s).E_total;

@@ -13,7 +13,7 @@
 namespace granref {
 
 EngineConfig engine_config_for(const Params& P) {
-  return EngineConfig{box_for(P), contact_table_for(P), P.integrate.skin, P.integrate.threads};
+  return EngineConfig{box_for(P), contact_model_for(P), P.integrate.skin, P.integrate.threads};
 }
 
 EngineConfig engine_config_for(const System& s, const IntegrateParams& integrate) {

@@ -76,7 +76,7 @@ TiledState tile_checkpoint(const std::string& checkpoint, int nx, int ny) {
     throw CaseError(e.what());
   }
   t.system = tile_system(c.system, nx, ny);
-  t.system.contact = contact_table_for(t.params);
+  t.system.contact = contact_model_for(t.params);
   auto engine = make_engine(t.params.integrate.engine, engine_config_for(t.system, t.params.integrate));
   evaluate_forces(t.system, *engine);
   reset_ledger(t.system);

@@ -1,3 +1,4 @@
+#include "granref/contact/dispatch.hpp"
 #include "granref/scene/binary_collision.hpp"
 
 #include <cmath>
@@ -8,8 +9,11 @@ System build(const BinaryCollisionSpec& sp) {
   System s;
   s.box = Box{40.0, 40.0};
   s.m = sp.m;
-  s.contact = contact::ContactTable::make(sp.d, sp.k_n, sp.e, sp.clamp, {1.0 / sp.m, 0.0, 0.0}, sp.damping)
+  s.contact = contact::make_model(sp.d, sp.k_n, sp.e, sp.clamp, {1.0 / sp.m, 0.0, 0.0}, sp.damping)
                   .with_friction(sp.mu, sp.kt_over_kn, sp.gamma_t);
+  s.contact.normal = sp.normal;
+  if (sp.rolling) s.contact.with_rolling(sp.mu_r, sp.k_r, sp.gamma_r);
+  s.contact.check();
   const auto& n = sp.direction;
   const double sep = sp.d + sp.gap;
   // Centre the pair in the box, sphere 0 at -sep/2 n, sphere 1 at +sep/2 n.

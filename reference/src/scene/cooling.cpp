@@ -1,3 +1,4 @@
+#include "granref/contact/dispatch.hpp"
 #include "granref/scene/cooling.hpp"
 
 #include <algorithm>
@@ -35,7 +36,7 @@ System build(const CoolingSpec& sp) {
   System s;
   s.box = Box{L, L, L};
   s.m = sp.m;
-  s.contact = contact::ContactTable::make(d, sp.k_n, sp.e, false, {1.0 / sp.m, 0.0, 0.0});
+  s.contact = contact::make_model(d, sp.k_n, sp.e, false, {1.0 / sp.m, 0.0, 0.0});
   Rng place(sp.seed, rng_stream::cooling_placement);
   std::vector<double> x, y, z;
   const long long max_tries = 1000LL * sp.N;

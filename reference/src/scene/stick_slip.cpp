@@ -1,3 +1,4 @@
+#include "granref/contact/dispatch.hpp"
 #include "granref/scene/stick_slip.hpp"
 
 #include <algorithm>
@@ -11,11 +12,15 @@
 
 namespace granref {
 
-contact::ContactTable contact_table_for(const SceneParams& sc, const ContactParams& c) {
+contact::ContactModel contact_model_for(const SceneParams& sc, const ContactParams& c) {
   // inverse masses by body kind: grain 1/m, bottom plate 0 (fixed), top plate 1/M
-  return contact::ContactTable::make(sc.d, c.k_n, c.e, c.clamp, {1.0 / sc.m, 0.0, 1.0 / sc.top_plate_mass},
-                                     contact::parse_damping(c.damping))
-      .with_friction(c.mu, c.kt_over_kn, c.gamma_t);
+  contact::ContactModel m = contact::make_model(sc.d, c.k_n, c.e, c.clamp, {1.0 / sc.m, 0.0, 1.0 / sc.top_plate_mass},
+                                                contact::parse_damping(c.damping));
+  m.normal = contact::parse_normal(c.normal);
+  m.with_friction(c.mu, c.kt_over_kn, c.gamma_t);
+  if (contact::parse_rolling(c.rolling) == contact::Rolling::sds) m.with_rolling(c.mu_r, c.k_r, c.gamma_r);
+  m.check();
+  return m;
 }
 
 Box box_for(const SceneParams& sc) { return Box{sc.Lx, sc.Ly}; }
@@ -27,7 +32,7 @@ System build(const StickSlipSpec& ss) {
   System s;
   s.box = box_for(sc);
   s.m = sc.m;
-  s.contact = contact_table_for(sc, ss.contact);
+  s.contact = contact_model_for(sc, ss.contact);
   s.pressure_force = sc.pressure * sc.Lx * sc.Ly;
 
   PlateSpec spec{sc.Lx, sc.Ly, sc.d, sc.plate_density, sc.plate_roughness, sc.plate_block_overlap,

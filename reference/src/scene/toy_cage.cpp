@@ -1,3 +1,4 @@
+#include "granref/contact/dispatch.hpp"
 #include "granref/scene/toy_cage.hpp"
 
 #include <cmath>
@@ -43,8 +44,8 @@ System build(const ToyCageSpec& spec) {
   s.bottom_begin = s.n_grains;
   s.bottom_end = s.p.size();
   s.m = m;
-  s.contact = contact::ContactTable::make(d, spec.k_n, spec.e, false, {1.0 / m, 0.0, 0.0});
-  s.contact.dashpot_exponent = 2.0 * spec.eps;
+  s.contact = contact::make_model(d, spec.k_n, spec.e, false, {1.0 / m, 0.0, 0.0});
+  s.contact.with_power_dashpot(2.0 * spec.eps);
   s.contact.v_ref = spec.v0;
   Rng rng(spec.seed, rng_stream::toy_start);
   double ux = 0, uy = 0, uz = 1;

@@ -33,13 +33,10 @@
 // advancing its history (an observation).
 #include <cmath>
 
-namespace granref::contact {
+#include "granref/contact/history_step.hpp"
+#include "granref/core/contact_model.hpp"
 
-struct TangentialParams {
-  double mu = 0.0;       // Coulomb coefficient; 0: no tangential force (sub-model `none`)
-  double k_t = 0.0;      // shear stiffness
-  double gamma_t = 0.0;  // shear damping per unit reduced mass
-};
+namespace granref::contact {
 
 // A contact counts as near its Coulomb limit when |F_t| > this share of mu |f_n|.
 inline constexpr double near_limit_share = 0.9;
@@ -62,12 +59,9 @@ inline TangentialResult tangential_history(const TangentialParams& t, const doub
   const double vtx = dv[0] - v_n * n[0] - (wsum[1] * n[2] - wsum[2] * n[1]);
   const double vty = dv[1] - v_n * n[1] - (wsum[2] * n[0] - wsum[0] * n[2]);
   const double vtz = dv[2] - v_n * n[2] - (wsum[0] * n[1] - wsum[1] * n[0]);
-  double x = (xi_old ? xi_old[0] : 0.0) + vtx * dt;
-  double y = (xi_old ? xi_old[1] : 0.0) + vty * dt;
-  double z = (xi_old ? xi_old[2] : 0.0) + vtz * dt;
-  const double trial2 = x * x + y * y + z * z;
-  const double xn = x * n[0] + y * n[1] + z * n[2];
-  x -= xn * n[0]; y -= xn * n[1]; z -= xn * n[2];
+  const HistoryStep h = advance_projected(xi_old, vtx, vty, vtz, dt, n);
+  double x = h.x, y = h.y, z = h.z;
+  const double trial2 = h.trial2;
   const double g = m_eff * t.gamma_t;
   r.Fx = -(t.k_t * x + g * vtx);
   r.Fy = -(t.k_t * y + g * vty);

@@ -27,16 +27,23 @@ struct SceneParams {
   std::uint64_t seed = 1;          // Random123 key for every random choice of the scene
 };
 
+// The contact model's slots (core/contact_model.hpp): normal, damping,
+// tangential (by mu: none at 0, history above) and rolling.
 struct ContactParams {
+  std::string normal = "hooke";    // "hooke" or "hertz" (Silbert's model H: spring and dashpot times sqrt(delta/d))
   double k_n = 1000.0;             // normal stiffness (decision, docs/model.md)
   double e = 0.88;                 // restitution (paper)
   bool clamp = false;              // forbid attractive normal force (then e_realised > e)
   std::string damping = "restitution";  // eta per pair from e ("restitution") or one gamma_n ("mass_velocity",
-                                   // LAMMPS gran/hooke's convention): contact/contact_table.hpp
+                                   // LAMMPS gran/hooke's convention): core/contact_model.hpp
   double mu = 0.5;                 // Coulomb coefficient (Silbert; chosen from the mu sweep, docs/model.md
                                    // "Friction"); 0 is the frictionless model
   double kt_over_kn = 2.0 / 7.0;   // shear stiffness k_t / k_n (Silbert)
   double gamma_t = 0.0;            // tangential damping per unit reduced mass (Silbert: 0)
+  std::string rolling = "none";    // "none" or "sds" (spring, dashpot, slider on the rolling displacement)
+  double mu_r = 0.0;               // rolling slider: the rolling torque is at most mu_r (d/4) |f_n|
+  double k_r = 0.0;                // rolling stiffness (0: k_t)
+  double gamma_r = 0.0;            // rolling damping (absolute, as LAMMPS' gamma_roll)
 };
 
 struct DriveParams {

@@ -6,9 +6,9 @@
 #include <functional>
 #include <vector>
 
-#include "granref/contact/contact_table.hpp"
 #include "granref/core/box.hpp"
 #include "granref/core/contact_history.hpp"
+#include "granref/core/contact_model.hpp"
 #include "granref/core/particles.hpp"
 #include "granref/core/scene_kind.hpp"
 
@@ -32,6 +32,11 @@ struct ForceSummary {
   double E_slide = 0.0;
   std::size_t n_sliding = 0;
   std::size_t n_near_limit = 0;
+  // Rolling (zero without): sum of k_r |psi|^2 / 2, of the rolling dashpot's
+  // rate, of the spring energy the rolling slider removed in this evaluation.
+  double U_rolling = 0.0;
+  double P_rolling = 0.0;
+  double E_slide_rolling = 0.0;
 };
 
 // The top plate: a rigid body translating in x and z (y held). Its member
@@ -58,7 +63,7 @@ struct System {
   double k_m = 0.0;             // drive spring (0: no spring)
   double V_d = 0.0;             // speed of the spring end
   double X_end = 0.0;           // position of the spring end (rest length 0, along x)
-  contact::ContactTable contact;
+  contact::ContactModel contact;
 
   double t = 0.0;
   long long step = 0;
@@ -71,7 +76,8 @@ struct System {
   double D = 0.0;        // cumulative dissipation by the contacts (observe/ledger.hpp)
   double D_normal = 0.0;      // ... its parts by mechanism: normal dashpot,
   double D_tangential = 0.0;  // tangential dashpot,
-  double D_slide = 0.0;       // Coulomb sliding
+  double D_slide = 0.0;       // Coulomb sliding,
+  double D_rolling = 0.0;     // the rolling dashpot and slider
   double W_drive = 0.0;  // cumulative work of the moving spring end
   double E0 = 0.0;       // ledger total at its last reset
   ForceSummary last;     // of the latest force evaluation (positions of time t)

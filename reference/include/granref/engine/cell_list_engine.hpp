@@ -30,11 +30,15 @@ struct PairBuffers {
   std::vector<std::uint8_t> state;  // 0: not in contact, 1: in contact, 2: in contact at r = 0 (no force)
   std::vector<double> torque, xi, U_t, P_t, E_slide;  // with friction only
   std::vector<std::uint8_t> sliding, near_limit;
-  void resize(std::size_t np, bool friction) {
+  std::vector<double> torque_roll, roll, U_r, P_r, E_slide_r;  // with rolling only
+  void resize(std::size_t np, bool friction, bool rolling) {
     f.resize(3 * np); U.resize(np); P.resize(np); delta.resize(np); state.resize(np);
     if (!friction) return;
     torque.resize(3 * np); xi.resize(3 * np);
     U_t.resize(np); P_t.resize(np); E_slide.resize(np); sliding.resize(np); near_limit.resize(np);
+    if (!rolling) return;
+    torque_roll.resize(3 * np); roll.resize(3 * np);
+    U_r.resize(np); P_r.resize(np); E_slide_r.resize(np);
   }
 };
 }  // namespace detail
@@ -79,7 +83,7 @@ class CellListEngine final : public Engine {
   detail::PairData pair_data(const Particles& p) const;
 
   Box box_;
-  contact::ContactTable table_;
+  contact::ContactModel model_;
   double skin_;
   double r_list_;  // d + skin
   CellCap cell_cap_;
@@ -103,7 +107,7 @@ class CellListEngine final : public Engine {
   std::vector<std::int32_t> inc_start_, inc_pair_;
   std::vector<double> inc_sign_;
   detail::PairBuffers buffers_;
-  std::vector<const double*> hist_of_pair_;  // with friction: each candidate's history in the evaluated state
+  std::vector<HistoryEntry> hist_of_pair_;  // with friction: each candidate's histories in the evaluated state
 };
 
 }  // namespace granref

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "granref/contact/contact_table.hpp"
+#include "granref/contact/dispatch.hpp"
 #include "granref/core/box.hpp"
 #include "granref/core/params.hpp"
 #include "granref/core/particles.hpp"
@@ -19,7 +19,7 @@ namespace granref {
 
 struct EngineConfig {
   Box box;
-  contact::ContactTable table;
+  contact::ContactModel model;
   double skin = default_skin;  // used by the cell-list engine only
   int threads = 1;    // OpenMP threads of the cell-list force loop; forces are bitwise the same for any count
 };

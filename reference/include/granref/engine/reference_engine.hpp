@@ -8,7 +8,7 @@ namespace granref {
 
 class ReferenceEngine final : public Engine {
  public:
-  explicit ReferenceEngine(const EngineConfig& config) : box_(config.box), table_(config.table) {}
+  explicit ReferenceEngine(const EngineConfig& config) : box_(config.box), model_(config.model) {}
   static constexpr const char* kind = "reference";  // make_engine() key
   const char* name() const override { return kind; }
   using Engine::compute_forces;
@@ -18,7 +18,7 @@ class ReferenceEngine final : public Engine {
 
  private:
   Box box_;
-  contact::ContactTable table_;
+  contact::ContactModel model_;
 };
 
 }  // namespace granref

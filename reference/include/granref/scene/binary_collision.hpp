@@ -7,7 +7,7 @@
 // large enough that no periodic image is ever near.
 #include <array>
 
-#include "granref/contact/contact_table.hpp"
+#include "granref/contact/dispatch.hpp"
 #include "granref/core/system.hpp"
 #include "granref/scene/scene.hpp"
 
@@ -18,7 +18,10 @@ struct BinaryCollisionSpec {
   double k_n = 1000.0, e = 0.88, m = 1.0, d = 1.0;
   bool clamp = false;
   contact::Damping damping = contact::Damping::restitution;
+  contact::Normal normal = contact::Normal::hooke;
   double mu = 0.0, kt_over_kn = 2.0 / 7.0, gamma_t = 0.0;  // friction (mu = 0: none)
+  bool rolling = false;              // rolling sds (needs mu > 0), with:
+  double mu_r = 0.0, k_r = 0.0, gamma_r = 0.0;             // k_r = 0: k_t
   bool against_plate = false;        // second sphere fixed (Body::fixed)
   double speed = 1.0;                // approach speed |v_n| before contact
   std::array<double, 3> direction{{1.0, 0.0, 0.0}};  // unit vector from sphere 0 to sphere 1

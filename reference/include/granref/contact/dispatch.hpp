@@ -1,0 +1,63 @@
+#pragma once
+// The one dispatch of granref's contact law: a contact model's combination of
+// sub-models (core/contact_model.hpp) as a type, and the model built from its
+// parameters. Every force loop of both engines (serial, threaded, the
+// vectorised block path) is a template on that type, so that no loop branches
+// on a sub-model per pair. Adding a sub-model means its evaluator (a header
+// here), a Law parameter and a case of dispatch(), and its tests.
+#include <array>
+
+#include "granref/contact/spring_dashpot.hpp"
+#include "granref/core/contact_model.hpp"
+
+namespace granref::contact {
+
+// One combination of sub-models as a type: the force loops are templates on
+// it, so that no loop branches on a sub-model per pair.
+template <Normal kNormal, bool kPowerDashpot, bool kFriction, bool kRolling>
+struct Law {
+  static constexpr Normal normal = kNormal;
+  static constexpr bool power_dashpot = kPowerDashpot;
+  static constexpr bool friction = kFriction;
+  static constexpr bool rolling = kRolling;
+};
+
+// Calls f(Law<...>{}) with the model's combination: the one dispatch of
+// granref, used by both engines' serial, threaded and vectorised loops.
+// Adding a sub-model means a Law parameter, a case here, and its evaluator.
+template <class F>
+decltype(auto) dispatch(const ContactModel& m, F&& f) {
+  m.check();
+  const bool power = m.damping == Damping::power;
+  if (m.normal == Normal::hertz) {
+    if (!m.friction()) return f(Law<Normal::hertz, false, false, false>{});
+    if (!m.rolling_on()) return f(Law<Normal::hertz, false, true, false>{});
+    return f(Law<Normal::hertz, false, true, true>{});
+  }
+  if (!m.friction()) return power ? f(Law<Normal::hooke, true, false, false>{}) : f(Law<Normal::hooke, false, false, false>{});
+  if (!m.rolling_on()) return power ? f(Law<Normal::hooke, true, true, false>{}) : f(Law<Normal::hooke, false, true, false>{});
+  return power ? f(Law<Normal::hooke, true, true, true>{}) : f(Law<Normal::hooke, false, true, true>{});
+}
+
+
+// The model of a scene's bodies: inv_mass[k] is the inverse mass of a particle
+// of body kind k (0: immovable); eta per pair from e (restitution: each pair's
+// own; mass_velocity: the grain-grain gamma_n for all).
+inline ContactModel make_model(double d, double k_n, double e, bool clamp, const std::array<double, n_body_kinds>& inv_mass,
+                               Damping damping = Damping::restitution) {
+  ContactModel t;
+  t.d = d; t.k_n = k_n; t.clamp = clamp; t.damping = damping;
+  const double m_gg = reduced_mass(inv_mass[0], inv_mass[0]);
+  const double gamma_n = eta_for(e, m_gg, k_n) / m_gg;
+  for (int a = 0; a < n_body_kinds; ++a)
+    for (int b = 0; b < n_body_kinds; ++b) {
+      const bool on = bodies_interact(Body(a), Body(b)) && (inv_mass[a] + inv_mass[b]) > 0.0;
+      t.interacts[a][b] = on;
+      t.m_eff[a][b] = on ? reduced_mass(inv_mass[a], inv_mass[b]) : 0.0;
+      t.eta[a][b] = !on ? 0.0 : damping == Damping::mass_velocity ? t.m_eff[a][b] * gamma_n
+                                                                  : eta_for(e, t.m_eff[a][b], k_n);
+    }
+  return t;
+}
+
+}  // namespace granref::contact

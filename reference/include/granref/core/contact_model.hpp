@@ -1,0 +1,137 @@
+#pragma once
+// The contact model of a scene as data: which sub-model fills each slot (the
+// slots of LAMMPS GRANULAR's pair granular), their constants, and the per
+// body-pair constants (whether the pair interacts, its reduced mass m_eff, its
+// normal damping eta). It is part of the state (System holds it; checkpoints
+// record it); the laws that use it are contact/'s, one evaluator per
+// sub-model, composed by contact::pair_force (contact/contact_law.hpp) and
+// chosen by contact::dispatch (contact/dispatch.hpp), which also builds a
+// model from the parameters (make_model).
+//
+//   normal      hooke: f_n = k_n delta - eta v_n (contact/spring_dashpot.hpp)
+//               hertz: the same times sqrt(delta/d) (contact/hertz.hpp)
+//   damping     restitution: eta = 2 zeta(e) sqrt(m_eff k_n) per pair, so that every
+//               hooke pair rebounds with e (granref's default);
+//               mass_velocity: eta = m_eff gamma_n with one gamma_n, the grain-grain
+//               one (LAMMPS gran/*'s convention);
+//               power: eta (|v_n|/v_ref)^(2 eps) (contact/power_dashpot.hpp; the toy
+//               model, hooke only)
+//   tangential  none (mu = 0) or history (mu > 0; contact/tangential_history.hpp)
+//   rolling     none or sds (contact/rolling_sds.hpp; needs the tangential
+//               history: only then do spins exist)
+#include <array>
+#include <stdexcept>
+#include <string>
+
+#include "granref/core/particles.hpp"
+
+namespace granref::contact {
+
+enum class Normal { hooke, hertz };
+enum class Damping { restitution, mass_velocity, power };
+enum class Tangential { none, history };
+enum class Rolling { none, sds };
+
+// Names as in case files and checkpoints.
+inline const char* name_of(Normal n) { return n == Normal::hooke ? "hooke" : "hertz"; }
+inline const char* name_of(Damping d) {
+  return d == Damping::restitution ? "restitution" : d == Damping::mass_velocity ? "mass_velocity" : "power";
+}
+inline const char* name_of(Tangential t) { return t == Tangential::none ? "none" : "history"; }
+inline const char* name_of(Rolling r) { return r == Rolling::none ? "none" : "sds"; }
+inline Normal parse_normal(const std::string& s) {
+  if (s == "hooke") return Normal::hooke;
+  if (s == "hertz") return Normal::hertz;
+  throw std::invalid_argument("unknown normal model '" + s + "' (accepted: hooke, hertz)");
+}
+// The damping a case file may choose (power is set by the toy model's scene).
+inline Damping parse_damping(const std::string& s) {
+  if (s == "restitution") return Damping::restitution;
+  if (s == "mass_velocity") return Damping::mass_velocity;
+  if (s == "power") return Damping::power;
+  throw std::invalid_argument("unknown damping '" + s + "' (accepted: restitution, mass_velocity)");
+}
+inline Rolling parse_rolling(const std::string& s) {
+  if (s == "none") return Rolling::none;
+  if (s == "sds") return Rolling::sds;
+  throw std::invalid_argument("unknown rolling model '" + s + "' (accepted: none, sds)");
+}
+
+// The tangential sub-model's constants (contact/tangential_history.hpp).
+struct TangentialParams {
+  double mu = 0.0;       // Coulomb coefficient; 0: no tangential force (sub-model `none`)
+  double k_t = 0.0;      // shear stiffness
+  double gamma_t = 0.0;  // shear damping per unit reduced mass
+};
+
+// The rolling sub-model's constants (contact/rolling_sds.hpp).
+struct RollingParams {
+  double mu_r = 0.0;     // slider: the rolling torque is at most mu_r R_eff |f_n|
+  double k_r = 0.0;      // rolling stiffness
+  double gamma_r = 0.0;  // rolling damping (absolute)
+};
+
+struct ContactModel {
+  Normal normal = Normal::hooke;
+  Damping damping = Damping::restitution;
+  Rolling rolling = Rolling::none;
+  double d = 1.0;        // contact distance (all spheres have diameter d)
+  double k_n = 1000.0;
+  bool clamp = false;
+  // damping = power: eta (|v_n|/v_ref)^dashpot_exponent, dashpot_exponent = 2 eps
+  double dashpot_exponent = 0.0;
+  double v_ref = 1.0;
+  TangentialParams tangential;  // mu = 0: the tangential slot is none
+  RollingParams roll;           // used when rolling = sds
+  std::array<std::array<double, n_body_kinds>, n_body_kinds> eta{};
+  std::array<std::array<double, n_body_kinds>, n_body_kinds> m_eff{};
+  std::array<std::array<bool, n_body_kinds>, n_body_kinds> interacts{};
+
+  double eta_of(Body a, Body b) const { return eta[int(a)][int(b)]; }
+  double m_eff_of(Body a, Body b) const { return m_eff[int(a)][int(b)]; }
+  bool interacts_of(Body a, Body b) const { return interacts[int(a)][int(b)]; }
+  Tangential tangential_slot() const { return tangential.mu > 0.0 ? Tangential::history : Tangential::none; }
+  // Spins, torques and histories exist: the tangential history is on.
+  bool friction() const { return tangential.mu > 0.0; }
+  bool rolling_on() const { return rolling == Rolling::sds; }
+  // R_eff = R_i R_j / (R_i + R_j) of every pair (equal spheres): the rolling lever arm.
+  double R_eff() const { return 0.25 * d; }
+  // The grain-grain pair: the one whose contact time and restitution a run is tuned for.
+  double eta_grain_grain() const { return eta_of(Body::grain, Body::grain); }
+  double m_eff_grain_grain() const { return m_eff_of(Body::grain, Body::grain); }
+
+  // The tangential sub-model `history` (mu > 0) with k_t = kt_over_kn k_n.
+  ContactModel& with_friction(double mu, double kt_over_kn, double gamma_t) {
+    tangential = TangentialParams{mu, kt_over_kn * k_n, gamma_t};
+    return *this;
+  }
+  // The rolling sub-model `sds` (k_r = 0: k_r = k_t).
+  ContactModel& with_rolling(double mu_r, double k_r, double gamma_r) {
+    rolling = Rolling::sds;
+    roll = RollingParams{mu_r, k_r > 0.0 ? k_r : tangential.k_t, gamma_r};
+    return *this;
+  }
+  // The toy model's power dashpot, eta (|v_n|/v_ref)^(2 eps).
+  // An exponent of 0 is the linear dashpot: the damping slot stays as it is.
+  ContactModel& with_power_dashpot(double two_eps, double v_ref_ = 1.0) {
+    if (two_eps != 0.0) damping = Damping::power;
+    dashpot_exponent = two_eps;
+    v_ref = v_ref_;
+    return *this;
+  }
+  // Throws std::invalid_argument for a combination no law implements.
+  void check() const {
+    if ((damping == Damping::power) != (dashpot_exponent != 0.0))
+      throw std::invalid_argument("contact model: a dashpot exponent without the power damping slot, or the reverse "
+                                  "(set both with with_power_dashpot)");
+    if (damping == Damping::power && normal != Normal::hooke)
+      throw std::invalid_argument("contact model: the power dashpot composes with the hooke normal model only");
+    if (rolling_on() && !friction())
+      throw std::invalid_argument("contact model: rolling = sds needs the tangential history (contact.mu > 0): "
+                                  "without it grains do not spin");
+    if (rolling_on() && !(roll.k_r > 0.0))
+      throw std::invalid_argument("contact model: rolling = sds needs k_r > 0");
+  }
+};
+
+}  // namespace granref::contact
