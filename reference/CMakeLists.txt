@@ -31,16 +31,17 @@ add_library(granref_lib
   src/io/tsv_reader.cpp
   src/io/lammps_export.cpp
   src/protocol/drive.cpp
-  src/protocol/forces.cpp
-  src/protocol/metadata.cpp
+  src/validate/forces.cpp
+  src/observe/metadata.cpp
   src/protocol/replica.cpp
   src/protocol/campaign.cpp
+  src/protocol/state.cpp
   src/analysis/fits.cpp
   src/analysis/collapse.cpp
   src/analysis/running_exponent.cpp
   src/analysis/campaign_analysis.cpp
   src/protocol/toy.cpp
-  src/protocol/tools.cpp
+  src/validate/tools.cpp
 )
 target_include_directories(granref_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(granref_lib PUBLIC GRANREF_VERSION="${PROJECT_VERSION}")

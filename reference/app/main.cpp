@@ -15,14 +15,14 @@
 #include "granref/analysis/campaign_analysis.hpp"
 #include "granref/io/case_file.hpp"
 #include "granref/io/output.hpp"
-#include "granref/protocol/forces.hpp"
+#include "granref/validate/forces.hpp"
 #include "granref/io/resources.hpp"
 #include "granref/validate/validate.hpp"
 #include "granref/io/checkpoint.hpp"
 #include "granref/protocol/campaign.hpp"
 #include "granref/protocol/drive.hpp"
 #include "granref/protocol/replica.hpp"
-#include "granref/protocol/tools.hpp"
+#include "granref/validate/tools.hpp"
 #include "granref/protocol/toy.hpp"
 
 namespace {

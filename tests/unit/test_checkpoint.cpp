@@ -12,6 +12,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "granref/protocol/state.hpp"
 #include "granref/core/random.hpp"
 #include "granref/integrate/velocity_verlet.hpp"
 #include "granref/io/checkpoint.hpp"
@@ -33,7 +34,7 @@ void run_steps(System& s, Engine& e, const Params& P, long long n) {
 // The reader's refusal of bytes, or "accepted".
 std::string refused(const std::string& bytes) {
   try {
-    parse_checkpoint(bytes, "damaged");
+    load_checkpoint_bytes(bytes, "damaged");
   } catch (const CheckpointError& e) {
     return std::string(e.what());
   }
@@ -77,7 +78,7 @@ TEMPLATE_LIST_TEST_CASE("resuming from a checkpoint reproduces the uninterrupted
   System first = start;
   TestType e2(engine_config_for(P));
   run_steps(first, e2, P, n);
-  Checkpoint c = parse_checkpoint(checkpoint_bytes(first, P, {{"kind", "test"}}), "memory");
+  Checkpoint c = load_checkpoint_bytes(checkpoint_bytes(first, P, {{"kind", "test"}}), "memory");
   CHECK(first_difference(first, c.system).empty());  // the file holds the whole state
   if (P.contact.mu > 0) CHECK(c.system.history.size() > 50);  // ... histories included
   if (model == "rolling") CHECK(c.system.history.roll.size() == 3 * c.system.history.size());
@@ -131,7 +132,7 @@ TEST_CASE("damaged checkpoints are refused with a reason", "[checkpoint]") {
   const Params P = test::small_cell(20);
   const System s = build_stick_slip(P);
   const std::string good = checkpoint_bytes(s, P, {{"kind", "test"}});
-  REQUIRE_NOTHROW(parse_checkpoint(good, "good"));
+  REQUIRE_NOTHROW(load_checkpoint_bytes(good, "good"));
   SECTION("truncated") {
     CHECK_THAT(refused(good.substr(0, good.size() - 1)), Catch::Contains("truncated"));
     CHECK_THAT(refused(good.substr(0, good.size() / 2)), Catch::Contains("truncated"));
@@ -179,18 +180,18 @@ TEST_CASE("a periodic z is written as version 3 and an open one as version 2", "
   const std::string open = checkpoint_bytes(s, P, {{"kind", "test"}});
   CHECK(version_of(open) == 2u);
   CHECK(open.find("\"Lz\"") == std::string::npos);  // version 2 bytes as before the periodic z
-  CHECK(parse_checkpoint(open, "open").system.box.Lz == 0.0);
+  CHECK(load_checkpoint_bytes(open, "open").system.box.Lz == 0.0);
   s.box.Lz = 17.25;
   const std::string periodic = checkpoint_bytes(s, P, {{"kind", "test"}});
   CHECK(version_of(periodic) == 3u);
-  CHECK(parse_checkpoint(periodic, "periodic").system.box.Lz == 17.25);
+  CHECK(load_checkpoint_bytes(periodic, "periodic").system.box.Lz == 17.25);
   // A version 2 file cannot claim a periodic z (nor version 3 an open one).
   std::string b = periodic;
   const std::uint32_t two = 2;
   std::memcpy(&b[16], &two, 4);
   reseal(b);
   try {
-    parse_checkpoint(b, "claims");
+    load_checkpoint_bytes(b, "claims");
     FAIL("accepted");
   } catch (const CheckpointError& e) {
     CHECK_THAT(std::string(e.what()), Catch::Contains("version 3 holds a periodic z"));
@@ -215,7 +216,7 @@ TEST_CASE("a checkpoint naming an unknown scene is refused and one without a sce
   const auto table = b.find("\"contact_table\":");
   b[table + 1] = 'X';
   reseal(b);
-  const Checkpoint c = parse_checkpoint(b, "older");
+  const Checkpoint c = load_checkpoint_bytes(b, "older");
   CHECK(c.system.scene == SceneKind::stick_slip);
   CHECK(c.system.contact.k_n == P.contact.k_n);
   CHECK(c.system.contact.eta_grain_grain() == build_stick_slip(P).contact.eta_grain_grain());
@@ -229,6 +230,6 @@ TEST_CASE("every single-byte corruption of a checkpoint is refused", "[checkpoin
     const auto mask = *rc::gen::inRange<int>(1, 256);
     std::string b = good;
     b[at] = char(std::uint8_t(b[at]) ^ std::uint8_t(mask));
-    RC_ASSERT_THROWS_AS(parse_checkpoint(b, "flipped"), CheckpointError);
+    RC_ASSERT_THROWS_AS(load_checkpoint_bytes(b, "flipped"), CheckpointError);
   });
 }

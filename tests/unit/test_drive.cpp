@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "granref/protocol/state.hpp"
 #include "granref/io/case_file.hpp"
 #include "granref/io/checkpoint.hpp"
 #include "granref/protocol/drive.hpp"
@@ -75,7 +76,7 @@ TEST_CASE("a drive that goes unstable stops with a clear message and keeps its o
                   Killed);
   // The run's last rolling checkpoint, with dt raised far beyond the contact time.
   const std::string latest = P.output.dir + "/run.latest.ckpt";
-  Checkpoint c = read_checkpoint(latest);
+  Checkpoint c = load_checkpoint(latest);
   const double t_good = c.system.t;
   c.params.integrate.dt = 0.2;
   c.params.run.t_max = 1e6;  // the loop runs to step t_max / dt: past the steps already done at dt = 0.005
@@ -88,5 +89,5 @@ TEST_CASE("a drive that goes unstable stops with a clear message and keeps its o
   CHECK(fs::exists(P.output.dir + "/run.series.tsv"));
   // The guard trips within a few steps, before the next rolling checkpoint (25 steps at dt = 0.2):
   // the checkpoint left is the last good state.
-  CHECK(read_checkpoint(latest).system.t == t_good);
+  CHECK(load_checkpoint(latest).system.t == t_good);
 }

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "granref/protocol/state.hpp"
 #include "granref/io/case_file.hpp"
 #include "granref/io/checkpoint.hpp"
 #include "granref/io/tsv_reader.hpp"
@@ -119,7 +120,7 @@ TEST_CASE("a killed replica resumed from its rolling checkpoint writes the unint
   REQUIRE(fs::exists(latest));
   CHECK(!fs::exists(K.output.dir + "/killed.bins.tsv"));  // nothing committed by the killed run
   CHECK(fs::exists(K.output.dir + "/killed.rattlers.tsv.partial"));
-  const Checkpoint c = read_checkpoint(latest);
+  const Checkpoint c = load_checkpoint(latest);
   CHECK(c.protocol["kind"] == "replica_running");
   CHECK(c.system.t - a.t_s == Approx(35.0));  // the last rolling checkpoint before the kill (t_c + 15 k)
 
@@ -194,7 +195,7 @@ TEST_CASE("replica bins hold every sample once and share their edges across delt
 TEST_CASE("replicas refuse a rolling checkpoint and a delta beyond tau_max", "[replica]") {
   // A rolling checkpoint: a driven run's state that is not at a slip end.
   const std::string start = first_slip_checkpoint("bad");
-  Checkpoint c = read_checkpoint(start);
+  Checkpoint c = load_checkpoint(start);
   c.protocol.erase("slip");
   const std::string rolling = (folder("bad") / "rolling.ckpt").string();
   write_checkpoint(rolling, c.system, c.params, c.protocol);
@@ -211,7 +212,7 @@ TEST_CASE("a replica whose plate slips again reports the slip", "[replica]") {
   // The slip checkpoint with its spring end moved 5 d further: the frozen
   // spring then pulls with ~5 k_m d more than the pile held at t_s, far above
   // the yield force of the small cell (its slips start near F = 1).
-  Checkpoint c = read_checkpoint(first_slip_checkpoint("slips-again"));
+  Checkpoint c = load_checkpoint(first_slip_checkpoint("slips-again"));
   c.system.X_end += 5.0;
   const std::string loaded = (folder("slips-again") / "loaded.ckpt").string();
   write_checkpoint(loaded, c.system, c.params, c.protocol);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "granref/protocol/state.hpp"
 #include "granref/engine/reference_engine.hpp"
 #include "granref/io/checkpoint.hpp"
 #include "granref/protocol/cadence.hpp"
@@ -84,7 +85,7 @@ TEST_CASE("a checkpoint keeps its scene kind and its own contact constants", "[s
   gas.k_n = 250.0;
   gas.e = 0.7;
   const System s = cooling_gas(gas);
-  const Checkpoint c = parse_checkpoint(checkpoint_bytes(s, P, {{"kind", "test"}}), "gas");
+  const Checkpoint c = load_checkpoint_bytes(checkpoint_bytes(s, P, {{"kind", "test"}}), "gas");
   CHECK(c.system.scene == SceneKind::cooling);
   CHECK(c.system.contact.k_n == 250.0);
   CHECK(c.system.contact.eta_grain_grain() == s.contact.eta_grain_grain());
@@ -93,7 +94,7 @@ TEST_CASE("a checkpoint keeps its scene kind and its own contact constants", "[s
   ToyCageSpec toy;
   toy.eps = 0.2;
   const System t = toy_cage(toy);
-  const Checkpoint ct = parse_checkpoint(checkpoint_bytes(t, P, {{"kind", "test"}}), "toy");
+  const Checkpoint ct = load_checkpoint_bytes(checkpoint_bytes(t, P, {{"kind", "test"}}), "toy");
   CHECK(ct.system.contact.dashpot_exponent == 0.4);
   CHECK(ct.system.scene == SceneKind::toy);
 }

@@ -1,4 +1,4 @@
-// The command-line tools as library calls (protocol/tools.hpp): bench gives
+// The command-line tools as library calls (validate/tools.hpp): bench gives
 // every checkpoint the same particle-steps, tile re-derives the parameters and
 // forces of the larger state, export-lammps drops histories and writes the
 // state it exports.
@@ -6,11 +6,12 @@
 
 #include <filesystem>
 
+#include "granref/protocol/state.hpp"
 #include "granref/io/case_file.hpp"
 #include "granref/io/checkpoint.hpp"
 #include "granref/engine/cell_list_engine.hpp"
 #include "granref/integrate/velocity_verlet.hpp"
-#include "granref/protocol/tools.hpp"
+#include "granref/validate/tools.hpp"
 #include "support/files.hpp"
 #include "support/scenes.hpp"
 
@@ -38,7 +39,7 @@ TEST_CASE("tools: tile, bench and export on a checkpoint", "[tools]") {
   const fs::path dir = test::scratch_dir("tools");
   fs::remove_all(dir);
   const std::string cell = prepared_checkpoint(dir);
-  const Checkpoint c = read_checkpoint(cell);
+  const Checkpoint c = load_checkpoint(cell);
   REQUIRE(!c.system.history.empty());
 
   // tile refuses a state with histories (a copy would share them): tile a frictionless copy.
@@ -74,7 +75,7 @@ TEST_CASE("tools: tile, bench and export on a checkpoint", "[tools]") {
   CHECK(e.histories_dropped == c.system.history.size());
   CHECK(fs::exists(e.deck.deck));
   CHECK(fs::exists(e.deck.data));
-  const Checkpoint exported = read_checkpoint(e.start_checkpoint);
+  const Checkpoint exported = load_checkpoint(e.start_checkpoint);
   CHECK(exported.system.history.empty());           // the state LAMMPS gets: no shear history
   CHECK(exported.params.contact.mu == 0.5);         // the checkpoint's physics, not the default case's
   CHECK(exported.system.p.x == c.system.p.x);       // same positions

@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "granref/protocol/state.hpp"
 #include "granref/contact/spring_dashpot.hpp"
 #include "granref/integrate/integrator.hpp"
 #include "granref/io/checkpoint.hpp"
@@ -380,7 +381,7 @@ int main(int argc, char** argv) {
   const auto wall0 = std::chrono::steady_clock::now();
   Scene sc;
   try {
-    sc.c = read_checkpoint(start);
+    sc.c = load_checkpoint(start);
     sc.t_s = sc.c.protocol.at("slip").at("t_s").get<double>();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "work_precision: %s\n", e.what());

@@ -88,9 +88,9 @@ void CellListEngine::rebuild(const Particles& p) {
   const double cx = box_.Lx / ncx, cy = box_.Ly / ncy, cz = pz ? box_.Lz / ncz : std::max(r_list_, zspan / ncz);
 
   auto cell_of = [&](std::size_t i) {
-    const double xw = p.x[i] - box_.Lx * std::floor(p.x[i] / box_.Lx);
-    const double yw = p.y[i] - box_.Ly * std::floor(p.y[i] / box_.Ly);
-    const double zw = pz ? p.z[i] - box_.Lz * std::floor(p.z[i] / box_.Lz) : p.z[i] - zlo;
+    // cells from the box's lower corner (open in z: from the lowest particle)
+    const double xw = box_.wrap(p.x[i], 0) - box_.xlo, yw = box_.wrap(p.y[i], 1) - box_.ylo;
+    const double zw = pz ? box_.wrap(p.z[i], 2) - box_.zlo : p.z[i] - zlo;
     const int ix = std::min(ncx - 1, int(xw / cx));
     const int iy = std::min(ncy - 1, int(yw / cy));
     const int iz = std::min(ncz - 1, int(zw / cz));

@@ -12,7 +12,6 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
-#include "granref/integrate/integrator.hpp"
 
 namespace granref {
 namespace {
@@ -79,7 +78,7 @@ std::vector<Field> schema(Params& P) {
       {"drive", "V_d", &dr.V_d, 0, inf, false, true},
       {"integrate", "dt", &in.dt, 0, inf, true, true},
       {"integrate", "engine", &in.engine, 0, 0, false, false, {"cell_list", "reference"}},
-      {"integrate", "method", &in.method, 0, 0, false, false, method_names()},
+      {"integrate", "method", &in.method, 0, 0, false, false, integrator_method_names()},
       {"integrate", "tolerance", &in.tolerance, 0, 1, true, false},
       {"integrate", "skin", &in.skin, 0, inf, true, true},
       {"integrate", "threads", &in.threads, 1, 1024},

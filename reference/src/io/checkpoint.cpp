@@ -11,7 +11,6 @@
 
 #include "granref/io/case_file.hpp"
 #include "granref/io/output.hpp"
-#include "granref/scene/stick_slip.hpp"
 
 namespace granref {
 namespace {
@@ -52,8 +51,10 @@ struct ArraySpec {
     return f64 ? (void*)f64->data() : u8 ? (void*)u8->data() : (void*)u64->data();
   }
 };
+// The arrays a checkpoint holds; ids (import-lammps' particle ids) only when
+// the state has them, the header's "ids" says so.
 template <class S>
-std::vector<ArraySpec<S>> arrays_of(S& s, std::uint32_t version = kCheckpointVersion) {
+std::vector<ArraySpec<S>> arrays_of(S& s, std::uint32_t version = kCheckpointVersion, bool ids = false) {
   auto& p = s.p;
   using A = ArraySpec<S>;
   std::vector<A> a = {A{"x", &p.x}, A{"y", &p.y}, A{"z", &p.z}, A{"vx", &p.vx}, A{"vy", &p.vy}, A{"vz", &p.vz},
@@ -68,6 +69,7 @@ std::vector<ArraySpec<S>> arrays_of(S& s, std::uint32_t version = kCheckpointVer
     a.push_back(A{"history_xi", &s.history.xi});
   }
   if (s.contact.rolling_on()) a.push_back(A{"history_roll", &s.history.roll});  // a rolling model's psi
+  if (ids) a.push_back(A{"ids", nullptr, nullptr, &s.ids});
   return a;
 }
 
@@ -119,6 +121,8 @@ nlohmann::json scalars_of(const System& s) {
                     {"U_rolling", s.last.U_rolling}, {"P_rolling", s.last.P_rolling},
                     {"E_slide_rolling", s.last.E_slide_rolling}}}};
   if (s.box.periodic_z()) j["Lz"] = s.box.Lz;  // version 3 only
+  // a box whose periodic ranges do not start at 0 (an imported state's): written only then
+  if (s.box.xlo != 0.0 || s.box.ylo != 0.0 || s.box.zlo != 0.0) j["box_lo"] = {s.box.xlo, s.box.ylo, s.box.zlo};
   j["scene"] = scene_name(s.scene);
   j["contact_table"] = contact_table_json(s.contact);
   return j;
@@ -132,6 +136,7 @@ void restore_scalars(System& s, const nlohmann::json& j) {
   TopPlate& T = s.top;
   const auto& t = j.at("top");
   s.box.Lx = j.at("Lx"); s.box.Ly = j.at("Ly"); s.box.Lz = j.value("Lz", 0.0);
+  if (j.contains("box_lo")) { s.box.xlo = j["box_lo"].at(0); s.box.ylo = j["box_lo"].at(1); s.box.zlo = j["box_lo"].at(2); }
   s.n_grains = j.at("n_grains"); s.bottom_begin = j.at("bottom_begin"); s.bottom_end = j.at("bottom_end");
   T.present = t.at("present"); T.M = t.at("M"); T.X = t.at("X"); T.Z = t.at("Z"); T.VX = t.at("VX");
   T.VZ = t.at("VZ"); T.FX = t.at("FX"); T.FZ = t.at("FZ"); T.begin = t.at("begin"); T.end = t.at("end");
@@ -169,14 +174,17 @@ std::string checkpoint_bytes(const System& s, const Params& P, const nlohmann::j
   // by scene.seed (in the parameters) and were only used to build the scene.
   h["rng"] = {{"generator", "Philox4x64 (Random123)"}, {"key", P.scene.seed}, {"draws_after_build", 0}};
   h["arrays"] = nlohmann::json::array();
-  for (const auto& a : arrays_of(s)) h["arrays"].push_back({{"name", a.name}, {"type", a.type()}, {"count", a.count()}});
+  const bool ids = !s.ids.empty();
+  if (ids) h["system"]["ids"] = true;
+  for (const auto& a : arrays_of(s, kCheckpointVersion, ids))
+    h["arrays"].push_back({{"name", a.name}, {"type", a.type()}, {"count", a.count()}});
   const std::string header = h.dump();
 
   std::string out(kMagic, sizeof kMagic);
   put(out, version_for(s));
   put(out, std::uint64_t(header.size()));
   out += header;
-  for (const auto& a : arrays_of(s))
+  for (const auto& a : arrays_of(s, kCheckpointVersion, ids))
     if (a.count()) out.append(static_cast<const char*>(a.data()), a.count() * a.element_bytes());
   put(out, std::uint64_t(out.size()));
   put(out, crc32(out.data(), out.size()));
@@ -214,12 +222,12 @@ Checkpoint parse_checkpoint(const std::string& b, const std::string& src) {
     System& s = c.system;
     restore_scalars(s, c.header.at("system"));
     // The contact model first: it says which arrays the file holds (a rolling
-    // model's histories). Files written before it was recorded hold the
-    // stick-slip scene of their parameters.
+    // model's histories). A file written before it was recorded holds none:
+    // complete_checkpoint (protocol/state.hpp) derives it from the parameters.
     const auto& sys = c.header.at("system");
+    c.contact_recorded = sys.contains("contact_table");
     try {
-      s.contact = sys.contains("contact_table") ? contact_table_from_json(sys.at("contact_table"))
-                                                : contact_model_for(c.params);
+      if (c.contact_recorded) s.contact = contact_table_from_json(sys.at("contact_table"));
     } catch (const std::invalid_argument& e) {
       refuse(src, std::string("contact model: ") + e.what());
     }
@@ -228,13 +236,14 @@ Checkpoint parse_checkpoint(const std::string& b, const std::string& src) {
     const std::size_t n_hist = c.header.at("system").value("n_history", std::size_t(0));
     std::size_t at = fixed + hdr_bytes;
     const auto& listed = c.header.at("arrays");
-    auto specs = arrays_of(s, version);
+    auto specs = arrays_of(s, version, sys.value("ids", false));
     if (listed.size() != specs.size()) refuse(src, "unexpected list of arrays");
     for (std::size_t k = 0; k < specs.size(); ++k) {
       const auto& a = specs[k];
       const std::size_t count = listed[k].at("count");
       const std::string name = a.name;
       const std::size_t expect = name.rfind("top_", 0) == 0 ? n_top
+                                 : name == "ids"          ? n
                                  : name == "history_pair" ? n_hist
                                  : name == "history_xi" || name == "history_roll" ? 3 * n_hist
                                                                                   : n;
@@ -273,11 +282,6 @@ Checkpoint parse_checkpoint(const std::string& b, const std::string& src) {
     } catch (const std::invalid_argument& e) {
       refuse(src, e.what());
     }
-    try {
-      check_scene_state(s, s.scene);
-    } catch (const std::logic_error& e) {
-      refuse(src, e.what());
-    }
     c.protocol = c.header.at("protocol");
   } catch (const nlohmann::json::exception& e) {
     refuse(src, std::string("header: ") + e.what());
@@ -298,6 +302,7 @@ Checkpoint read_checkpoint(const std::string& path) {
 std::string first_difference(const System& a, const System& b) {
   const std::string sa = scalars_of(a).dump(), sb = scalars_of(b).dump();
   if (sa != sb) return "scalars differ: " + sa + " vs " + sb;
+  if (a.ids != b.ids) return "particle ids differ";
   auto A = arrays_of(a), B = arrays_of(b);
   for (std::size_t k = 0; k < A.size(); ++k) {
     const bool same = A[k].count() == B[k].count() &&

@@ -20,26 +20,24 @@ std::string data_file(const System& s) {
   const bool pz = s.box.periodic_z();
   double zlo = 1e300, zhi = -1e300;
   for (double z : p.z) { zlo = std::min(zlo, z); zhi = std::max(zhi, z); }
-  if (pz) { zlo = 0.0; zhi = s.box.Lz; } else { zlo -= 2 * d; zhi += 2 * d; }
+  const Box& b = s.box;
+  if (pz) { zlo = b.zlo; zhi = b.zlo + b.Lz; } else { zlo -= 2 * d; zhi += 2 * d; }
   std::string data = "LAMMPS data file written by granref " GRANREF_VERSION "\n\n";
   data += fmt::format("{} atoms\n3 atom types\n\n", p.size());
-  data += fmt::format("0 {} xlo xhi\n0 {} ylo yhi\n{} {} zlo zhi\n\nAtoms # sphere\n\n", s.box.Lx, s.box.Ly,
-                      zlo, zhi);
+  data += fmt::format("{} {} xlo xhi\n{} {} ylo yhi\n{} {} zlo zhi\n\nAtoms # sphere\n\n", b.xlo, b.xlo + b.Lx, b.ylo,
+                      b.ylo + b.Ly, zlo, zhi);
   // Image flags: the unwrapped positions, so that xcm(top,x) (the spring's
   // anchor) and fix rigid see the plate whole after members crossed a face.
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const double ix = std::floor(p.x[i] / s.box.Lx), iy = std::floor(p.y[i] / s.box.Ly);
-    const double iz = pz ? std::floor(p.z[i] / s.box.Lz) : 0.0;
-    const double x = p.x[i] - s.box.Lx * ix;
-    const double y = p.y[i] - s.box.Ly * iy;
-    const double z = p.z[i] - s.box.Lz * iz;
-    data += fmt::format("{} {} {} {} {} {} {} {} {} {}\n", i + 1, int(p.body[i]) + 1, d, density, x, y, z,
-                        (long long)ix, (long long)iy, (long long)iz);
+    const double ix = b.image(p.x[i], 0), iy = b.image(p.y[i], 1), iz = b.image(p.z[i], 2);
+    data += fmt::format("{} {} {} {} {} {} {} {} {} {}\n", particle_id(s, i), int(p.body[i]) + 1, d, density,
+                        b.wrap(p.x[i], 0), b.wrap(p.y[i], 1), b.wrap(p.z[i], 2), (long long)ix, (long long)iy,
+                        (long long)iz);
   }
   data += "\nVelocities\n\n";
   for (std::size_t i = 0; i < p.size(); ++i) {  // the top plate's members: the plate's velocity
     const Velocity v = state_velocity(s, i);
-    data += fmt::format("{} {} {} {} {} {} {}\n", i + 1, v.x, v.y, v.z, p.wx[i], p.wy[i], p.wz[i]);
+    data += fmt::format("{} {} {} {} {} {} {}\n", particle_id(s, i), v.x, v.y, v.z, p.wx[i], p.wy[i], p.wz[i]);
   }
   return data;
 }

@@ -96,15 +96,16 @@ void LammpsDumpWriter::frame(const System& s) {
   }
   auto& o = file_.out();
   o << "ITEM: TIMESTEP\n" << s.step << "\nITEM: NUMBER OF ATOMS\n" << p.size() << "\n";
-  o << "ITEM: BOX BOUNDS pp pp ff\n"
-    << fmt::format("0 {}\n0 {}\n{} {}\n", s.box.Lx, s.box.Ly, zlo, zhi);
+  const Box& b = s.box;
+  if (b.periodic_z()) { zlo = b.zlo; zhi = b.zlo + b.Lz; }
+  o << (b.periodic_z() ? "ITEM: BOX BOUNDS pp pp pp\n" : "ITEM: BOX BOUNDS pp pp ff\n")
+    << fmt::format("{} {}\n{} {}\n{} {}\n", b.xlo, b.xlo + b.Lx, b.ylo, b.ylo + b.Ly, zlo, zhi);
   o << "ITEM: ATOMS id type x y z vx vy vz radius omegax omegay omegaz\n";
   std::string buf;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const double x = p.x[i] - s.box.Lx * std::floor(p.x[i] / s.box.Lx);
-    const double y = p.y[i] - s.box.Ly * std::floor(p.y[i] / s.box.Ly);
+    const double x = s.box.wrap(p.x[i], 0), y = s.box.wrap(p.y[i], 1), z = s.box.wrap(p.z[i], 2);
     const Velocity v = state_velocity(s, i);
-    buf += fmt::format("{} {} {} {} {} {} {} {} {} {} {} {}\n", i + 1, int(p.body[i]) + 1, x, y, p.z[i], v.x, v.y, v.z,
+    buf += fmt::format("{} {} {} {} {} {} {} {} {} {} {} {}\n", particle_id(s, i), int(p.body[i]) + 1, x, y, z, v.x, v.y, v.z,
                        0.5 * s.contact.d, p.wx[i], p.wy[i], p.wz[i]);
   }
   o << buf;
@@ -116,10 +117,9 @@ void write_forces_frame(std::ostream& o, const System& s) {
   o << "ITEM: ATOMS id type x y z vx vy vz omegax omegay omegaz fx fy fz tqx tqy tqz\n";
   std::string buf;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const double x = p.x[i] - s.box.Lx * std::floor(p.x[i] / s.box.Lx);
-    const double y = p.y[i] - s.box.Ly * std::floor(p.y[i] / s.box.Ly);
+    const double x = s.box.wrap(p.x[i], 0), y = s.box.wrap(p.y[i], 1), z = s.box.wrap(p.z[i], 2);
     const Velocity v = state_velocity(s, i);
-    buf += fmt::format("{} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {}\n", i + 1, int(p.body[i]) + 1, x, y, p.z[i],
+    buf += fmt::format("{} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {}\n", particle_id(s, i), int(p.body[i]) + 1, x, y, z,
                        v.x, v.y, v.z, p.wx[i], p.wy[i], p.wz[i], p.fx[i], p.fy[i], p.fz[i], p.tx[i], p.ty[i], p.tz[i]);
   }
   o << buf;
@@ -152,9 +152,8 @@ std::string VtuSeriesWriter::frame(const System& s, double time, const std::vect
   }
   o += "</PointData>\n<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const double x = p.x[i] - s.box.Lx * std::floor(p.x[i] / s.box.Lx);
-    const double y = p.y[i] - s.box.Ly * std::floor(p.y[i] / s.box.Ly);
-    o += fmt::format("{} {} {}\n", x, y, p.z[i]);
+    const double x = s.box.wrap(p.x[i], 0), y = s.box.wrap(p.y[i], 1), z = s.box.wrap(p.z[i], 2);
+    o += fmt::format("{} {} {}\n", x, y, z);
   }
   o += "</DataArray>\n</Points>\n<Cells>\n";
   o += "<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\"></DataArray>\n";

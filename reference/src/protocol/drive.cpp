@@ -1,3 +1,4 @@
+#include "granref/protocol/state.hpp"
 #include "granref/protocol/drive.hpp"
 
 #include <chrono>
@@ -13,7 +14,7 @@
 #include "granref/io/output.hpp"
 #include "granref/observe/ledger.hpp"
 #include "granref/protocol/cadence.hpp"
-#include "granref/protocol/metadata.hpp"
+#include "granref/observe/metadata.hpp"
 #include "granref/protocol/prepare.hpp"
 
 namespace granref {
@@ -208,7 +209,7 @@ DriveReport run_driven(const Params& P, const Progress& progress) {
 }
 
 DriveReport resume_driven(const std::string& path, const Progress& progress, const std::string& output_dir) {
-  Checkpoint c = read_checkpoint(path);
+  Checkpoint c = load_checkpoint(path);
   if (c.protocol.value("kind", "") != "driven")
     throw CheckpointError(path + ": not a driven-run checkpoint (kind '" + c.protocol.value("kind", "?") + "')");
   if (!output_dir.empty()) c.params.output.dir = output_dir;

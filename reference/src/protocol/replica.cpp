@@ -1,3 +1,4 @@
+#include "granref/protocol/state.hpp"
 #include "granref/protocol/replica.hpp"
 
 #include <algorithm>
@@ -18,7 +19,7 @@
 #include "granref/observe/cages.hpp"
 #include "granref/observe/log_bins.hpp"
 #include "granref/protocol/cadence.hpp"
-#include "granref/protocol/metadata.hpp"
+#include "granref/observe/metadata.hpp"
 #include "granref/protocol/prepare.hpp"
 
 namespace granref {
@@ -259,7 +260,7 @@ nlohmann::json replica_json(const std::string& path, const Params& P, System& s,
 ReplicaReport run_replica(const std::string& path, const Params& settings,
                           const std::function<void(double, double)>& progress) {
   namespace fs = std::filesystem;
-  Checkpoint c = read_checkpoint(path);
+  Checkpoint c = load_checkpoint(path);
   const std::string kind = c.protocol.value("kind", "");
   const bool resuming = kind == "replica_running";
   Params P = c.params;  // the physics is the checkpoint's; a resumed replica keeps its own settings too

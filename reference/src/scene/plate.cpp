@@ -29,7 +29,8 @@ struct Coverage {
     for (std::size_t k = 0; k < p.x.size(); ++k) cells[cell_of(p.x[k], p.y[k])].push_back(int(k));
   }
   int cell_of(double x, double y) const {
-    const double xw = x - spec.Lx * std::floor(x / spec.Lx), yw = y - spec.Ly * std::floor(y / spec.Ly);
+    const Box box{spec.Lx, spec.Ly};
+    const double xw = box.wrap(x, 0), yw = box.wrap(y, 1);
     return std::min(ncy - 1, int(yw / (spec.Ly / ncy))) * ncx + std::min(ncx - 1, int(xw / (spec.Lx / ncx)));
   }
   void move(int k, double old_x, double old_y) {
@@ -126,8 +127,8 @@ PlateLayout make_tight_plate(const PlateSpec& spec) {
     for (int k = 0; k < n; ++k) {
       const double ox = plate.x[k], oy = plate.y[k];
       double nx_ = ox + rng.uniform(-step, step), ny_ = oy + rng.uniform(-step, step);
-      nx_ -= spec.Lx * std::floor(nx_ / spec.Lx);
-      ny_ -= spec.Ly * std::floor(ny_ / spec.Ly);
+      nx_ = Box{spec.Lx, spec.Ly}.wrap(nx_, 0);
+      ny_ = Box{spec.Lx, spec.Ly}.wrap(ny_, 1);
       plate.x[k] = nx_; plate.y[k] = ny_;
       cov.move(k, ox, oy);
       if (cov.min_margin(ox, oy, h + g) < 0.0) {  // rejected: put it back

@@ -16,6 +16,7 @@
 
 #include <fmt/format.h>
 
+#include "granref/protocol/state.hpp"
 #include "granref/integrate/velocity_verlet.hpp"
 #include "granref/io/checkpoint.hpp"
 #include "granref/io/lammps_export.hpp"
@@ -283,7 +284,7 @@ Report run_validation(const std::string& code_name, const std::string& bin, cons
   Checkpoint user;
   if (!state.empty()) {
     try {
-      user = read_checkpoint(state);
+      user = load_checkpoint(state);
     } catch (const std::exception& e) {
       throw std::invalid_argument(fmt::format("--state: {}", e.what()));
     }

@@ -51,6 +51,15 @@ struct DriveParams {
   double V_d = 0.01;               // velocity of the spring end (paper)
 };
 
+// The accepted values of integrate.method, in the order of the integrators'
+// table (integrate/integrator.hpp methods(), which holds each one's order and
+// assumptions; a test keeps the two in step).
+inline const std::vector<std::string>& integrator_method_names() {
+  static const std::vector<std::string> names = {"velocity_verlet", "velocity_verlet_predicted", "position_verlet",
+                                                 "symplectic_euler", "rk4", "dopri5", "rkn_sb3a"};
+  return names;
+}
+
 struct IntegrateParams {
   double dt = 5e-3;                // time step (paper)
   std::string engine = "cell_list";// "reference" (all pairs) or "cell_list"

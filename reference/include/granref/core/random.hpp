@@ -14,7 +14,7 @@ namespace granref {
 namespace rng_stream {
 constexpr std::uint64_t grain_placement = 1;     // scene/stick_slip.cpp: initial grain positions
 constexpr std::uint64_t toy_start = 11;          // protocol/toy.cpp: the rattler's initial velocity
-constexpr std::uint64_t export_agitation = 90;   // protocol/tools.cpp: export-lammps --agitate
+constexpr std::uint64_t export_agitation = 90;   // validate/tools.cpp: export-lammps --agitate
 constexpr std::uint64_t cooling_placement = 100; // scene/cooling.cpp: the gas's positions
 constexpr std::uint64_t cooling_velocities = 101; // scene/cooling.cpp: the gas's velocities
 constexpr std::uint64_t plate_roughness = 1000;  // scene/plate.cpp: + the plate's own index (0 bottom, 1 top)

@@ -3,6 +3,7 @@
 // drive spring, the clock and the ledger's two path integrals. Builders in
 // scene/ fill it (scene/scene.hpp); the integrator advances it; observe/ reads it.
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -81,11 +82,17 @@ struct System {
   double W_drive = 0.0;  // cumulative work of the moving spring end
   double E0 = 0.0;       // ledger total at its last reset
   ForceSummary last;     // of the latest force evaluation (positions of time t)
+  // Each particle's id as the file it came from numbered it (granref
+  // import-lammps keeps LAMMPS' ids through every output); empty: i + 1.
+  std::vector<std::uint64_t> ids;
   // Forces beyond the contacts, added to p.f at every evaluation (after the
   // engine's, before the top plate's total): the toy model's tethers. Not part
   // of a checkpoint; the paper's scene has none.
   std::function<void(System&)> external_forces;
 };
+
+// Particle i's id in outputs (LAMMPS dumps, data files, forces).
+inline std::uint64_t particle_id(const System& s, std::size_t i) { return s.ids.empty() ? i + 1 : s.ids[i]; }
 
 // Places the top plate's members at the plate's position and velocity.
 inline void sync_top_plate(System& s) {

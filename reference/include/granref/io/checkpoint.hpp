@@ -45,11 +45,17 @@ class CheckpointError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A checkpoint as read: io/ parses and checks the file, it builds nothing.
+// What a file written before the contact model was recorded lacks (that
+// model, contact_recorded = false) and the check that the arrays make a
+// state of its scene are complete_checkpoint's (protocol/state.hpp), which
+// every command that runs a state calls.
 struct Checkpoint {
   Params params;
   System system;
   nlohmann::json protocol;  // what the writing protocol needs to resume (slip detector, outputs, ...)
   nlohmann::json header;    // the whole header, for inspection
+  bool contact_recorded = true;  // the header holds the contact model ("contact_table")
 };
 
 // protocol: any JSON object; stored verbatim and returned by read_checkpoint.

@@ -1,4 +1,5 @@
-#include "granref/protocol/tools.hpp"
+#include "granref/protocol/state.hpp"
+#include "granref/validate/tools.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -32,7 +33,7 @@ std::vector<nlohmann::json> bench_checkpoints(const std::vector<std::string>& ch
   };
   std::vector<Job> jobs;
   for (const auto& path : checkpoints) {
-    Job j{read_checkpoint(path), nullptr};
+    Job j{load_checkpoint(path), nullptr};
     auto config = engine_config_for(j.c.system, j.c.params.integrate);
     config.threads = threads;
     if (skin > 0.0) config.skin = skin;
@@ -67,7 +68,7 @@ std::vector<nlohmann::json> bench_checkpoints(const std::vector<std::string>& ch
 }
 
 TiledState tile_checkpoint(const std::string& checkpoint, int nx, int ny) {
-  const Checkpoint c = read_checkpoint(checkpoint);
+  const Checkpoint c = load_checkpoint(checkpoint);
   TiledState t;
   try {
     t.params = parse_case(params_to_toml(tile_params(c.params, nx, ny)),
@@ -89,7 +90,7 @@ ExportedState export_lammps_state(const Params& P0, const std::string& from, con
   Params P = P0;
   System s;
   if (!from.empty()) {
-    Checkpoint c = read_checkpoint(from);
+    Checkpoint c = load_checkpoint(from);
     P = c.params;
     s = std::move(c.system);
   } else {

@@ -1,4 +1,5 @@
-#include "granref/protocol/forces.hpp"
+#include "granref/protocol/state.hpp"
+#include "granref/validate/forces.hpp"
 
 #include <stdexcept>
 
@@ -12,7 +13,7 @@ namespace granref {
 
 void write_forces_of_checkpoint(const std::string& checkpoint, const std::string& out, long long steps, long long every) {
   if (steps < 0 || every < 0) throw std::invalid_argument("forces: steps and every must be >= 0");
-  Checkpoint c = read_checkpoint(checkpoint);
+  Checkpoint c = load_checkpoint(checkpoint);
   System& s = c.system;
   const Params& P = c.params;
   auto engine = make_engine(P.integrate.engine, engine_config_for(s, P.integrate));

@@ -1,4 +1,4 @@
-#include "granref/protocol/metadata.hpp"
+#include "granref/observe/metadata.hpp"
 
 #include <string>
 

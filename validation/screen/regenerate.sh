@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# The early-regime screen's table and figure (docs/validation.md "What gives
+# the early regime") from the committed variants (validation/screen/<variant>/):
+# each analysed by `granref analyze` in a scratch copy, the baseline also with
+# K = K + K_rot (--with-rotation: what K is, on the same runs), then
+# report.py. The table is rewritten in docs/validation.md (ctest
+# docs_screen_table checks it); the figure goes to docs/figures/screen/.
+#   bash validation/screen/regenerate.sh
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+granref=./build/release/reference/granref
+work=build/validation-screen
+rm -rf "$work" && mkdir -p "$work"
+for d in validation/screen/*/; do
+  [ -f "$d/manifest.json" ] || continue
+  name=$(basename "$d")
+  cp -r "$d" "$work/$name"
+  "$granref" analyze "$work/$name" --no-plots > "$work/$name.table.txt"
+  if [ "$name" = baseline ]; then
+    cp -r "$d" "$work/$name+rotation"
+    "$granref" analyze "$work/$name+rotation" --no-plots --with-rotation > "$work/$name+rotation.table.txt"
+  fi
+done
+/usr/bin/python3 validation/screen/report.py "$work" docs/figures/screen/fig_running_exponent.png
+/usr/bin/python3 tests/docs/check_doc_table.py docs/validation.md --write -- \
+  /usr/bin/python3 validation/screen/report.py "$work"

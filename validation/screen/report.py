@@ -1,0 +1,210 @@
+#!/usr/bin/python3
+"""The early-regime screen's table and running-exponent figure
+(docs/validation.md "What gives the early regime"), from analysed copies of
+the committed variants (validation/screen/regenerate.sh makes them).
+
+    /usr/bin/python3 validation/screen/report.py WORK_DIR [FIGURE.png]
+
+WORK_DIR holds one folder per variant (a campaign folder after `granref
+analyze`: manifest.json, analysis.json, driven/, replicas/). A folder named
+<variant>+rotation is that variant analysed with K = K + K_rot (`granref
+analyze --with-rotation`). Prints the markdown table (one row per variant)
+and a JSON summary (WORK_DIR/screen.json); draws psi(tau) per variant.
+
+Per variant, from its three long replicas (tau to 3e4: after its two largest
+slips and its first small one) unless said otherwise:
+- psi early, late: the mean over those replicas of the power-law exponent on
+  [20, 300] and on [3000, 3e4], +- the standard error of that mean;
+- tau_x: where the replicas' mean running exponent first crosses midway
+  (analysis/running_exponent.hpp), with its error as a factor exp(se ln tau_x);
+- Eq. 1: how many of the replicas' own fits determine tau_c (converged and
+  se(tau_c) < tau_c);
+- criterion: how many replicas meet the early-regime criterion (a plateau of
+  psi within 1.3 +- 0.15 over half a decade before 3000, a crossover with
+  tau_x in [2000, 2e4], psi past 1.6 after it); the variant reproduces the
+  early regime when at least 2 do;
+- contacts: the share of contacts sliding and near the Coulomb limit
+  (|F_t| > 0.9 mu f_n) at tau ~ 30, 300 and 3000 (the log bin holding it,
+  mean over replicas);
+- K_b / K: the backbone's share of the translational K at tau ~ 300 and 3000;
+  K_rot / K at 3000 (rotational over translational kinetic energy);
+- slips (driven run): their median size, the share below 0.1 d, the friction
+  at onset (spring force before a slip over p Lx Ly, after the first slip)
+  and the gap between the plates (validation/mu-sweep/summarize.py);
+- jammed: of the small slips (S < 0.1 d), the share whose replica (to tau =
+  3000) has no aftershock; aftershocks in the long replicas;
+- rattlers: the fraction of grains and their share of K at the replicas' end;
+- cost: the campaign's measured wall time in core-minutes (the driven run and
+  every replica; one worker each, the machine shared with other work).
+"""
+import json
+import math
+import os
+import statistics
+import sys
+
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(here, "..", "mu-sweep"))
+from summarize import read_tsv, summarize  # noqa: E402
+
+LONG_TAU = 30000.0
+PROBES = (30.0, 300.0, 3000.0)
+WHAT = {  # the axis each variant moves, as the table's second column
+    "baseline": "today's defaults (mu = 0.5, k_n = 1e3, gamma_t = 0, M = 100, roughness 0.5)",
+    "kn-4e3": "k_n = 4e3 (dt / 2)", "kn-1.6e4": "k_n = 1.6e4 (dt / 4)",
+    "gammat-half": "gamma_t = gamma_n / 2", "gammat-full": "gamma_t = gamma_n",
+    "rolling-0.01": "rolling sds, mu_r = 0.01", "rolling-0.1": "rolling sds, mu_r = 0.1",
+    "hertz": "Hertzian contacts (model H)", "plate-M10": "top plate M = 10", "plate-M1000": "top plate M = 1000",
+    "rough-0.2": "plate roughness 0.2", "rough-0.95": "plate roughness 0.95", "mu-0.1": "mu = 0.1", "mu-0.3": "mu = 0.3",
+}
+
+
+def mean_se(values):
+    v = [x for x in values if x is not None and math.isfinite(x)]
+    if not v:
+        return None, None
+    if len(v) == 1:
+        return v[0], None
+    return statistics.mean(v), statistics.stdev(v) / math.sqrt(len(v))
+
+
+def fmt_mse(values, digits=2):
+    m, se = mean_se(values)
+    if m is None:
+        return "-"
+    return f"{m:.{digits}f}" if se is None else f"{m:.{digits}f} +- {se:.{digits}f}"
+
+
+def bin_at(rows, tau):
+    for r in rows:
+        if r["tau_lo"] <= tau < r["tau_hi"]:
+            return r
+    return None
+
+
+def variant(folder):
+    name = os.path.basename(folder.rstrip("/"))
+    manifest = json.load(open(os.path.join(folder, "manifest.json")))
+    analysis = json.load(open(os.path.join(folder, "analysis.json")))
+    by_id = {r["id"]: r for r in analysis.get("replicas", [])}
+    reps = manifest["replicas"]
+    long_ids = sorted(k for k, r in reps.items() if r.get("tau_max") == LONG_TAU and r.get("status") == "done")
+    small = {int(s["index"]): s["S"] for s in read_tsv(os.path.join(folder, "driven", "run.slips.tsv"))}
+    out = {"variant": name, "long": long_ids}
+    early = [by_id[i]["crossover"]["psi_early"] for i in long_ids if "crossover" in by_id.get(i, {})]
+    late = [by_id[i]["crossover"]["psi_late"] for i in long_ids if "crossover" in by_id.get(i, {})]
+    out["psi_early"], out["psi_late"] = early, late
+    group = analysis.get("running_exponent", {})
+    out["tau_x"], out["se_ln_tau_x"] = group.get("tau_x"), group.get("se_ln_tau_x")
+    out["tau_x_why_not"] = group.get("why_not", "no replica covers both windows")
+    out["running"] = group.get("running_exponent")
+    determined = 0
+    for i in long_ids:
+        f = by_id.get(i, {}).get("eq1")
+        if f and f["converged"] and f["se_tau_c"] < f["tau_c"]:
+            determined += 1
+    out["eq1_determined"] = determined
+    out["criterion"] = sum(1 for i in long_ids if by_id.get(i, {}).get("early_regime", {}).get("meets"))
+    # contacts and energies per log bin
+    probes = {t: {"sliding": [], "near": [], "Kb": [], "rot": []} for t in PROBES}
+    for i in long_ids:
+        rows = read_tsv(os.path.join(folder, "replicas", i + ".bins.tsv"))
+        for t in PROBES:
+            b = bin_at(rows, t)
+            if b is None:
+                continue
+            if b.get("n_contacts", 0) > 0:
+                probes[t]["sliding"].append(b["n_sliding"] / b["n_contacts"])
+                probes[t]["near"].append(b["n_near_limit"] / b["n_contacts"])
+            if b["K"] > 0:
+                probes[t]["Kb"].append(b["K_backbone"] / b["K"])
+                if "K_rot" in b:
+                    probes[t]["rot"].append(b["K_rot"] / b["K"])
+    out["probes"] = probes
+    # slips of the driven run, and aftershocks
+    out["slips"] = summarize(os.path.join(folder, "driven"))
+    small_ids = [k for k, r in reps.items() if small.get(int(r["slip"]), 1.0) < 0.1 and r.get("status") == "done"]
+    jammed = [reps[k].get("slips_during", 0) == 0 for k in small_ids]
+    out["small_slips"] = len(small_ids)
+    out["small_jammed"] = sum(jammed)
+    out["long_aftershocks"] = sum(reps[k].get("slips_during", 0) for k in long_ids)
+    out["rattler_fraction"] = [reps[k].get("rattler_fraction_end") for k in long_ids]
+    out["rattler_K_share"] = [reps[k].get("rattler_K_share_end") for k in long_ids]
+    secs = manifest["driven"].get("wall_seconds", 0.0) + sum(r.get("wall_seconds", 0.0) for r in reps.values())
+    out["core_minutes"] = secs / 60.0
+    return out
+
+
+def row(v):
+    name = v["variant"]
+    base = name.replace("+rotation", "")
+    what = WHAT.get(base, base) + (" with K = K + K_rot (same runs)" if name.endswith("+rotation") else "")
+    tx = "-" if v["tau_x"] is None else (
+        f"{v['tau_x']:.3g}" + ("" if v["se_ln_tau_x"] is None else f" (x/ {math.exp(v['se_ln_tau_x']):.2g})"))
+    p = v["probes"]
+    share = lambda key: " / ".join(fmt_mse(p[t][key], 3) if p[t][key] else "-" for t in PROBES)
+    s = v["slips"]
+    jam = f"{v['small_jammed']} of {v['small_slips']}" if v["small_slips"] else "no small slip"
+    return (f"| {name} | {what} | {fmt_mse(v['psi_early'])} | {fmt_mse(v['psi_late'])} | {tx} | "
+            f"{v['eq1_determined']} of {len(v['long'])} | {v['criterion']} of {len(v['long'])} | "
+            f"{share('sliding')} | {share('near')} | {fmt_mse(p[300.0]['Kb'], 2)} / {fmt_mse(p[3000.0]['Kb'], 2)} | "
+            f"{fmt_mse(p[3000.0]['rot'], 3 if p[3000.0]['rot'] else 2)} | "
+            f"{s.get('S_median', float('nan')):.2g} d, {100 * s.get('S_share_below_0.1', float('nan')):.0f}% | "
+            f"{s.get('friction_mean', float('nan')):.3f} | {s.get('gap_mean', float('nan')):.2f} | {jam}; "
+            f"{v['long_aftershocks']} | {fmt_mse([100 * x for x in v['rattler_fraction']], 1)}%, "
+            f"{fmt_mse([100 * x for x in v['rattler_K_share']], 0)}% | {v['core_minutes']:.0f} |")
+
+
+HEADER = ("| variant | what moves | psi [20, 300] | psi [3000, 3e4] | tau_x | Eq. 1 tau_c determined | "
+          "criterion met | sliding share, tau ~ 30 / 300 / 3000 | near-limit share, tau ~ 30 / 300 / 3000 | "
+          "K_b / K, tau ~ 300 / 3000 | K_rot / K, tau ~ 3000 | slips: median S, S < 0.1 d | friction at onset | "
+          "gap (d) | small slips jammed; aftershocks in long replicas | rattlers, their share of K | "
+          "cost (core-min) |\n|" + "---|" * 17)
+
+
+def figure(variants, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    plain = [v for v in variants if not v["variant"].endswith("+rotation") and v["running"]]
+    half = (len(plain) + 1) // 2
+    fig, axes = plt.subplots(1, 2, figsize=(13, 5), sharey=True)
+    for ax, group in zip(axes, (plain[:half], plain[half:])):
+        for v in group:
+            r = v["running"]
+            tau, psi, se = r["tau"], r["psi"], [x if x is not None else 0.0 for x in r["se"]]
+            line, = ax.plot(tau, psi, label=v["variant"])
+            ax.fill_between(tau, [p - e for p, e in zip(psi, se)], [p + e for p, e in zip(psi, se)],
+                            color=line.get_color(), alpha=0.15)
+        ax.axhspan(1.15, 1.45, color="0.85", zorder=0)
+        ax.axvspan(2000, 2e4, color="0.93", zorder=0)
+        ax.axhline(1.8, color="0.5", lw=0.8, ls="--")
+        ax.set_xscale("log")
+        ax.set_xlabel("tau = t - t_s")
+        ax.set_ylim(0, 3.5)
+        ax.legend(fontsize=8)
+    axes[0].set_ylabel("running exponent -d ln K / d ln tau (mean of 3 replicas +- se)")
+    fig.suptitle("Early-regime screen: grey band psi = 1.3 +- 0.15, light band tau_x in [2000, 2e4], dashed psi2 = 1.8")
+    fig.tight_layout()
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    fig.savefig(path, dpi=110)
+
+
+def main(work, fig_path=None):
+    folders = sorted(os.path.join(work, d) for d in os.listdir(work)
+                     if os.path.isfile(os.path.join(work, d, "analysis.json")))
+    variants = [variant(f) for f in folders]
+    print(HEADER)
+    for v in variants:
+        print(row(v))
+    with open(os.path.join(work, "screen.json"), "w") as f:
+        json.dump(variants, f, indent=1)
+    if fig_path:
+        figure(variants, fig_path)
+    return 0
+
+
+if __name__ == "__main__":
+    if len(sys.argv) not in (2, 3):
+        raise SystemExit(__doc__)
+    sys.exit(main(*sys.argv[1:]))
