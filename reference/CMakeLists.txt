@@ -10,7 +10,7 @@ add_library(granref_lib
   src/observe/rattlers.cpp
   src/observe/cages.cpp
   src/io/resources.cpp
-  src/io/lammps_import.cpp
+  src/io/lammps_data.cpp
   src/validate/cases.cpp
   src/validate/case_cooling.cpp
   src/validate/case_stick_slip.cpp
@@ -42,6 +42,7 @@ add_library(granref_lib
   src/analysis/campaign_analysis.cpp
   src/protocol/toy.cpp
   src/validate/tools.cpp
+  src/validate/lammps_state.cpp
 )
 target_include_directories(granref_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(granref_lib PUBLIC GRANREF_VERSION="${PROJECT_VERSION}")
@@ -61,7 +62,7 @@ target_link_libraries(granref_lib PUBLIC Eigen3::Eigen Boost::headers GSL::gsl
 # OpenMP: the cell-list engine's threaded force path (EngineConfig::threads).
 target_link_libraries(granref_lib PRIVATE OpenMP::OpenMP_CXX)
 
-add_executable(granref app/main.cpp)
+add_executable(granref app/main.cpp app/commands.cpp)
 target_compile_options(granref PRIVATE -Wall -Wextra)
 target_link_libraries(granref PRIVATE granref_lib CLI11::CLI11)
 # The analyze command finds its plotting script beside the sources.

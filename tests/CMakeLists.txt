@@ -277,3 +277,11 @@ add_test(NAME docs_validation_table
           --friction ${CMAKE_CURRENT_BINARY_DIR}/campaign-paper-friction ${CMAKE_CURRENT_BINARY_DIR}/campaign-paper)
 set_tests_properties(docs_validation_table PROPERTIES LABELS "docs"
   FIXTURES_REQUIRED "campaign_paper_analysed;campaign_paper_friction_analysed")
+
+# One exit-code policy for every command (README "Exit codes"): each command's
+# outcomes provoked, the codes checked, and the README's table against them.
+add_test(NAME cli_exit_codes
+  COMMAND ${CMAKE_COMMAND} -DGRANREF=$<TARGET_FILE:granref> -DCASES=${CASES}
+          -DFAKE=${CMAKE_CURRENT_SOURCE_DIR}/data/fake-lmp/garbage.sh -DREADME=${PROJECT_SOURCE_DIR}/README.md
+          -DDIR=${CMAKE_CURRENT_BINARY_DIR}/cli-exit-codes -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/exit_codes.cmake)
+set_tests_properties(cli_exit_codes PROPERTIES LABELS "cli")

@@ -1,261 +1,24 @@
-// granref: the command-line program. Thin: parse, call protocol/, report.
-#include <unistd.h>
-
+// granref: the command-line program. Wiring only: the flags of every command,
+// then the command (commands.hpp) under the one exit-code policy
+// (exit_policy.hpp): 0 done, 1 a check failed or an I/O error, 2 bad input, 3
+// unstable. The command-line parser's own errors are bad input too.
+#include <csignal>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <filesystem>
 #include <iostream>
-#include <memory>
+#include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
-#include <fmt/format.h>
 
-#include "granref/analysis/campaign_analysis.hpp"
-#include "granref/io/case_file.hpp"
-#include "granref/io/output.hpp"
-#include "granref/validate/forces.hpp"
-#include "granref/io/resources.hpp"
-#include "granref/validate/validate.hpp"
-#include "granref/io/checkpoint.hpp"
-#include "granref/protocol/campaign.hpp"
-#include "granref/protocol/drive.hpp"
-#include "granref/protocol/replica.hpp"
-#include "granref/validate/tools.hpp"
-#include "granref/protocol/toy.hpp"
+#include "commands.hpp"
+#include "exit_policy.hpp"
+#include "granref/protocol/stop.hpp"
+
+using namespace granref::app;
 
 namespace {
-
-bool stderr_is_tty() { return ::isatty(STDERR_FILENO); }
-
-granref::Progress progress_printer() {
-  const bool tty = stderr_is_tty();
-  return [tty](const char* phase, double t, double t_max) {
-    if (tty) std::cerr << fmt::format("\r[{}] t = {:.0f} / {:.0f}   ", phase, t, t_max) << std::flush;
-  };
-}
-
-int report_drive(const granref::DriveReport& rep) {
-  if (stderr_is_tty()) std::cerr << "\n";
-  std::cout << fmt::format("prepared: t = {:.1f}, gap = {:.3f} d, K per grain = {:.3g}\n", rep.prepare.t,
-                           rep.prepare.gap, rep.prepare.K_per_grain);
-  std::cout << fmt::format("driven: t = {:.2f} ({} steps), {:.3g} s wall, {:.3g} us per particle-step\n", rep.t_end,
-                           rep.steps, rep.wall_seconds, 1e6 * rep.seconds_per_particle_step);
-  if (rep.slips.empty()) std::cout << "no slip ended during the run\n";
-  for (const auto& s : rep.slips)
-    std::cout << fmt::format("slip {}: start t = {:.3f}, end t_s = {:.3f}, duration {:.3f}, size S = {:.4g} d, "
-                             "stress drop {:.4g}\n", s.index, s.t_start, s.t_s, s.duration, s.S, s.stress_drop);
-  if (rep.ongoing) std::cout << fmt::format("a slip started at t = {:.3f} was still under way\n", rep.ongoing->t_start);
-  for (const auto& f : rep.files) std::cout << "wrote " << f << "\n";
-  if (!rep.error.empty()) {
-    std::cerr << "granref: " << rep.error << "\n";
-    return 3;
-  }
-  return 0;
-}
-
-int cmd_resume(const std::string& ckpt, const std::string& out_dir) {
-  return report_drive(granref::resume_driven(ckpt, progress_printer(), out_dir));
-}
-
-struct ReplicaFlags {
-  std::string checkpoint, case_path, out_dir, prefix;
-  double delta = NAN, Q = NAN, tau_max = NAN;
-  int bins_per_decade = 0;
-  bool snapshots = false;
-};
-
-// The case file's parameters, or the built-in defaults for an empty path.
-// (Not a ?: between a temporary Params{} and load_case(): GCC 12 warned,
-// falsely, that the temporary's vectors might be used uninitialised.)
-granref::Params case_or_default(const std::string& path) {
-  if (path.empty()) return granref::Params{};
-  return granref::load_case(path);
-}
-
-int cmd_replica(const ReplicaFlags& f) {
-  granref::Params P;
-  try {
-    P = case_or_default(f.case_path);
-    if (!f.out_dir.empty()) P.output.dir = f.out_dir;
-    P.output.prefix = f.prefix.empty() ? "replica" : f.prefix;
-    if (!std::isnan(f.delta)) P.replica.delta = f.delta;
-    if (!std::isnan(f.Q)) P.replica.Q = f.Q;
-    if (!std::isnan(f.tau_max)) P.replica.tau_max = f.tau_max;
-    if (f.bins_per_decade > 0) P.replica.bins_per_decade = f.bins_per_decade;
-    if (f.snapshots) P.replica.snapshots = true;
-    const bool tty = stderr_is_tty();
-    const auto rep = granref::run_replica(f.checkpoint, P, [tty](double tau, double tau_max) {
-      if (tty) std::cerr << fmt::format("\r[replica] tau = {:.0f} / {:.0f}   ", tau, tau_max) << std::flush;
-    });
-    if (tty) std::cerr << "\n";
-    std::cout << fmt::format("replica of slip {} (t_s = {:.3f}): t_c = t_s + {}, Q = {}; {} rattlers at t_c ({:.1f}%); "
-                             "tau_end = {:.4g}, K = {:.4g} -> {:.4g}; {:.3g} s wall ({:.3g} s per decade of tau)\n",
-                             rep.slip.index, rep.t_s, rep.delta, rep.Q, rep.at_start.n_rattlers,
-                             100 * rep.at_start.fraction, rep.tau_end, rep.K_after_rescale, rep.K_end,
-                             rep.wall_seconds, rep.wall_seconds_per_decade);
-    for (const auto& file : rep.files) std::cout << "wrote " << file << "\n";
-    if (!rep.error.empty()) {
-      std::cerr << "granref: " << rep.error << "\n";
-      return 3;
-    }
-    return 0;
-  } catch (const granref::CaseError& e) {
-    std::cerr << "granref: bad replica settings: " << e.what() << "\n";
-    return 2;
-  }
-}
-
-int cmd_campaign(const std::string& case_path, const std::string& out_dir, int workers) {
-  granref::Params P;
-  try {
-    P = case_or_default(case_path);
-    if (!out_dir.empty()) P.output.dir = out_dir;
-    if (workers > 0) P.campaign.workers = workers;
-    granref::validate(P, case_path.empty() ? "built-in default case" : case_path);
-    granref::validate_replica(P, case_path.empty() ? "built-in default case" : case_path);
-    const auto rep = granref::run_campaign(P, &std::cout);
-    std::cout << fmt::format("campaign: {} slips, {} replicas ({} run now, {} already done, {} failed) in {:.1f} s; "
-                             "manifest {}\n", rep.slips_found, rep.replicas_total, rep.replicas_run,
-                             rep.replicas_skipped, rep.replicas_failed, rep.wall_seconds, rep.manifest);
-    return rep.replicas_failed ? 3 : 0;
-  } catch (const granref::CaseError& e) {
-    std::cerr << "granref: bad case file: " << e.what() << "\n";
-    return 2;
-  }
-}
-
-int cmd_analyze(const std::string& dir, const granref::analysis::AnalyzeOptions& opt, bool plots) {
-  std::string table;
-  nlohmann::json summary;
-  try {
-    summary = granref::analysis::analyze_campaign(dir, opt, &table);
-  } catch (const std::exception& e) {
-    std::cerr << "granref: cannot analyze " << dir << ": " << e.what() << "\n";
-    return 2;
-  }
-  std::cout << table;
-  const std::string path = (std::filesystem::path(dir) / "analysis.json").string();
-  granref::write_json_atomic(path, summary);
-  std::cout << "wrote " << path << std::endl;
-  if (!plots) return 0;
-  // The figures: a Python + matplotlib script (io/resources.hpp says where it
-  // is looked for; Debian's /usr/bin/python3 has matplotlib).
-  std::string script;
-  try {
-    script = granref::plot_script("plot_campaign.py", GRANREF_SOURCE_DIR);
-  } catch (const std::exception& e) {
-    std::cerr << "granref: no figures: " << e.what() << "; analysis.json is written\n";
-    return 4;
-  }
-  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + dir + "'";
-  std::cout << "figures by " << script << std::endl;
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0) {
-    std::cerr << "granref: the figures failed (" << cmd << "); analysis.json is written\n";
-    return 4;
-  }
-  return 0;
-}
-
-int cmd_toy(const granref::ToySpec& spec, const std::string& out_dir, int seeds) {
-  try {
-    const auto r = granref::run_toy(spec);
-    const auto f = granref::fit_toy(r, granref::toy_fit_start(r));  // fit bias below 2% (toy.hpp)
-    const std::string dir = out_dir.empty() ? "granref-toy" : out_dir;
-    granref::write_toy_outputs(r, f, dir);
-    std::cout << fmt::format("toy ({}D{}, gap {}, e {}, eps {}): {} collisions; psi = {:.3f} (2/(1+2 eps) = {:.3f}; "
-                             "fit s.e. {:.3f} on this one trajectory, not its uncertainty: the spread between "
-                             "trajectories is larger, see --seeds); collision rate ~ K^{:.3f}; loss per collision "
-                             "~ K^{:.3f}\n",
-                             spec.dimension, spec.soft ? " soft cage" : "", spec.gap, spec.e, spec.eps,
-                             r.collisions.size(), f.psi, 2.0 / (1.0 + 2.0 * spec.eps), f.se_psi, f.rate_vs_K.c1,
-                             f.loss_vs_K.c1);
-    if (seeds >= 2) {
-      const auto e = granref::toy_ensemble(spec, seeds);
-      std::string each;
-      for (double p : e.psi) each += fmt::format("{}{:.3f}", each.empty() ? "" : ", ", p);
-      std::cout << fmt::format("psi over {} seeds ({}..{}): {:.3f} +- {:.3f} (95% Student-t interval of the mean; "
-                               "per seed {})\n",
-                               seeds, spec.seed, spec.seed + std::uint64_t(seeds) - 1, e.mean, e.half_width_95, each);
-    }
-    std::cout << "wrote " << dir << "/toy.bins.tsv, toy.collisions.tsv, toy.json\n";
-    return 0;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "granref: bad toy settings: " << e.what() << "\n";
-    return 2;
-  }
-}
-
-// export-lammps: the prepared scene of a case (or a checkpoint's state) as a
-// LAMMPS deck + data file, and the same state as DIR/start.ckpt for `granref bench`.
-int cmd_export_lammps(const std::string& case_path, const std::string& from, const std::string& dir, long long steps,
-                      long long dump_every, double agitate) {
-  try {
-    const granref::Params P = case_or_default(case_path);
-    if (from.empty()) std::cerr << "preparing the packing (as granref run does)...\n";
-    const auto e = granref::export_lammps_state(P, from, dir, steps, dump_every, agitate);
-    if (e.histories_dropped)
-      std::cerr << "export-lammps: " << e.histories_dropped << " contact histories dropped (LAMMPS cannot read them); "
-                << "start.ckpt is the state LAMMPS gets\n";
-    std::cout << fmt::format("wrote {}, {} (gran/hooke gamma_n = {}) and {}; run: cd {} && lmp -in in.granref\n",
-                             e.deck.deck, e.deck.data, e.deck.gamma_n, e.start_checkpoint, dir);
-    return 0;
-  } catch (const granref::CaseError& e) {
-    std::cerr << "granref: bad case file: " << e.what() << "\n";
-    return 2;
-  }
-}
-
-int cmd_bench(const std::vector<std::string>& ckpts, const std::string& engine_kind, long long steps, int threads,
-              double skin, int rounds) {
-  for (const auto& r : granref::bench_checkpoints(ckpts, engine_kind, steps, threads, skin, rounds))
-    std::cout << r.dump() << "\n";
-  return 0;
-}
-
-int cmd_tile(const std::string& from, const std::string& out, int nx, int ny) {
-  granref::TiledState t;
-  try {
-    t = granref::tile_checkpoint(from, nx, ny);
-  } catch (const granref::CaseError& e) {
-    std::cerr << "granref: bad tiling: " << e.what() << "\n";
-    return 2;
-  }
-  granref::write_checkpoint(out, t.system, t.params, {{"kind", "tile"}, {"from", from}, {"nx", nx}, {"ny", ny}});
-  std::cout << fmt::format("wrote {}: {} grains, {} particles, box {} x {}\n", out, t.params.scene.N, t.system.p.size(),
-                           t.params.scene.Lx, t.params.scene.Ly);
-  return 0;
-}
-
-int cmd_run(const std::string& case_path, const std::string& out_dir) {
-  granref::Params P;
-  try {
-    P = case_or_default(case_path);
-    if (!out_dir.empty()) P.output.dir = out_dir;
-    granref::validate(P, case_path.empty() ? "built-in default case" : case_path);
-  } catch (const granref::CaseError& e) {
-    std::cerr << "granref: bad case file: " << e.what() << "\n";
-    return 2;
-  }
-  return report_drive(granref::run_driven(P, progress_printer()));
-}
-
+extern "C" void on_stop_signal(int) { granref::request_stop(); }
 }  // namespace
-
-int cmd_validate(const std::string& code, const std::string& bin, const std::vector<std::string>& only,
-                 const std::string& out, bool list, const std::string& state) {
-  if (list) {
-    for (const auto& c : granref::validation::cases()) std::cout << fmt::format("{:<26} {}\n", c.name, c.what);
-    for (const auto& c : granref::validation::state_cases()) std::cout << fmt::format("{:<26} {}\n", c.name, c.what);
-    return 0;
-  }
-  const auto rep = granref::validation::run_validation(
-      code, bin, only, out, [](const std::string& line) { std::cerr << line << "\n"; }, state);
-  std::cout << granref::validation::table(rep.results) << "wrote " << rep.json_path << "\n";
-  return rep.pass ? 0 : 1;
-}
 
 int main(int argc, char** argv) {
   CLI::App app{"granref: reference DEM engine and verification suite for rattler aging in sheared granular packings"};
@@ -268,18 +31,22 @@ int main(int argc, char** argv) {
   auto* resume = app.add_subcommand("resume", "continue a driven run from one of its checkpoints (<prefix>.latest.ckpt)");
   resume->add_option("checkpoint", ckpt, "checkpoint file")->required()->check(CLI::ExistingFile);
   resume->add_option("-o,--out", out_dir, "output folder holding the run's .partial files (default: the stored one)");
-  ReplicaFlags rf;
+  std::string replica_ckpt, replica_case;
+  granref::Overrides ro;
+  double r_delta = NAN, r_Q = NAN, r_tau_max = NAN;
+  int r_bins = 0;
+  std::string r_out, r_prefix;
   auto* replica = app.add_subcommand("replica", "evolve a copy of a slip's end state with the spring end frozen (V_d = 0)");
-  replica->add_option("checkpoint", rf.checkpoint, "<prefix>.slip-NNNN.ckpt of a driven run, a replica's start.ckpt, or its latest.ckpt (resumes it with its own settings)")
+  replica->add_option("checkpoint", replica_ckpt, "<prefix>.slip-NNNN.ckpt of a driven run, a replica's start.ckpt, or its latest.ckpt (resumes it with its own settings)")
       ->required()->check(CLI::ExistingFile);
-  replica->add_option("case", rf.case_path, "TOML case file for the [replica] and [rattler] settings")->check(CLI::ExistingFile);
-  replica->add_option("--delta", rf.delta, "t_c = t_s + delta (overrides replica.delta)");
-  replica->add_option("--Q", rf.Q, "rattler velocity factor at t_c (overrides replica.Q)");
-  replica->add_option("--tau-max", rf.tau_max, "end, in tau = t - t_s (overrides replica.tau_max)");
-  replica->add_option("--bins-per-decade", rf.bins_per_decade, "log bins of tau per decade");
-  replica->add_flag("--snapshots", rf.snapshots, "VTU/PVD and LAMMPS dump at t_c and every decade of tau");
-  replica->add_option("-o,--out", rf.out_dir, "output folder (overrides output.dir)");
-  replica->add_option("--prefix", rf.prefix, "file stem (default: replica)");
+  replica->add_option("case", replica_case, "TOML case file for the [replica] and [rattler] settings")->check(CLI::ExistingFile);
+  replica->add_option("--delta", r_delta, "t_c = t_s + delta (overrides replica.delta)");
+  replica->add_option("--Q", r_Q, "rattler velocity factor at t_c (overrides replica.Q)");
+  replica->add_option("--tau-max", r_tau_max, "end, in tau = t - t_s (overrides replica.tau_max)");
+  replica->add_option("--bins-per-decade", r_bins, "log bins of tau per decade");
+  replica->add_flag("--snapshots", ro.snapshots, "VTU/PVD and LAMMPS dump at t_c and every decade of tau");
+  replica->add_option("-o,--out", r_out, "output folder (overrides output.dir)");
+  replica->add_option("--prefix", r_prefix, "file stem (default: replica)");
   int workers = 0;
   auto* campaign = app.add_subcommand("campaign", "driven run, then every replica of the case's [[campaign.set]], "
                                                   "in parallel; resumable (re-run the same command)");
@@ -381,45 +148,49 @@ int main(int argc, char** argv) {
   std::string validate_state;
   validate->add_option("--state", validate_state, "a checkpoint (granref's, or from import-lammps): run the state_* "
                                                   "cases on it too")->check(CLI::ExistingFile);
-  std::string import_data, import_out = "imported.ckpt";
+  ImportFlags imp;
   auto* importer = app.add_subcommand("import-lammps", "read a LAMMPS data file (atom_style sphere or granular) as a "
-                                                       "granref state: a checkpoint");
-  importer->add_option("data", import_data, "types 1 grain, 2 fixed sphere, 3 top-plate member")->required()
+                                                       "granref state: a checkpoint; says what it assumed");
+  importer->add_option("data", imp.data, "the data file (every type a mobile grain unless mapped)")->required()
       ->check(CLI::ExistingFile);
-  importer->add_option("case", case_path, "TOML case for the contact law, pressure and drive (none: the defaults)")
-      ->check(CLI::ExistingFile);
-  importer->add_option("-o,--out", import_out, "checkpoint to write");
+  importer->add_option("case", imp.case_path, "TOML case for the contact law, pressure and drive")->check(CLI::ExistingFile);
+  importer->add_flag("--defaults", imp.defaults, "use granref's default law instead of a case file");
+  importer->add_option("--fixed-types", imp.roles.fixed_types, "atom types that are fixed spheres");
+  importer->add_option("--plate-types", imp.roles.plate_types, "atom types that make the rigid top plate");
+  importer->add_flag("--periodic-z", imp.roles.periodic_z, "the deck's boundary is periodic in z (boundary p p p)");
+  importer->add_option("-o,--out", imp.out, "checkpoint to write");
   auto* defaults = app.add_subcommand("defaults", "print every case-file key with its default and accepted range");
-  CLI11_PARSE(app, argc, argv);
   try {
-    if (*run) return cmd_run(case_path, out_dir);
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);  // prints the message (or the help)
+    return rc == 0 ? kDone : kBadInput;
+  }
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  granref::Overrides o;
+  if (!out_dir.empty()) o.out_dir = out_dir;
+  if (workers > 0) o.workers = workers;
+  if (!std::isnan(r_delta)) ro.delta = r_delta;
+  if (!std::isnan(r_Q)) ro.Q = r_Q;
+  if (!std::isnan(r_tau_max)) ro.tau_max = r_tau_max;
+  if (r_bins > 0) ro.bins_per_decade = r_bins;
+  if (!r_out.empty()) ro.out_dir = r_out;
+  if (!r_prefix.empty()) ro.prefix = r_prefix;
+  return guarded([&] {
+    if (*run) return cmd_run(case_path, o);
     if (*resume) return cmd_resume(ckpt, out_dir);
-    if (*replica) return cmd_replica(rf);
-    if (*campaign) return cmd_campaign(case_path, out_dir, workers);
+    if (*replica) return cmd_replica(replica_ckpt, replica_case, ro);
+    if (*campaign) return cmd_campaign(case_path, o);
     if (*analyze) return cmd_analyze(analyze_dir, aopt, !no_plots);
     if (*toy) return cmd_toy(toy_spec, toy_out, toy_seeds);
     if (*exporter) return cmd_export_lammps(case_path, export_from, export_dir, export_steps, export_dump, export_agitate);
-    if (*forces) {
-      granref::write_forces_of_checkpoint(forces_from, forces_out, forces_steps, forces_every);
-      std::cout << "wrote " << forces_out << "\n";
-      return 0;
-    }
+    if (*forces) return cmd_forces(forces_from, forces_out, forces_steps, forces_every);
     if (*bench) return cmd_bench(bench_ckpts, bench_engine, bench_steps, bench_threads, bench_skin, bench_rounds);
     if (*tile) return cmd_tile(tile_from, tile_out, tile_nx, tile_ny);
-    if (*importer) {
-      const auto P = case_or_default(case_path);
-      const std::size_t n = granref::import_lammps_checkpoint(import_data, P, import_out);
-      std::cout << fmt::format("read {} particles from {}; wrote {}\n", n, import_data, import_out);
-      return 0;
-    }
+    if (*importer) return cmd_import_lammps(imp);
     if (*validate) return cmd_validate(validate_code, validate_bin, validate_only, validate_out, validate_list, validate_state);
-    if (*defaults) { std::cout << granref::params_to_toml(granref::Params{}); return 0; }
-  } catch (const granref::CheckpointError& e) {  // any command that reads a checkpoint: refused, exit 2
-    std::cerr << "granref: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "granref: " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+    if (*defaults) return cmd_defaults();
+    return int(kBadInput);
+  });
 }

@@ -9,7 +9,8 @@ execute_process(COMMAND ${GRANREF} export-lammps ${CASE} -o ${DIR} --steps 0 --a
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "export-lammps failed (${rc}): ${err}")
 endif()
-execute_process(COMMAND ${GRANREF} import-lammps ${DIR}/scene.data ${CASE} -o ${DIR}/imported.ckpt RESULT_VARIABLE rc ERROR_VARIABLE err)
+execute_process(COMMAND ${GRANREF} import-lammps ${DIR}/scene.data ${CASE} --fixed-types 2 --plate-types 3 -o ${DIR}/imported.ckpt
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "import-lammps failed (${rc}): ${err}")
 endif()

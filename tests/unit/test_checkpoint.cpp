@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "granref/protocol/state.hpp"
+#include "granref/protocol/stop.hpp"
 #include "granref/core/random.hpp"
 #include "granref/integrate/velocity_verlet.hpp"
 #include "granref/io/checkpoint.hpp"
@@ -126,6 +127,38 @@ TEST_CASE("a killed driven run resumed from its rolling checkpoint writes the un
     CHECK(slurp((root / "straight" / f).string()) == slurp((root / "killed" / f).string()));
   }
   CHECK(first_difference(a.final_state, b.final_state).empty());
+}
+
+TEST_CASE("a driven run stopped by a signal is resumable and resumes to the uninterrupted outputs byte for byte",
+          "[checkpoint][drive]") {
+  Params P = test::small_cell(80);
+  P.contact.mu = 0.5;
+  P.run.t_max = 20.0;
+  P.run.stop_after_slips = 0;
+  P.run.checkpoint_every = 8.0;
+  const fs::path root = test::scratch_dir("signal-stop");
+  fs::remove_all(root);
+  P.output.dir = (root / "straight").string();
+  const DriveReport a = run_driven(P);
+  REQUIRE(a.stop_reason == "t_max");
+  P.output.dir = (root / "stopped").string();
+  // the stop request arrives at t = 11.3, between two rolling checkpoints
+  const DriveReport b = run_driven(P, [](const char* phase, double t, double) {
+    if (std::string(phase) == "drive" && t >= 11.3) request_stop();
+  });
+  stop_flag().store(false);
+  REQUIRE(b.stop_reason == "signal");
+  CHECK(!fs::exists(P.output.dir + "/run.series.tsv"));  // left .partial: resumable
+  const Checkpoint at = read_checkpoint(P.output.dir + "/run.latest.ckpt");
+  CHECK(at.system.t == Approx(b.t_end));  // written where it stopped, not at the last multiple of 8
+  CHECK(at.system.t > 11.0);
+  const DriveReport c = resume_driven(P.output.dir + "/run.latest.ckpt");
+  REQUIRE(c.stop_reason == "t_max");
+  for (const char* f : {"run.series.tsv", "run.slips.tsv"}) {
+    INFO(f);
+    CHECK(slurp((root / "straight" / f).string()) == slurp((root / "stopped" / f).string()));
+  }
+  CHECK(first_difference(a.final_state, c.final_state).empty());
 }
 
 TEST_CASE("damaged checkpoints are refused with a reason", "[checkpoint]") {

@@ -1,19 +1,30 @@
 // granref import-lammps: a data file granref wrote comes back as the same
-// state, and files granref cannot represent are refused with the line and reason.
+// state (ids and box origin kept, types mapped to roles only when asked),
+// and a file granref cannot represent, or one cut short, is refused with the
+// line and the reason.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
 #include <fstream>
 
 #include "granref/integrate/velocity_verlet.hpp"
+#include "granref/io/lammps_data.hpp"
 #include "granref/io/lammps_export.hpp"
-#include "granref/io/lammps_import.hpp"
 #include "granref/scene/agitate.hpp"
 #include "granref/scene/stick_slip.hpp"
+#include "granref/validate/lammps_state.hpp"
 #include "support/files.hpp"
 #include "support/scenes.hpp"
 
 using namespace granref;
+
+namespace {
+// granref's own export numbers types 1 grain, 2 fixed, 3 top plate.
+const ImportRoles kExportRoles{{2}, {3}, false};
+ImportedState import_file(const std::string& path, const Params& P, const ImportRoles& roles = kExportRoles) {
+  return state_from_lammps(read_lammps_data(path), P, roles, "the test's case");
+}
+}  // namespace
 
 TEST_CASE("a state exported to a LAMMPS data file imports as the same state", "[io][lammps]") {
   Params P = test::small_cell(60);
@@ -26,7 +37,7 @@ TEST_CASE("a state exported to a LAMMPS data file imports as the same state", "[
   sync_top_plate(s);
   const auto dir = test::scratch_dir("lammps-import");
   export_lammps(s, P, dir.string(), 0);
-  const ImportedState got = import_lammps_data((dir / "scene.data").string(), P);
+  const ImportedState got = import_file((dir / "scene.data").string(), P);
   const System& t = got.system;
   REQUIRE(t.p.size() == s.p.size());
   CHECK(t.n_grains == s.n_grains);
@@ -40,6 +51,7 @@ TEST_CASE("a state exported to a LAMMPS data file imports as the same state", "[
   CHECK(got.params.scene.N == P.scene.N);
   for (std::size_t i = 0; i < s.p.size(); ++i) {
     CHECK(t.p.body[i] == s.p.body[i]);
+    CHECK(particle_id(t, i) == i + 1);  // the file's ids, granref's i + 1 here
     // wrapped into the box and unwrapped by the image flag: a rounding of Lx * ix
     CHECK(t.p.x[i] == Approx(s.p.x[i]).margin(1e-13 * (1 + std::abs(s.p.x[i]))));
     CHECK(t.p.y[i] == Approx(s.p.y[i]).margin(1e-13 * (1 + std::abs(s.p.y[i]))));
@@ -63,7 +75,7 @@ TEST_CASE("the top plate exports with the state's velocity and not its members' 
   s.top.VZ = -0.015;
   const auto dir = test::scratch_dir("lammps-export-plate");
   export_lammps(s, P, dir.string(), 0);
-  const System t = import_lammps_data((dir / "scene.data").string(), P).system;
+  const System t = import_file((dir / "scene.data").string(), P).system;
   CHECK(t.top.VX == 0.03);
   CHECK(t.top.VZ == -0.015);
 }
@@ -76,21 +88,64 @@ std::string write(const std::string& name, const std::string& text) {
   std::ofstream(path) << text;
   return path;
 }
-const std::string head = "title\n\n2 atoms\n2 atom types\n0 10 xlo xhi\n0 10 ylo yhi\n0 10 zlo zhi\n\nAtoms # sphere\n\n";
+const std::string head = "title\n\n2 atoms\n2 atom types\n-10 10 xlo xhi\n-5 5 ylo yhi\n0 10 zlo zhi\n\nAtoms # sphere\n\n";
+const std::string two_atoms = "7 1 1 1.9 1 1 1\n3 2 1 1.9 3 3 3\n";
 }  // namespace
 
-TEST_CASE("import-lammps refuses what granref cannot represent, naming the line", "[io][lammps]") {
+TEST_CASE("import-lammps keeps ids, the box's origin, every type a grain unless mapped, and a periodic z if asked",
+          "[io][lammps]") {
   const Params P = test::small_cell(60);
-  auto refused = [&](const std::string& body, const std::string& why) {
-    const std::string path = write("bad.data", head + body);
-    CHECK_THROWS_WITH(import_lammps_data(path, P), Catch::Contains(why));
+  const std::string path = write("two.data", head + two_atoms + "\nVelocities\n\n3 0 0 0.5 0 0 0\n7 0.1 0 0 0 0 1\n");
+  SECTION("as they are: two mobile grains, ids 3 and 7, x in [-10, 10)") {
+    const ImportedState st = import_file(path, P, ImportRoles{});
+    const System& s = st.system;
+    REQUIRE(s.n_grains == 2);
+    CHECK(s.ids == std::vector<std::uint64_t>{3, 7});  // ascending id within the grains
+    CHECK(s.box.xlo == -10.0);
+    CHECK(s.box.ylo == -5.0);
+    CHECK(s.box.Lx == 20.0);
+    CHECK(s.box.wrap(15.0, 0) == -5.0);  // into [xlo, xlo + Lx)
+    CHECK(!s.box.periodic_z());
+    CHECK(s.p.vz[0] == 0.5);
+    CHECK(s.p.wz[1] == 1.0);
+    CHECK(st.params.scene.N == 2);
+    const std::string all = [&] { std::string a; for (const auto& l : st.summary) a += l + "\n"; return a; }();
+    CHECK_THAT(all, Catch::Contains("type 1: 1 grain, type 2: 1 grain"));
+    CHECK_THAT(all, Catch::Contains("contact histories start at zero"));
+    CHECK_THAT(all, Catch::Contains("no gravity, walls or fixes"));
+    CHECK_THAT(all, Catch::Contains("--periodic-z"));
+  }
+  SECTION("type 2 fixed, z periodic") {
+    const ImportedState st = import_file(path, P, ImportRoles{{2}, {}, true});
+    CHECK(st.system.n_grains == 1);
+    CHECK(st.system.ids == std::vector<std::uint64_t>{7, 3});  // grains first, then fixed spheres
+    CHECK(st.system.box.Lz == 10.0);
+    CHECK(st.system.box.zlo == 0.0);
+  }
+  SECTION("roles that name no type of the file are refused") {
+    CHECK_THROWS_WITH(import_file(path, P, ImportRoles{{5}, {}, false}), Catch::Contains("type 5 is not one of"));
+    CHECK_THROWS_WITH(import_file(path, P, ImportRoles{{2}, {2}, false}), Catch::Contains("both fixed and top plate"));
+  }
+}
+
+TEST_CASE("import-lammps refuses what granref cannot represent, and a file cut short, naming the line",
+          "[io][lammps]") {
+  const Params P = test::small_cell(60);
+  auto refused = [&](const std::string& text, const std::string& why) {
+    const std::string path = write("bad.data", text);
+    CHECK_THROWS_WITH(import_file(path, P, ImportRoles{}), Catch::Contains(why));
   };
-  refused("1 1 1 1.9 1 1 1\n2 1 1.2 1.9 3 3 3\n", "granref's grains are one size");
-  refused("1 1 1 1.9 1 1 1\n2 1 1 2.5 3 3 3\n", "granref's grains have one mass");
-  refused("1 1 1 1.9 1 1 1\n2 4 1 1.9 3 3 3\n", "bad.data:12: type 4");
-  refused("1 1 1 1.9 1 1 1\n2 1 1 1.9 3 x 3\n", "bad.data:12: 'x' is not a finite number");
-  refused("1 1 1 1.9 1 1 1\n", "the header says 2 atoms, the Atoms section has 1");
-  refused("1 2 1 1.9 1 1 1\n2 2 1 1.9 3 3 3\n", "no atom of type 1");
-  refused("1 1 1 1.9 1 1 1\n2 1 1 1.9 3 3 3\n\nBonds\n\n1 1 1 2\n", "section 'Bonds' is not read");
-  CHECK_THROWS_WITH(import_lammps_data("/nonexistent.data", P), Catch::Contains("cannot read"));
+  refused(head + "1 1 1 1.9 1 1 1\n2 1 1.2 1.9 3 3 3\n", "granref's spheres are one size");
+  refused(head + "1 1 1 1.9 1 1 1\n2 1 1 2.5 3 3 3\n", "granref's grains have one mass");
+  refused(head + "1 1 1 1.9 1 1 1\n2 4 1 1.9 3 3 3\n", "bad.data:12: type 4");
+  refused(head + "1 1 1 1.9 1 1 1\n2 1 1 1.9 3 x 3\n", "bad.data:12: 'x' is not a finite number");
+  refused(head + "1 1 1 1.9 1 1 1\n", "the header says 2 atoms, the Atoms section holds 1");
+  refused(head + two_atoms + "\nBonds\n\n1 1 1 2\n", "section 'Bonds' is not read");
+  refused(head + two_atoms + "\nVelocities\n\n7 0 0 0 0 0 0\n", "the Velocities section lists 1 of the 2 atoms");
+  refused(head + two_atoms + "\nVelocities\n\n7 0 0 0 0 0 0\n7 0 0 0 0 0 0\n", "atom 7 is listed twice in Velocities");
+  refused("title\n\n2 atoms\n2 atom types\n0 10 xlo xhi\n0 10 ylo yhi\n0 10 zlo zhi\n", "no Atoms section");
+  refused("title\n\n2000000000 atoms\n1 atom types\n0 10 xlo xhi\n0 10 ylo yhi\n0 10 zlo zhi\n",
+          "the header claims 2000000000 atoms");  // refused before anything is stored
+  refused(head + "1 1 1 1.9 1 1 1\n2 1 1 1.9 3 3 3\n3 1 1 1.9 5 5 5\n", "more Atoms rows than the header's 2 atoms");
+  CHECK_THROWS_AS(read_lammps_data("/nonexistent.data"), DataFileError);
 }

@@ -67,6 +67,7 @@ std::vector<Field> schema(Params& P) {
       {"contact", "e", &c.e, 0, 1, true, false},
       {"contact", "clamp", &c.clamp},
       {"contact", "damping", &c.damping, 0, 0, false, false, {"restitution", "mass_velocity"}},
+      {"contact", "gamma_n", &c.gamma_n, 0, inf, false, true},
       {"contact", "mu", &c.mu, 0, 10},
       {"contact", "kt_over_kn", &c.kt_over_kn, 0, 10, true, false},
       {"contact", "gamma_t", &c.gamma_t, 0, inf, false, true},
@@ -241,6 +242,9 @@ void validate(const Params& P, const std::string& src) {
                           P.integrate.max_overlap, P.scene.plate_block_overlap));
   if (0.5 * P.scene.plate_roughness >= P.scene.d - P.scene.plate_block_overlap)
     fail(src, "scene.plate_roughness / 2 must be below scene.d - scene.plate_block_overlap");
+  if (P.contact.gamma_n > 0 && P.contact.damping != "mass_velocity")
+    fail(src, fmt::format("contact.gamma_n = {} needs contact.damping = \"mass_velocity\" (with \"restitution\" eta "
+                          "comes from contact.e per pair)", P.contact.gamma_n));
   if (P.contact.rolling == "sds" && !(P.contact.mu > 0))
     fail(src, "contact.rolling = \"sds\" needs contact.mu > 0: the rolling law acts on spins, and grains spin only "
               "with the tangential history");
@@ -313,6 +317,22 @@ Params parse_case_text(const std::string& text, const std::string& src, bool sto
 
 Params parse_case(const std::string& text, const std::string& src) { return parse_case_text(text, src, false); }
 Params parse_stored_case(const std::string& text, const std::string& src) { return parse_case_text(text, src, true); }
+
+Params load_case_or_defaults(const std::string& path) {
+  if (path.empty()) return Params{};
+  return load_case(path);
+}
+
+void apply_overrides(Params& P, const Overrides& o) {
+  if (o.out_dir) P.output.dir = *o.out_dir;
+  if (o.prefix) P.output.prefix = *o.prefix;
+  if (o.delta) P.replica.delta = *o.delta;
+  if (o.Q) P.replica.Q = *o.Q;
+  if (o.tau_max) P.replica.tau_max = *o.tau_max;
+  if (o.bins_per_decade) P.replica.bins_per_decade = *o.bins_per_decade;
+  if (o.workers) P.campaign.workers = *o.workers;
+  if (o.snapshots) P.replica.snapshots = true;
+}
 
 Params load_case(const std::string& path, bool stored) {
   std::ifstream in(path);

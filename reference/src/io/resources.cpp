@@ -1,9 +1,14 @@
 #include "granref/io/resources.hpp"
 
+#include <spawn.h>
+#include <sys/wait.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 #include <vector>
+
+extern char** environ;
 
 namespace granref {
 
@@ -22,6 +27,20 @@ std::string plot_script(const std::string& name, const std::string& source_dir) 
   }
   throw std::runtime_error("the plotting script " + name + " is in none of: " + where +
                            " (set GRANREF_PLOTS_DIR to its folder)");
+}
+
+int run_plot_script(const std::string& name, const std::vector<std::string>& args, const std::string& source_dir) {
+  const std::string script = plot_script(name, source_dir);
+  std::vector<std::string> argv_s = {"/usr/bin/python3", script};
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return 127;
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0) return 127;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 
 }  // namespace granref

@@ -126,11 +126,13 @@ CampaignReport run_campaign(const Params& P0, std::ostream* log) {
       say("driven run: preparing and driving to " + std::to_string(P0.campaign.n_slips) + " slips");
       dr = run_driven(D);
     }
-    manifest["driven"] = {{"status", dr.error.empty() ? "done" : "failed"}, {"error", dr.error},
+    const bool interrupted = dr.stop_reason == "signal";
+    manifest["driven"] = {{"status", !dr.error.empty() ? "failed" : interrupted ? "interrupted" : "done"}, {"error", dr.error},
                           {"dir", "driven"}, {"t_end", dr.t_end}, {"wall_seconds", dr.wall_seconds},
                           {"slips_found", dr.slips.size()}, {"slips_requested", P0.campaign.n_slips}};
     save();
     if (!dr.error.empty()) throw std::runtime_error("driven run failed: " + dr.error);
+    if (interrupted) throw std::runtime_error("interrupted during the driven run: run the same command again to resume");
     say(fmt::format("driven run: {} slips by t = {:.1f} ({:.1f} s)", dr.slips.size(), dr.t_end, dr.wall_seconds));
   } else {
     say("driven run: already done");

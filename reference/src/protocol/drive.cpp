@@ -16,6 +16,7 @@
 #include "granref/protocol/cadence.hpp"
 #include "granref/observe/metadata.hpp"
 #include "granref/protocol/prepare.hpp"
+#include "granref/protocol/stop.hpp"
 
 namespace granref {
 namespace {
@@ -149,10 +150,13 @@ DriveReport drive_loop(const Params& P, System& s, Engine& engine, SlipDetector&
   const long long step0 = s.step;
   try {
     long long k = s.step;  // the cadence counts the state's own steps
-    cadence.run(k, n_steps, [&] { integ->step(s, engine); }, stop_reached);
+    cadence.run(k, n_steps, [&] { integ->step(s, engine); }, [&] { return stop_reached() || stop_requested(); });
+    rep.stop_reason = stop_reached() ? "stop_after_slips" : stop_requested() ? "signal" : "t_max";
   } catch (const InstabilityError& e) {
     rep.error = e.what();
+    rep.stop_reason = "instability";
   }
+  if (rep.stop_reason == "signal") checkpoint(stem_of(P) + ".latest.ckpt", nlohmann::json::object());
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (s.step % sample_steps != 0 || !rep.error.empty()) sample();  // the last state is always in the series
 
@@ -173,12 +177,19 @@ DriveReport drive_loop(const Params& P, System& s, Engine& engine, SlipDetector&
   j["prepare"] = prepare_json(rep.prepare);
   j["outcome"] = {{"t_end", rep.t_end}, {"steps", rep.steps}, {"wall_seconds", rep.wall_seconds},
                   {"seconds_per_particle_step", rep.seconds_per_particle_step},
-                  {"status", rep.error.empty() ? "completed" : "unstable"}, {"error", rep.error},
+                  {"status", !rep.error.empty() ? "unstable" : rep.stop_reason == "signal" ? "interrupted" : "completed"},
+                  {"stop_reason", rep.stop_reason}, {"error", rep.error},
                   {"final_residual", ledger(s).residual}, {"resumed_from", resumed_from}};
   j["slips"] = rep.slips;
   j["slip_checkpoints"] = rep.slip_checkpoints;
   if (rep.ongoing) j["ongoing_slip"] = *rep.ongoing;
 
+  if (rep.stop_reason == "signal") {  // resumable: the outputs stay .partial, the checkpoint above points into them
+    write_json_atomic(stem + ".json", j);
+    rep.files = {stem + ".latest.ckpt", stem + ".json"};
+    rep.final_state = s;
+    return rep;
+  }
   w.series->commit();
   w.slips->commit();
   if (w.dump) w.dump->commit();

@@ -15,7 +15,7 @@ namespace granref {
 contact::ContactModel contact_model_for(const SceneParams& sc, const ContactParams& c) {
   // inverse masses by body kind: grain 1/m, bottom plate 0 (fixed), top plate 1/M
   contact::ContactModel m = contact::make_model(sc.d, c.k_n, c.e, c.clamp, {1.0 / sc.m, 0.0, 1.0 / sc.top_plate_mass},
-                                                contact::parse_damping(c.damping));
+                                                contact::parse_damping(c.damping), c.gamma_n);
   m.normal = contact::parse_normal(c.normal);
   m.with_friction(c.mu, c.kt_over_kn, c.gamma_t);
   if (contact::parse_rolling(c.rolling) == contact::Rolling::sds) m.with_rolling(c.mu_r, c.k_r, c.gamma_r);

@@ -12,7 +12,8 @@
 #include "granref/io/case_file.hpp"
 #include "granref/io/checkpoint.hpp"
 #include "granref/observe/ledger.hpp"
-#include "granref/io/lammps_import.hpp"
+#include "granref/io/lammps_data.hpp"
+#include "granref/validate/lammps_state.hpp"
 #include "granref/scene/agitate.hpp"
 #include "granref/scene/stick_slip.hpp"
 #include "granref/protocol/prepare.hpp"
@@ -111,14 +112,15 @@ ExportedState export_lammps_state(const Params& P0, const std::string& from, con
   return e;
 }
 
-std::size_t import_lammps_checkpoint(const std::string& data, const Params& P0, const std::string& checkpoint) {
-  ImportedState st = import_lammps_data(data, P0);
+ImportedState import_lammps_checkpoint(const std::string& data, const Params& P0, const ImportRoles& roles,
+                                       const std::string& law_source, const std::string& checkpoint) {
+  ImportedState st = state_from_lammps(read_lammps_data(data), P0, roles, law_source);
   System& s = st.system;
   auto engine = make_engine(st.params.integrate.engine, engine_config_for(s, st.params.integrate));
   evaluate_forces(s, *engine);
   reset_ledger(s);
   write_checkpoint(checkpoint, s, st.params, {{"kind", "import"}, {"source", data}});
-  return s.p.size();
+  return st;
 }
 
 }  // namespace granref

@@ -42,13 +42,15 @@ decltype(auto) dispatch(const ContactModel& m, F&& f) {
 
 // The model of a scene's bodies: inv_mass[k] is the inverse mass of a particle
 // of body kind k (0: immovable); eta per pair from e (restitution: each pair's
-// own; mass_velocity: the grain-grain gamma_n for all).
+// own; mass_velocity: the grain-grain gamma_n for all, or the given one).
+// gamma_n_given > 0 (mass_velocity only): that gamma_n instead of the
+// grain-grain one of e.
 inline ContactModel make_model(double d, double k_n, double e, bool clamp, const std::array<double, n_body_kinds>& inv_mass,
-                               Damping damping = Damping::restitution) {
+                               Damping damping = Damping::restitution, double gamma_n_given = 0.0) {
   ContactModel t;
   t.d = d; t.k_n = k_n; t.clamp = clamp; t.damping = damping;
   const double m_gg = reduced_mass(inv_mass[0], inv_mass[0]);
-  const double gamma_n = eta_for(e, m_gg, k_n) / m_gg;
+  const double gamma_n = gamma_n_given > 0.0 ? gamma_n_given : eta_for(e, m_gg, k_n) / m_gg;
   for (int a = 0; a < n_body_kinds; ++a)
     for (int b = 0; b < n_body_kinds; ++b) {
       const bool on = bodies_interact(Body(a), Body(b)) && (inv_mass[a] + inv_mass[b]) > 0.0;

@@ -36,6 +36,8 @@ struct ContactParams {
   bool clamp = false;              // forbid attractive normal force (then e_realised > e)
   std::string damping = "restitution";  // eta per pair from e ("restitution") or one gamma_n ("mass_velocity",
                                    // LAMMPS gran/hooke's convention): core/contact_model.hpp
+  double gamma_n = 0.0;            // with damping = "mass_velocity": gamma_n itself (LAMMPS' value for hooke;
+                                   // eta = m_eff gamma_n); 0: the grain-grain gamma_n of e
   double mu = 0.5;                 // Coulomb coefficient (Silbert; chosen from the mu sweep, docs/model.md
                                    // "Friction"); 0 is the frictionless model
   double kt_over_kn = 2.0 / 7.0;   // shear stiffness k_t / k_n (Silbert)

@@ -25,6 +25,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "granref/core/errors.hpp"
 #include "granref/core/params.hpp"
 #include "granref/core/system.hpp"
 
@@ -40,9 +41,9 @@ namespace granref {
 // written before and takes the stick-slip scene of the parameters then.
 constexpr std::uint32_t kCheckpointVersion = 3;
 
-class CheckpointError : public std::runtime_error {
+class CheckpointError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 // A checkpoint as read: io/ parses and checks the file, it builds nothing.

@@ -6,9 +6,16 @@
 //   3. the source tree the program was built from (a build tree).
 // Throws std::runtime_error naming every place tried if the file is in none.
 #include <string>
+#include <vector>
 
 namespace granref {
 
 std::string plot_script(const std::string& name, const std::string& source_dir);
+
+// Runs /usr/bin/python3 (Debian's, which has matplotlib) on the plotting
+// script `name` with args, without a shell; returns its exit status (127 if
+// it could not be started). Throws as plot_script() when the script is found
+// nowhere.
+int run_plot_script(const std::string& name, const std::vector<std::string>& args, const std::string& source_dir);
 
 }  // namespace granref

@@ -31,6 +31,10 @@ struct DriveReport {
   double wall_seconds = 0.0;    // of this invocation
   double seconds_per_particle_step = 0.0;
   std::string error;            // non-empty if the run stopped unstable
+  // Why the run stopped: "t_max" (run.t_max reached), "stop_after_slips"
+  // (that many slips ended), "instability" (error says why), "signal" (a stop
+  // was requested, protocol/stop.hpp: outputs left .partial, resumable).
+  std::string stop_reason;
   std::vector<std::string> files;
   std::vector<std::string> slip_checkpoints;  // index k: checkpoint at t_s of slip k
   System final_state;           // the state at the end (for tests and callers)

@@ -16,6 +16,10 @@
 
 namespace granref {
 
+// The caged rattler's exponent for a loss per collision ~ K^(1 + eps)
+// (docs/analysis.md "The toy model"): psi = 2 / (1 + 2 eps).
+inline double toy_psi_prediction(double eps) { return 2.0 / (1.0 + 2.0 * eps); }
+
 struct ToySpec {
   int dimension = 3;        // 1 or 3
   double gap = 0.05;        // free travel, in d

@@ -14,7 +14,7 @@
 //    checkpoint's, or the case's scene prepared as `granref run` prepares it;
 //    optionally agitated; contact histories dropped (a data file holds none);
 //    start.ckpt written beside the deck, the state LAMMPS gets.
-//  - import_lammps_checkpoint: a LAMMPS data file (io/lammps_import.hpp) as a
+//  - import_lammps_checkpoint: a LAMMPS data file (validate/lammps_state.hpp) as a
 //    checkpoint, forces evaluated, ledger started: a user's own configuration
 //    for `granref forces`, `export-lammps --from`, `bench`, `tile`, `resume`.
 #include <string>
@@ -25,6 +25,7 @@
 #include "granref/core/params.hpp"
 #include "granref/core/system.hpp"
 #include "granref/io/lammps_export.hpp"
+#include "granref/validate/lammps_state.hpp"
 
 namespace granref {
 
@@ -49,7 +50,9 @@ struct ExportedState {
 ExportedState export_lammps_state(const Params& P, const std::string& from, const std::string& dir, long long steps,
                                   long long dump_every, double agitate);
 
-// Returns the number of particles of the state written to checkpoint.
-std::size_t import_lammps_checkpoint(const std::string& data, const Params& P, const std::string& checkpoint);
+// The data file's state (validate/lammps_state.hpp), forces evaluated, ledger
+// started, written to checkpoint; returns it with what was assumed.
+ImportedState import_lammps_checkpoint(const std::string& data, const Params& P, const ImportRoles& roles,
+                                       const std::string& law_source, const std::string& checkpoint);
 
 }  // namespace granref

@@ -1,0 +1,17 @@
+#pragma once
+// The errors of bad input: a case file, a checkpoint, a data file, a table
+// that granref reads and refuses. Each names the file, the field (key, line,
+// column) and what is accepted; the program exits with code 2 on any of them
+// (docs/protocol.md "Exit codes"). A run that goes unstable is an
+// InstabilityError (integrate/velocity_verlet.hpp, code 3); everything else
+// that stops a command is an I/O error or a failed check (code 1).
+#include <stdexcept>
+
+namespace granref {
+
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace granref
