@@ -68,11 +68,11 @@ def mean_se(values):
     return statistics.mean(v), statistics.stdev(v) / math.sqrt(len(v))
 
 
-def fmt_mse(values, digits=2):
+def fmt_mse(values, digits=2, kind="f"):
     m, se = mean_se(values)
     if m is None:
         return "-"
-    return f"{m:.{digits}f}" if se is None else f"{m:.{digits}f} +- {se:.{digits}f}"
+    return f"{m:.{digits}{kind}}" if se is None else f"{m:.{digits}{kind}} +- {se:.{digits}{kind}}"
 
 
 def bin_at(rows, tau):
@@ -148,7 +148,7 @@ def row(v):
     return (f"| {name} | {what} | {fmt_mse(v['psi_early'])} | {fmt_mse(v['psi_late'])} | {tx} | "
             f"{v['eq1_determined']} of {len(v['long'])} | {v['criterion']} of {len(v['long'])} | "
             f"{share('sliding')} | {share('near')} | {fmt_mse(p[300.0]['Kb'], 2)} / {fmt_mse(p[3000.0]['Kb'], 2)} | "
-            f"{fmt_mse(p[3000.0]['rot'], 3 if p[3000.0]['rot'] else 2)} | "
+            f"{fmt_mse(p[3000.0]['rot'], 2, 'g')} | "
             f"{s.get('S_median', float('nan')):.2g} d, {100 * s.get('S_share_below_0.1', float('nan')):.0f}% | "
             f"{s.get('friction_mean', float('nan')):.3f} | {s.get('gap_mean', float('nan')):.2f} | {jam}; "
             f"{v['long_aftershocks']} | {fmt_mse([100 * x for x in v['rattler_fraction']], 1)}%, "
@@ -176,13 +176,14 @@ def figure(variants, path):
             line, = ax.plot(tau, psi, label=v["variant"])
             ax.fill_between(tau, [p - e for p, e in zip(psi, se)], [p + e for p, e in zip(psi, se)],
                             color=line.get_color(), alpha=0.15)
-        ax.axhspan(1.15, 1.45, color="0.85", zorder=0)
-        ax.axvspan(2000, 2e4, color="0.93", zorder=0)
+        ax.axhspan(1.15, 1.45, color="0.6", alpha=0.3, zorder=0)
+        ax.axvspan(2000, 2e4, color="0.6", alpha=0.15, zorder=0)
         ax.axhline(1.8, color="0.5", lw=0.8, ls="--")
         ax.set_xscale("log")
         ax.set_xlabel("tau = t - t_s")
         ax.set_ylim(0, 3.5)
-        ax.legend(fontsize=8)
+        if group:
+            ax.legend(fontsize=8)
     axes[0].set_ylabel("running exponent -d ln K / d ln tau (mean of 3 replicas +- se)")
     fig.suptitle("Early-regime screen: grey band psi = 1.3 +- 0.15, light band tau_x in [2000, 2e4], dashed psi2 = 1.8")
     fig.tight_layout()

@@ -100,9 +100,10 @@ std::vector<double> window_centres(const std::vector<double>& tau, const Crossov
 Crossover crossover_of_curve(const std::vector<double>& tau, const std::vector<double>& K, const CrossoverWindows& w) {
   Crossover c;
   c.curve = running_exponent(tau, K, window_centres(tau, w), w.width_decades);
-  // Both windows covered to within half a bin at each end (a curve that stops
-  // inside the late window would give its exponent over part of it only).
-  const double slack = std::pow(10.0, 0.5 / w.per_decade);
+  // Both windows covered to within one bin at each end (a curve that stops
+  // inside the late window would give its exponent over part of it only; a
+  // replica's first bin past tau = 20 has its mean tau near 22).
+  const double slack = std::pow(10.0, 1.0 / w.per_decade);
   const bool covers = !tau.empty() && *std::min_element(tau.begin(), tau.end()) <= w.early_lo * slack &&
                       *std::max_element(tau.begin(), tau.end()) >= w.late_hi / slack;
   try {
