@@ -205,11 +205,17 @@ set_tests_properties(docs_parameter_table docs_references PROPERTIES LABELS "doc
 # crashing or garbage-writing program is a failure naming the case, never a pass.
 add_test(NAME crosscode_validate_granref COMMAND granref validate --code granref -o ${CMAKE_CURRENT_BINARY_DIR}/validate-granref)
 set_tests_properties(crosscode_validate_granref PROPERTIES FIXTURES_SETUP validate_granref)
+# LAMMPS: exactly the CI line of docs/validation-of-other-codes.md, which must
+# pass (exit 0); LIGGGHTS fails its documented differences (exit 1).
+add_test(NAME crosscode_validate_lammps_run
+  COMMAND granref validate --code lammps -o ${CMAKE_CURRENT_BINARY_DIR}/validate-lammps)
+set_tests_properties(crosscode_validate_lammps_run PROPERTIES FIXTURES_SETUP validate_lammps LABELS "crosscode")
+add_test(NAME crosscode_validate_liggghts_run
+  COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:granref>;validate;--code;liggghts;-o;${CMAKE_CURRENT_BINARY_DIR}/validate-liggghts"
+          "-DEXPECT=of [0-9]+ checks pass; failed cases: .*FAIL \\(documented: LIGGGHTS applies|FAIL \\(documented: LIGGGHTS applies.*failed cases:"
+          -DSTREAM=stdout -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.cmake)
+set_tests_properties(crosscode_validate_liggghts_run PROPERTIES FIXTURES_SETUP validate_liggghts LABELS "crosscode")
 foreach(code lammps liggghts)
-  add_test(NAME crosscode_validate_${code}_run
-    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:granref>;validate;--code;${code};-o;${CMAKE_CURRENT_BINARY_DIR}/validate-${code}"
-            "-DEXPECT=of [0-9]+ checks pass" -DSTREAM=stdout -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.cmake)
-  set_tests_properties(crosscode_validate_${code}_run PROPERTIES FIXTURES_SETUP validate_${code} LABELS "crosscode")
   add_test(NAME crosscode_validate_${code}_findings
     COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/crosscode/check_findings.py
             ${CMAKE_CURRENT_BINARY_DIR}/validate-${code}/validate.json ${CMAKE_CURRENT_BINARY_DIR}/validate-granref/validate.json)
@@ -285,3 +291,26 @@ add_test(NAME cli_exit_codes
           -DFAKE=${CMAKE_CURRENT_SOURCE_DIR}/data/fake-lmp/garbage.sh -DREADME=${PROJECT_SOURCE_DIR}/README.md
           -DDIR=${CMAKE_CURRENT_BINARY_DIR}/cli-exit-codes -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/exit_codes.cmake)
 set_tests_properties(cli_exit_codes PROPERTIES LABELS "cli")
+
+# The DEM developer's path (docs/validation-of-other-codes.md "The DEM
+# developer's path"): a pour-like LAMMPS deck's data file imported, and the
+# LAMMPS replay the import prints agreeing force for force.
+add_test(NAME cli_pour_recipe
+  COMMAND ${CMAKE_COMMAND} -DGRANREF=$<TARGET_FILE:granref> -DDATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/lammps
+          -DCOMPARE=${PROJECT_SOURCE_DIR}/validation/lammps/compare_forces.py -DDIR=${CMAKE_CURRENT_BINARY_DIR}/cli-pour
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/pour_recipe.cmake)
+set_tests_properties(cli_pour_recipe PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "agree on 3 frames of 972 atoms")
+
+# docs/protocol.md "Output files": every column and key the program writes is
+# documented, and every documented one is written (a frictional campaign for
+# the frictional bins' columns, the small one for the rest).
+add_test(NAME docs_output_columns_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_CURRENT_BINARY_DIR}/docs-columns-friction)
+set_tests_properties(docs_output_columns_clean PROPERTIES LABELS "docs" FIXTURES_SETUP docs_columns_clean)
+add_test(NAME docs_output_columns_campaign
+  COMMAND granref campaign ${CASES}/campaign_small_friction.toml -o ${CMAKE_CURRENT_BINARY_DIR}/docs-columns-friction -j 1)
+set_tests_properties(docs_output_columns_campaign PROPERTIES LABELS "docs" FIXTURES_SETUP docs_columns
+  FIXTURES_REQUIRED docs_columns_clean)
+add_test(NAME docs_output_columns
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_output_columns.py ${PROJECT_SOURCE_DIR}/docs/protocol.md
+          ${CMAKE_CURRENT_BINARY_DIR}/cli-campaign ${CMAKE_CURRENT_BINARY_DIR}/docs-columns-friction)
+set_tests_properties(docs_output_columns PROPERTIES LABELS "docs" FIXTURES_REQUIRED "docs_columns;cli_campaign_done")

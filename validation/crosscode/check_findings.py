@@ -13,13 +13,12 @@ must have. Fails, naming the check, if the code or granref changes any of it:
 a finding that disappears fails too.
 
 LAMMPS (Debian's lmp, pair gran/hooke and gran/hooke/history):
-  every check passes (homogeneous cooling included) except those of
-  normal_impact_grain_wall. Against a
-  fixed sphere gran/hooke rebounds with the restitution of its one gamma_n:
-  the deck takes gamma_n = eta_gg / m_eff,gg, so with m_eff = m the damping
-  ratio is sqrt(2) zeta and e' = exp(-pi sqrt(2) zeta / sqrt(1 - 2 zeta^2))
-  = 0.8345 for e = 0.88; each impact must lie within 2 gamma_n dt of e' (the
-  dashpot's jump at the start and end of a contact).
+  every check passes (homogeneous cooling included). It is scored in its own
+  damping convention: against a fixed sphere gran/hooke rebounds with the
+  restitution of its one gamma_n, the deck's gamma_n = eta_gg / m_eff,gg, so
+  with m_eff = m the damping ratio is sqrt(2) zeta and the expected e' =
+  exp(-pi sqrt(2) zeta / sqrt(1 - 2 zeta^2)) = 0.8345 for e = 0.88: the
+  normal_impact_grain_wall checks must expect exactly that.
 LIGGGHTS (Debian's liggghts 3.8, pair gran model hooke/stiffness tangential
 history, absolute damping per type pair):
   the normal impacts, the homogeneous cooling and the driven stick-slip
@@ -57,13 +56,13 @@ def lever_arm(quantity):
 
 def lammps(case, c):
     """None if as recorded, else what differs."""
-    e_lammps, tol = E_LAMMPS, TOL_LAMMPS
-    if case["name"] != "normal_impact_grain_wall":
-        return None if c["pass"] else "fails"
-    if c["pass"]:
-        return f"passes now; the recorded finding (e' = {e_lammps:.4f} against a fixed sphere) is gone"
-    if "vs velocity Verlet" not in c["quantity"] and not abs(c["measured"] - e_lammps) <= tol:
-        return f"{c['measured']:.6f}, gran/hooke's one gamma_n predicts {e_lammps:.6f} +- {tol:.4f}"
+    if not c["pass"]:
+        return "fails"
+    if case["name"] == "normal_impact_grain_wall" and "vs velocity Verlet" not in c["quantity"]:
+        if not abs(c["expected"] - E_LAMMPS) <= 1e-12:
+            return f"expects {c['expected']:.6f}, gran/hooke's one gamma_n gives {E_LAMMPS:.6f}"
+        if not abs(c["measured"] - E_LAMMPS) <= TOL_LAMMPS:
+            return f"{c['measured']:.6f}, gran/hooke's one gamma_n predicts {E_LAMMPS:.6f} +- {TOL_LAMMPS:.4f}"
     return None
 
 
@@ -74,6 +73,8 @@ def liggghts(case, c, granref_spin):
         name == "packing_forces" and (q.startswith("force") or q.startswith("torque")))
     if fails and c["pass"]:
         return "passes now; the recorded deviation is gone"
+    if fails and not c.get("known_difference"):
+        return "fails without naming its documented reason (known_difference)"
     if not fails and not c["pass"]:
         return "fails"
     if name == "oblique_impact_sticking" and "vs velocity Verlet" in q:

@@ -91,10 +91,9 @@ def main(d):
     m = re.search(r"^pair_style gran/(hooke|hertz)\S* (\S+)", deck, re.M) or re.search(r"^pair_coeff \* \* (hooke) (\S+)", deck, re.M)
     k_n = float(m.group(2)) / (2.0 if m.group(1) == "hertz" else 1.0)
     dt = float(re.search(r"^timestep (\S+)", deck, re.M).group(1))
-    box = [float(x) for x in re.search(r"^variable L equal (\S+) (\S+)", deck, re.M).groups()] if "variable L" in deck else None
     data = open(f"{d}/scene.data").read()
-    Lx = float(re.search(r"^0 (\S+) xlo xhi", data, re.M).group(1))
-    Ly = float(re.search(r"^0 (\S+) ylo yhi", data, re.M).group(1))
+    box = {ax: [float(v) for v in re.search(rf"^(\S+) (\S+) {ax}lo {ax}hi", data, re.M).groups()] for ax in "xy"}
+    Lx, Ly = box["x"][1] - box["x"][0], box["y"][1] - box["y"][0]
     lmp, gr = frames(f"{d}/dump.forces"), frames(f"{d}/granref.forces")
     common = sorted(set(lmp) & set(gr))
     if len(common) < 2:

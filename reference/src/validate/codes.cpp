@@ -15,6 +15,7 @@
 #include <sys/wait.h>
 
 #include <fmt/format.h>
+#include <unordered_map>
 
 #include "granref/protocol/state.hpp"
 #include "granref/integrate/velocity_verlet.hpp"
@@ -151,13 +152,19 @@ class LammpsFamilyCode : public Code {
   LammpsFamilyCode(std::string name, const std::string& bin, Exporter exporter)
       : name_(std::move(name)), bin_(resolve_program(bin)), exporter_(exporter) {}
   std::string name() const override { return name_; }
+  contact::Damping damping_convention() const override {
+    return name_ == "lammps" ? contact::Damping::mass_velocity : contact::Damping::restitution;
+  }
   System advance(const System& s0, const Params& P, long long steps, const std::string& dir) override {
     System s = run_deck(s0, P, dir, steps, std::max(steps, 1LL), 0);  // a dump at step 0 and at the last step
     const auto f = last_frame(fs::path(dir) / "dump.forces", steps, s.p.size());
+    std::unordered_map<std::uint64_t, std::size_t> index;  // the data file's ids (particle_id) -> particle
+    for (std::size_t i = 0; i < s.p.size(); ++i) index[particle_id(s, i)] = i;
     for (std::size_t k = 0; k < s.p.size(); ++k) {
       const long long id = std::llround(f.at("id")[k]);
-      if (id < 1 || id > (long long)s.p.size()) throw std::runtime_error(fmt::format("dump: atom id {} out of range", id));
-      const std::size_t i = std::size_t(id - 1);
+      const auto at = index.find(std::uint64_t(std::max(id, 0LL)));
+      if (at == index.end()) throw std::runtime_error(fmt::format("dump: atom id {} is none of the state's", id));
+      const std::size_t i = at->second;
       // LAMMPS wraps x and y (and a periodic z) into the box: take the image
       // nearest the start (the true one for a grain that moved less than half
       // a box; any image is the same state to the forces and the cases).
@@ -213,6 +220,38 @@ class LammpsFamilyCode : public Code {
   std::string name_, bin_;
   Exporter exporter_;
 };
+
+// The differences of another code that granref cannot predict and
+// docs/validation-of-other-codes.md documents: a failing check of one of
+// them names its reason in the table (it still fails).
+void annotate_known_differences(const std::string& code, std::vector<CaseResult>& results,
+                                const contact::ContactModel* state_model) {
+  if (code == "lammps") {
+    // A user's state whose law gives each pair its own eta: LAMMPS' gran styles take one gamma_n.
+    const bool own_eta = state_model && state_model->damping == contact::Damping::restitution &&
+                         state_model->eta_of(Body::grain, Body::fixed) !=
+                             state_model->m_eff_of(Body::grain, Body::fixed) * state_model->eta_grain_grain() /
+                                 state_model->m_eff_grain_grain();
+    for (auto& r : results)
+      for (auto& c : r.checks)
+        if (!c.pass() && own_eta && r.name.rfind("state_", 0) == 0)
+          c.known_difference = "the state's law gives each pair its own eta (contact.damping = restitution); LAMMPS' "
+                               "gran styles take one gamma_n for every pair";
+    return;
+  }
+  if (code != "liggghts") return;
+  const std::string arm = "LIGGGHTS applies the tangential force at R - delta/2 from the centre, granref and "
+                          "gran/hooke/history at R";
+  for (auto& r : results)
+    for (auto& c : r.checks) {
+      if (c.pass()) continue;
+      const bool impact = (r.name == "oblique_impact_sliding" || r.name == "oblique_impact_sticking") &&
+                          c.quantity.find("vs velocity Verlet") != std::string::npos;
+      if (impact) c.known_difference = arm;
+      if (r.name == "packing_forces" || r.name == "packing_trajectory")
+        c.known_difference = arm + ", which moves contacts at the Coulomb limit";
+    }
+}
 
 }  // namespace
 
@@ -298,6 +337,7 @@ Report run_validation(const std::string& code_name, const std::string& bin, cons
     rep.results.push_back(is_state_case(names[k]) ? run_state_case(names[k], user.system, user.params, *code, work)
                                                   : run_case(names[k], *code, work));
   }
+  annotate_known_differences(code->name(), rep.results, state.empty() ? nullptr : &user.system.contact);
   rep.json_path = (fs::path(out_dir) / "validate.json").string();
   // replace: a foreign program's log quoted in an error may hold bytes that are not UTF-8
   write_file_atomic(rep.json_path,
@@ -307,24 +347,37 @@ Report run_validation(const std::string& code_name, const std::string& bin, cons
 }
 
 std::string table(const std::vector<CaseResult>& results) {
-  std::string t = fmt::format("{:<26} {:<44} {:>13} {:>13} {:>10} {:>9}  {}\n", "case", "quantity", "expected",
+  // Column widths from the longest case name and quantity: aligned whatever they are.
+  std::size_t wc = 4, wq = 8;
+  for (const auto& r : results) {
+    wc = std::max(wc, r.name.size());
+    for (const auto& c : r.checks) wq = std::max(wq, c.quantity.size());
+  }
+  std::string t = fmt::format("{:<{}} {:<{}} {:>13} {:>13} {:>10} {:>9}  {}\n", "case", wc, "quantity", wq, "expected",
                               "measured", "deviation", "tolerance", "");
   int failed = 0, total = 0;
+  std::vector<std::string> failed_cases;
   for (const auto& r : results) {
+    if (!r.pass()) failed_cases.push_back(r.name);
     if (!r.error.empty()) {
-      t += fmt::format("{:<26} {:<44} {}\n", r.name, "(did not run)", "FAIL: " + r.error);
+      t += fmt::format("{:<{}} {:<{}} {}\n", r.name, wc, "(did not run)", wq, "FAIL: " + r.error);
       ++failed, ++total;
       continue;
     }
     for (const auto& c : r.checks) {
-      t += fmt::format("{:<26} {:<44} {:>13.9g} {:>13.9g} {:>10.2e} {:>9.2e}  {}\n", r.name, c.quantity, c.expected,
-                       c.measured, c.deviation(), c.tolerance, c.pass() ? "pass" : "FAIL");
+      const std::string verdict =
+          c.pass() ? "pass" : c.known_difference.empty() ? "FAIL" : "FAIL (documented: " + c.known_difference + ")";
+      t += fmt::format("{:<{}} {:<{}} {:>13.9g} {:>13.9g} {:>10.2e} {:>9.2e}  {}\n", r.name, wc, c.quantity, wq,
+                       c.expected, c.measured, c.deviation(), c.tolerance, verdict);
       failed += !c.pass();
       ++total;
     }
   }
-  t += fmt::format("{} of {} checks pass; tolerances and their derivations: the JSON (basis) and "
-                   "docs/validation-of-other-codes.md\n", total - failed, total);
+  std::string which;
+  for (const auto& n : failed_cases) which += (which.empty() ? "" : ", ") + n;
+  t += fmt::format("{} of {} checks pass{}; tolerances and their derivations: the JSON (basis) and "
+                   "docs/validation-of-other-codes.md\n", total - failed, total,
+                   failed_cases.empty() ? "" : "; failed cases: " + which);
   return t;
 }
 
@@ -336,7 +389,7 @@ nlohmann::json to_json(const std::vector<CaseResult>& results, const std::string
     for (const auto& k : r.checks)
       c["checks"].push_back({{"quantity", k.quantity}, {"expected", k.expected}, {"measured", k.measured},
                              {"deviation", k.deviation()}, {"tolerance", k.tolerance}, {"basis", k.basis},
-                             {"pass", k.pass()}});
+                             {"pass", k.pass()}, {"known_difference", k.known_difference}});
     if (!r.pass()) j["pass"] = false;
     j["cases"].push_back(c);
   }

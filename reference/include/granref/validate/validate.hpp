@@ -23,6 +23,14 @@ struct Check {
   std::string quantity;
   double expected = 0.0, measured = 0.0, tolerance = 0.0;
   std::string basis;  // how the expected value and the tolerance were derived
+  // When this check fails on a code for a reason documented in
+  // docs/validation-of-other-codes.md (a difference granref cannot predict),
+  // that reason: the table prints it beside FAIL.
+  std::string known_difference;
+  Check() = default;
+  Check(std::string q, double exp, double meas, double tol, std::string why, std::string known = "")
+      : quantity(std::move(q)), expected(exp), measured(meas), tolerance(tol), basis(std::move(why)),
+        known_difference(std::move(known)) {}
   double deviation() const { return measured - expected; }
   bool pass() const;  // |deviation| <= tolerance, both finite
 };
@@ -52,6 +60,12 @@ class Code {
  public:
   virtual ~Code() = default;
   virtual std::string name() const = 0;
+  // The normal damping the code runs with (core/contact_model.hpp): granref's
+  // and LIGGGHTS' decks give each pair its own eta (restitution), LAMMPS'
+  // gran styles one gamma_n for all (mass_velocity). Cases whose expected
+  // value depends on it (a grain on a fixed sphere) build their state in the
+  // code's convention and predict its answer there.
+  virtual contact::Damping damping_convention() const { return contact::Damping::restitution; }
   virtual System advance(const System& s, const Params& P, long long steps, const std::string& work_dir) = 0;
   // The top plate's path over `steps` steps from s (a state with a top plate,
   // its spring end moving at s.V_d), sampled after every `every` steps. A
