@@ -314,3 +314,10 @@ add_test(NAME docs_output_columns
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_output_columns.py ${PROJECT_SOURCE_DIR}/docs/protocol.md
           ${CMAKE_CURRENT_BINARY_DIR}/cli-campaign ${CMAKE_CURRENT_BINARY_DIR}/docs-columns-friction)
 set_tests_properties(docs_output_columns PROPERTIES LABELS "docs" FIXTURES_REQUIRED "docs_columns;cli_campaign_done")
+
+# Outputs that explain themselves: with stderr no terminal (as under ctest) the
+# driven run prints whole progress lines (every 10% or 30 s), and its end says
+# in one line why it stopped.
+add_test(NAME cli_progress_and_stop_reason COMMAND granref run ${CASES}/tiny.toml -o ${CMAKE_CURRENT_BINARY_DIR}/cli-progress)
+set_tests_properties(cli_progress_and_stop_reason PROPERTIES LABELS "cli"
+  PASS_REGULAR_EXPRESSION "\\[drive\\] t = 5 / 5 \\(100%\\).*stopped at t = 5.00 \\(run.t_max = 5\\)|stopped at t = 5.00 \\(run.t_max = 5\\).*\\[drive\\] t = 5 / 5 \\(100%\\)")

@@ -2,7 +2,9 @@
 // is refused with a message naming the key and the accepted range.
 #include <catch2/catch.hpp>
 
+#include "granref/contact/spring_dashpot.hpp"
 #include "granref/io/case_file.hpp"
+#include "granref/scene/stick_slip.hpp"
 
 using namespace granref;
 
@@ -153,4 +155,15 @@ TEST_CASE("the defaults are the frictional model and stored parameters from befo
   CHECK(parse_stored_case(old, "old checkpoint").contact.mu == 0.0);
   CHECK(parse_case(old).contact.mu == 0.5);  // as a case file, the default
   CHECK(parse_stored_case(params_to_toml(P), "new checkpoint").contact.mu == 0.5);
+}
+
+TEST_CASE("contact.gamma_n gives LAMMPS' mass-velocity damping directly, and needs damping = mass_velocity", "[case]") {
+  const Params P = parse_case("[contact]\ndamping = \"mass_velocity\"\ngamma_n = 5.0\n");
+  const auto m = contact_model_for(P);
+  // eta = m_eff gamma_n for every pair: m/2 grain-grain, m grain-fixed
+  CHECK(m.eta_of(Body::grain, Body::grain) == 0.5 * 5.0);
+  CHECK(m.eta_of(Body::grain, Body::fixed) == 5.0);
+  const auto without = contact_model_for(parse_case("[contact]\ndamping = \"mass_velocity\"\n"));
+  CHECK(without.eta_of(Body::grain, Body::grain) == Approx(contact::eta_for(0.88, 0.5, 1000.0)).epsilon(1e-15));
+  check_refused("[contact]\ngamma_n = 5.0\n", {"contact.gamma_n", "mass_velocity"});
 }
