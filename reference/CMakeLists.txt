@@ -1,53 +1,84 @@
-add_library(granref_lib
-  src/engine/engine.cpp
-  src/engine/reference_engine.cpp
-  src/engine/cell_list_engine.cpp
-  src/integrate/velocity_verlet.cpp
-  src/integrate/integrator.cpp
-  src/integrate/odeint_integrators.cpp
-  src/observe/ledger.cpp
-  src/observe/slip_detector.cpp
-  src/observe/rattlers.cpp
-  src/observe/cages.cpp
-  src/io/resources.cpp
-  src/io/lammps_data.cpp
-  src/validate/cases.cpp
-  src/validate/case_cooling.cpp
-  src/validate/case_stick_slip.cpp
-  src/validate/codes.cpp
-  src/observe/log_bins.cpp
-  src/scene/plate.cpp
-  src/scene/stick_slip.cpp
-  src/scene/binary_collision.cpp
-  src/scene/cooling.cpp
-  src/scene/tile.cpp
-  src/scene/scene.cpp
-  src/scene/toy_cage.cpp
-  src/protocol/prepare.cpp
-  src/protocol/collision.cpp
-  src/io/case_file.cpp
-  src/io/output.cpp
-  src/io/checkpoint.cpp
-  src/io/tsv_reader.cpp
-  src/io/lammps_export.cpp
-  src/protocol/drive.cpp
-  src/validate/forces.cpp
-  src/observe/metadata.cpp
-  src/protocol/replica.cpp
-  src/protocol/campaign.cpp
-  src/protocol/state.cpp
-  src/analysis/fits.cpp
-  src/analysis/collapse.cpp
-  src/analysis/running_exponent.cpp
-  src/analysis/campaign_analysis.cpp
-  src/protocol/toy.cpp
-  src/validate/tools.cpp
-  src/validate/lammps_state.cpp
-)
-target_include_directories(granref_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_compile_definitions(granref_lib PUBLIC GRANREF_VERSION="${PROJECT_VERSION}")
-# -ffp-contract=off: see the top-level CMakeLists.txt (floating-point policy).
-target_compile_options(granref_lib PRIVATE -ffp-contract=off -Wall -Wextra)
+# The library as one target per layer (docs/design.md "Layers"), each seeing
+# the headers of itself and of the layers it depends on, and no others: a
+# layer's include tree (build/layers/<layer>/granref/) holds links to just
+# those folders of include/granref/, so an include that climbs to a higher
+# layer fails to compile. Every header is also compiled on its own in its
+# layer's tree (granref_headers_<layer>), so a header-only layer (core,
+# contact) is held to its layers too, and every header includes what it uses.
+#
+#   core       params, particles, box, system state, contact model (data), histories, RNG, errors
+#   contact    the contact law: one evaluator per sub-model, their composition, the dispatch
+#   engine     the reference and cell-list engines
+#   integrate  the integrators and the instability guard
+#   scene      scene builders (stick-slip, collision, cooling gas, toy cage, plates, tiles)
+#   observe    ledger, slip detector, rattlers, cages, log bins, derived metadata
+#   io         case files, checkpoints, outputs, LAMMPS data and decks, tables
+#   analysis   fits, the running exponent, collapses, a campaign's analysis
+#   protocol   the loops that move a state: preparation, driven run, replica, campaign, toy
+#   validate   granref validate and the cross-code tools (forces, bench, tile, import)
+set(granref_layers core contact engine integrate scene observe io analysis protocol validate)
+set(granref_deps_core "")
+set(granref_deps_contact core)
+set(granref_deps_engine contact)
+set(granref_deps_integrate engine)
+set(granref_deps_scene contact)
+set(granref_deps_observe contact)
+set(granref_deps_io core)
+set(granref_deps_analysis io)
+set(granref_deps_protocol analysis io observe scene integrate)
+set(granref_deps_validate protocol)
+
+# Each layer's closure: itself and everything it depends on, transitively.
+foreach(layer IN LISTS granref_layers)
+  set(closure ${layer})
+  set(todo ${granref_deps_${layer}})
+  while(todo)
+    list(POP_FRONT todo dep)
+    if(NOT dep IN_LIST closure)
+      list(APPEND closure ${dep})
+      list(APPEND todo ${granref_deps_${dep}})
+    endif()
+  endwhile()
+  set(granref_closure_${layer} ${closure})
+  set(tree ${CMAKE_CURRENT_BINARY_DIR}/layers/${layer})
+  file(REMOVE_RECURSE ${tree})
+  file(MAKE_DIRECTORY ${tree}/granref)
+  foreach(visible IN LISTS closure)
+    file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/include/granref/${visible} ${tree}/granref/${visible} SYMBOLIC)
+  endforeach()
+endforeach()
+
+# Third-party libraries, by the layer that uses them (and what links it).
+set(granref_libs_core Threads::Threads)
+set(granref_libs_engine OpenMP::OpenMP_CXX)
+set(granref_libs_integrate Boost::headers)
+set(granref_libs_observe nlohmann_json::nlohmann_json fmt::fmt)
+set(granref_libs_io Boost::headers tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt)
+set(granref_libs_analysis GSL::gsl nlohmann_json::nlohmann_json fmt::fmt)
+set(granref_libs_protocol nlohmann_json::nlohmann_json fmt::fmt)
+set(granref_libs_validate nlohmann_json::nlohmann_json fmt::fmt)
+set(granref_libs_scene fmt::fmt)
+
+foreach(layer IN LISTS granref_layers)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/*.cpp)
+  if(sources)
+    add_library(granref_${layer} STATIC ${sources})
+    set(scope PUBLIC)
+    # -ffp-contract=off: see the top-level CMakeLists.txt (floating-point policy).
+    target_compile_options(granref_${layer} PRIVATE -ffp-contract=off -Wall -Wextra)
+  else()
+    add_library(granref_${layer} INTERFACE)
+    set(scope INTERFACE)
+  endif()
+  target_include_directories(granref_${layer} ${scope} ${CMAKE_CURRENT_BINARY_DIR}/layers/${layer})
+  foreach(dep IN LISTS granref_deps_${layer})
+    target_link_libraries(granref_${layer} ${scope} granref_${dep})
+  endforeach()
+  if(granref_libs_${layer})
+    target_link_libraries(granref_${layer} ${scope} ${granref_libs_${layer}})
+  endif()
+endforeach()
+target_compile_definitions(granref_core INTERFACE GRANREF_VERSION="${PROJECT_VERSION}")
 # The cell list's frictional force loop is vectorised (engine/cell_list_engine.cpp
 # friction_force_loop). Two flags let the compiler do it and change no value:
 # -fno-math-errno (sqrt need not set errno, so it is the sqrt instruction,
@@ -57,10 +88,29 @@ target_compile_options(granref_lib PRIVATE -ffp-contract=off -Wall -Wextra)
 # granref reads none). Every result stays bitwise that of the branchy scalar
 # loop (tests/unit/test_threads.cpp, the committed campaign re-runs).
 set_source_files_properties(src/engine/cell_list_engine.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
-target_link_libraries(granref_lib PUBLIC Eigen3::Eigen Boost::headers GSL::gsl
-  tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
-# OpenMP: the cell-list engine's threaded force path (EngineConfig::threads).
-target_link_libraries(granref_lib PRIVATE OpenMP::OpenMP_CXX)
+
+# Every header on its own, in its layer's tree.
+option(GRANREF_CHECK_HEADERS "compile every library header on its own in its layer's include tree" ON)
+if(GRANREF_CHECK_HEADERS)
+  foreach(layer IN LISTS granref_layers)
+    file(GLOB headers RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/include CONFIGURE_DEPENDS
+         ${CMAKE_CURRENT_SOURCE_DIR}/include/granref/${layer}/*.hpp)
+    set(tus "")
+    foreach(h IN LISTS headers)
+      string(MAKE_C_IDENTIFIER ${h} id)
+      set(tu ${CMAKE_CURRENT_BINARY_DIR}/header-check/${id}.cpp)
+      file(CONFIGURE OUTPUT ${tu} CONTENT "#include \"${h}\"\n")
+      list(APPEND tus ${tu})
+    endforeach()
+    add_library(granref_headers_${layer} OBJECT ${tus})
+    target_link_libraries(granref_headers_${layer} PRIVATE granref_${layer})
+    target_compile_options(granref_headers_${layer} PRIVATE -Wall -Wextra)
+  endforeach()
+endif()
+
+# The whole library, for the program, the tests and the studies.
+add_library(granref_lib INTERFACE)
+target_link_libraries(granref_lib INTERFACE granref_validate)
 
 add_executable(granref app/main.cpp app/commands.cpp)
 target_compile_options(granref PRIVATE -Wall -Wextra)

@@ -321,3 +321,9 @@ set_tests_properties(docs_output_columns PROPERTIES LABELS "docs" FIXTURES_REQUI
 add_test(NAME cli_progress_and_stop_reason COMMAND granref run ${CASES}/tiny.toml -o ${CMAKE_CURRENT_BINARY_DIR}/cli-progress)
 set_tests_properties(cli_progress_and_stop_reason PROPERTIES LABELS "cli"
   PASS_REGULAR_EXPRESSION "\\[drive\\] t = 5 / 5 \\(100%\\).*stopped at t = 5.00 \\(run.t_max = 5\\)|stopped at t = 5.00 \\(run.t_max = 5\\).*\\[drive\\] t = 5 / 5 \\(100%\\)")
+
+# docs/design.md "Layers" against the build's layers, their dependencies and the headers on disk.
+add_test(NAME docs_design_layers
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_design_layers.py ${PROJECT_SOURCE_DIR}/docs/design.md
+          ${PROJECT_SOURCE_DIR}/reference)
+set_tests_properties(docs_design_layers PROPERTIES LABELS "docs")
