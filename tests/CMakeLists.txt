@@ -7,6 +7,7 @@ add_executable(granref_tests
   unit/test_contact.cpp
   unit/test_contact_models.cpp
   unit/test_pinned.cpp
+  unit/test_validate_power.cpp
   property/test_restitution.cpp
   unit/test_ledger.cpp
   differential/test_engines_agree.cpp

@@ -57,19 +57,29 @@ CaseResult homogeneous_cooling(Code& code, const std::string& dir) {
                                     t0, stat, n_c, sonine, contact_fraction)});
   }
   // Homogeneity: the coarse-grained flow's share of the kinetic energy and the
-  // density's cell-to-cell variance, on 4^3 cells (15.6 grains each).
-  // Independent velocities give flow * N / 64 ~ 1 +- 0.1 (a sum of 64
-  // chi-square(3) terms: relative sd sqrt(2/192)); Poisson positions give a
-  // variance ratio 1 +- 0.18 (sd sqrt(2/63)). A vortex or cluster state
-  // would exceed either by far: the bound is twice the uncorrelated value.
+  // density's cell-to-cell variance, on 4^3 cells (15.6 grains each), each
+  // against its value for the homogeneous gas with a bound of three standard
+  // deviations of its sampling at this N (a vortex or cluster state exceeds
+  // either by far):
+  //  - flow * N / 64 is a sum of 64 cells' chi-square(3) terms over 192: 1,
+  //    relative sd sqrt(2/192) = 0.10;
+  //  - the count variance over the mean is the structure factor S(0) of hard
+  //    spheres at phi (Carnahan-Starling's compressibility, (1 - phi)^4 /
+  //    (1 + 4 phi + 4 phi^2 - 4 phi^3 + phi^4) = 0.853 at phi = 0.02), its
+  //    sampling over 63 degrees of freedom relative sd sqrt(2/63) = 0.18.
+  const double sd_flow = std::sqrt(2.0 / 192.0);
   const double flow = flow_energy_fraction(s, 4) * spec.N / 64.0;
-  r.checks.push_back({"homogeneity: flow energy x N / 4^3 at t = 2 t0", 1.0, flow, 1.0,
-                      "1 for independent velocities (+- 0.1); a shear (vortex) instability of the cooling state "
-                      "makes the coarse-grained flow carry more: tolerance up to twice the uncorrelated value"});
+  r.checks.push_back({"homogeneity: flow energy x N / 4^3 at t = 2 t0", 1.0, flow, 3.0 * sd_flow,
+                      fmt::format("1 for independent velocities; tolerance 3 sd of its sampling, 3 sqrt(2/192) = {:.3f} "
+                                  "(a sum of 64 cells' chi-square(3) terms)", 3.0 * sd_flow)});
+  const double phi = spec.phi;
+  const double s0 = std::pow(1.0 - phi, 4) / (1.0 + 4.0 * phi + 4.0 * phi * phi - 4.0 * phi * phi * phi + std::pow(phi, 4));
+  const double sd_var = s0 * std::sqrt(2.0 / 63.0);
   const double var = count_variance_ratio(s, 4);
-  r.checks.push_back({"homogeneity: cell count variance / mean at t = 2 t0", 1.0, var, 1.0,
-                      "1 for Poisson positions (+- 0.18; hard spheres slightly less); clustering raises it: "
-                      "tolerance up to twice the uncorrelated value"});
+  r.checks.push_back({"homogeneity: cell count variance / mean at t = 2 t0", s0, var, 3.0 * sd_var,
+                      fmt::format("the hard-sphere gas's S(0) = {:.4f} at phi = {} (Carnahan-Starling); tolerance 3 sd "
+                                  "of a variance over 63 degrees of freedom, 3 S(0) sqrt(2/63) = {:.3f}",
+                                  s0, phi, 3.0 * sd_var)});
   return r;
 }
 

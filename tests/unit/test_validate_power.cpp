@@ -1,0 +1,158 @@
+// The power of granref validate's checks: each case run on a deliberately
+// wrong code (granref's own engine with one fault injected), asserting which
+// of its checks fail, so that a check that cannot fail a wrong code is seen.
+// The faults and what they show (docs/validation-of-other-codes.md "The power
+// of the checks" has the table):
+//  - restitution low by 0.08 (twice the impacts' tolerance): every "e at v_n"
+//    check of both normal-impact cases, and every "vs velocity Verlet" one;
+//  - the Coulomb coefficient 10% high: the sliding impact's impulse ratio;
+//  - the torque on the grain of the wrong sign: the sliding impact's spin ratio;
+//  - k_t 1% high: the packing's trajectory checks; not its forces at the
+//    state (every contact new: k_t enters no force there); gamma_t 1% high:
+//    the forces and torques at the state;
+//  - restitution 0.86 instead of 0.88 in the cooling gas (a cooling rate 15%
+//    high): T / T_Haff at both times;
+//  - no friction at all in the driven cell (the onset friction a third
+//    lower): the stick-slip case's friction check.
+#include <catch2/catch.hpp>
+
+#include <functional>
+#include <set>
+
+#include "granref/integrate/velocity_verlet.hpp"
+#include "granref/protocol/prepare.hpp"
+#include "granref/validate/validate.hpp"
+#include "support/files.hpp"
+
+using namespace granref;
+using namespace granref::validation;
+
+namespace {
+
+// granref's cell-list engine, the state's law changed by `fault` before it
+// runs, and optionally the grains' torques negated after every evaluation.
+class FaultyCode : public Code {
+ public:
+  FaultyCode(std::function<void(System&, Params&)> fault, bool flip_torque = false)
+      : fault_(std::move(fault)), flip_(flip_torque) {}
+  std::string name() const override { return "faulty"; }
+  System advance(const System& s0, const Params& P0, long long steps, const std::string&) override {
+    System s = s0;
+    Params P = P0;
+    fault_(s, P);
+    if (!flip_) return advance_on_engine("cell_list", s, P, steps);
+    auto inner = make_engine("cell_list", engine_config_for(s, P.integrate));
+    Flipper engine(*inner, s.n_grains);
+    const StepConfig cfg{P.integrate.dt, P.integrate.max_overlap};
+    evaluate_forces(s, engine);
+    for (long long k = 0; k < steps; ++k) velocity_verlet_step(s, engine, cfg);
+    return s;
+  }
+  std::vector<PlateSample> drive(const System& s0, const Params& P0, long long steps, long long every,
+                                 const std::string&) override {
+    System s = s0;
+    Params P = P0;
+    fault_(s, P);
+    return drive_on_engine("cell_list", s, P, steps, every);
+  }
+
+ private:
+  // An engine whose torques on the grains have the wrong sign.
+  struct Flipper : Engine {
+    Flipper(Engine& e, std::size_t n) : inner(e), n_grains(n) {}
+    const char* name() const override { return "flipper"; }
+    ForceSummary compute_forces(Particles& p, const ContactHistory& h, ContactHistory& next, double dt) override {
+      const ForceSummary s = inner.compute_forces(p, h, next, dt);
+      for (std::size_t i = 0; i < n_grains; ++i) { p.tx[i] = -p.tx[i]; p.ty[i] = -p.ty[i]; p.tz[i] = -p.tz[i]; }
+      return s;
+    }
+    std::vector<std::pair<int, int>> contact_pairs(const Particles& p) override { return inner.contact_pairs(p); }
+    Engine& inner;
+    std::size_t n_grains;
+  };
+  std::function<void(System&, Params&)> fault_;
+  bool flip_;
+};
+
+// The quantities of `c`'s checks that fail (every check must have run).
+std::set<std::string> failing(const CaseResult& c) {
+  INFO(c.name << ": " << c.error);
+  REQUIRE(c.error.empty());
+  std::set<std::string> out;
+  for (const auto& k : c.checks)
+    if (!k.pass()) out.insert(k.quantity);
+  return out;
+}
+
+// Rebuilds the state's contact model with another restitution (its own damping convention kept).
+void set_e(System& s, double e) {
+  const auto& m = s.contact;
+  const std::array<double, n_body_kinds> inv = {1.0 / s.m, 0.0, s.top.present ? 1.0 / s.top.M : 0.0};
+  contact::ContactModel t = contact::make_model(m.d, m.k_n, e, m.clamp, inv, m.damping);
+  t.tangential = m.tangential;
+  s.contact = t;
+}
+
+std::string dir(const std::string& name) { return test::scratch_dir("validate-power-" + name).string(); }
+
+}  // namespace
+
+TEST_CASE("validate's normal impacts fail a restitution low by twice their tolerance", "[validate][power]") {
+  FaultyCode code([](System& s, Params&) { set_e(s, 0.80); });
+  for (const char* name : {"normal_impact_grain_grain", "normal_impact_grain_wall"}) {
+    const auto bad = failing(run_case(name, code, dir(name)));
+    INFO(name);
+    CHECK(bad.size() == 6);  // e and e vs velocity Verlet at each of the three speeds
+  }
+}
+
+TEST_CASE("validate's sliding impact fails a Coulomb limit 10% high, and a torque of the wrong sign",
+          "[validate][power]") {
+  SECTION("mu 10% high: the impulse ratio and the trajectory") {
+    FaultyCode code([](System& s, Params&) { s.contact.tangential.mu *= 1.10; });
+    const auto bad = failing(run_case("oblique_impact_sliding", code, dir("mu")));
+    CHECK(bad.count("|dv_t| / (mu |dv_n|) at v_n = 0.01"));
+    CHECK(bad.count("|dv_t| / (mu |dv_n|) at v_n = 0.1"));
+    CHECK(bad.count("dv_n, dv_t, dw vs velocity Verlet at v_n = 0.01"));
+    CHECK(!bad.count("dw d / (5 |dv_t|) at v_n = 0.01"));  // the spin follows the impulse: that check cannot see mu
+  }
+  SECTION("the grain's torque of the wrong sign: the spin ratio") {
+    FaultyCode code([](System&, Params&) {}, true);
+    const auto bad = failing(run_case("oblique_impact_sliding", code, dir("torque")));
+    CHECK(bad.count("dw d / (5 |dv_t|) at v_n = 0.01"));
+    CHECK(bad.count("dw d / (5 |dv_t|) at v_n = 0.1"));
+  }
+}
+
+TEST_CASE("validate's packing cases: k_t 1% high fails the trajectory, not the forces at the state; gamma_t 1% "
+          "high fails both", "[validate][power]") {
+  // At the state every contact is new (its history zero), so k_t contributes
+  // nothing to its forces: packing_forces cannot see k_t, packing_trajectory can.
+  FaultyCode kt([](System& s, Params&) { s.contact.tangential.k_t *= 1.01; });
+  CHECK(failing(run_case("packing_forces", kt, dir("kt-forces"))).empty());
+  const auto path = failing(run_case("packing_trajectory", kt, dir("kt-path")));
+  CHECK(path.count("position, max deviation / d"));
+  CHECK(path.count("velocity, max deviation / max |value|"));
+  CHECK(path.count("torque, max deviation / max |value|"));
+  FaultyCode gt([](System& s, Params&) { s.contact.tangential.gamma_t *= 1.01; });
+  const auto forces = failing(run_case("packing_forces", gt, dir("gt-forces")));
+  CHECK(forces.count("force, max deviation / max |value|"));
+  CHECK(forces.count("torque, max deviation / max |value|"));
+}
+
+TEST_CASE("validate's cooling gas fails a cooling rate 15% high", "[validate][power][slow]") {
+  FaultyCode code([](System& s, Params&) { set_e(s, 0.86); });  // 1 - e^2: 0.2256 -> 0.2604
+  const auto bad = failing(run_case("homogeneous_cooling", code, dir("cooling")));
+  CHECK(bad.count("T / T_Haff at t = 1 t0"));
+  CHECK(bad.count("T / T_Haff at t = 2 t0"));
+}
+
+TEST_CASE("validate's stick-slip case fails a frictionless code", "[validate][power][slow]") {
+  FaultyCode code([](System& s, Params&) { s.contact.tangential.mu = 0.0; });
+  const CaseResult c = run_case("stick_slip_short", code, dir("stick-slip"));
+  const auto bad = failing(c);
+  CHECK(bad.size() >= 1);
+  bool friction = false;
+  for (const auto& q : bad) friction |= q.rfind("F_before / (p Lx Ly)", 0) == 0;
+  CHECK(friction);
+}
