@@ -124,7 +124,7 @@ TEST_CASE("validate's sliding impact fails a Coulomb limit 10% high, and a torqu
   }
 }
 
-TEST_CASE("validate's packing cases: k_t 1% high fails the trajectory, not the forces at the state; gamma_t 1% "
+TEST_CASE("validate's packing cases: k_t 1% high fails the trajectory but not the forces at the state, gamma_t 1% "
           "high fails both", "[validate][power]") {
   // At the state every contact is new (its history zero), so k_t contributes
   // nothing to its forces: packing_forces cannot see k_t, packing_trajectory can.
