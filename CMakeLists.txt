@@ -31,7 +31,15 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(fmt REQUIRED)
 
+# The fuzz build (preset fuzz: clang, -fsanitize=fuzzer-no-link,address,undefined
+# on everything): the library and the libFuzzer targets of tests/fuzz only.
+option(GRANREF_FUZZ "build the libFuzzer targets of tests/fuzz (clang) instead of the tests and studies" OFF)
+
 add_subdirectory(reference)
+if(GRANREF_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(validation)
 
 if(GRANREF_BUILD_TESTS)

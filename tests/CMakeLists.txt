@@ -329,3 +329,6 @@ add_test(NAME docs_design_layers
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_design_layers.py ${PROJECT_SOURCE_DIR}/docs/design.md
           ${PROJECT_SOURCE_DIR}/reference)
 set_tests_properties(docs_design_layers PROPERTIES LABELS "docs")
+
+# Every fuzz target's committed corpus replayed through its parser (label fuzz).
+add_subdirectory(fuzz)

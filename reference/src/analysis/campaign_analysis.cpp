@@ -12,6 +12,7 @@
 
 #include "granref/analysis/collapse.hpp"
 #include "granref/analysis/fits.hpp"
+#include "granref/core/errors.hpp"
 #include "granref/io/tsv_reader.hpp"
 
 namespace granref::analysis {
@@ -187,10 +188,26 @@ static std::string against_the_paper(const std::vector<Replica>& reps, const nlo
   return o.str();
 }
 
+namespace {
+nlohmann::json analyze(const std::string& dir, const AnalyzeOptions& opt, std::string* table);
+}
+
+// The manifest, the replicas' summaries and bins are files other scripts may
+// have written or edited: a value of the wrong type or a key missing is bad
+// input, named (an InputError), as a table that does not parse is.
 nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& opt, std::string* table) {
+  try {
+    return analyze(dir, opt, table);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(dir + ": a manifest.json or replica summary that granref analyze cannot read: " + e.what());
+  }
+}
+
+namespace {
+nlohmann::json analyze(const std::string& dir, const AnalyzeOptions& opt, std::string* table) {
   const fs::path root(dir);
   std::ifstream in(root / "manifest.json");
-  if (!in) throw std::runtime_error(dir + ": no manifest.json (not a granref campaign folder)");
+  if (!in) throw InputError(dir + ": no manifest.json (not a granref campaign folder)");
   nlohmann::json manifest;
   in >> manifest;
 
@@ -210,7 +227,7 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
     const Table t = read_tsv((root / "replicas" / (id + ".bins.tsv")).string());
     if (r.slips_during > 0) {  // when did the last one end?
       std::ifstream rj(root / "replicas" / (id + ".json"));
-      if (!rj) throw std::runtime_error(id + ": the plate slipped during it, but its .json (with the slips) is missing");
+      if (!rj) throw InputError(id + ": the plate slipped during it, but its .json (with the slips) is missing");
       nlohmann::json info;
       rj >> info;
       for (const auto& sl : info.at("plate").at("slips_during_replica"))
@@ -220,7 +237,7 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
     r.tau_fit_from = lo;
     const auto &tau = t.col("tau_mean"), &K_trans = t.col("K"), &n = t.col("n");
     if (opt.with_rotation && !t.data.count("K_rot"))
-      throw std::runtime_error(id + ": K with rotation asked for, but its bins have no K_rot (a frictionless replica)");
+      throw InputError(id + ": K with rotation asked for, but its bins have no K_rot (a frictionless replica)");
     std::vector<double> K = K_trans;
     if (opt.with_rotation)
       for (std::size_t i = 0; i < K.size(); ++i) K[i] += t.col("K_rot")[i];
@@ -503,5 +520,7 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
   if (table) *table = tab.str();
   return out;
 }
+
+}  // namespace
 
 }  // namespace granref::analysis

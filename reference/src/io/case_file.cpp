@@ -300,8 +300,9 @@ Params parse_case_text(const std::string& text, const std::string& src, bool sto
         for (std::size_t k = 0; k < arr->size(); ++k) P.campaign.sets.push_back(parse_replica_set(*arr->get(k)->as_table(), src, k));
         continue;
       }
+      const std::string key_name(key.str());  // a structured binding cannot be captured before C++20
       const auto it = std::find_if(fields.begin(), fields.end(),
-                                   [&](const Field& f) { return sec == f.section && key.str() == f.key; });
+                                   [&](const Field& f) { return sec == f.section && key_name == f.key; });
       if (it == fields.end())
         fail(src, "unknown key '" + sec + "." + std::string(key.str()) + "' (accepted in [" + sec + "]: " + known + (sec == "campaign" ? ", [[campaign.set]]" : "") + ")");
       assign(*it, node, src);

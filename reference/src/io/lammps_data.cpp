@@ -41,6 +41,10 @@ LammpsData read_lammps_data(const std::string& path) {
   if (!in) throw DataFileError(path + ": cannot read the data file");
   std::error_code ec;
   const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  return parse_lammps_data(in, path, ec ? std::uintmax_t(-1) : bytes);
+}
+
+LammpsData parse_lammps_data(std::istream& in, const std::string& path, std::uintmax_t bytes) {
   LammpsData d;
   d.path = path;
   bool have[3] = {false, false, false}, have_count = false, have_types = false;
@@ -93,7 +97,7 @@ LammpsData read_lammps_data(const std::string& path) {
         have_types = true;
       } else if (keyword("atoms")) {
         if (v.size() != 1 || !is_integer(v[0]) || v[0] < 1) fail(path, no, "the atom count must be an integer >= 1");
-        if (!ec && double(bytes) < v[0] * double(kMinRowBytes))
+        if (double(bytes) < v[0] * double(kMinRowBytes))
           fail(path, no, fmt::format("the header claims {} atoms; a file of {} bytes holds at most {} (a truncated or "
                                      "damaged file)", (long long)v[0], bytes, bytes / kMinRowBytes));
         d.n_atoms = (long long)v[0];

@@ -15,6 +15,7 @@
 #include <sys/wait.h>
 
 #include <fmt/format.h>
+#include <fstream>
 #include <unordered_map>
 
 #include "granref/protocol/state.hpp"
@@ -26,6 +27,7 @@
 #include "granref/scene/stick_slip.hpp"
 #include "granref/protocol/cadence.hpp"
 #include "granref/protocol/prepare.hpp"
+#include "granref/io/lammps_dump.hpp"
 #include "granref/validate/validate.hpp"
 
 namespace granref::validation {
@@ -73,77 +75,6 @@ std::string last_lines(const fs::path& file, int n) {
   return out.empty() ? " (empty)" : out;
 }
 
-// The last frame of a LAMMPS custom dump, as columns by name; throws on anything malformed.
-std::map<std::string, std::vector<double>> last_frame(const fs::path& dump, long long expect_step, std::size_t n_atoms) {
-  std::ifstream in(dump);
-  if (!in) throw std::runtime_error(fmt::format("{}: no dump written", dump.string()));
-  std::map<std::string, std::vector<double>> frame;
-  long long step = -1;
-  bool any = false;
-  for (std::string line; std::getline(in, line);) {
-    if (line.rfind("ITEM: TIMESTEP", 0) == 0) {
-      if (!(in >> step)) throw std::runtime_error(dump.string() + ": a TIMESTEP without a number");
-    } else if (line.rfind("ITEM: ATOMS", 0) == 0) {
-      std::istringstream h(line.substr(11));
-      std::vector<std::string> cols;
-      for (std::string c; h >> c;) cols.push_back(c);
-      frame.clear();
-      for (std::size_t i = 0; i < n_atoms; ++i) {
-        std::string row;
-        if (!std::getline(in, row)) throw std::runtime_error(fmt::format("{}: step {}: {} of {} atoms", dump.string(), step, i, n_atoms));
-        std::istringstream r(row);
-        for (const auto& c : cols) {
-          std::string tok;
-          if (!(r >> tok)) throw std::runtime_error(fmt::format("{}: step {}: a row with too few values: {}", dump.string(), step, row));
-          const auto v = parse_number(tok);
-          if (!v || !std::isfinite(*v))
-            throw std::runtime_error(fmt::format("{}: step {}: '{}' is not a finite number (column {})", dump.string(), step, tok, c));
-          frame[c].push_back(*v);
-        }
-      }
-      any = true;
-    }
-  }
-  if (!any) throw std::runtime_error(dump.string() + ": no frame in the dump");
-  if (step != expect_step)
-    throw std::runtime_error(fmt::format("{}: last frame at step {}, expected {} (did the run stop early?)", dump.string(), step, expect_step));
-  for (const char* c : {"id", "x", "y", "z", "vx", "vy", "vz", "omegax", "omegay", "omegaz", "fx", "fy", "fz", "tqx", "tqy", "tqz"})
-    if (!frame.count(c)) throw std::runtime_error(fmt::format("{}: no column {}", dump.string(), c));
-  return frame;
-}
-
-// The deck's plate series (lammps_export.hpp): "step X VX F" rows after a
-// '#' title, one every `every` steps up to `steps`; throws on anything
-// missing, malformed or out of order.
-std::vector<PlateSample> read_plate_series(const fs::path& file, long long steps, long long every, double t0, double dt) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error(fmt::format("{}: no plate series written", file.string()));
-  std::vector<PlateSample> out;
-  long long expect = every;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream r(line);
-    double v[4];
-    for (double& x : v) {
-      std::string tok;
-      const auto num = (r >> tok) ? parse_number(tok) : std::nullopt;
-      if (!num || !std::isfinite(*num))
-        throw std::runtime_error(fmt::format("{}: '{}' is not a row of four finite numbers", file.string(), line));
-      x = *num;
-    }
-    const long long step = std::llround(v[0]);
-    if (step == 0) continue;  // LAMMPS also prints at the run's first step
-    if (step != expect)
-      throw std::runtime_error(fmt::format("{}: a row at step {}, expected step {}", file.string(), step, expect));
-    out.push_back({t0 + double(step) * dt, v[1], v[2], v[3]});
-    expect += every;
-  }
-  if (expect - every != steps - steps % every)
-    throw std::runtime_error(fmt::format("{}: ends at step {}, expected {} (did the run stop early?)", file.string(),
-                                         expect - every, steps - steps % every));
-  return out;
-}
-
 // LAMMPS and LIGGGHTS: the state as a data file and deck (the code's own
 // dialect), the program run in the case's folder, the dump read back.
 class LammpsFamilyCode : public Code {
@@ -157,7 +88,10 @@ class LammpsFamilyCode : public Code {
   }
   System advance(const System& s0, const Params& P, long long steps, const std::string& dir) override {
     System s = run_deck(s0, P, dir, steps, std::max(steps, 1LL), 0);  // a dump at step 0 and at the last step
-    const auto f = last_frame(fs::path(dir) / "dump.forces", steps, s.p.size());
+    const fs::path dump = fs::path(dir) / "dump.forces";
+    std::ifstream dump_in(dump);
+    if (!dump_in) throw std::runtime_error(fmt::format("{}: no dump written", dump.string()));
+    const auto f = read_dump_last_frame(dump_in, dump.string(), steps, s.p.size());
     std::unordered_map<std::uint64_t, std::size_t> index;  // the data file's ids (particle_id) -> particle
     for (std::size_t i = 0; i < s.p.size(); ++i) index[particle_id(s, i)] = i;
     for (std::size_t k = 0; k < s.p.size(); ++k) {
@@ -192,7 +126,13 @@ class LammpsFamilyCode : public Code {
                                  const std::string& dir) override {
     if (!s0.top.present) throw std::invalid_argument("drive: the state has no top plate");
     run_deck(s0, P, dir, steps, 0, every);
-    return read_plate_series(fs::path(dir) / "plate.series", steps, every, s0.t, P.integrate.dt);
+    const fs::path file = fs::path(dir) / "plate.series";
+    std::ifstream in(file);
+    if (!in) throw std::runtime_error(fmt::format("{}: no plate series written", file.string()));
+    std::vector<PlateSample> out;
+    for (const PlateRow& r : read_plate_series(in, file.string(), steps, every))
+      out.push_back({s0.t + double(r.step) * P.integrate.dt, r.X, r.VX, r.F});
+    return out;
   }
 
  private:

@@ -38,10 +38,11 @@ ImportedState state_from_lammps(const LammpsData& data, const Params& P0, const 
   for (const auto* list : {&roles.fixed_types, &roles.plate_types})
     for (int t : *list)
       if (t < 1 || t > data.n_types)
-        throw std::invalid_argument(fmt::format("type {} is not one of the file's atom types [1, {}]", t, data.n_types));
+        throw UsageError(fmt::format("--fixed-types/--plate-types: type {} is not one of the file's atom types [1, {}]", t,
+                                     data.n_types));
   for (int t : roles.fixed_types)
     if (std::find(roles.plate_types.begin(), roles.plate_types.end(), t) != roles.plate_types.end())
-      throw std::invalid_argument(fmt::format("type {} is named both fixed and top plate", t));
+      throw UsageError(fmt::format("--fixed-types/--plate-types: type {} is named both fixed and top plate", t));
 
   // Monodisperse, one grain mass.
   const LammpsAtom& a0 = data.atoms.front();
@@ -64,7 +65,7 @@ ImportedState state_from_lammps(const LammpsData& data, const Params& P0, const 
   }
   if (std::isnan(m)) throw DataFileError(path + ": no mobile grain (every type is fixed or top plate)");
   if (M > 0 && roles.periodic_z)
-    throw std::invalid_argument("a top plate with a periodic z: the plate bounds the pile in z, which is then open");
+    throw UsageError("--plate-types with --periodic-z: the plate bounds the pile in z, which is then open");
 
   ImportedState out;
   Params& P = out.params;

@@ -14,4 +14,18 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A flag or an argument out of its accepted set (a type a data file does not
+// have, an unknown case name): the flag and what is accepted.
+class UsageError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
+// A data file or table granref reads and refuses (a LAMMPS data file or dump,
+// a plate series, a TSV table): the file, the line and the reason.
+class DataFileError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
 }  // namespace granref

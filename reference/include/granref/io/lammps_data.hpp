@@ -19,17 +19,13 @@
 // anything is stored.
 #include <array>
 #include <cstdint>
+#include <istream>
 #include <string>
 #include <vector>
 
 #include "granref/core/errors.hpp"
 
 namespace granref {
-
-class DataFileError : public InputError {
- public:
-  using InputError::InputError;
-};
 
 struct LammpsAtom {
   std::uint64_t id = 0;
@@ -50,5 +46,8 @@ struct LammpsData {
 };
 
 LammpsData read_lammps_data(const std::string& path);
+// The same from a stream of `bytes` bytes (the bound on the header's count),
+// named `source` in its errors.
+LammpsData parse_lammps_data(std::istream& in, const std::string& source, std::uintmax_t bytes);
 
 }  // namespace granref

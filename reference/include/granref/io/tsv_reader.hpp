@@ -3,6 +3,7 @@
 // names the columns ("# a<TAB>b..."), then rows of numbers ("nan" allowed).
 // A missing column, a short row or a non-number is an error naming the file
 // and the line.
+#include <istream>
 #include <map>
 #include <string>
 #include <vector>
@@ -17,6 +18,8 @@ struct Table {
   std::string source;
 };
 
+// Throws DataFileError (core/errors.hpp) naming the file and the line.
 Table read_tsv(const std::string& path);
+Table parse_tsv(std::istream& in, const std::string& source);
 
 }  // namespace granref
