@@ -286,6 +286,13 @@ add_test(NAME docs_validation_table
 set_tests_properties(docs_validation_table PROPERTIES LABELS "docs"
   FIXTURES_REQUIRED "campaign_paper_analysed;campaign_paper_friction_analysed")
 
+# docs/validation.md's early-regime screen table is what report.py prints from
+# the committed variants' outputs (validation/screen/<variant>/) analysed now.
+add_test(NAME docs_screen_table
+  COMMAND bash ${PROJECT_SOURCE_DIR}/validation/screen/regenerate.sh --check $<TARGET_FILE:granref>
+          ${CMAKE_CURRENT_BINARY_DIR}/screen-table)
+set_tests_properties(docs_screen_table PROPERTIES LABELS "docs")
+
 # One exit-code policy for every command (README "Exit codes"): each command's
 # outcomes provoked, the codes checked, and the README's table against them.
 add_test(NAME cli_exit_codes

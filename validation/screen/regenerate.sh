@@ -5,11 +5,19 @@
 # K = K + K_rot (--with-rotation: what K is, on the same runs), then
 # report.py. The table is rewritten in docs/validation.md (ctest
 # docs_screen_table checks it); the figure goes to docs/figures/screen/.
-#   bash validation/screen/regenerate.sh
+# With --check (ctest docs_screen_table) nothing is written: the doc's table
+# must be the one the committed outputs give now.
+#   bash validation/screen/regenerate.sh [--check GRANREF WORK_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
+check=0
 granref=./build/release/reference/granref
 work=build/validation-screen
+if [ "${1:-}" = "--check" ]; then
+  check=1
+  granref="${2:?usage: regenerate.sh --check GRANREF WORK_DIR}"
+  work="${3:?usage: regenerate.sh --check GRANREF WORK_DIR}"
+fi
 rm -rf "$work" && mkdir -p "$work"
 for d in validation/screen/*/; do
   [ -f "$d/manifest.json" ] || continue
@@ -21,6 +29,9 @@ for d in validation/screen/*/; do
     "$granref" analyze "$work/$name+rotation" --no-plots --with-rotation > "$work/$name+rotation.table.txt"
   fi
 done
+if [ "$check" = 1 ]; then
+  exec /usr/bin/python3 tests/docs/check_doc_table.py docs/validation.md -- /usr/bin/python3 validation/screen/report.py "$work"
+fi
 /usr/bin/python3 validation/screen/report.py "$work" docs/figures/screen/fig_running_exponent.png
 /usr/bin/python3 tests/docs/check_doc_table.py docs/validation.md --write -- \
   /usr/bin/python3 validation/screen/report.py "$work"

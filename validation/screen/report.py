@@ -32,7 +32,10 @@ slips and its first small one) unless said otherwise:
   at onset (spring force before a slip over p Lx Ly, after the first slip)
   and the gap between the plates (validation/mu-sweep/summarize.py);
 - jammed: of the small slips (S < 0.1 d), the share whose replica (to tau =
-  3000) has no aftershock; aftershocks in the long replicas;
+  3000) has no aftershock and whose plate creeps less than CREEP_JAMMED =
+  0.01 d over the replica's second half (a tenth of the small-slip size: a
+  plate that moves more, with the spring frozen, is flowing however slowly);
+  aftershocks in the long replicas, and how many of them creep;
 - rattlers: the fraction of grains and their share of K at the replicas' end;
 - cost: the campaign's measured wall time in core-minutes (the driven run and
   every replica; one worker each, the machine shared with other work).
@@ -48,6 +51,7 @@ sys.path.insert(0, os.path.join(here, "..", "mu-sweep"))
 from summarize import read_tsv, summarize  # noqa: E402
 
 LONG_TAU = 30000.0
+CREEP_JAMMED = 0.01  # d, over a replica's second half (see "jammed" above)
 PROBES = (30.0, 300.0, 3000.0)
 WHAT = {  # the axis each variant moves, as the table's second column
     "baseline": "today's defaults (mu = 0.5, k_n = 1e3, gamma_t = 0, M = 100, roughness 0.5)",
@@ -124,7 +128,10 @@ def variant(folder):
     # slips of the driven run, and aftershocks
     out["slips"] = summarize(os.path.join(folder, "driven"))
     small_ids = [k for k, r in reps.items() if small.get(int(r["slip"]), 1.0) < 0.1 and r.get("status") == "done"]
-    jammed = [reps[k].get("slips_during", 0) == 0 for k in small_ids]
+    creep = {k: json.load(open(os.path.join(folder, "replicas", k + ".json")))["plate"]["dX_second_half"]
+             for k in small_ids + long_ids}
+    jammed = [reps[k].get("slips_during", 0) == 0 and abs(creep[k]) < CREEP_JAMMED for k in small_ids]
+    out["long_creeping"] = sum(1 for k in long_ids if abs(creep[k]) >= CREEP_JAMMED)
     out["small_slips"] = len(small_ids)
     out["small_jammed"] = sum(jammed)
     out["long_aftershocks"] = sum(reps[k].get("slips_during", 0) for k in long_ids)
@@ -151,14 +158,14 @@ def row(v):
             f"{fmt_mse(p[3000.0]['rot'], 2, 'g')} | "
             f"{s.get('S_median', float('nan')):.2g} d, {100 * s.get('S_share_below_0.1', float('nan')):.0f}% | "
             f"{s.get('friction_mean', float('nan')):.3f} | {s.get('gap_mean', float('nan')):.2f} | {jam}; "
-            f"{v['long_aftershocks']} | {fmt_mse([100 * x for x in v['rattler_fraction']], 1)}%, "
+            f"{v['long_aftershocks']}, {v['long_creeping']} of {len(v['long'])} creep | {fmt_mse([100 * x for x in v['rattler_fraction']], 1)}%, "
             f"{fmt_mse([100 * x for x in v['rattler_K_share']], 0)}% | {v['core_minutes']:.0f} |")
 
 
 HEADER = ("| variant | what moves | psi [20, 300] | psi [3000, 3e4] | tau_x | Eq. 1 tau_c determined | "
           "criterion met | sliding share, tau ~ 30 / 300 / 3000 | near-limit share, tau ~ 30 / 300 / 3000 | "
           "K_b / K, tau ~ 300 / 3000 | K_rot / K, tau ~ 3000 | slips: median S, S < 0.1 d | friction at onset | "
-          "gap (d) | small slips jammed; aftershocks in long replicas | rattlers, their share of K | "
+          "gap (d) | small slips jammed; long replicas: aftershocks, creeping | rattlers, their share of K | "
           "cost (core-min) |\n|" + "---|" * 17)
 
 
