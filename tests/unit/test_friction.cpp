@@ -64,7 +64,7 @@ TEMPLATE_LIST_TEST_CASE("a ramped shear sticks until mu f_n, then slides at mu f
   auto engine = engine_for<TestType>(s);
   const double k_t = s.contact.tangential.k_t, limit = kMu * k_n * delta;
   ContactHistory h, next;
-  int stuck = 0, slid = 0;
+  int stuck = 0, slid = 0, held_at_half = 0, near_not_sliding = 0;
   for (int k = 1; k <= 500; ++k) {
     const ForceSummary sum = engine.compute_forces(s.p, h, next, dt);
     std::swap(h, next);
@@ -77,12 +77,28 @@ TEMPLATE_LIST_TEST_CASE("a ramped shear sticks until mu f_n, then slides at mu f
     REQUIRE(s.p.fz[1] == Approx(k_n * delta).epsilon(1e-12));
     // torque on 0: its force -expect x at its contact point R z: R z x (-expect x) = -R expect y
     REQUIRE(s.p.ty[0] == Approx(-R * expect).epsilon(1e-12));
+    // The screen's observables (replica bins n_contacts, n_sliding,
+    // n_near_limit): one contact; sliding exactly when the spring would pass
+    // mu f_n; near its limit exactly when |F_t| before the cut passes
+    // 0.9 mu f_n (the screen's definition, written here as a number so that
+    // a changed near_limit_share fails), so a contact held at 0.5 mu f_n is
+    // neither. The thresholds are exact comparisons of the law's own numbers.
+    REQUIRE(sum.n_contacts == 1u);
     REQUIRE(sum.n_sliding == (spring > limit ? 1u : 0u));
+    REQUIRE(sum.n_near_limit == (spring > 0.9 * limit ? 1u : 0u));
+    if (std::abs(spring / limit - 0.5) < 0.05) {
+      REQUIRE(sum.n_sliding == 0u);
+      REQUIRE(sum.n_near_limit == 0u);
+      ++held_at_half;
+    }
+    if (spring > 0.9 * limit && spring <= limit) ++near_not_sliding;
     (spring > limit ? slid : stuck) += 1;
     if (spring <= limit) REQUIRE(sum.U_tangential == Approx(0.5 * spring * spring / k_t).epsilon(1e-12));
   }
   CHECK(stuck > 50);
   CHECK(slid > 50);
+  CHECK(held_at_half > 10);      // ~37 steps have the spring within 0.45-0.55 mu f_n
+  CHECK(near_not_sliding > 10);  // ~37 steps between 0.9 and 1 mu f_n
 }
 
 TEMPLATE_LIST_TEST_CASE("an oblique impact in the gross-sliding regime", "[friction]", test::EngineTypes) {
