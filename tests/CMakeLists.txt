@@ -297,7 +297,8 @@ set_tests_properties(docs_screen_table PROPERTIES LABELS "docs")
 # outcomes provoked, the codes checked, and the README's table against them.
 add_test(NAME cli_exit_codes
   COMMAND ${CMAKE_COMMAND} -DGRANREF=$<TARGET_FILE:granref> -DCASES=${CASES}
-          -DFAKE=${CMAKE_CURRENT_SOURCE_DIR}/data/fake-lmp/garbage.sh -DREADME=${PROJECT_SOURCE_DIR}/README.md
+          -DFAKE=${CMAKE_CURRENT_SOURCE_DIR}/data/fake-lmp/garbage.sh
+          -DINTERRUPT=${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt_when.sh -DREADME=${PROJECT_SOURCE_DIR}/README.md
           -DDIR=${CMAKE_CURRENT_BINARY_DIR}/cli-exit-codes -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/exit_codes.cmake)
 set_tests_properties(cli_exit_codes PROPERTIES LABELS "cli")
 

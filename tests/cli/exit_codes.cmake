@@ -2,15 +2,16 @@
 # 0 done, 1 a check failed or an I/O error, 2 bad input, 3 unstable, never a
 # parser's private code. Each row below runs one command and names the code
 # it must exit with; the README's table must list each of those codes.
-# cmake -DGRANREF=... -DCASES=... -DFAKE=... -DREADME=... -DDIR=... -P exit_codes.cmake
+# cmake -DGRANREF=... -DCASES=... -DFAKE=... -DINTERRUPT=... -DREADME=... -DDIR=... -P exit_codes.cmake
 file(REMOVE_RECURSE ${DIR})
 file(MAKE_DIRECTORY ${DIR})
 set(G ${GRANREF})
 file(WRITE ${DIR}/not-a-checkpoint.ckpt "hello\n")
 file(WRITE ${DIR}/bad.toml "[contact]\ne = 2.0\n")
 file(WRITE ${DIR}/run.toml "[contact]\nmu = 0.0\n[scene]\nN = 60\nLx = 8.0\nLy = 4.0\ntop_plate_mass = 32.0\n[run]\nt_max = 3.0\ncheckpoint_every = 1.0\n")
-# long enough that SIGINT after 1 s arrives while it prepares or drives (either way it stops resumable)
-file(WRITE ${DIR}/long.toml "[contact]\nmu = 0.0\n[scene]\nN = 60\nLx = 8.0\nLy = 4.0\ntop_plate_mass = 32.0\n[run]\nt_max = 1500.0\nstop_after_slips = 0\n")
+# SIGINT lands when the first checkpoint (t = 1) is on disk, 1/3000 of the way
+# through the drive, whatever the machine's speed; the run stops resumable
+file(WRITE ${DIR}/long.toml "[contact]\nmu = 0.0\n[scene]\nN = 60\nLx = 8.0\nLy = 4.0\ntop_plate_mass = 32.0\n[run]\nt_max = 3000.0\ncheckpoint_every = 1.0\nstop_after_slips = 0\n")
 file(WRITE ${DIR}/tiny-campaign.toml "[contact]\nmu = 0.0\n[scene]\nN = 160\nLx = 8.0\nLy = 4.0\ntop_plate_mass = 32.0\n[run]\nt_max = 2000.0\n[campaign]\nn_slips = 1\n[[campaign.set]]\nslips = [0]\ndeltas = [1.0]\n[replica]\ntau_max = 12.0\n")
 
 set(cases
@@ -22,7 +23,7 @@ set(cases
   "2|${G}^run^${DIR}/bad.toml"
   "3|${G}^run^${CASES}/unstable.toml^-o^${DIR}/unstable"
   "0|${G}^run^${DIR}/run.toml^-o^${DIR}/run"
-  "1|timeout^--preserve-status^-s^INT^1^${G}^run^${DIR}/long.toml^-o^${DIR}/long"
+  "1|sh^${INTERRUPT}^${DIR}/long/run.latest.ckpt^${G}^run^${DIR}/long.toml^-o^${DIR}/long"
   "0|${G}^resume^${DIR}/long/run.latest.ckpt^-o^${DIR}/long"
   "2|${G}^resume^${DIR}/not-a-checkpoint.ckpt"
   "2|${G}^replica^${DIR}/not-a-checkpoint.ckpt"
