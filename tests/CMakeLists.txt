@@ -77,8 +77,10 @@ granref_cli_failure(unknown_key "unknown key .contact\\.restitution.")
 granref_cli_failure(wrong_type "scene\\.N. must be an integer")
 granref_cli_failure(bad_method "integrate\\.method. = \"leapfrog\" is not accepted: one of \"velocity_verlet\"")
 granref_cli_failure(unstable "unstable at step [0-9]+.*too large for k_n")
-add_test(NAME cli_tiny_run COMMAND granref run ${CASES}/tiny.toml -o ${CMAKE_CURRENT_BINARY_DIR}/cli-tiny)
-set_tests_properties(cli_tiny_run PROPERTIES LABELS "fast;cli" PASS_REGULAR_EXPRESSION "wrote .*run\\.json")
+add_test(NAME cli_tiny_run
+  COMMAND ${CMAKE_COMMAND} -DGRANREF=$<TARGET_FILE:granref> -DCASE=${CASES}/tiny.toml
+          -DDIR=${CMAKE_CURRENT_BINARY_DIR}/cli-tiny -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/tiny_run.cmake)
+set_tests_properties(cli_tiny_run PROPERTIES LABELS "fast;cli")
 add_test(NAME cli_defaults COMMAND granref defaults)
 set_tests_properties(cli_defaults PROPERTIES LABELS "fast;cli" PASS_REGULAR_EXPRESSION "\\[contact\\].*e = 0\\.88")
 

@@ -217,7 +217,17 @@ TEST_CASE("the toy's ensemble is its seeds' runs, and the outputs are written", 
     CHECK(e.psi[std::size_t(k)] == fit_toy(r, toy_fit_start(r)).psi);
   }
   CHECK(e.psi[0] != e.psi[1]);  // different trajectories
-  CHECK(e.half_width_95 > 0.0);
+  // The 95% half-width is t_{0.975, n-1} sem of the three psi. For two degrees
+  // of freedom Student's quantile has the closed form t_p = (2p - 1) / sqrt(2 p (1 - p))
+  // (4.3026527...), so the check does not lean on the GSL call it checks; the
+  // few roundings on either side bound the difference by ~1e-15 relative.
+  const double mean = (e.psi[0] + e.psi[1] + e.psi[2]) / 3;
+  double ss = 0.0;
+  for (double p : e.psi) ss += (p - mean) * (p - mean);
+  const double sem = std::sqrt(ss / 2 / 3);
+  const double t_975 = 0.95 / std::sqrt(2 * 0.975 * 0.025);
+  CHECK(e.mean == Approx(mean).epsilon(1e-14));
+  CHECK(e.half_width_95 == Approx(t_975 * sem).epsilon(1e-12));
   CHECK_THROWS_AS(toy_ensemble(spec, 1), std::invalid_argument);
   const auto dir = granref::test::scratch_dir("toy-outputs");
   std::filesystem::remove_all(dir);

@@ -31,6 +31,11 @@ TEST_CASE("a short driven run writes its series, catalogue, dump and parameters"
   const DriveReport rep = run_driven(P);
   CHECK(rep.error.empty());
   CHECK(rep.t_end == Approx(10.0));
+  // The report lists exactly the run's outputs, each on disk (a missing name, an
+  // extra or an empty list fails here, not only a missing file).
+  const std::string stem = P.output.dir + "/run";
+  CHECK(rep.files == std::vector<std::string>{stem + ".series.tsv", stem + ".slips.tsv", stem + ".json",
+                                              stem + ".dump", stem + ".pvd"});
   for (const auto& f : rep.files) CHECK(fs::exists(f));
   const std::string series = slurp(P.output.dir + "/run.series.tsv");
   CHECK(series.find("# t\tX\tVX\tZ") != std::string::npos);

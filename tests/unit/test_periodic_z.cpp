@@ -66,7 +66,12 @@ TEST_CASE("the cell list refuses a periodic z shorter than two list radii", "[pe
   const auto table = contact::make_model(1.0, 1000.0, 0.88, false, {1.0, 0.0, 0.0});
   CHECK_THROWS_WITH(CellListEngine(EngineConfig{Box{8.0, 8.0, 2.0}, table, 0.1}),
                     Catch::Contains("Lx, Ly and Lz must exceed 2 (d + skin)"));
-  CHECK_NOTHROW(CellListEngine(EngineConfig{Box{8.0, 8.0, 2.3}, table, 0.1}));
+  // The bound itself: 2 (d + skin) = 2 (1 + 0.1) is the double 2.2, refused;
+  // the next double above it is accepted.
+  CHECK_THROWS_WITH(CellListEngine(EngineConfig{Box{8.0, 8.0, 2.2}, table, 0.1}),
+                    Catch::Contains("Lx, Ly and Lz must exceed 2 (d + skin)"));
+  const CellListEngine just_above(EngineConfig{Box{8.0, 8.0, std::nextafter(2.2, 3.0)}, table, 0.1});
+  CHECK(just_above.name() == std::string("cell_list"));
 }
 
 TEST_CASE("the cooling gas: no overlaps, no momentum, the temperature asked for", "[periodic_z]") {

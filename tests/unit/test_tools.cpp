@@ -68,7 +68,15 @@ TEST_CASE("tools: tile, bench and export on a checkpoint", "[tools]") {
   // The same particle-steps for both: the state twice as large runs half the steps.
   CHECK(b[0]["steps"] == 40);
   CHECK(b[1]["steps"] == 20);
-  CHECK(b[0]["seconds"].get<double>() > 0.0);
+  // Each row is its own checkpoint's: its particle count, and a cost per
+  // particle-step that is its seconds over its own particle-steps.
+  CHECK(b[0]["particles"] == f.system.p.size());
+  CHECK(b[1]["particles"] == t.system.p.size());
+  for (const auto& row : b) {
+    const double per = row["seconds"].get<double>() / (row["steps"].get<double>() * row["particles"].get<double>());
+    CHECK(row["seconds_per_particle_step"].get<double>() == Approx(per).epsilon(1e-12));
+    CHECK(row["seconds"].get<double>() > 0.0);
+  }
   CHECK_THROWS_AS(bench_checkpoints({}, "cell_list", 40, 1, 0.0, 1), std::invalid_argument);
 
   const ExportedState e = export_lammps_state(Params{}, cell, (dir / "deck").string(), 10, 5, 0.0);

@@ -20,18 +20,18 @@ struct Obstacle {
 // Cells -n..n per axis around the start, of which the fill may use those in
 // [lo, hi] per axis (a bounding box known from a coarser fill, or the whole
 // search box).
-struct Box3 {
+struct CellRange {
   std::array<int, 3> lo, hi;
 };
 
 struct Fill {
   long long cells = 0;   // free cells reached; -1: reached the edge of the search box
   bool hit_box = false;  // reached the edge of the given bounding box (inside the search box)
-  Box3 used{};           // bounding box of the cells reached
+  CellRange used{};      // bounding box of the cells reached
 };
 
 // One flood fill at spacing h over a dense bitmap of the bounding box.
-Fill fill(const std::vector<Obstacle>& obs, double d2, int n, double h, const Box3& box) {
+Fill fill(const std::vector<Obstacle>& obs, double d2, int n, double h, const CellRange& box) {
   const int nx = box.hi[0] - box.lo[0] + 1, ny = box.hi[1] - box.lo[1] + 1, nz = box.hi[2] - box.lo[2] + 1;
   std::vector<std::uint8_t> seen(std::size_t(nx) * ny * nz, 0);
   auto index = [&](int a, int b, int c) {
@@ -113,13 +113,13 @@ Cage cage_of(const System& s, std::size_t i, const std::vector<int>& is_rattler,
 
   Cage c;
   double h = 0.02 * d, v_prev = -1.0;
-  Box3 prev_used{};     // the last fill's cells, in its own units
+  CellRange prev_used{};     // the last fill's cells, in its own units
   double prev_h = 0.0;
   for (int level = 0; level < 8; ++level, h *= 0.5) {
     const int n = int(std::ceil(half_width / h));
     // The bounding box of the coarser fill (one coarse cell wider): the cage
     // lies inside it up to a cell; widened whenever the fill reaches its edge.
-    Box3 box{{-n, -n, -n}, {n, n, n}};
+    CellRange box{{-n, -n, -n}, {n, n, n}};
     int margin = 1;
     Fill f;
     bool too_big = false;

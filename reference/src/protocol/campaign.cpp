@@ -64,10 +64,10 @@ CampaignReport run_campaign(const Params& P0, std::ostream* log) {
   fs::create_directories(root / "driven");
   fs::create_directories(root / "replicas");
   rep.manifest = (root / "manifest.json").string();
-  std::mutex mu;
+  std::mutex manifest_lock;  // guards the manifest and the log, which the workers share
   auto say = [&](const std::string& line) {
     if (!log) return;
-    std::lock_guard<std::mutex> lock(mu);
+    std::lock_guard<std::mutex> lock(manifest_lock);
     *log << line << std::endl;
   };
 
@@ -101,30 +101,30 @@ CampaignReport run_campaign(const Params& P0, std::ostream* log) {
     manifest = {{"granref_version", GRANREF_VERSION}, {"parameters", params},
                 {"driven", {{"status", "pending"}}}, {"replicas", nlohmann::json::object()}};
   }
-  auto save = [&] {  // callers hold mu (or run single-threaded)
+  auto save = [&] {  // callers hold manifest_lock (or run single-threaded)
     write_json_atomic(rep.manifest, manifest);
   };
   write_file_atomic((root / "case.toml").string(), params_to_toml(P0));
   save();
 
   // 1. The driven run.
-  Params D = P0;
-  D.output.dir = (root / "driven").string();
-  D.output.prefix = "run";
-  D.run.stop_after_slips = P0.campaign.n_slips;
-  const std::string driven_json = D.output.dir + "/run.json";
+  Params driven = P0;
+  driven.output.dir = (root / "driven").string();
+  driven.output.prefix = "run";
+  driven.run.stop_after_slips = P0.campaign.n_slips;
+  const std::string driven_json = driven.output.dir + "/run.json";
   if (manifest["driven"]["status"] != "done" || !fs::exists(driven_json)) {
     rep.driven_ran = true;
     manifest["driven"]["status"] = "running";
     save();
-    const std::string latest = D.output.dir + "/run.latest.ckpt";
+    const std::string latest = driven.output.dir + "/run.latest.ckpt";
     DriveReport dr;
-    if (fs::exists(latest) && fs::exists(D.output.dir + "/run.series.tsv.partial")) {
+    if (fs::exists(latest) && fs::exists(driven.output.dir + "/run.series.tsv.partial")) {
       say("driven run: resuming from " + latest);
-      dr = resume_driven(latest, {}, D.output.dir);
+      dr = resume_driven(latest, {}, driven.output.dir);
     } else {
       say("driven run: preparing and driving to " + std::to_string(P0.campaign.n_slips) + " slips");
-      dr = run_driven(D);
+      dr = run_driven(driven);
     }
     const bool interrupted = dr.stop_reason == "signal";
     manifest["driven"] = {{"status", !dr.error.empty() ? "failed" : interrupted ? "interrupted" : "done"}, {"error", dr.error},
@@ -179,7 +179,7 @@ CampaignReport run_campaign(const Params& P0, std::ostream* log) {
     for (std::size_t k = next++; k < todo.size(); k = next++) {
       const Job& j = todo[k];
       {
-        std::lock_guard<std::mutex> lock(mu);
+        std::lock_guard<std::mutex> lock(manifest_lock);
         manifest["replicas"][j.id]["status"] = "running";
         save();
       }
@@ -196,7 +196,7 @@ CampaignReport run_campaign(const Params& P0, std::ostream* log) {
         const fs::path latest = root / "replicas" / (j.id + ".latest.ckpt");
         const bool resume = fs::exists(latest) && fs::exists(root / "replicas" / (j.id + ".rattlers.tsv.partial"));
         if (resume) say("replica " + j.id + ": resuming from " + fs::relative(latest, root).string());
-        const ReplicaReport r = run_replica(resume ? latest.string() : slip_checkpoint_path(D, j.slip), R);
+        const ReplicaReport r = run_replica(resume ? latest.string() : slip_checkpoint_path(driven, j.slip), R);
         std::vector<std::string> files;
         for (const auto& f : r.files) files.push_back(fs::relative(f, root).string());
         entry.update({{"status", r.error.empty() ? "done" : "failed"}, {"error", r.error}, {"t_s", r.t_s},
@@ -218,7 +218,7 @@ CampaignReport run_campaign(const Params& P0, std::ostream* log) {
         say("replica " + j.id + " FAILED: " + e.what());
         ++n_failed;
       }
-      std::lock_guard<std::mutex> lock(mu);
+      std::lock_guard<std::mutex> lock(manifest_lock);
       manifest["replicas"][j.id] = entry;
       save();
     }
