@@ -222,7 +222,11 @@ struct Separation {
   int i, j;
   double dx, dy, dz, r2;
 };
-inline Separation separation(const PairData& a, std::size_t k) {
+// (Forced inline: with eight Law instantiations calling it, GCC 12 stopped
+// inlining it, and the call with its 40-byte result through memory made the
+// frictionless step 1.23x slower; docs/performance.md "Where the step's
+// instructions go".)
+inline __attribute__((always_inline)) Separation separation(const PairData& a, std::size_t k) {
   const int i = a.i[k], j = a.j[k];
   const double dx = a.x[j] - a.x[i] + a.shift_x[k];
   const double dy = a.y[j] - a.y[i] + a.shift_y[k];
