@@ -22,8 +22,11 @@ Velocity mean_velocity(const System& s) {
 
 // Grain i's cell among n^3 equal cells of the periodic box.
 std::size_t cell_of(const System& s, std::size_t i, int n) {
-  auto bin = [n](double v, double L) { return std::min(n - 1, int((v - L * std::floor(v / L)) / L * n)); };
-  return std::size_t((bin(s.p.z[i], s.box.Lz) * n + bin(s.p.y[i], s.box.Ly)) * n + bin(s.p.x[i], s.box.Lx));
+  auto bin = [&](double v, int axis) {
+    const double L = s.box.length(axis);
+    return std::min(n - 1, int((s.box.wrap(v, axis) - s.box.low(axis)) / L * n));
+  };
+  return std::size_t((bin(s.p.z[i], 2) * n + bin(s.p.y[i], 1)) * n + bin(s.p.x[i], 0));
 }
 }  // namespace
 
