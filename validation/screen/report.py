@@ -59,6 +59,7 @@ WHAT = {  # the axis each variant moves, as the table's second column
     "gammat-half": "gamma_t = gamma_n / 2", "gammat-full": "gamma_t = gamma_n",
     "rolling-0.01": "rolling sds, mu_r = 0.01", "rolling-0.1": "rolling sds, mu_r = 0.1",
     "hertz": "Hertzian contacts (model H)", "plate-M10": "top plate M = 10", "plate-M1000": "top plate M = 1000",
+    "plate-M10-rough-0.2": "combined: top plate M = 10 and roughness 0.2",
     "rough-0.2": "plate roughness 0.2", "rough-0.95": "plate roughness 0.95", "mu-0.1": "mu = 0.1", "mu-0.3": "mu = 0.3",
 }
 
