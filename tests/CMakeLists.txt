@@ -342,3 +342,11 @@ set_tests_properties(docs_design_layers PROPERTIES LABELS "docs")
 
 # Every fuzz target's committed corpus replayed through its parser (label fuzz).
 add_subdirectory(fuzz)
+
+# A campaign as a job array (docs/protocol.md "Campaigns on a cluster"): --plan,
+# the tasks shuffled on 2 slots, the gather; the same bytes as one process; two
+# processes on one task, a task killed by SIGKILL and resumed, a truncated output.
+add_test(NAME cli_campaign_job_array
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/campaign_tasks.sh $<TARGET_FILE:granref>
+          ${CMAKE_CURRENT_BINARY_DIR}/cli-campaign-tasks)
+set_tests_properties(cli_campaign_job_array PROPERTIES LABELS "distributed;cli")

@@ -94,12 +94,28 @@ int cmd_replica(const std::string& checkpoint, const std::string& case_path, con
   return kDone;
 }
 
-int cmd_campaign(const std::string& case_path, const Overrides& o) {
+std::string program_path(const char* argv0) {
+  std::error_code ec;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string(argv0) : self.string();
+}
+
+int cmd_campaign(const std::string& case_path, const Overrides& o, const CampaignMode& mode) {
   Params P = load_case_or_defaults(case_path);
   apply_overrides(P, o);
   validate(P, case_name(case_path));
   validate_replica(P, case_name(case_path));
-  const auto rep = run_campaign(P, &std::cout);
+  const auto rep = run_campaign(P, &std::cout, mode);
+  if (mode.plan) {
+    std::cout << fmt::format("campaign plan: {} slips, {} tasks ({} not done); run them in any order, e.g. "
+                             "`xargs -P 4 -I CMD sh -c CMD < {}/tasks.txt`, then this command without --plan gathers\n",
+                             rep.slips_found, rep.replicas_total, rep.replicas_pending, P.output.dir);
+    return kDone;
+  }
+  if (mode.task >= 0) return rep.replicas_failed ? kUnstable : kDone;
+  if (!rep.redone.empty() || rep.replicas_elsewhere)
+    std::cout << fmt::format("campaign: {} replicas run again (their files did not verify), {} left to other processes\n",
+                             rep.redone.size(), rep.replicas_elsewhere);
   std::cout << fmt::format("campaign: {} slips, {} replicas ({} run now, {} already done, {} failed) in {:.1f} s; "
                            "manifest {}\n", rep.slips_found, rep.replicas_total, rep.replicas_run,
                            rep.replicas_skipped, rep.replicas_failed, rep.wall_seconds, rep.manifest);

@@ -7,6 +7,7 @@
 
 #include "granref/analysis/campaign_analysis.hpp"
 #include "granref/io/case_file.hpp"
+#include "granref/protocol/campaign.hpp"
 #include "granref/protocol/toy.hpp"
 #include "granref/validate/lammps_state.hpp"
 
@@ -15,7 +16,10 @@ namespace granref::app {
 int cmd_run(const std::string& case_path, const Overrides& o);
 int cmd_resume(const std::string& checkpoint, const std::string& out_dir);
 int cmd_replica(const std::string& checkpoint, const std::string& case_path, const Overrides& o);
-int cmd_campaign(const std::string& case_path, const Overrides& o);
+int cmd_campaign(const std::string& case_path, const Overrides& o, const CampaignMode& mode);
+// This program's absolute path (/proc/self/exe), or argv0 where that cannot be read:
+// the command a campaign plan's tasks name.
+std::string program_path(const char* argv0);
 int cmd_analyze(const std::string& dir, const analysis::AnalyzeOptions& opt, bool plots);
 int cmd_toy(const ToySpec& spec, const std::string& out_dir, int seeds);
 int cmd_export_lammps(const std::string& case_path, const std::string& from, const std::string& dir, long long steps,

@@ -54,6 +54,13 @@ int main(int argc, char** argv) {
   campaign->add_option("-o,--out", out_dir, "results folder (overrides output.dir)");
   campaign->add_option("-j,--workers", workers, "parallel replicas (overrides campaign.workers; 0: all cores)")
       ->check(CLI::Range(0, 1024));
+  granref::CampaignMode cmode;
+  auto* plan_flag = campaign->add_flag("--plan", cmode.plan,
+                                       "do the driven run, then write plan.json and tasks.txt (one command per replica) "
+                                       "instead of running the replicas");
+  campaign->add_option("--task", cmode.task, "run task K of the folder's plan.json only (a job array's element)")
+      ->check(CLI::Range(0, 100000000))
+      ->excludes(plan_flag);
   granref::analysis::AnalyzeOptions aopt;
   std::string analyze_dir;
   bool no_plots = false;
@@ -181,7 +188,10 @@ int main(int argc, char** argv) {
     if (*run) return cmd_run(case_path, o);
     if (*resume) return cmd_resume(ckpt, out_dir);
     if (*replica) return cmd_replica(replica_ckpt, replica_case, ro);
-    if (*campaign) return cmd_campaign(case_path, o);
+    if (*campaign) {
+      cmode.program = granref::app::program_path(argv[0]);
+      return cmd_campaign(case_path, o, cmode);
+    }
     if (*analyze) return cmd_analyze(analyze_dir, aopt, !no_plots);
     if (*toy) return cmd_toy(toy_spec, toy_out, toy_seeds);
     if (*exporter) return cmd_export_lammps(case_path, export_from, export_dir, export_steps, export_dump, export_agitate);

@@ -9,6 +9,12 @@
 #include <sstream>
 #include <thread>
 
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -38,6 +44,187 @@ struct Job {
   double delta, Q, tau_max;
 };
 
+// An advisory lock (flock) on a file: held while this object lives, released
+// by the kernel when the process ends, however it ends (a SIGKILL leaves no
+// stale lock). Two processes on one folder never hold the same one.
+class FileLock {
+ public:
+  explicit FileLock(const fs::path& path) {
+    fd_ = ::open(path.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw std::runtime_error(path.string() + ": cannot open the lock file: " + std::strerror(errno));
+    held_ = ::flock(fd_, LOCK_EX | LOCK_NB) == 0;
+    if (!held_ && errno != EWOULDBLOCK) {
+      const std::string why = std::strerror(errno);
+      ::close(fd_);
+      throw std::runtime_error(path.string() + ": cannot lock: " + why);
+    }
+  }
+  ~FileLock() { ::close(fd_); }  // closing the descriptor releases the lock
+  FileLock(const FileLock&) = delete;
+  FileLock& operator=(const FileLock&) = delete;
+  bool held() const { return held_; }
+
+ private:
+  int fd_ = -1;
+  bool held_ = false;
+};
+
+// What identifies a campaign: every parameter but where it runs, how many
+// workers and threads it uses, the cell list's skin and how often replicas
+// checkpoint (none changes a result: the skin changes which candidates the
+// list holds, never the forces, tests/unit/test_threads.cpp).
+nlohmann::json identity(nlohmann::json p) {
+  p["campaign"].erase("workers");
+  p["integrate"].erase("threads");
+  p["integrate"].erase("skin");
+  p["replica"].erase("checkpoint_every");
+  p["output"].erase("dir");
+  return p;
+}
+
+// Refuses a folder whose stored case (case.toml, read back through the case
+// parser so that keys a newer granref added take their defaults) is another
+// case than P's.
+void check_same_case(const fs::path& root, const Params& P, const nlohmann::json* manifest) {
+  const fs::path stored_case = root / "case.toml";
+  if (!fs::exists(stored_case) && !manifest) return;
+  const nlohmann::json stored =
+      fs::exists(stored_case) ? params_to_json(load_case(stored_case.string(), true)) : manifest->at("parameters");
+  if (identity(stored) != identity(params_to_json(P)))
+    throw CaseError((root / "manifest.json").string() + ": this folder holds a campaign of a different case; "
+                    "use another output folder or the same case file");
+}
+
+Params driven_params(const Params& P0, const fs::path& root) {
+  Params driven = P0;
+  driven.output.dir = (root / "driven").string();
+  driven.output.prefix = "run";
+  driven.run.stop_after_slips = P0.campaign.n_slips;
+  return driven;
+}
+
+// (Beside replicas/, not in it: whatever reads replicas/*.json reads replica summaries only.)
+fs::path entry_path(const fs::path& root, const std::string& id) { return root / "entries" / (id + ".json"); }
+fs::path lock_path(const fs::path& root, const std::string& id) { return root / "locks" / (id + ".lock"); }
+
+// Why a replica's recorded result cannot be trusted, or "" when it can: its
+// entry (entries/<id>.json, written after the replica's outputs) says
+// done, and every file it lists is there with the size it recorded.
+std::string broken(const fs::path& root, const std::string& id) {
+  nlohmann::json e;
+  try {
+    e = read_json(entry_path(root, id).string());
+  } catch (const std::exception&) {
+    return "its entry " + fs::relative(entry_path(root, id), root).string() + " does not parse";
+  }
+  if (e.value("status", "") != "done") return "it had not finished (" + e.value("status", std::string("no status")) + ")";
+  const auto files = e.value("files", std::vector<std::string>{});
+  const auto sizes = e.value("sizes", std::vector<std::uintmax_t>{});
+  if (files.empty() || files.size() != sizes.size()) return "its entry lists no files with their sizes";
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    const fs::path f = root / files[k];
+    if (!fs::exists(f)) return files[k] + " is missing";
+    if (fs::file_size(f) != sizes[k])
+      return fmt::format("{} has {} bytes where the replica wrote {}", files[k], fs::file_size(f), sizes[k]);
+  }
+  return "";
+}
+
+// One replica of the campaign, run (or resumed from its rolling checkpoint)
+// by whichever process holds its lock; its entry, the manifest's record of
+// it, is written beside its outputs, after them.
+nlohmann::json run_job(const Params& P0, const fs::path& root, const Job& j,
+                       const std::function<void(const std::string&)>& say) {
+  Params R = P0;
+  R.output.dir = (root / "replicas").string();
+  R.output.prefix = j.id;
+  R.replica.delta = j.delta;
+  R.replica.Q = j.Q;
+  R.replica.tau_max = j.tau_max;
+  nlohmann::json entry = {{"slip", j.slip}, {"delta", j.delta}, {"Q", j.Q}, {"tau_max", j.tau_max}};
+  fs::remove(entry_path(root, j.id));  // a redo: the old entry no longer describes the files
+  try {
+    // A replica killed mid-way goes on from its rolling checkpoint (its
+    // outputs are still .partial files; a finished one removed it).
+    const fs::path latest = root / "replicas" / (j.id + ".latest.ckpt");
+    const bool resume = fs::exists(latest) && fs::exists(root / "replicas" / (j.id + ".rattlers.tsv.partial"));
+    if (resume) say("replica " + j.id + ": resuming from " + fs::relative(latest, root).string());
+    const ReplicaReport r = run_replica(resume ? latest.string() : slip_checkpoint_path(driven_params(P0, root), j.slip), R);
+    std::vector<std::string> files;
+    std::vector<std::uintmax_t> sizes;
+    for (const auto& f : r.files) {
+      files.push_back(fs::relative(f, root).string());
+      sizes.push_back(fs::file_size(f));
+    }
+    entry.update({{"status", r.error.empty() ? "done" : "failed"}, {"error", r.error}, {"t_s", r.t_s},
+                  {"t_c", r.t_c}, {"tau_end", r.tau_end}, {"rattler_fraction_start", r.at_start.fraction},
+                  {"rattler_fraction_mean", r.mean_rattler_fraction},
+                  {"rattler_fraction_end", r.end_rattler_fraction}, {"slips_during", r.slips_during.size()}, {"rattler_K_share_end", r.end_K_share},
+                  {"cages_closed", r.cages_closed}, {"cages_open", r.cages_open},
+                  {"cage_free_volume_median", r.cage_free_volume_median},
+                  {"wall_seconds", r.wall_seconds}, {"wall_seconds_per_decade", r.wall_seconds_per_decade},
+                  {"files", files}, {"sizes", sizes}});
+    say(fmt::format("replica {} {} in {:.1f} s (rattlers at tau_end: {:.1f}% of grains, {:.0f}% of K){}", j.id,
+                    r.error.empty() ? "done" : "FAILED: " + r.error, r.wall_seconds,
+                    100 * r.end_rattler_fraction, 100 * r.end_K_share,
+                    r.slips_during.empty() ? "" : fmt::format("; the plate slipped {} time(s) during it",
+                                                              r.slips_during.size())));
+  } catch (const std::exception& e) {
+    entry.update({{"status", "failed"}, {"error", e.what()}});
+    say("replica " + j.id + " FAILED: " + e.what());
+  }
+  write_json_atomic(entry_path(root, j.id).string(), entry);
+  return entry;
+}
+
+nlohmann::json job_to_json(const Job& j) {
+  return {{"id", j.id}, {"slip", j.slip}, {"delta", j.delta}, {"Q", j.Q}, {"tau_max", j.tau_max}};
+}
+Job job_from_json(const nlohmann::json& t) {
+  return {t.at("id").get<std::string>(), t.at("slip").get<int>(), t.at("delta").get<double>(), t.at("Q").get<double>(),
+          t.at("tau_max").get<double>()};
+}
+
+// `--task K`: task K of the folder's plan, and nothing else. It never writes
+// the manifest (the folder's one writer is `granref campaign` without
+// --task); its record is the replica's entry, which the next plain
+// invocation verifies and gathers.
+CampaignReport run_task(const Params& P0, std::ostream* log, int task) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  CampaignReport rep;
+  const fs::path root(P0.output.dir);
+  rep.manifest = (root / "manifest.json").string();
+  const fs::path plan_path = root / "plan.json";
+  if (!fs::exists(plan_path))
+    throw UsageError("--task " + std::to_string(task) + ": " + plan_path.string() +
+                     " does not exist; write it first with `granref campaign CASE -o " + root.string() + " --plan`");
+  check_same_case(root, P0, nullptr);
+  const nlohmann::json plan = read_json(plan_path.string());
+  const auto& tasks = plan.at("tasks");
+  if (task < 0 || task >= int(tasks.size()))
+    throw UsageError(fmt::format("--task {}: the plan {} has {} tasks, 0 to {}", task, plan_path.string(), tasks.size(),
+                                 int(tasks.size()) - 1));
+  const Job j = job_from_json(tasks[std::size_t(task)]);
+  rep.slips_found = plan.value("slips_found", 0);
+  rep.replicas_total = 1;
+  auto say = [&](const std::string& line) {
+    if (log) *log << line << std::endl;
+  };
+  FileLock lock(lock_path(root, j.id));
+  if (!lock.held()) {
+    say(fmt::format("task {} (replica {}): running in another process; left to it", task, j.id));
+    rep.replicas_elsewhere = 1;
+  } else if (fs::exists(entry_path(root, j.id)) && broken(root, j.id).empty()) {
+    say(fmt::format("task {} (replica {}): already done", task, j.id));
+    rep.replicas_skipped = 1;
+  } else {
+    const nlohmann::json entry = run_job(P0, root, j, say);
+    (entry.value("status", "") == "done" ? rep.replicas_run : rep.replicas_failed)++;
+  }
+  rep.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return rep;
+}
+
 }  // namespace
 
 std::vector<int> select_slips(const ReplicaSet& set, const std::vector<Slip>& slips) {
@@ -57,13 +244,22 @@ std::vector<int> select_slips(const ReplicaSet& set, const std::vector<Slip>& sl
   return chosen;
 }
 
-CampaignReport run_campaign(const Params& P0, std::ostream* log) {
-  const auto wall0 = std::chrono::steady_clock::now();
-  CampaignReport rep;
+CampaignReport run_campaign(const Params& P0, std::ostream* log, const CampaignMode& mode) {
+  if (mode.task >= 0 && mode.plan) throw UsageError("--plan and --task: one or the other");
   const fs::path root(P0.output.dir);
   fs::create_directories(root / "driven");
   fs::create_directories(root / "replicas");
+  fs::create_directories(root / "entries");
+  fs::create_directories(root / "locks");
+  if (mode.task >= 0) return run_task(P0, log, mode.task);
+  const auto wall0 = std::chrono::steady_clock::now();
+  CampaignReport rep;
   rep.manifest = (root / "manifest.json").string();
+  // The manifest has one writer: the process that holds manifest.lock.
+  FileLock folder_lock(root / "manifest.lock");
+  if (!folder_lock.held())
+    throw std::runtime_error(root.string() + ": another granref campaign is running on this folder (it holds " +
+                             (root / "manifest.lock").string() + "); wait for it to end");
   std::mutex manifest_lock;  // guards the manifest and the log, which the workers share
   auto say = [&](const std::string& line) {
     if (!log) return;
@@ -71,32 +267,12 @@ CampaignReport run_campaign(const Params& P0, std::ostream* log) {
     *log << line << std::endl;
   };
 
-  // The manifest: refuse a folder that holds another case's campaign. What
-  // identifies a campaign is every parameter but where it runs, how many
-  // workers and threads it uses, the cell list's skin and how often replicas
-  // checkpoint (none changes a result: the skin changes which candidates the list holds, never the
-  // forces, tests/unit/test_threads.cpp).
+  // The manifest: refuse a folder that holds another case's campaign.
   const nlohmann::json params = params_to_json(P0);
-  auto identity = [](nlohmann::json p) {
-    p["campaign"].erase("workers");
-    p["integrate"].erase("threads");
-    p["integrate"].erase("skin");
-    p["replica"].erase("checkpoint_every");
-    p["output"].erase("dir");
-    return p;
-  };
   nlohmann::json manifest;
   if (fs::exists(rep.manifest)) {
     manifest = read_json(rep.manifest);
-    // The folder's case.toml, read back through the case parser, fills keys a
-    // newer granref added with their defaults, so that an older campaign of the
-    // same case is still recognised (the manifest's JSON alone would not be).
-    const fs::path stored_case = root / "case.toml";
-    const nlohmann::json stored =
-        fs::exists(stored_case) ? params_to_json(load_case(stored_case.string(), true)) : manifest.at("parameters");
-    if (identity(stored) != identity(params))
-      throw CaseError(rep.manifest + ": this folder holds a campaign of a different case; "
-                      "use another output folder or the same case file");
+    check_same_case(root, P0, &manifest);
   } else {
     manifest = {{"granref_version", GRANREF_VERSION}, {"parameters", params},
                 {"driven", {{"status", "pending"}}}, {"replicas", nlohmann::json::object()}};
@@ -108,10 +284,7 @@ CampaignReport run_campaign(const Params& P0, std::ostream* log) {
   save();
 
   // 1. The driven run.
-  Params driven = P0;
-  driven.output.dir = (root / "driven").string();
-  driven.output.prefix = "run";
-  driven.run.stop_after_slips = P0.campaign.n_slips;
+  const Params driven = driven_params(P0, root);
   const std::string driven_json = driven.output.dir + "/run.json";
   if (manifest["driven"]["status"] != "done" || !fs::exists(driven_json)) {
     rep.driven_ran = true;
@@ -159,66 +332,78 @@ CampaignReport run_campaign(const Params& P0, std::ostream* log) {
         }
   }
   rep.replicas_total = int(jobs.size());
+  // A replica with an entry is done when the entry and its files verify;
+  // else it runs again, and the log says why. (A campaign written before
+  // entries existed: its manifest's word and the replica's summary.)
   std::vector<Job> todo;
   for (const auto& j : jobs) {
     auto& m = manifest["replicas"][j.id];
-    const bool done = m.is_object() && m.value("status", "") == "done" &&
-                      fs::exists(root / "replicas" / (j.id + ".json"));
-    if (done) { ++rep.replicas_skipped; continue; }
+    if (fs::exists(entry_path(root, j.id))) {
+      const std::string why = broken(root, j.id);
+      if (why.empty()) {
+        m = read_json(entry_path(root, j.id).string());
+        ++rep.replicas_skipped;
+        continue;
+      }
+      say("replica " + j.id + ": " + why + "; running it again");
+      rep.redone.push_back(j.id);
+    } else if (m.is_object() && m.value("status", "") == "done" && fs::exists(root / "replicas" / (j.id + ".json"))) {
+      ++rep.replicas_skipped;
+      continue;
+    }
     m = {{"status", "pending"}, {"slip", j.slip}, {"delta", j.delta}, {"Q", j.Q}, {"tau_max", j.tau_max}};
     todo.push_back(j);
   }
   save();
   if (rep.replicas_skipped) say(fmt::format("{} replicas already done", rep.replicas_skipped));
 
+  if (mode.plan) {
+    // Every job in a fixed order (task K is the same replica at every
+    // invocation), each as one self-contained command.
+    nlohmann::json tasks = nlohmann::json::array();
+    std::string lines;
+    const fs::path abs_root = fs::absolute(root);
+    for (std::size_t k = 0; k < jobs.size(); ++k) {
+      tasks.push_back(job_to_json(jobs[k]));
+      lines += fmt::format("{} campaign {} -o {} --task {}\n", mode.program, (abs_root / "case.toml").string(),
+                           abs_root.string(), k);
+    }
+    write_json_atomic((root / "plan.json").string(), {{"granref_version", GRANREF_VERSION}, {"slips_found", slips.size()},
+                                                       {"tasks", tasks}});
+    write_file_atomic((root / "tasks.txt").string(), lines);
+    rep.plan = (root / "plan.json").string();
+    rep.replicas_pending = int(todo.size());
+    rep.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    say(fmt::format("plan: {} tasks ({} not done) in {}; one command per task in {}", jobs.size(), todo.size(), rep.plan,
+                    (root / "tasks.txt").string()));
+    return rep;
+  }
+
   const int hw = int(std::max(1u, std::thread::hardware_concurrency()));
   const int workers = std::max(1, std::min(int(todo.size()), P0.campaign.workers > 0 ? P0.campaign.workers : hw));
   std::atomic<std::size_t> next{0};
   std::atomic<int> n_run{0}, n_failed{0};
+  std::atomic<int> n_elsewhere{0};
   auto worker = [&] {
     for (std::size_t k = next++; k < todo.size(); k = next++) {
       const Job& j = todo[k];
+      FileLock lock(lock_path(root, j.id));
+      if (!lock.held()) {  // a --task process has it: its entry is gathered by the next invocation
+        say("replica " + j.id + ": running in another process; left to it");
+        std::lock_guard<std::mutex> guard(manifest_lock);
+        manifest["replicas"][j.id]["status"] = "running elsewhere";
+        save();
+        ++n_elsewhere;
+        continue;
+      }
       {
-        std::lock_guard<std::mutex> lock(manifest_lock);
+        std::lock_guard<std::mutex> guard(manifest_lock);
         manifest["replicas"][j.id]["status"] = "running";
         save();
       }
-      Params R = P0;
-      R.output.dir = (root / "replicas").string();
-      R.output.prefix = j.id;
-      R.replica.delta = j.delta;
-      R.replica.Q = j.Q;
-      R.replica.tau_max = j.tau_max;
-      nlohmann::json entry = {{"slip", j.slip}, {"delta", j.delta}, {"Q", j.Q}, {"tau_max", j.tau_max}};
-      try {
-        // A replica killed mid-way goes on from its rolling checkpoint (its
-        // outputs are still .partial files; a finished one removed it).
-        const fs::path latest = root / "replicas" / (j.id + ".latest.ckpt");
-        const bool resume = fs::exists(latest) && fs::exists(root / "replicas" / (j.id + ".rattlers.tsv.partial"));
-        if (resume) say("replica " + j.id + ": resuming from " + fs::relative(latest, root).string());
-        const ReplicaReport r = run_replica(resume ? latest.string() : slip_checkpoint_path(driven, j.slip), R);
-        std::vector<std::string> files;
-        for (const auto& f : r.files) files.push_back(fs::relative(f, root).string());
-        entry.update({{"status", r.error.empty() ? "done" : "failed"}, {"error", r.error}, {"t_s", r.t_s},
-                      {"t_c", r.t_c}, {"tau_end", r.tau_end}, {"rattler_fraction_start", r.at_start.fraction},
-                      {"rattler_fraction_mean", r.mean_rattler_fraction},
-                      {"rattler_fraction_end", r.end_rattler_fraction}, {"slips_during", r.slips_during.size()}, {"rattler_K_share_end", r.end_K_share},
-                      {"cages_closed", r.cages_closed}, {"cages_open", r.cages_open},
-                      {"cage_free_volume_median", r.cage_free_volume_median},
-                      {"wall_seconds", r.wall_seconds}, {"wall_seconds_per_decade", r.wall_seconds_per_decade},
-                      {"files", files}});
-        say(fmt::format("replica {} {} in {:.1f} s (rattlers at tau_end: {:.1f}% of grains, {:.0f}% of K){}", j.id,
-                        r.error.empty() ? "done" : "FAILED: " + r.error, r.wall_seconds,
-                        100 * r.end_rattler_fraction, 100 * r.end_K_share,
-                        r.slips_during.empty() ? "" : fmt::format("; the plate slipped {} time(s) during it",
-                                                                  r.slips_during.size())));
-        (r.error.empty() ? n_run : n_failed)++;
-      } catch (const std::exception& e) {
-        entry.update({{"status", "failed"}, {"error", e.what()}});
-        say("replica " + j.id + " FAILED: " + e.what());
-        ++n_failed;
-      }
-      std::lock_guard<std::mutex> lock(manifest_lock);
+      const nlohmann::json entry = run_job(P0, root, j, say);
+      (entry.value("status", "") == "done" ? n_run : n_failed)++;
+      std::lock_guard<std::mutex> guard(manifest_lock);
       manifest["replicas"][j.id] = entry;
       save();
     }
@@ -230,9 +415,11 @@ CampaignReport run_campaign(const Params& P0, std::ostream* log) {
   for (auto& t : pool) t.join();
   rep.replicas_run = n_run;
   rep.replicas_failed = n_failed;
+  rep.replicas_elsewhere = n_elsewhere;
   rep.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   manifest["last_invocation"] = {{"replicas_run", rep.replicas_run}, {"replicas_skipped", rep.replicas_skipped},
-                                 {"replicas_failed", rep.replicas_failed}, {"workers", workers},
+                                 {"replicas_failed", rep.replicas_failed}, {"replicas_elsewhere", rep.replicas_elsewhere},
+                                 {"replicas_redone", rep.redone}, {"workers", workers},
                                  {"wall_seconds", rep.wall_seconds}};
   save();
   return rep;

@@ -7,11 +7,24 @@
 //   case.toml              the full case (every parameter, defaults included)
 //   driven/run.*           the driven run (series, slip catalogue, checkpoints)
 //   replicas/<id>.*        one replica per (slip, delta, Q); id = s0003-d10-q1
+//   entries/<id>.json      a replica's record (the manifest's entry),
+//                          written after its outputs, with their sizes
+//   locks/<id>.lock        a replica's lock (flock), manifest.lock the manifest's
+//   plan.json, tasks.txt   with --plan: every replica as a numbered task
 // Resumable: a second invocation on the same folder and case skips finished
 // runs, resumes the driven run and every replica that had not finished from
 // their rolling checkpoints (a replica without one starts again). A set may
 // give its own tau_max. Each replica is serial and deterministic,
 // so results do not depend on the number of workers or on scheduling.
+//
+// Several processes on one folder (docs/protocol.md "Campaigns on a
+// cluster"): a replica runs only in the process holding its lock
+// (locks/<id>.lock, flock: released when the process ends, however it
+// ends); the manifest is written only by the process holding manifest.lock.
+// With mode.plan the driven run is done and plan.json lists every replica as
+// task 0..n-1, tasks.txt one command per task; mode.task = K runs task K and
+// writes its entry only. A later plain invocation verifies each entry (its
+// files there, at their sizes), gathers it, and runs again what is broken.
 #include <functional>
 #include <ostream>
 #include <string>
@@ -25,14 +38,24 @@ namespace granref {
 
 struct CampaignReport {
   std::string manifest;
+  std::string plan;  // with mode.plan: plan.json
   int slips_found = 0;
   int replicas_total = 0, replicas_run = 0, replicas_skipped = 0, replicas_failed = 0;
+  int replicas_elsewhere = 0;  // their lock held by another process: left to it
+  int replicas_pending = 0;    // with mode.plan: not done yet
+  std::vector<std::string> redone;  // entries that did not verify, run again
   bool driven_ran = false;
   double wall_seconds = 0.0;
 };
 
+struct CampaignMode {
+  bool plan = false;  // the driven run and plan.json, no replica
+  int task = -1;      // >= 0: only this task of plan.json
+  std::string program = "granref";  // the command tasks.txt names
+};
+
 // log receives one line per finished step (thread-safe); may be null.
-CampaignReport run_campaign(const Params& P, std::ostream* log = nullptr);
+CampaignReport run_campaign(const Params& P, std::ostream* log = nullptr, const CampaignMode& mode = {});
 
 std::string replica_id(int slip, double delta, double Q);
 
