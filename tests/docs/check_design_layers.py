@@ -1,11 +1,11 @@
 #!/usr/bin/python3
 """docs/design.md "Layers" must say what the build enforces.
 
-    check_design_layers.py DESIGN.md REFERENCE_DIR
+    check_design_layers.py docs/design.md reference
 
 Compares the table's rows (layer, depends on, headers) with
-REFERENCE_DIR/CMakeLists.txt (granref_layers, granref_deps_<layer>) and the
-headers in REFERENCE_DIR/include/granref/<layer>/: every layer a row, its
+reference/CMakeLists.txt (granref_layers, granref_deps_<layer>) and the
+headers in reference/include/granref/<layer>/: every layer a row, its
 dependencies those of the build, every header on disk named in its row (in
 backticks) and every name in backticks there a header on disk.
 """
