@@ -8,6 +8,7 @@
 #include <mutex>
 #include <sstream>
 #include <thread>
+#include <utility>
 
 #include <cerrno>
 #include <cstring>
@@ -177,6 +178,20 @@ nlohmann::json run_job(const Params& P0, const fs::path& root, const Job& j,
   return entry;
 }
 
+// Job j in this process, if it can take the replica's lock and the replica
+// is not done already (a task or another worker may have finished it since it
+// was chosen): ran (its new entry), elsewhere (the lock is another
+// process's), or done (the entry that verified).
+enum class Taken { ran, elsewhere, done };
+std::pair<Taken, nlohmann::json> take_job(const Params& P0, const fs::path& root, const Job& j,
+                                          const std::function<void(const std::string&)>& say) {
+  FileLock lock(lock_path(root, j.id));
+  if (!lock.held()) return {Taken::elsewhere, nullptr};
+  if (fs::exists(entry_path(root, j.id)) && broken(root, j.id).empty())
+    return {Taken::done, read_json(entry_path(root, j.id).string())};
+  return {Taken::ran, run_job(P0, root, j, say)};
+}
+
 nlohmann::json job_to_json(const Job& j) {
   return {{"id", j.id}, {"slip", j.slip}, {"delta", j.delta}, {"Q", j.Q}, {"tau_max", j.tau_max}};
 }
@@ -210,15 +225,14 @@ CampaignReport run_task(const Params& P0, std::ostream* log, int task) {
   auto say = [&](const std::string& line) {
     if (log) *log << line << std::endl;
   };
-  FileLock lock(lock_path(root, j.id));
-  if (!lock.held()) {
+  const auto [taken, entry] = take_job(P0, root, j, say);
+  if (taken == Taken::elsewhere) {
     say(fmt::format("task {} (replica {}): running in another process; left to it", task, j.id));
     rep.replicas_elsewhere = 1;
-  } else if (fs::exists(entry_path(root, j.id)) && broken(root, j.id).empty()) {
+  } else if (taken == Taken::done) {
     say(fmt::format("task {} (replica {}): already done", task, j.id));
     rep.replicas_skipped = 1;
   } else {
-    const nlohmann::json entry = run_job(P0, root, j, say);
     (entry.value("status", "") == "done" ? rep.replicas_run : rep.replicas_failed)++;
   }
   rep.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -382,29 +396,28 @@ CampaignReport run_campaign(const Params& P0, std::ostream* log, const CampaignM
   const int hw = int(std::max(1u, std::thread::hardware_concurrency()));
   const int workers = std::max(1, std::min(int(todo.size()), P0.campaign.workers > 0 ? P0.campaign.workers : hw));
   std::atomic<std::size_t> next{0};
-  std::atomic<int> n_run{0}, n_failed{0};
-  std::atomic<int> n_elsewhere{0};
+  std::atomic<int> n_run{0}, n_failed{0}, n_elsewhere{0}, n_done_since{0};
   auto worker = [&] {
     for (std::size_t k = next++; k < todo.size(); k = next++) {
       const Job& j = todo[k];
-      FileLock lock(lock_path(root, j.id));
-      if (!lock.held()) {  // a --task process has it: its entry is gathered by the next invocation
-        say("replica " + j.id + ": running in another process; left to it");
-        std::lock_guard<std::mutex> guard(manifest_lock);
-        manifest["replicas"][j.id]["status"] = "running elsewhere";
-        save();
-        ++n_elsewhere;
-        continue;
-      }
       {
         std::lock_guard<std::mutex> guard(manifest_lock);
         manifest["replicas"][j.id]["status"] = "running";
         save();
       }
-      const nlohmann::json entry = run_job(P0, root, j, say);
-      (entry.value("status", "") == "done" ? n_run : n_failed)++;
+      const auto [taken, entry] = take_job(P0, root, j, say);
+      // (say takes manifest_lock itself: before the guard)
+      if (taken == Taken::elsewhere) say("replica " + j.id + ": running in another process; left to it");
+      if (taken == Taken::done) say("replica " + j.id + ": done by another process meanwhile");
       std::lock_guard<std::mutex> guard(manifest_lock);
-      manifest["replicas"][j.id] = entry;
+      if (taken == Taken::elsewhere) {  // a --task process has it: its entry is gathered by the next invocation
+        manifest["replicas"][j.id]["status"] = "running elsewhere";
+        ++n_elsewhere;
+      } else {
+        if (taken == Taken::done) ++n_done_since;
+        else (entry.value("status", "") == "done" ? n_run : n_failed)++;
+        manifest["replicas"][j.id] = entry;
+      }
       save();
     }
   };
@@ -416,6 +429,7 @@ CampaignReport run_campaign(const Params& P0, std::ostream* log, const CampaignM
   rep.replicas_run = n_run;
   rep.replicas_failed = n_failed;
   rep.replicas_elsewhere = n_elsewhere;
+  rep.replicas_skipped += n_done_since;
   rep.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   manifest["last_invocation"] = {{"replicas_run", rep.replicas_run}, {"replicas_skipped", rep.replicas_skipped},
                                  {"replicas_failed", rep.replicas_failed}, {"replicas_elsewhere", rep.replicas_elsewhere},
