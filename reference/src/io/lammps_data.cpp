@@ -57,10 +57,12 @@ LammpsData parse_lammps_data(std::istream& in, const std::string& path, std::uin
     ++no;
     if (no == 1) continue;  // the title
     const std::string bare = line.substr(0, line.find('#'));
-    if (bare.find_first_not_of(" \t\r") == std::string::npos) continue;
+    // A line is blank when the stream finds no word on it: the test is the
+    // stream's own idea of white space (\v and \f included), so every line
+    // read below has at least one word and v[0] exists.
     std::istringstream words(bare);
     std::string first;
-    words >> first;
+    if (!(words >> first)) continue;
     if (std::isalpha((unsigned char)first[0])) {  // a section keyword
       std::string rest;
       std::getline(words, rest);
