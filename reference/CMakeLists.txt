@@ -112,9 +112,28 @@ endif()
 add_library(granref_lib INTERFACE)
 target_link_libraries(granref_lib INTERFACE granref_validate)
 
-add_executable(granref app/main.cpp app/commands.cpp)
+add_executable(granref app/main.cpp app/commands.cpp app/mpi_campaign.cpp)
 target_compile_options(granref PRIVATE -Wall -Wextra)
 target_link_libraries(granref PRIVATE granref_lib CLI11::CLI11)
+# MPI campaigns (`mpirun granref campaign`, app/mpi_campaign.hpp): only the
+# program links MPI, and only when it is found (Debian: libopenmpi-dev);
+# without it the library and every other command are the same.
+set(GRANREF_MPI AUTO CACHE STRING "MPI campaigns: AUTO (when found), ON (required), OFF")
+set_property(CACHE GRANREF_MPI PROPERTY STRINGS AUTO ON OFF)
+if(GRANREF_MPI STREQUAL "ON")
+  find_package(MPI REQUIRED COMPONENTS CXX)
+elseif(GRANREF_MPI STREQUAL "AUTO")
+  find_package(MPI QUIET COMPONENTS CXX)
+endif()
+if(MPI_CXX_FOUND AND NOT GRANREF_MPI STREQUAL "OFF")
+  target_link_libraries(granref PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(granref PRIVATE GRANREF_HAVE_MPI=1)
+  set(GRANREF_HAVE_MPI ON CACHE INTERNAL "the program is built with MPI")
+  message(STATUS "granref: MPI campaigns on (MPI ${MPI_CXX_VERSION})")
+else()
+  set(GRANREF_HAVE_MPI OFF CACHE INTERNAL "the program is built with MPI")
+  message(STATUS "granref: MPI campaigns off (GRANREF_MPI=${GRANREF_MPI}; MPI found: ${MPI_CXX_FOUND})")
+endif()
 # The analyze command finds its plotting script beside the sources.
 target_compile_definitions(granref PRIVATE GRANREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

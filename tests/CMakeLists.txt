@@ -350,3 +350,27 @@ add_test(NAME cli_campaign_job_array
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/campaign_tasks.sh $<TARGET_FILE:granref>
           ${CMAKE_CURRENT_BINARY_DIR}/cli-campaign-tasks)
 set_tests_properties(cli_campaign_job_array PROPERTIES LABELS "distributed;cli")
+
+# A campaign over MPI ranks (docs/protocol.md "Campaigns on a cluster"):
+# mpirun -np 3 against one process, and a rank killed by SIGKILL, resumed.
+# Without MPI in the program (GRANREF_MPI=OFF, as the asan preset builds it:
+# LeakSanitizer reports Open MPI's own allocations at MPI_Init as leaks),
+# mpirun still starts it: it must refuse, naming what to do instead.
+find_program(GRANREF_MPIRUN mpirun)
+if(GRANREF_HAVE_MPI)
+  add_test(NAME cli_campaign_mpi
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/campaign_mpi.sh $<TARGET_FILE:granref>
+            ${CMAKE_CURRENT_BINARY_DIR}/cli-campaign-mpi)
+  set_tests_properties(cli_campaign_mpi PROPERTIES LABELS "distributed;cli")
+elseif(GRANREF_MPIRUN)
+  add_test(NAME cli_campaign_mpi_absent
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/campaign_mpi_absent.sh ${GRANREF_MPIRUN} $<TARGET_FILE:granref>
+            ${CMAKE_CURRENT_BINARY_DIR}/cli-campaign-mpi-absent)
+  set_tests_properties(cli_campaign_mpi_absent PROPERTIES LABELS "distributed;cli")
+endif()
+
+# The cluster projection of docs/performance.md "Campaigns on nodes": its list
+# schedule against one core and against a core per job, and the docs' row.
+add_test(NAME docs_project_cluster
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/check_project_cluster.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs_project_cluster PROPERTIES LABELS "docs")

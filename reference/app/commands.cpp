@@ -16,6 +16,7 @@
 #include "granref/validate/forces.hpp"
 #include "granref/validate/tools.hpp"
 #include "granref/validate/validate.hpp"
+#include "mpi_campaign.hpp"
 #include "progress.hpp"
 
 namespace granref::app {
@@ -105,6 +106,10 @@ int cmd_campaign(const std::string& case_path, const Overrides& o, const Campaig
   apply_overrides(P, o);
   validate(P, case_name(case_path));
   validate_replica(P, case_name(case_path));
+  // Under mpirun or srun: one campaign over the ranks (without --plan or
+  // --task, which are one process's part of a job array whatever launched it).
+  const int ranks = launcher_world_size();
+  if (!mode.plan && mode.task < 0 && (ranks > 1 || (ranks < 0 && built_with_mpi()))) return campaign_over_ranks(P);
   const auto rep = run_campaign(P, &std::cout, mode);
   if (mode.plan) {
     std::cout << fmt::format("campaign plan: {} slips, {} tasks ({} not done); run them in any order, e.g. "

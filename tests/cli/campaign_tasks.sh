@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A campaign run as a job array (docs/protocol.md "Campaigns on a cluster"),
 # against the same campaign in one process:
-#   1. --plan, the tasks in a shuffled order on 2 slots (xargs -P 2), then the
+#   1. --plan, the tasks in a shuffled order on 2 slots (GNU parallel), then the
 #      plain command gathers: every replica's files byte for byte those of
 #      `granref campaign -j 1` (its JSON summary up to its wall times);
 #   2. two processes started on the same task at once: the replica runs once;
@@ -14,50 +14,7 @@
 set -euo pipefail
 G="$1"
 D="$2"
-rm -rf "$D" && mkdir -p "$D"
-cat > "$D/case.toml" <<'TOML'
-[contact]
-mu = 0.0
-[scene]
-N = 160
-Lx = 8.0
-Ly = 4.0
-top_plate_mass = 32.0
-[run]
-t_max = 2000.0
-[campaign]
-n_slips = 1
-workers = 1  # recorded in the checkpoints: the same in every mode, so that bytes compare
-[[campaign.set]]
-slips = [0]
-deltas = [1.0, 2.0, 4.0]
-[replica]
-tau_max = 40.0
-checkpoint_every = 2.0
-TOML
-fail() { echo "FAIL: $*" >&2; exit 1; }
-same_replicas() {  # same_replicas A B: every replica file of A is in B with the same bytes
-  local a="$1" b="$2" n=0
-  for f in "$a"/replicas/*.bins.tsv "$a"/replicas/*.rattlers.tsv "$a"/replicas/*.end.ckpt; do
-    cmp -s "$f" "$b/replicas/$(basename "$f")" || fail "$b/replicas/$(basename "$f") differs from $f"
-    n=$((n + 1))
-  done
-  /usr/bin/python3 - "$a" "$b" <<'PY' || fail "replica summaries of $2 differ from $1 beyond their wall times"
-import glob, json, os, sys
-def strip(x):
-    if isinstance(x, dict):
-        return {k: strip(v) for k, v in x.items() if "wall_seconds" not in k and k != "seconds_per_particle_step"}
-    if isinstance(x, list):
-        return [strip(v) for v in x]
-    return x
-a, b = sys.argv[1], sys.argv[2]
-for f in glob.glob(os.path.join(a, "replicas", "s*-d*-q*.json")):
-    other = os.path.join(b, "replicas", os.path.basename(f))
-    if strip(json.load(open(f))) != strip(json.load(open(other))):
-        sys.exit(f"{other} differs from {f}")
-PY
-  [ "$n" -ge 9 ] || fail "$a has $n replica files, expected 3 replicas x 3"
-}
+source "$(dirname "$0")/campaign_common.sh"
 
 # Every campaign runs in $D/run and is moved aside after: checkpoints record
 # their folder, so campaigns compared byte for byte must have run in the same one.
@@ -69,18 +26,13 @@ mv "$R" "$D/one"
 "$G" campaign "$D/case.toml" -o "$R" --plan > "$D/plan.log"
 [ "$(wc -l < "$R/tasks.txt")" = 3 ] || fail "tasks.txt: $(wc -l < "$R/tasks.txt") lines, expected 3"
 ls "$R"/replicas/*.bins.tsv > /dev/null 2>&1 && fail "--plan ran a replica"
-shuf --random-source=<(yes) "$R/tasks.txt" | xargs -P 2 -I CMD sh -c CMD > "$D/tasks.log"
+command -v parallel > /dev/null || fail "GNU parallel is not installed (ci/install-deps installs it)"
+parallel --will-cite --shuf -j 2 < "$R/tasks.txt" > "$D/tasks.log"
 "$G" campaign "$D/case.toml" -o "$R" > "$D/gather.log"
 grep -q "3 replicas already done" "$D/gather.log" || fail "the gather did not find the 3 tasks' replicas done: $(cat "$D/gather.log")"
 grep -q "0 run now" "$D/gather.log" || fail "the gather ran a replica again"
 same_replicas "$D/one" "$R"
-/usr/bin/python3 - "$D/one/manifest.json" "$R/manifest.json" <<'PY' || fail "the gathered manifest lists other runs"
-import json, sys
-a, b = (json.load(open(p)) for p in sys.argv[1:])
-ka, kb = sorted(a["replicas"]), sorted(b["replicas"])
-assert ka == kb, (ka, kb)
-assert all(b["replicas"][k]["status"] == "done" for k in kb)
-PY
+same_runs "$D/one/manifest.json" "$R/manifest.json"
 mv "$R" "$D/array"
 
 # 2. one task, two processes at once: the replica runs once (its tau_max long

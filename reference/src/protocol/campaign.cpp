@@ -185,11 +185,28 @@ nlohmann::json run_job(const Params& P0, const fs::path& root, const Job& j,
 enum class Taken { ran, elsewhere, done };
 std::pair<Taken, nlohmann::json> take_job(const Params& P0, const fs::path& root, const Job& j,
                                           const std::function<void(const std::string&)>& say) {
+  auto done = [&] { return fs::exists(entry_path(root, j.id)) && broken(root, j.id).empty(); };
+  // Done is checked before the lock too: a process that holds a finished
+  // replica's lock only to look at it must not read as running it.
+  if (done()) return {Taken::done, read_json(entry_path(root, j.id).string())};
   FileLock lock(lock_path(root, j.id));
   if (!lock.held()) return {Taken::elsewhere, nullptr};
-  if (fs::exists(entry_path(root, j.id)) && broken(root, j.id).empty())
-    return {Taken::done, read_json(entry_path(root, j.id).string())};
+  if (done()) return {Taken::done, read_json(entry_path(root, j.id).string())};  // finished meanwhile
   return {Taken::ran, run_job(P0, root, j, say)};
+}
+
+// campaign.workers threads (0: every core), no more than there are jobs.
+int worker_count(const Params& P0, std::size_t jobs) {
+  const int hw = int(std::max(1u, std::thread::hardware_concurrency()));
+  return std::max(1, std::min(int(jobs), P0.campaign.workers > 0 ? P0.campaign.workers : hw));
+}
+
+// worker() on this thread and workers - 1 others, until every one returns.
+void on_workers(int workers, const std::function<void()>& worker) {
+  std::vector<std::thread> pool;
+  for (int w = 1; w < workers; ++w) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
 }
 
 nlohmann::json job_to_json(const Job& j) {
@@ -200,41 +217,74 @@ Job job_from_json(const nlohmann::json& t) {
           t.at("tau_max").get<double>()};
 }
 
-// `--task K`: task K of the folder's plan, and nothing else. It never writes
-// the manifest (the folder's one writer is `granref campaign` without
-// --task); its record is the replica's entry, which the next plain
-// invocation verifies and gathers.
-CampaignReport run_task(const Params& P0, std::ostream* log, int task) {
+// Tasks of the folder's plan, and nothing else: `--task K` (task K), or a
+// share of them (mode.share_size > 0: the tasks share_rank, share_rank +
+// share_size, ... first, then every other task that no process has taken, so
+// that the work of a slow process goes to the others). Never writes the
+// manifest (the folder's one writer is `granref campaign` without --task);
+// a task's record is its replica's entry, which the next plain invocation
+// verifies and gathers.
+CampaignReport run_tasks(const Params& P0, std::ostream* log, const CampaignMode& mode) {
   const auto wall0 = std::chrono::steady_clock::now();
   CampaignReport rep;
   const fs::path root(P0.output.dir);
   rep.manifest = (root / "manifest.json").string();
   const fs::path plan_path = root / "plan.json";
+  const std::string what = mode.task >= 0 ? "--task " + std::to_string(mode.task) : "a share of the tasks";
   if (!fs::exists(plan_path))
-    throw UsageError("--task " + std::to_string(task) + ": " + plan_path.string() +
-                     " does not exist; write it first with `granref campaign CASE -o " + root.string() + " --plan`");
+    throw UsageError(what + ": " + plan_path.string() + " does not exist; write it first with `granref campaign CASE -o " +
+                     root.string() + " --plan`");
   check_same_case(root, P0, nullptr);
   const nlohmann::json plan = read_json(plan_path.string());
   const auto& tasks = plan.at("tasks");
-  if (task < 0 || task >= int(tasks.size()))
-    throw UsageError(fmt::format("--task {}: the plan {} has {} tasks, 0 to {}", task, plan_path.string(), tasks.size(),
-                                 int(tasks.size()) - 1));
-  const Job j = job_from_json(tasks[std::size_t(task)]);
-  rep.slips_found = plan.value("slips_found", 0);
-  rep.replicas_total = 1;
-  auto say = [&](const std::string& line) {
-    if (log) *log << line << std::endl;
-  };
-  const auto [taken, entry] = take_job(P0, root, j, say);
-  if (taken == Taken::elsewhere) {
-    say(fmt::format("task {} (replica {}): running in another process; left to it", task, j.id));
-    rep.replicas_elsewhere = 1;
-  } else if (taken == Taken::done) {
-    say(fmt::format("task {} (replica {}): already done", task, j.id));
-    rep.replicas_skipped = 1;
+  const int n = int(tasks.size());
+  std::vector<int> order;
+  if (mode.task >= 0) {
+    if (mode.task >= n)
+      throw UsageError(fmt::format("--task {}: the plan {} has {} tasks, 0 to {}", mode.task, plan_path.string(), n, n - 1));
+    order.push_back(mode.task);
   } else {
-    (entry.value("status", "") == "done" ? rep.replicas_run : rep.replicas_failed)++;
+    if (mode.share_rank < 0 || mode.share_rank >= mode.share_size)
+      throw UsageError(fmt::format("share {} of {}: accepted 0 to {}", mode.share_rank, mode.share_size, mode.share_size - 1));
+    for (int k = mode.share_rank; k < n; k += mode.share_size) order.push_back(k);
+    for (int k = 0; k < n; ++k)
+      if (k % mode.share_size != mode.share_rank) order.push_back(k);
   }
+  rep.slips_found = plan.value("slips_found", 0);
+  rep.replicas_total = int(order.size());
+  std::mutex log_lock;
+  auto say = [&](const std::string& line) {
+    if (!log) return;
+    std::lock_guard<std::mutex> lock(log_lock);
+    *log << mode.log_prefix << line << std::endl;
+  };
+  const int workers = mode.task >= 0 ? 1 : worker_count(P0, std::size_t(n));
+  std::atomic<std::size_t> next{0};
+  std::atomic<int> n_run{0}, n_failed{0}, n_elsewhere{0}, n_done{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < order.size(); i = next++) {
+      const int k = order[i];
+      const Job j = job_from_json(tasks[std::size_t(k)]);
+      const auto [taken, entry] = take_job(P0, root, j, say);
+      if (taken == Taken::elsewhere) {
+        // Another process's: in a share, the tasks after this process's own
+        // are the others' to begin with, and their running needs no word.
+        if (mode.task >= 0 || k % mode.share_size == mode.share_rank)
+          say(fmt::format("task {} (replica {}): running in another process; left to it", k, j.id));
+        ++n_elsewhere;
+      } else if (taken == Taken::done) {
+        if (mode.task >= 0) say(fmt::format("task {} (replica {}): already done", k, j.id));
+        ++n_done;
+      } else {
+        (entry.value("status", "") == "done" ? n_run : n_failed)++;
+      }
+    }
+  };
+  on_workers(workers, worker);
+  rep.replicas_run = n_run;
+  rep.replicas_failed = n_failed;
+  rep.replicas_elsewhere = n_elsewhere;
+  rep.replicas_skipped = n_done;
   rep.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return rep;
 }
@@ -260,12 +310,13 @@ std::vector<int> select_slips(const ReplicaSet& set, const std::vector<Slip>& sl
 
 CampaignReport run_campaign(const Params& P0, std::ostream* log, const CampaignMode& mode) {
   if (mode.task >= 0 && mode.plan) throw UsageError("--plan and --task: one or the other");
+  if (mode.share_size > 0 && (mode.plan || mode.task >= 0)) throw UsageError("a share of the tasks: not with --plan or --task");
   const fs::path root(P0.output.dir);
   fs::create_directories(root / "driven");
   fs::create_directories(root / "replicas");
   fs::create_directories(root / "entries");
   fs::create_directories(root / "locks");
-  if (mode.task >= 0) return run_task(P0, log, mode.task);
+  if (mode.task >= 0 || mode.share_size > 0) return run_tasks(P0, log, mode);
   const auto wall0 = std::chrono::steady_clock::now();
   CampaignReport rep;
   rep.manifest = (root / "manifest.json").string();
@@ -393,8 +444,7 @@ CampaignReport run_campaign(const Params& P0, std::ostream* log, const CampaignM
     return rep;
   }
 
-  const int hw = int(std::max(1u, std::thread::hardware_concurrency()));
-  const int workers = std::max(1, std::min(int(todo.size()), P0.campaign.workers > 0 ? P0.campaign.workers : hw));
+  const int workers = worker_count(P0, todo.size());
   std::atomic<std::size_t> next{0};
   std::atomic<int> n_run{0}, n_failed{0}, n_elsewhere{0}, n_done_since{0};
   auto worker = [&] {
@@ -422,10 +472,7 @@ CampaignReport run_campaign(const Params& P0, std::ostream* log, const CampaignM
     }
   };
   say(fmt::format("{} replicas to run on {} worker(s)", todo.size(), workers));
-  std::vector<std::thread> pool;
-  for (int w = 1; w < workers; ++w) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+  on_workers(workers, worker);
   rep.replicas_run = n_run;
   rep.replicas_failed = n_failed;
   rep.replicas_elsewhere = n_elsewhere;

@@ -51,7 +51,12 @@ struct CampaignReport {
 struct CampaignMode {
   bool plan = false;  // the driven run and plan.json, no replica
   int task = -1;      // >= 0: only this task of plan.json
+  // share_size > 0: every task of plan.json not taken by another process,
+  // tasks share_rank, share_rank + share_size, ... first (one MPI rank's
+  // share), over campaign.workers threads; like --task, no manifest.
+  int share_rank = -1, share_size = 0;
   std::string program = "granref";  // the command tasks.txt names
+  std::string log_prefix;           // before every log line (an MPI rank's "rank 2: ")
 };
 
 // log receives one line per finished step (thread-safe); may be null.
