@@ -374,3 +374,10 @@ endif()
 add_test(NAME docs_project_cluster
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/check_project_cluster.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs_project_cluster PROPERTIES LABELS "docs")
+
+# Both cluster modes through a real one-node Slurm that the test starts and
+# stops (needs root, slurm-wlm and munge: skipped without them).
+add_test(NAME cli_campaign_slurm
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/campaign_slurm.sh $<TARGET_FILE:granref> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/cli-campaign-slurm)
+set_tests_properties(cli_campaign_slurm PROPERTIES LABELS "distributed;cli" SKIP_RETURN_CODE 77)

@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "exit_policy.hpp"
 #include "granref/protocol/stop.hpp"
+#include "mpi_campaign.hpp"
 
 using namespace granref::app;
 
@@ -22,6 +23,8 @@ extern "C" void on_stop_signal(int) { granref::request_stop(); }
 
 int main(int argc, char** argv) {
   CLI::App app{"granref: reference DEM engine and verification suite for rattler aging in sheared granular packings"};
+  app.set_version_flag("--version", std::string("granref ") + GRANREF_VERSION + " (MPI campaigns: " +
+                                        (built_with_mpi() ? "on" : "off") + ")");
   app.require_subcommand(1);
   std::string case_path, out_dir;
   auto* run = app.add_subcommand("run", "prepare the stick-slip scene and drive it; an absent CASE is the built-in default");

@@ -36,6 +36,13 @@ slips and its first small one) unless said otherwise:
   0.01 d over the replica's second half (a tenth of the small-slip size: a
   plate that moves more, with the spring frozen, is flowing however slowly);
   aftershocks in the long replicas, and how many of them creep;
+- distance from the criterion: how far the variant is from the early regime,
+  in the criterion's own tolerances, over its long replicas that stay
+  jammed (no aftershock: an aftershock's K steps up and is no decay):
+  |psi early - 1.3| / 0.15, plus the decades from tau_x to [2000, 2e4] (0
+  inside), plus (1.6 - psi late) / 0.15 where psi late is below the 1.6 it
+  must rise past (0 above). "-" with fewer than 2 such replicas (the
+  criterion needs 2). The closest variant has the smallest;
 - rattlers: the fraction of grains and their share of K at the replicas' end;
 - cost: the campaign's measured wall time in core-minutes (the driven run and
   every replica; one worker each, the machine shared with other work).
@@ -53,6 +60,7 @@ from summarize import read_tsv, summarize  # noqa: E402
 LONG_TAU = 30000.0
 CREEP_JAMMED = 0.01  # d, over a replica's second half (see "jammed" above)
 PROBES = (30.0, 300.0, 3000.0)
+PSI1, PSI1_TOLERANCE, TAU_X_RANGE, PSI_LATE_MIN = 1.3, 0.15, (2000.0, 2e4), 1.6  # the criterion (docs/validation.md)
 WHAT = {  # the axis each variant moves, as the table's second column
     "baseline": "today's defaults (mu = 0.5, k_n = 1e3, gamma_t = 0, M = 100, roughness 0.5)",
     "kn-4e3": "k_n = 4e3 (dt / 2)", "kn-1.6e4": "k_n = 1.6e4 (dt / 4)",
@@ -110,6 +118,15 @@ def variant(folder):
             determined += 1
     out["eq1_determined"] = determined
     out["criterion"] = sum(1 for i in long_ids if by_id.get(i, {}).get("early_regime", {}).get("meets"))
+    jammed = [by_id[i]["crossover"] for i in long_ids
+              if "crossover" in by_id.get(i, {}) and reps[i].get("slips_during", 0) == 0]
+    out["distance"] = None
+    if len(jammed) >= 2 and out["tau_x"] is not None:
+        early = statistics.mean(c["psi_early"] for c in jammed)
+        late = statistics.mean(c["psi_late"] for c in jammed)
+        decades = max(0.0, math.log10(TAU_X_RANGE[0] / out["tau_x"]), math.log10(out["tau_x"] / TAU_X_RANGE[1]))
+        out["distance"] = (abs(early - PSI1) / PSI1_TOLERANCE + decades +
+                           max(0.0, PSI_LATE_MIN - late) / PSI1_TOLERANCE)
     # contacts and energies per log bin
     probes = {t: {"sliding": [], "near": [], "Kb": [], "rot": []} for t in PROBES}
     for i in long_ids:
@@ -155,6 +172,7 @@ def row(v):
     jam = f"{v['small_jammed']} of {v['small_slips']}" if v["small_slips"] else "no small slip"
     return (f"| {name} | {what} | {fmt_mse(v['psi_early'])} | {fmt_mse(v['psi_late'])} | {tx} | "
             f"{v['eq1_determined']} of {len(v['long'])} | {v['criterion']} of {len(v['long'])} | "
+            f"{'-' if v['distance'] is None else format(v['distance'], '.2f')} | "
             f"{share('sliding')} | {share('near')} | {fmt_mse(p[300.0]['Kb'], 2)} / {fmt_mse(p[3000.0]['Kb'], 2)} | "
             f"{fmt_mse(p[3000.0]['rot'], 2, 'g')} | "
             f"{s.get('S_median', float('nan')):.2g} d, {100 * s.get('S_share_below_0.1', float('nan')):.0f}% | "
@@ -164,10 +182,10 @@ def row(v):
 
 
 HEADER = ("| variant | what moves | psi [20, 300] | psi [3000, 3e4] | tau_x | Eq. 1 tau_c determined | "
-          "criterion met | sliding share, tau ~ 30 / 300 / 3000 | near-limit share, tau ~ 30 / 300 / 3000 | "
+          "criterion met | distance from the criterion | sliding share, tau ~ 30 / 300 / 3000 | near-limit share, tau ~ 30 / 300 / 3000 | "
           "K_b / K, tau ~ 300 / 3000 | K_rot / K, tau ~ 3000 | slips: median S, S < 0.1 d | friction at onset | "
           "gap (d) | small slips jammed; long replicas: aftershocks, creeping | rattlers, their share of K | "
-          "cost (core-min) |\n|" + "---|" * 17)
+          "cost (core-min) |\n|" + "---|" * 18)
 
 
 def figure(variants, path):
