@@ -13,6 +13,7 @@
 #include "granref/protocol/campaign.hpp"
 #include "granref/protocol/drive.hpp"
 #include "granref/protocol/replica.hpp"
+#include "granref/protocol/state.hpp"
 #include "granref/validate/forces.hpp"
 #include "granref/validate/tools.hpp"
 #include "granref/validate/validate.hpp"
@@ -203,7 +204,7 @@ int cmd_bench(const std::vector<std::string>& ckpts, const std::string& engine_k
 
 int cmd_tile(const std::string& from, const std::string& out, int nx, int ny) {
   const TiledState t = tile_checkpoint(from, nx, ny);
-  write_checkpoint(out, t.system, t.params, {{"kind", "tile"}, {"from", from}, {"nx", nx}, {"ny", ny}});
+  write_checkpoint(out, t.system, t.params, protocol_record(CheckpointKind::tiled, {{"from", from}, {"nx", nx}, {"ny", ny}}));
   std::cout << fmt::format("wrote {}: {} grains, {} particles, box {} x {}\n", out, t.params.scene.N, t.system.p.size(),
                            t.params.scene.Lx, t.params.scene.Ly);
   return kDone;

@@ -13,6 +13,7 @@ import re
 import sys
 
 src = sys.argv[1]
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 spec = importlib.util.spec_from_file_location("pc", os.path.join(src, "validation/bench/project_cluster.py"))
 pc = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(pc)

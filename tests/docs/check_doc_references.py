@@ -44,7 +44,10 @@ def main(root):
     for path in files(root):
         if os.path.abspath(path) == me:
             continue
-        text = open(path, errors="replace").read()
+        try:
+            text = open(path, errors="replace").read()
+        except FileNotFoundError:  # a scratch file another test removed while this one walked the tree
+            continue
         flat = re.sub(r"\s+", " ", re.sub(r"\n\s*(//|#)\s*", " ", text))  # join comment lines
         rel = os.path.relpath(path, root)
         for pat in FORBIDDEN:

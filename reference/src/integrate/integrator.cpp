@@ -64,8 +64,6 @@ void Integrator::synchronize(System& s, Engine& engine) {
   current_ = true;
 }
 
-void Integrator::advance_clock(System& s) { granref::advance_clock(s, config_.dt); }
-
 void Integrator::require_frictionless(const System& s) const {
   if (!s.contact.friction()) return;
   throw std::invalid_argument(std::string("integrate.method = \"") + info().name +
@@ -111,10 +109,7 @@ class VelocityVerletPredicted final : public Integrator {
     s.top.VX = VX_half; s.top.VZ = VZ_half;
     kick(s, 0.5 * dt);
     sync_top_plate(s);
-    s.D += dt * s.last.P_dissipation;
-    s.D_normal += dt * s.last.P_dissipation;
-    advance_clock(s);
-    check_stability(s, config_);
+    finish_step(s, config_, dt * s.last.P_dissipation);
   }
 
  private:
@@ -135,10 +130,7 @@ class PositionVerlet final : public Integrator {
     drift(s, 0.5 * dt);
     sync_top_plate(s);
     mark_stale();
-    s.D += dt * P;
-    s.D_normal += dt * P;
-    advance_clock(s);
-    check_stability(s, config_);
+    finish_step(s, config_, dt * P);
   }
 };
 
@@ -150,13 +142,11 @@ class SymplecticEuler final : public Integrator {
     require_frictionless(s);
     ensure_current(s, engine);
     const double dt = config_.dt;
-    s.D += dt * s.last.P_dissipation;  // left rectangle: P(x(t), v(t))
-    s.D_normal += dt * s.last.P_dissipation;
+    const double dissipated = dt * s.last.P_dissipation;  // left rectangle: P(x(t), v(t))
     kick(s, dt);
     drift(s, dt);
     evaluate(s, engine);  // F(x(t+dt), v(t+dt)): the next step's kick, and current
-    advance_clock(s);
-    check_stability(s, config_);
+    finish_step(s, config_, dissipated);
   }
 };
 

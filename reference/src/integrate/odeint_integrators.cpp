@@ -74,8 +74,7 @@ class FlatStepper : public Integrator {
     s.D_normal += s.D - D_before;
     sync_top_plate(s);
     mark_stale();
-    advance_clock(s);
-    check_stability(s, config_);
+    finish_step(s, config_);
   }
 };
 
@@ -181,11 +180,8 @@ class RknSb3a final : public Integrator {
     unpack(q_, p_, s);
     // The last stage has b = 0: its evaluation is at the final q with the final p, so the forces are current.
     sync_top_plate(s);
-    s.D += config_.dt * D_rate;
-    s.D_normal += config_.dt * D_rate;
     s.W_drive += config_.dt * W_rate;
-    advance_clock(s);
-    check_stability(s, config_);
+    finish_step(s, config_, config_.dt * D_rate);
   }
 
  private:

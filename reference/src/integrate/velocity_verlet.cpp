@@ -137,8 +137,18 @@ void velocity_verlet_step(System& s, Engine& engine, const StepConfig& config) {
   // by the trapezoid (F(t) + F(t+dt))/2, less what their elastic energy gained.
   s.D += -0.5 * dt * (P0 + P1) - (stored() - U0);
   accumulate_dissipation_rates(s, dt);
-  advance_clock(s, dt);
+  finish_step(s, config);
+}
+
+void finish_step(System& s, const StepConfig& config) {
+  advance_clock(s, config.dt);
   check_stability(s, config);
+}
+
+void finish_step(System& s, const StepConfig& config, double dissipated) {
+  s.D += dissipated;
+  s.D_normal += dissipated;
+  finish_step(s, config);
 }
 
 void check_stability(const System& s, const StepConfig& config) {

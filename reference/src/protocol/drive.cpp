@@ -105,13 +105,13 @@ DriveReport drive_loop(const Params& P, System& s, Engine& engine, SlipDetector&
   const long long n_steps = std::llround(P.run.t_max / cfg.dt);
   const long long sample_steps = cadence.steps_of(P.run.sample_every);
   auto checkpoint = [&](const std::string& path, const nlohmann::json& extra) {
-    nlohmann::json proto = {{"kind", "driven"},
+    nlohmann::json proto = protocol_record(CheckpointKind::driven, {
                             {"detector", state_to_json(detector.state())},
                             {"prepare", prepare_json(prep)},
                             {"outputs", {{"series", w.series->bytes()}, {"slips", w.slips->bytes()},
                                          {"dump", w.dump ? w.dump->bytes() : 0},
                                          {"vtu_frames", w.vtu ? w.vtu->frames()
-                                                              : std::vector<std::pair<double, std::string>>{}}}}};
+                                                              : std::vector<std::pair<double, std::string>>{}}}}});
     proto.update(extra);
     integ->synchronize(s, engine);
     write_checkpoint(path, s, P, proto);
@@ -221,8 +221,8 @@ DriveReport run_driven(const Params& P, const Progress& progress) {
 
 DriveReport resume_driven(const std::string& path, const Progress& progress, const std::string& output_dir) {
   Checkpoint c = load_checkpoint(path);
-  if (c.protocol.value("kind", "") != "driven")
-    throw CheckpointError(path + ": not a driven-run checkpoint (kind '" + c.protocol.value("kind", "?") + "')");
+  if (kind_of(c.protocol) != CheckpointKind::driven)
+    throw CheckpointError(path + ": not a driven-run checkpoint (kind " + kind_text(c.protocol) + ")");
   if (!output_dir.empty()) c.params.output.dir = output_dir;
   const Params& P = c.params;
   auto engine = make_engine(P.integrate.engine, engine_config_for(c.system, P.integrate));

@@ -136,10 +136,11 @@ nlohmann::json start_from_slip(Checkpoint& c, Engine& engine, Integrator& integ,
   rep.K_after_rescale = kinetic_energy_grains(s);
   integ.synchronize(s, engine);  // the ledger reads s.last
   reset_ledger(s);
-  start_proto = {{"kind", "replica_start"}, {"slip", rep.slip}, {"delta", rep.delta}, {"Q", rep.Q},
-                 {"rattlers", rattler_indices(is_rattler)}, {"classification_window", rep.classification_window},
-                 {"window_samples", rep.window_samples}, {"K_before_rescale", rep.K_before_rescale},
-                 {"K_after_rescale", rep.K_after_rescale}};
+  start_proto = protocol_record(CheckpointKind::replica_start,
+                                {{"slip", rep.slip}, {"delta", rep.delta}, {"Q", rep.Q},
+                                 {"rattlers", rattler_indices(is_rattler)}, {"classification_window", rep.classification_window},
+                                 {"window_samples", rep.window_samples}, {"K_before_rescale", rep.K_before_rescale},
+                                 {"K_after_rescale", rep.K_after_rescale}});
   write_checkpoint(stem + ".start.ckpt", s, P, start_proto);  // forces current: synchronized above
   return start_proto;
 }
@@ -261,8 +262,8 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
                           const std::function<void(double, double)>& progress) {
   namespace fs = std::filesystem;
   Checkpoint c = load_checkpoint(path);
-  const std::string kind = c.protocol.value("kind", "");
-  const bool resuming = kind == "replica_running";
+  const std::optional<CheckpointKind> kind = kind_of(c.protocol);
+  const bool resuming = kind == CheckpointKind::replica_running;
   Params P = c.params;  // the physics is the checkpoint's; a resumed replica keeps its own settings too
   if (!resuming) {
     P.replica = settings.replica;
@@ -286,20 +287,20 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
   ReplicaReport rep;
   std::vector<int> is_rattler;  // at t_c
   nlohmann::json start_proto;
-  if (kind == "driven") {
+  if (kind == CheckpointKind::driven) {
     if (!c.protocol.contains("slip"))
       throw CheckpointError(path + ": a rolling checkpoint, not one at a slip end (use <prefix>.slip-NNNN.ckpt)");
     start_proto = start_from_slip(c, *engine, *integ, P, stem, rep, is_rattler);
-  } else if (kind == "replica_start") {
+  } else if (kind == CheckpointKind::replica_start) {
     start_proto = c.protocol;
     is_rattler = read_start(start_proto, s.p.size(), P, rep);
   } else if (resuming) {
     start_proto = c.protocol.at("start");
     is_rattler = read_start(start_proto, s.p.size(), P, rep);
-  } else if (kind == "replica_end") {
+  } else if (kind == CheckpointKind::replica_end) {
     throw CheckpointError(path + ": the end state of a finished replica (its outputs are whole): nothing to resume");
   } else {
-    throw CheckpointError(path + ": checkpoint kind '" + kind + "' cannot start a replica");
+    throw CheckpointError(path + ": checkpoint kind " + kind_text(c.protocol) + " cannot start a replica");
   }
   rep.t_c = resuming ? c.protocol.at("t_c").get<double>() : s.t;
   rep.at_start = compare_classifications(is_rattler, is_rattler, s.n_grains);
@@ -363,13 +364,13 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
   auto rolling_checkpoint = [&] {
     LoopState saved = L;
     saved.wall_before = wall_total();
-    const nlohmann::json proto = {
-        {"kind", "replica_running"}, {"start", start_proto}, {"t_c", rep.t_c}, {"plate_V_start", rep.plate_V_start},
+    const nlohmann::json proto = protocol_record(CheckpointKind::replica_running, {
+        {"start", start_proto}, {"t_c", rep.t_c}, {"plate_V_start", rep.plate_V_start},
         {"loop", saved}, {"bins", bins.state()},
         {"window", {{"counts", window.counts()}, {"n_samples", window.n_samples()}}},
         {"detector", state_to_json(detector.state())},
         {"outputs", {{"rattlers", classifications->bytes()}, {"dump", dump ? dump->bytes() : 0},
-                     {"vtu_frames", vtu ? vtu->frames() : std::vector<std::pair<double, std::string>>{}}}}};
+                     {"vtu_frames", vtu ? vtu->frames() : std::vector<std::pair<double, std::string>>{}}}}});
     integ->synchronize(s, *engine);
     write_checkpoint(latest, s, P, proto);
   };
@@ -507,8 +508,8 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
   rep.files.push_back(stem + ".json");
   if (rep.error.empty()) {  // finished: the outputs are whole; the end state stays for later measurements
     write_checkpoint(stem + ".end.ckpt", s, P,
-                     {{"kind", "replica_end"}, {"start", start_proto}, {"t_c", rep.t_c},
-                      {"rattlers", rattler_indices(L.is_rattler)}});
+                     protocol_record(CheckpointKind::replica_end, {{"start", start_proto}, {"t_c", rep.t_c},
+                                                                   {"rattlers", rattler_indices(L.is_rattler)}}));
     rep.files.push_back(stem + ".end.ckpt");
     fs::remove(latest);
   }

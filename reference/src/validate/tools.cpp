@@ -107,7 +107,7 @@ ExportedState export_lammps_state(const Params& P0, const std::string& from, con
   }
   fs::create_directories(dir);
   e.start_checkpoint = (fs::path(dir) / "start.ckpt").string();
-  write_checkpoint(e.start_checkpoint, s, P, {{"kind", "export"}});
+  write_checkpoint(e.start_checkpoint, s, P, protocol_record(CheckpointKind::exported));
   e.deck = export_lammps(s, P, dir, steps, dump_every);
   return e;
 }
@@ -119,7 +119,7 @@ ImportedState import_lammps_checkpoint(const std::string& data, const Params& P0
   auto engine = make_engine(st.params.integrate.engine, engine_config_for(s, st.params.integrate));
   evaluate_forces(s, *engine);
   reset_ledger(s);
-  write_checkpoint(checkpoint, s, st.params, {{"kind", "import"}, {"source", data}});
+  write_checkpoint(checkpoint, s, st.params, protocol_record(CheckpointKind::imported, {{"source", data}}));
   return st;
 }
 

@@ -72,7 +72,6 @@ class Integrator {
   void evaluate(System& s, Engine& engine);
   void ensure_current(System& s, Engine& engine) { if (!current_) evaluate(s, engine); }
   void mark_stale() { current_ = false; }
-  void advance_clock(System& s);
   // Throws std::invalid_argument naming the method if s has friction: only
   // velocity Verlet integrates rotation and advances histories once per step.
   void require_frictionless(const System& s) const;

@@ -61,5 +61,10 @@ void advance_clock(System& s, double dt);
 void velocity_verlet_step(System& s, Engine& engine, const StepConfig& config);
 // Throws InstabilityError if the state is not finite or an overlap is beyond the bound.
 void check_stability(const System& s, const StepConfig& config);
+// The end of every accepted step of every method: the clock advanced, then
+// the stability check. With `dissipated` (the step's normal dissipation, by
+// the methods whose only loss is the normal dashpot), D and D_normal += it first.
+void finish_step(System& s, const StepConfig& config);
+void finish_step(System& s, const StepConfig& config, double dissipated);
 
 }  // namespace granref
