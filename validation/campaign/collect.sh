@@ -17,7 +17,8 @@ for f in "$src"/replicas/*.bins.tsv; do
 done
 [ -f "$src/replicas/s0003-d10-q1.rattlers.tsv" ] && cp "$src/replicas/s0003-d10-q1.rattlers.tsv" "$dst/replicas/"
 # The engine-drift tests (tests/CMakeLists.txt) re-simulate one replica of each
-# paper campaign from its start: s0003-d10-q1 (frictionless), s0013-d2-q1 (frictional).
+# paper campaign from its start: s0003-d10-q1 (frictionless), s0013-d2-q1 (frictional),
+# s0001-d10-q1 (the screen's closest variant).
 # A campaign folder seeded with the committed replicas' summaries (to run only
 # the missing ones) does not hold that checkpoint: the committed one is kept.
 keep_start() {
@@ -28,5 +29,6 @@ keep_start() {
 case "$(basename "$dst")" in
   paper) keep_start s0003-d10-q1 ;;
   paper-friction) keep_start s0013-d2-q1 ;;
+  screen-closest) keep_start s0001-d10-q1 ;;
 esac
 echo "collected $(ls "$dst"/replicas/*.bins.tsv | wc -l) replicas into $dst"

@@ -13,7 +13,7 @@ granref=./build/release/reference/granref
 work=build/validation-campaign
 rm -rf "$work" && mkdir -p "$work"
 sides=()
-main() { [ "$1" = paper ] || [ "$1" = paper-friction ]; }  # the two campaigns at the paper's scale
+main() { [ "$1" = paper ] || [ "$1" = paper-friction ] || [ "$1" = screen-closest ]; }  # the campaigns at the paper's scale
 for d in validation/campaign/*/; do
   name=$(basename "$d")
   cp -r "$d" "$work/$name"
@@ -26,14 +26,17 @@ friction=()
 if [ -d "$work/paper-friction" ]; then
   cp "$work"/paper-friction/figures/*.png docs/figures/validation-friction/
   friction=(--friction "$work/paper-friction")
+  # the early-regime screen's closest variant (docs/validation.md): the fourth column
+  [ -d "$work/screen-closest" ] && friction+=(--closest "$work/screen-closest")
 fi
 if [ "${1:-}" = "--expected" ]; then
-  for name in paper paper-friction; do
+  for name in paper paper-friction screen-closest; do
     [ -d "$work/$name" ] && cp "$work/$name/analysis.json" "validation/campaign/$name/expected-analysis.json"
   done
 fi
 cat "$work/paper.table.txt"
 [ -d "$work/paper-friction" ] && { echo; cat "$work/paper-friction.table.txt"; }
+[ -d "$work/screen-closest" ] && { echo; cat "$work/screen-closest.table.txt"; }
 echo
 /usr/bin/python3 validation/campaign/report.py "${friction[@]}" "$work/paper" "${sides[@]}"
 # docs/validation.md's three-column table, rewritten in place (ctest docs_validation_table checks it)

@@ -5,8 +5,12 @@ campaign folder (manifest.json, analysis.json, replicas/<id>.json).
     /usr/bin/python3 validation/campaign/report.py [--friction FRICTIONAL] FOLDER [SIDE_FOLDER ...]
 
 FOLDER is the frictionless campaign; with --friction, the frictional one is a
-third column (paper | frictionless | frictional). Side folders (sensitivity
-campaigns) get one summary row each.
+third column (paper | frictionless | frictional), and with --closest as well,
+the early-regime screen's closest variant's campaign a fourth, headed by the
+model parameters in which it differs from the frictional one. Side folders
+(sensitivity campaigns) get one summary row each.
+
+    /usr/bin/python3 validation/campaign/report.py --friction FRICTIONAL [--closest CLOSEST] FOLDER [SIDE_FOLDER ...]
 """
 import json
 import math
@@ -137,7 +141,19 @@ def rows(folder):
     return out
 
 
-def main(folder, sides, friction=None):
+MODEL_SECTIONS = ("contact", "scene", "drive", "integrate", "prepare", "rattler")  # not the protocol's own
+
+
+def model_difference(base, other):
+    """The model parameters in which campaign folder `other` differs from
+    `base` (their manifests' parameters), as "section.key = value, ..."."""
+    pa, pb = (json.load(open(os.path.join(f, "manifest.json")))["parameters"] for f in (base, other))
+    diff = [f"{sec}.{k} = {pb[sec][k]:g}" if isinstance(pb[sec][k], float) else f"{sec}.{k} = {pb[sec][k]}"
+            for sec in MODEL_SECTIONS for k in sorted(pb.get(sec, {})) if pa.get(sec, {}).get(k) != pb[sec][k]]
+    return ", ".join(diff) if diff else "the same model"
+
+
+def main(folder, sides, friction=None, closest=None):
     a = rows(folder)
     if friction is None:
         print("| quantity | paper | granref |")
@@ -146,10 +162,14 @@ def main(folder, sides, friction=None):
             print(f"| {q} | {p} | {v} |")
     else:
         b = dict((q, v) for q, p, v in rows(friction))
-        print("| quantity | paper | granref, frictionless (mu = 0) | granref, frictional (mu = 0.5) |")
-        print("|---|---|---|---|")
+        c = dict((q, v) for q, p, v in rows(closest)) if closest else None
+        head = "| quantity | paper | granref, frictionless (mu = 0) | granref, frictional (mu = 0.5) |"
+        if c is not None:
+            head += f" granref, the screen's closest variant ({model_difference(friction, closest)}) |"
+        print(head)
+        print("|---|---|---|---|" + ("---|" if c is not None else ""))
         for q, p, v in a:
-            print(f"| {q} | {p} | {v} | {b.get(q, '-')} |")
+            print(f"| {q} | {p} | {v} | {b.get(q, '-')} |" + (f" {c.get(q, '-')} |" if c is not None else ""))
     if sides:
         print("\n| side campaign | replicas | psi1 | psi2 | tau_c | one power law psi | joint psi1, psi2 | rattler fraction at tau_end (%) | rattlers' K share (%) |")
         print("|---|---|---|---|---|---|---|---|---|")
@@ -199,8 +219,12 @@ def rattler_sensitivity(folders, rid="s0003-d10-q1", lo=500.0, hi=2000.0):
 
 if __name__ == "__main__":
     args = sys.argv[1:]
-    friction = None
+    friction = closest = None
     if args[:1] == ["--friction"]:
         friction, args = args[1], args[2:]
-    main(args[0], [s for s in args[1:] if "rattler" not in os.path.basename(s.rstrip("/"))], friction)
+    if args[:1] == ["--closest"]:
+        if friction is None:
+            raise SystemExit("report.py: --closest needs --friction first (its column is read against the frictional one)")
+        closest, args = args[1], args[2:]
+    main(args[0], [s for s in args[1:] if "rattler" not in os.path.basename(s.rstrip("/"))], friction, closest)
     rattler_sensitivity([args[0]] + [s for s in args[1:] if "rattler" in os.path.basename(s.rstrip("/"))])
