@@ -308,181 +308,219 @@ std::vector<int> select_slips(const ReplicaSet& set, const std::vector<Slip>& sl
   return chosen;
 }
 
-CampaignReport run_campaign(const Params& P0, std::ostream* log, const CampaignMode& mode) {
-  if (mode.task >= 0 && mode.plan) throw UsageError("--plan and --task: one or the other");
-  if (mode.share_size > 0 && (mode.plan || mode.task >= 0)) throw UsageError("a share of the tasks: not with --plan or --task");
-  const fs::path root(P0.output.dir);
-  fs::create_directories(root / "driven");
-  fs::create_directories(root / "replicas");
-  fs::create_directories(root / "entries");
-  fs::create_directories(root / "locks");
-  if (mode.task >= 0 || mode.share_size > 0) return run_tasks(P0, log, mode);
-  const auto wall0 = std::chrono::steady_clock::now();
-  CampaignReport rep;
-  rep.manifest = (root / "manifest.json").string();
-  // The manifest has one writer: the process that holds manifest.lock.
-  FileLock folder_lock(root / "manifest.lock");
-  if (!folder_lock.held())
-    throw std::runtime_error(root.string() + ": another granref campaign is running on this folder (it holds " +
-                             (root / "manifest.lock").string() + "); wait for it to end");
-  std::mutex manifest_lock;  // guards the manifest and the log, which the workers share
-  auto say = [&](const std::string& line) {
-    if (!log) return;
-    std::lock_guard<std::mutex> lock(manifest_lock);
-    *log << line << std::endl;
-  };
+namespace {
 
-  // The manifest: refuse a folder that holds another case's campaign.
-  const nlohmann::json params = params_to_json(P0);
+// The folder's one writer (the process holding manifest.lock): the manifest
+// and the log, which the campaign's workers share under `lock`.
+struct Gatherer {
+  fs::path root;
+  std::string path;  // manifest.json
   nlohmann::json manifest;
-  if (fs::exists(rep.manifest)) {
-    manifest = read_json(rep.manifest);
-    check_same_case(root, P0, &manifest);
-  } else {
-    manifest = {{"granref_version", GRANREF_VERSION}, {"parameters", params},
-                {"driven", {{"status", "pending"}}}, {"replicas", nlohmann::json::object()}};
+  std::ostream* log = nullptr;
+  std::mutex lock;
+  void say(const std::string& line) {  // takes the lock
+    if (!log) return;
+    std::lock_guard<std::mutex> guard(lock);
+    *log << line << std::endl;
   }
-  auto save = [&] {  // callers hold manifest_lock (or run single-threaded)
-    write_json_atomic(rep.manifest, manifest);
-  };
-  write_file_atomic((root / "case.toml").string(), params_to_toml(P0));
-  save();
+  void save() { write_json_atomic(path, manifest); }  // callers hold the lock, or run single-threaded
+};
 
-  // 1. The driven run.
-  const Params driven = driven_params(P0, root);
+// The manifest there, or a new one; refuses a folder that holds another
+// case's campaign. Writes the full case beside it.
+void open_manifest(const Params& P0, Gatherer& g) {
+  if (fs::exists(g.path)) {
+    g.manifest = read_json(g.path);
+    check_same_case(g.root, P0, &g.manifest);
+  } else {
+    g.manifest = {{"granref_version", GRANREF_VERSION}, {"parameters", params_to_json(P0)},
+                  {"driven", {{"status", "pending"}}}, {"replicas", nlohmann::json::object()}};
+  }
+  write_file_atomic((g.root / "case.toml").string(), params_to_toml(P0));
+  g.save();
+}
+
+// 1. The driven run: done already, resumed from its rolling checkpoint, or
+// run from the start. Its slip catalogue.
+std::vector<Slip> driven_phase(const Params& P0, Gatherer& g, CampaignReport& rep) {
+  const Params driven = driven_params(P0, g.root);
   const std::string driven_json = driven.output.dir + "/run.json";
-  if (manifest["driven"]["status"] != "done" || !fs::exists(driven_json)) {
+  if (g.manifest["driven"]["status"] != "done" || !fs::exists(driven_json)) {
     rep.driven_ran = true;
-    manifest["driven"]["status"] = "running";
-    save();
+    g.manifest["driven"]["status"] = "running";
+    g.save();
     const std::string latest = driven.output.dir + "/run.latest.ckpt";
     DriveReport dr;
     if (fs::exists(latest) && fs::exists(driven.output.dir + "/run.series.tsv.partial")) {
-      say("driven run: resuming from " + latest);
+      g.say("driven run: resuming from " + latest);
       dr = resume_driven(latest, {}, driven.output.dir);
     } else {
-      say("driven run: preparing and driving to " + std::to_string(P0.campaign.n_slips) + " slips");
+      g.say("driven run: preparing and driving to " + std::to_string(P0.campaign.n_slips) + " slips");
       dr = run_driven(driven);
     }
     const bool interrupted = dr.stop_reason == "signal";
-    manifest["driven"] = {{"status", !dr.error.empty() ? "failed" : interrupted ? "interrupted" : "done"}, {"error", dr.error},
-                          {"dir", "driven"}, {"t_end", dr.t_end}, {"wall_seconds", dr.wall_seconds},
-                          {"slips_found", dr.slips.size()}, {"slips_requested", P0.campaign.n_slips}};
-    save();
+    g.manifest["driven"] = {{"status", !dr.error.empty() ? "failed" : interrupted ? "interrupted" : "done"},
+                            {"error", dr.error}, {"dir", "driven"}, {"t_end", dr.t_end},
+                            {"wall_seconds", dr.wall_seconds}, {"slips_found", dr.slips.size()},
+                            {"slips_requested", P0.campaign.n_slips}};
+    g.save();
     if (!dr.error.empty()) throw std::runtime_error("driven run failed: " + dr.error);
     if (interrupted) throw std::runtime_error("interrupted during the driven run: run the same command again to resume");
-    say(fmt::format("driven run: {} slips by t = {:.1f} ({:.1f} s)", dr.slips.size(), dr.t_end, dr.wall_seconds));
+    g.say(fmt::format("driven run: {} slips by t = {:.1f} ({:.1f} s)", dr.slips.size(), dr.t_end, dr.wall_seconds));
   } else {
-    say("driven run: already done");
+    g.say("driven run: already done");
   }
-  const nlohmann::json dj = read_json(driven_json);
-  const auto slips = dj.at("slips").get<std::vector<Slip>>();
-  rep.slips_found = int(slips.size());
+  return read_json(driven_json).at("slips").get<std::vector<Slip>>();
+}
 
-  // 2. The replicas every set asks for.
+// 2. The replicas every set asks for, in the sets' order; one asked for by
+// two sets runs once, to the longer tau_max.
+std::vector<Job> jobs_asked(const Params& P0, const std::vector<Slip>& slips, Gatherer& g) {
   std::vector<Job> jobs;
   for (const auto& set : P0.campaign.sets) {
     for (int k : set.slips)
       if (k >= int(slips.size()))
-        say(fmt::format("slip {} did not occur (only {} found): its replicas are skipped", k, slips.size()));
-    const std::vector<int> chosen = select_slips(set, slips);
+        g.say(fmt::format("slip {} did not occur (only {} found): its replicas are skipped", k, slips.size()));
     const double tau_max = set.tau_max > 0 ? set.tau_max : P0.replica.tau_max;
-    for (int k : chosen)
+    for (int k : select_slips(set, slips))
       for (double delta : set.deltas)
         for (double Q : set.qs) {
           const std::string id = replica_id(k, delta, Q);
           const auto it = std::find_if(jobs.begin(), jobs.end(), [&](const Job& j) { return j.id == id; });
           if (it == jobs.end()) jobs.push_back({id, k, delta, Q, tau_max});
-          else it->tau_max = std::max(it->tau_max, tau_max);  // asked for by two sets: the longer
+          else it->tau_max = std::max(it->tau_max, tau_max);
         }
   }
-  rep.replicas_total = int(jobs.size());
-  // A replica with an entry is done when the entry and its files verify;
-  // else it runs again, and the log says why. (A campaign written before
-  // entries existed: its manifest's word and the replica's summary.)
+  return jobs;
+}
+
+// The jobs not done. A replica with an entry is done when the entry and its
+// files verify; else it runs again, and the log says why. (A campaign
+// written before entries existed: its manifest's word and the replica's
+// summary.)
+std::vector<Job> jobs_to_run(const std::vector<Job>& jobs, Gatherer& g, CampaignReport& rep) {
   std::vector<Job> todo;
   for (const auto& j : jobs) {
-    auto& m = manifest["replicas"][j.id];
-    if (fs::exists(entry_path(root, j.id))) {
-      const std::string why = broken(root, j.id);
+    auto& m = g.manifest["replicas"][j.id];
+    if (fs::exists(entry_path(g.root, j.id))) {
+      const std::string why = broken(g.root, j.id);
       if (why.empty()) {
-        m = read_json(entry_path(root, j.id).string());
+        m = read_json(entry_path(g.root, j.id).string());
         ++rep.replicas_skipped;
         continue;
       }
-      say("replica " + j.id + ": " + why + "; running it again");
+      g.say("replica " + j.id + ": " + why + "; running it again");
       rep.redone.push_back(j.id);
-    } else if (m.is_object() && m.value("status", "") == "done" && fs::exists(root / "replicas" / (j.id + ".json"))) {
+    } else if (m.is_object() && m.value("status", "") == "done" && fs::exists(g.root / "replicas" / (j.id + ".json"))) {
       ++rep.replicas_skipped;
       continue;
     }
     m = {{"status", "pending"}, {"slip", j.slip}, {"delta", j.delta}, {"Q", j.Q}, {"tau_max", j.tau_max}};
     todo.push_back(j);
   }
-  save();
-  if (rep.replicas_skipped) say(fmt::format("{} replicas already done", rep.replicas_skipped));
+  g.save();
+  if (rep.replicas_skipped) g.say(fmt::format("{} replicas already done", rep.replicas_skipped));
+  return todo;
+}
 
-  if (mode.plan) {
-    // Every job in a fixed order (task K is the same replica at every
-    // invocation), each as one self-contained command.
-    nlohmann::json tasks = nlohmann::json::array();
-    std::string lines;
-    const fs::path abs_root = fs::absolute(root);
-    for (std::size_t k = 0; k < jobs.size(); ++k) {
-      tasks.push_back(job_to_json(jobs[k]));
-      lines += fmt::format("{} campaign {} -o {} --task {}\n", mode.program, (abs_root / "case.toml").string(),
-                           abs_root.string(), k);
-    }
-    write_json_atomic((root / "plan.json").string(), {{"granref_version", GRANREF_VERSION}, {"slips_found", slips.size()},
-                                                       {"tasks", tasks}});
-    write_file_atomic((root / "tasks.txt").string(), lines);
-    rep.plan = (root / "plan.json").string();
-    rep.replicas_pending = int(todo.size());
-    rep.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    say(fmt::format("plan: {} tasks ({} not done) in {}; one command per task in {}", jobs.size(), todo.size(), rep.plan,
-                    (root / "tasks.txt").string()));
-    return rep;
+// --plan: every job in a fixed order (task K is the same replica at every
+// invocation), in plan.json, and each as one self-contained command in
+// tasks.txt.
+void write_plan(const std::vector<Job>& jobs, std::size_t slips_found, const std::string& program, Gatherer& g,
+                CampaignReport& rep) {
+  nlohmann::json tasks = nlohmann::json::array();
+  std::string lines;
+  const fs::path abs_root = fs::absolute(g.root);
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    tasks.push_back(job_to_json(jobs[k]));
+    lines += fmt::format("{} campaign {} -o {} --task {}\n", program, (abs_root / "case.toml").string(), abs_root.string(), k);
   }
+  write_json_atomic((g.root / "plan.json").string(),
+                    {{"granref_version", GRANREF_VERSION}, {"slips_found", slips_found}, {"tasks", tasks}});
+  write_file_atomic((g.root / "tasks.txt").string(), lines);
+  rep.plan = (g.root / "plan.json").string();
+}
 
+// 3. The jobs on campaign.workers threads, the manifest updated as each
+// starts and ends. Returns the number of workers.
+int run_jobs(const Params& P0, const std::vector<Job>& todo, Gatherer& g, CampaignReport& rep) {
   const int workers = worker_count(P0, todo.size());
   std::atomic<std::size_t> next{0};
   std::atomic<int> n_run{0}, n_failed{0}, n_elsewhere{0}, n_done_since{0};
+  auto say = [&](const std::string& line) { g.say(line); };
   auto worker = [&] {
     for (std::size_t k = next++; k < todo.size(); k = next++) {
       const Job& j = todo[k];
       {
-        std::lock_guard<std::mutex> guard(manifest_lock);
-        manifest["replicas"][j.id]["status"] = "running";
-        save();
+        std::lock_guard<std::mutex> guard(g.lock);
+        g.manifest["replicas"][j.id]["status"] = "running";
+        g.save();
       }
-      const auto [taken, entry] = take_job(P0, root, j, say);
-      // (say takes manifest_lock itself: before the guard)
-      if (taken == Taken::elsewhere) say("replica " + j.id + ": running in another process; left to it");
-      if (taken == Taken::done) say("replica " + j.id + ": done by another process meanwhile");
-      std::lock_guard<std::mutex> guard(manifest_lock);
+      const auto [taken, entry] = take_job(P0, g.root, j, say);
+      // (say takes the lock itself: before the guard)
+      if (taken == Taken::elsewhere) g.say("replica " + j.id + ": running in another process; left to it");
+      if (taken == Taken::done) g.say("replica " + j.id + ": done by another process meanwhile");
+      std::lock_guard<std::mutex> guard(g.lock);
       if (taken == Taken::elsewhere) {  // a --task process has it: its entry is gathered by the next invocation
-        manifest["replicas"][j.id]["status"] = "running elsewhere";
+        g.manifest["replicas"][j.id]["status"] = "running elsewhere";
         ++n_elsewhere;
       } else {
         if (taken == Taken::done) ++n_done_since;
         else (entry.value("status", "") == "done" ? n_run : n_failed)++;
-        manifest["replicas"][j.id] = entry;
+        g.manifest["replicas"][j.id] = entry;
       }
-      save();
+      g.save();
     }
   };
-  say(fmt::format("{} replicas to run on {} worker(s)", todo.size(), workers));
+  g.say(fmt::format("{} replicas to run on {} worker(s)", todo.size(), workers));
   on_workers(workers, worker);
   rep.replicas_run = n_run;
   rep.replicas_failed = n_failed;
   rep.replicas_elsewhere = n_elsewhere;
   rep.replicas_skipped += n_done_since;
-  rep.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  manifest["last_invocation"] = {{"replicas_run", rep.replicas_run}, {"replicas_skipped", rep.replicas_skipped},
-                                 {"replicas_failed", rep.replicas_failed}, {"replicas_elsewhere", rep.replicas_elsewhere},
-                                 {"replicas_redone", rep.redone}, {"workers", workers},
-                                 {"wall_seconds", rep.wall_seconds}};
-  save();
+  return workers;
+}
+
+}  // namespace
+
+CampaignReport run_campaign(const Params& P0, std::ostream* log, const CampaignMode& mode) {
+  if (mode.task >= 0 && mode.plan) throw UsageError("--plan and --task: one or the other");
+  if (mode.share_size > 0 && (mode.plan || mode.task >= 0)) throw UsageError("a share of the tasks: not with --plan or --task");
+  const fs::path root(P0.output.dir);
+  for (const char* sub : {"driven", "replicas", "entries", "locks"}) fs::create_directories(root / sub);
+  if (mode.task >= 0 || mode.share_size > 0) return run_tasks(P0, log, mode);
+  const auto wall0 = std::chrono::steady_clock::now();
+  auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); };
+  CampaignReport rep;
+  Gatherer g;
+  g.root = root;
+  g.path = rep.manifest = (root / "manifest.json").string();
+  g.log = log;
+  // The manifest has one writer: the process that holds manifest.lock.
+  FileLock folder_lock(root / "manifest.lock");
+  if (!folder_lock.held())
+    throw std::runtime_error(root.string() + ": another granref campaign is running on this folder (it holds " +
+                             (root / "manifest.lock").string() + "); wait for it to end");
+  open_manifest(P0, g);
+  const std::vector<Slip> slips = driven_phase(P0, g, rep);
+  rep.slips_found = int(slips.size());
+  const std::vector<Job> jobs = jobs_asked(P0, slips, g);
+  rep.replicas_total = int(jobs.size());
+  const std::vector<Job> todo = jobs_to_run(jobs, g, rep);
+  if (mode.plan) {
+    write_plan(jobs, slips.size(), mode.program, g, rep);
+    rep.replicas_pending = int(todo.size());
+    rep.wall_seconds = wall();
+    g.say(fmt::format("plan: {} tasks ({} not done) in {}; one command per task in {}", jobs.size(), todo.size(), rep.plan,
+                      (root / "tasks.txt").string()));
+    return rep;
+  }
+  const int workers = run_jobs(P0, todo, g, rep);
+  rep.wall_seconds = wall();
+  g.manifest["last_invocation"] = {{"replicas_run", rep.replicas_run}, {"replicas_skipped", rep.replicas_skipped},
+                                   {"replicas_failed", rep.replicas_failed}, {"replicas_elsewhere", rep.replicas_elsewhere},
+                                   {"replicas_redone", rep.redone}, {"workers", workers}, {"wall_seconds", rep.wall_seconds}};
+  g.save();
   return rep;
 }
 
