@@ -381,3 +381,10 @@ add_test(NAME cli_campaign_slurm
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/campaign_slurm.sh $<TARGET_FILE:granref> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/cli-campaign-slurm)
 set_tests_properties(cli_campaign_slurm PROPERTIES LABELS "distributed;cli" SKIP_RETURN_CODE 77)
+
+# A stop request (SIGINT) during a campaign's replica and during `granref
+# replica`: exit 1, a rolling checkpoint, and the resume to the same bytes.
+add_test(NAME cli_campaign_interrupt
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/campaign_interrupt.sh $<TARGET_FILE:granref>
+          ${CMAKE_CURRENT_BINARY_DIR}/cli-campaign-interrupt)
+set_tests_properties(cli_campaign_interrupt PROPERTIES LABELS "cli")

@@ -83,6 +83,11 @@ int cmd_replica(const std::string& checkpoint, const std::string& case_path, con
   progress.counting("tau");
   const auto rep = run_replica(checkpoint, P, [&](double tau, double tau_max) { progress("replica", tau, tau_max); });
   progress.end_line();
+  if (rep.interrupted) {
+    std::cout << fmt::format("interrupted by a signal at tau = {:.4g}; resume with: granref replica {} -o {} --prefix {}\n",
+                             rep.tau_end, rep.files.front(), P.output.dir, P.output.prefix);
+    return kFailed;
+  }
   std::cout << fmt::format("replica of slip {} (t_s = {:.3f}): t_c = t_s + {}, Q = {}; {} rattlers at t_c ({:.1f}%); "
                            "tau_end = {:.4g}, K = {:.4g} -> {:.4g}; {:.3g} s wall ({:.3g} s per decade of tau)\n",
                            rep.slip.index, rep.t_s, rep.delta, rep.Q, rep.at_start.n_rattlers,

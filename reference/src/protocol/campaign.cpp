@@ -24,6 +24,7 @@
 #include "granref/io/output.hpp"
 #include "granref/protocol/drive.hpp"
 #include "granref/protocol/replica.hpp"
+#include "granref/protocol/stop.hpp"
 
 namespace granref {
 namespace fs = std::filesystem;
@@ -151,6 +152,11 @@ nlohmann::json run_job(const Params& P0, const fs::path& root, const Job& j,
     const bool resume = fs::exists(latest) && fs::exists(root / "replicas" / (j.id + ".rattlers.tsv.partial"));
     if (resume) say("replica " + j.id + ": resuming from " + fs::relative(latest, root).string());
     const ReplicaReport r = run_replica(resume ? latest.string() : slip_checkpoint_path(driven_params(P0, root), j.slip), R);
+    if (r.interrupted) {  // no entry: the next invocation resumes it from its rolling checkpoint
+      say(fmt::format("replica {} interrupted at tau = {:.4g}; it resumes from {} when the campaign runs again", j.id,
+                      r.tau_end, fs::relative(latest, root).string()));
+      return {{"status", "interrupted"}, {"slip", j.slip}, {"delta", j.delta}, {"Q", j.Q}, {"tau_max", j.tau_max}};
+    }
     std::vector<std::string> files;
     std::vector<std::uintmax_t> sizes;
     for (const auto& f : r.files) {
@@ -193,6 +199,11 @@ std::pair<Taken, nlohmann::json> take_job(const Params& P0, const fs::path& root
   if (!lock.held()) return {Taken::elsewhere, nullptr};
   if (done()) return {Taken::done, read_json(entry_path(root, j.id).string())};  // finished meanwhile
   return {Taken::ran, run_job(P0, root, j, say)};
+}
+
+[[noreturn]] void throw_interrupted(int replicas) {
+  throw std::runtime_error(fmt::format("interrupted by a signal: {} replica(s) stopped at their rolling checkpoints; run "
+                                       "the same command again to resume", replicas));
 }
 
 // campaign.workers threads (0: every core), no more than there are jobs.
@@ -260,9 +271,9 @@ CampaignReport run_tasks(const Params& P0, std::ostream* log, const CampaignMode
   };
   const int workers = mode.task >= 0 ? 1 : worker_count(P0, std::size_t(n));
   std::atomic<std::size_t> next{0};
-  std::atomic<int> n_run{0}, n_failed{0}, n_elsewhere{0}, n_done{0};
+  std::atomic<int> n_run{0}, n_failed{0}, n_elsewhere{0}, n_done{0}, n_interrupted{0};
   auto worker = [&] {
-    for (std::size_t i = next++; i < order.size(); i = next++) {
+    for (std::size_t i = next++; i < order.size() && !stop_requested(); i = next++) {
       const int k = order[i];
       const Job j = job_from_json(tasks[std::size_t(k)]);
       const auto [taken, entry] = take_job(P0, root, j, say);
@@ -276,7 +287,7 @@ CampaignReport run_tasks(const Params& P0, std::ostream* log, const CampaignMode
         if (mode.task >= 0) say(fmt::format("task {} (replica {}): already done", k, j.id));
         ++n_done;
       } else {
-        (entry.value("status", "") == "done" ? n_run : n_failed)++;
+        ++(entry.value("status", "") == "done" ? n_run : entry.value("status", "") == "interrupted" ? n_interrupted : n_failed);
       }
     }
   };
@@ -285,7 +296,9 @@ CampaignReport run_tasks(const Params& P0, std::ostream* log, const CampaignMode
   rep.replicas_failed = n_failed;
   rep.replicas_elsewhere = n_elsewhere;
   rep.replicas_skipped = n_done;
+  rep.replicas_interrupted = n_interrupted;
   rep.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  if (stop_requested()) throw_interrupted(rep.replicas_interrupted);
   return rep;
 }
 
@@ -446,10 +459,10 @@ void write_plan(const std::vector<Job>& jobs, std::size_t slips_found, const std
 int run_jobs(const Params& P0, const std::vector<Job>& todo, Gatherer& g, CampaignReport& rep) {
   const int workers = worker_count(P0, todo.size());
   std::atomic<std::size_t> next{0};
-  std::atomic<int> n_run{0}, n_failed{0}, n_elsewhere{0}, n_done_since{0};
+  std::atomic<int> n_run{0}, n_failed{0}, n_elsewhere{0}, n_done_since{0}, n_interrupted{0};
   auto say = [&](const std::string& line) { g.say(line); };
   auto worker = [&] {
-    for (std::size_t k = next++; k < todo.size(); k = next++) {
+    for (std::size_t k = next++; k < todo.size() && !stop_requested(); k = next++) {
       const Job& j = todo[k];
       {
         std::lock_guard<std::mutex> guard(g.lock);
@@ -466,7 +479,7 @@ int run_jobs(const Params& P0, const std::vector<Job>& todo, Gatherer& g, Campai
         ++n_elsewhere;
       } else {
         if (taken == Taken::done) ++n_done_since;
-        else (entry.value("status", "") == "done" ? n_run : n_failed)++;
+        else ++(entry.value("status", "") == "done" ? n_run : entry.value("status", "") == "interrupted" ? n_interrupted : n_failed);
         g.manifest["replicas"][j.id] = entry;
       }
       g.save();
@@ -478,6 +491,7 @@ int run_jobs(const Params& P0, const std::vector<Job>& todo, Gatherer& g, Campai
   rep.replicas_failed = n_failed;
   rep.replicas_elsewhere = n_elsewhere;
   rep.replicas_skipped += n_done_since;
+  rep.replicas_interrupted = n_interrupted;
   return workers;
 }
 
@@ -519,8 +533,10 @@ CampaignReport run_campaign(const Params& P0, std::ostream* log, const CampaignM
   rep.wall_seconds = wall();
   g.manifest["last_invocation"] = {{"replicas_run", rep.replicas_run}, {"replicas_skipped", rep.replicas_skipped},
                                    {"replicas_failed", rep.replicas_failed}, {"replicas_elsewhere", rep.replicas_elsewhere},
-                                   {"replicas_redone", rep.redone}, {"workers", workers}, {"wall_seconds", rep.wall_seconds}};
+                                   {"replicas_redone", rep.redone}, {"workers", workers}, {"wall_seconds", rep.wall_seconds},
+                                   {"replicas_interrupted", rep.replicas_interrupted}};
   g.save();
+  if (stop_requested()) throw_interrupted(rep.replicas_interrupted);
   return rep;
 }
 

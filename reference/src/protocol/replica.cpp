@@ -21,6 +21,7 @@
 #include "granref/protocol/cadence.hpp"
 #include "granref/observe/metadata.hpp"
 #include "granref/protocol/prepare.hpp"
+#include "granref/protocol/stop.hpp"
 
 namespace granref {
 namespace {
@@ -475,9 +476,17 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
       .every(2000, [&](long long) { if (progress) progress(tau, P.replica.tau_max); });
   if (!resuming) snapshot();
   try {
-    cadence.run(L.k, n_steps, [&] { integ->step(s, *engine); });
+    cadence.run(L.k, n_steps, [&] { integ->step(s, *engine); }, [] { return stop_requested(); });
   } catch (const InstabilityError& e) {
     rep.error = e.what();  // the last rolling checkpoint stays: the last good state
+  }
+  if (rep.error.empty() && L.k < n_steps) {  // stopped by a request, after step L.k and all its outputs
+    rolling_checkpoint();
+    rep.interrupted = true;
+    rep.wall_seconds = wall_total();
+    rep.tau_end = s.t - rep.t_s;
+    rep.files = {latest};
+    return rep;
   }
   rep.wall_seconds = wall_total();
   rep.steps = s.step;

@@ -43,6 +43,7 @@ struct CampaignReport {
   int replicas_total = 0, replicas_run = 0, replicas_skipped = 0, replicas_failed = 0;
   int replicas_elsewhere = 0;  // their lock held by another process: left to it
   int replicas_pending = 0;    // with mode.plan: not done yet
+  int replicas_interrupted = 0;  // stopped by a stop request at their rolling checkpoints
   std::vector<std::string> redone;  // entries that did not verify, run again
   bool driven_ran = false;
   double wall_seconds = 0.0;
@@ -59,7 +60,10 @@ struct CampaignMode {
   std::string log_prefix;           // before every log line (an MPI rank's "rank 2: ")
 };
 
-// log receives one line per finished step (thread-safe); may be null.
+// log receives one line per finished step (thread-safe); may be null. A stop
+// request (SIGINT, SIGTERM) stops every running replica at a rolling
+// checkpoint and starts no other; run_campaign then throws, saying to run
+// the same command again, which resumes them.
 CampaignReport run_campaign(const Params& P, std::ostream* log = nullptr, const CampaignMode& mode = {});
 
 std::string replica_id(int slip, double delta, double Q);

@@ -29,6 +29,11 @@
 //     resumes a killed replica and writes the uninterrupted one's outputs byte
 //     for byte; a finished replica removes it (and writes its end state,
 //     <prefix>.end.ckpt, with the last classification), an unstable one keeps it.
+//  8. A stop request (SIGINT, SIGTERM: protocol/stop.hpp) ends the loop after
+//     the step under way: a rolling checkpoint there, the outputs left as
+//     .partial files and no summary, so that running it again (from
+//     <prefix>.latest.ckpt, or the campaign again) resumes bitwise;
+//     `interrupted` says so.
 #include <functional>
 #include <string>
 #include <vector>
@@ -67,6 +72,7 @@ struct ReplicaReport {
   double wall_seconds = 0.0;
   double wall_seconds_per_decade = 0.0;
   std::string error;
+  bool interrupted = false;  // by a stop request: resumable from files[0], nothing else written
   std::vector<std::string> files;
 };
 
