@@ -259,6 +259,70 @@ nlohmann::json replica_json(const std::string& path, const Params& P, System& s,
 
 }  // namespace
 
+namespace {
+
+// What the evolution loop carries besides the System: the log bins, the
+// contact window, the slip detector, the loop state and the writers of the
+// .partial outputs. A rolling checkpoint holds all of it.
+struct ReplicaLoop {
+  explicit ReplicaLoop(const Params& P)
+      : bins(P.replica.bins_per_decade, kQuantities),
+        detector(P.run.slip_threshold, P.run.slip_min_duration, P.scene.Lx * P.scene.Ly) {}
+  LogBins bins;
+  PersistentContacts window;
+  SlipDetector detector;
+  LoopState L;
+  std::unique_ptr<TsvWriter> classifications;
+  std::unique_ptr<VtuSeriesWriter> vtu;
+  std::unique_ptr<LammpsDumpWriter> dump;
+};
+
+// The loop of a replica's rolling checkpoint (its protocol record pr), with
+// its outputs reopened at the byte counts it recorded.
+ReplicaLoop restored_loop(const nlohmann::json& pr, const Params& P, const std::string& stem) {
+  ReplicaLoop r(P);
+  r.L = pr.at("loop").get<LoopState>();
+  r.bins.restore(pr.at("bins"));
+  r.window.restore(pr.at("window").at("counts").get<std::vector<std::pair<std::uint64_t, int>>>(),
+                   pr.at("window").at("n_samples").get<int>());
+  r.detector.restore(state_from_json(pr.at("detector")));
+  const auto& out = pr.at("outputs");
+  r.classifications = std::make_unique<TsvWriter>(stem + ".rattlers.tsv", kRattlerColumns.size(),
+                                                  out.at("rattlers").get<std::uint64_t>());
+  if (P.replica.snapshots) {
+    r.vtu = std::make_unique<VtuSeriesWriter>(stem, out.at("vtu_frames").get<std::vector<std::pair<double, std::string>>>());
+    r.dump = std::make_unique<LammpsDumpWriter>(stem + ".dump", out.at("dump").get<std::uint64_t>());
+  }
+  return r;
+}
+
+// A fresh loop at t_c (state s, classification is_rattler), with new outputs.
+ReplicaLoop fresh_loop(const System& s, Engine& engine, const Params& P, const ReplicaReport& rep,
+                       const std::vector<int>& is_rattler, const std::string& stem, double dt) {
+  ReplicaLoop r(P);
+  LoopState& L = r.L;
+  L.n_steps = std::max<long long>(0, std::llround((P.replica.tau_max - (s.t - rep.t_s)) / dt));
+  L.X_c = L.X_mid = s.top.X;
+  L.K_prev = kinetic_energy_grains(s);
+  L.tau_prev = s.t - rep.t_s;
+  L.current_rattlers = rep.at_start.n_rattlers;
+  L.is_rattler = is_rattler;
+  L.prev_rattler_contacts = rattler_contacts(engine.contact_pairs(s.p), is_rattler);
+  L.decade_of_last_snapshot = std::floor(std::log10(std::max(s.t - rep.t_s, dt)));
+  r.classifications = std::make_unique<TsvWriter>(
+      stem + ".rattlers.tsv",
+      std::vector<std::string>{"granref " GRANREF_VERSION " replica: rattler classification at the end of each "
+                               "window W; n_changed and jaccard compare with the previous one"},
+      kRattlerColumns);
+  if (P.replica.snapshots) {
+    r.vtu = std::make_unique<VtuSeriesWriter>(stem);
+    r.dump = std::make_unique<LammpsDumpWriter>(stem + ".dump");
+  }
+  return r;
+}
+
+}  // namespace
+
 ReplicaReport run_replica(const std::string& path, const Params& settings,
                           const std::function<void(double, double)>& progress) {
   namespace fs = std::filesystem;
@@ -308,48 +372,17 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
   rep.plate_V_start = resuming ? c.protocol.at("plate_V_start").get<double>() : s.top.VX;
   rep.files.push_back(stem + ".start.ckpt");
 
-  // 3. Evolve with V_d = 0 to tau_max.
-  LogBins bins(P.replica.bins_per_decade, kQuantities);
-  PersistentContacts window;
-  SlipDetector detector(P.run.slip_threshold, P.run.slip_min_duration, P.scene.Lx * P.scene.Ly);
-  LoopState L;
-  std::unique_ptr<TsvWriter> classifications;
-  std::unique_ptr<VtuSeriesWriter> vtu;
-  std::unique_ptr<LammpsDumpWriter> dump;
-  if (resuming) {
-    const auto& pr = c.protocol;
-    L = pr.at("loop").get<LoopState>();
-    bins.restore(pr.at("bins"));
-    window.restore(pr.at("window").at("counts").get<std::vector<std::pair<std::uint64_t, int>>>(),
-                   pr.at("window").at("n_samples").get<int>());
-    detector.restore(state_from_json(pr.at("detector")));
-    const auto& out = pr.at("outputs");
-    classifications = std::make_unique<TsvWriter>(stem + ".rattlers.tsv", kRattlerColumns.size(),
-                                                  out.at("rattlers").get<std::uint64_t>());
-    if (P.replica.snapshots) {
-      vtu = std::make_unique<VtuSeriesWriter>(stem, out.at("vtu_frames").get<std::vector<std::pair<double, std::string>>>());
-      dump = std::make_unique<LammpsDumpWriter>(stem + ".dump", out.at("dump").get<std::uint64_t>());
-    }
-  } else {
-    fs::remove(latest);  // a stale rolling checkpoint would point into other outputs
-    L.n_steps = std::max<long long>(0, std::llround((P.replica.tau_max - (s.t - rep.t_s)) / cfg.dt));
-    L.X_c = L.X_mid = s.top.X;
-    L.K_prev = kinetic_energy_grains(s);
-    L.tau_prev = s.t - rep.t_s;
-    L.current_rattlers = rep.at_start.n_rattlers;
-    L.is_rattler = is_rattler;
-    L.prev_rattler_contacts = rattler_contacts(engine->contact_pairs(s.p), is_rattler);
-    L.decade_of_last_snapshot = std::floor(std::log10(std::max(s.t - rep.t_s, cfg.dt)));
-    classifications = std::make_unique<TsvWriter>(
-        stem + ".rattlers.tsv",
-        std::vector<std::string>{"granref " GRANREF_VERSION " replica: rattler classification at the end of each "
-                                 "window W; n_changed and jaccard compare with the previous one"},
-        kRattlerColumns);
-    if (P.replica.snapshots) {
-      vtu = std::make_unique<VtuSeriesWriter>(stem);
-      dump = std::make_unique<LammpsDumpWriter>(stem + ".dump");
-    }
-  }
+  // 3. Evolve with V_d = 0 to tau_max: the loop's carried state, restored
+  // from the rolling checkpoint or fresh at t_c.
+  ReplicaLoop loop = resuming ? restored_loop(c.protocol, P, stem) : fresh_loop(s, *engine, P, rep, is_rattler, stem, cfg.dt);
+  if (!resuming) fs::remove(latest);  // a stale rolling checkpoint would point into other outputs
+  LogBins& bins = loop.bins;
+  PersistentContacts& window = loop.window;
+  SlipDetector& detector = loop.detector;
+  LoopState& L = loop.L;
+  auto& classifications = loop.classifications;
+  auto& vtu = loop.vtu;
+  auto& dump = loop.dump;
   auto snapshot = [&] {
     if (!vtu) return;
     vtu->frame(s, s.t - rep.t_s, &L.is_rattler, "rattler");
