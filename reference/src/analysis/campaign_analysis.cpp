@@ -204,13 +204,10 @@ nlohmann::json analyze_campaign(const std::string& dir, const AnalyzeOptions& op
 }
 
 namespace {
-nlohmann::json analyze(const std::string& dir, const AnalyzeOptions& opt, std::string* table) {
-  const fs::path root(dir);
-  std::ifstream in(root / "manifest.json");
-  if (!in) throw InputError(dir + ": no manifest.json (not a granref campaign folder)");
-  nlohmann::json manifest;
-  in >> manifest;
 
+// Load: the manifest's finished replicas, each with its bins cut to the fitted
+// range, and its own fits (crossover, one power law, Eq. 1).
+std::vector<Replica> load_replicas(const fs::path& root, const nlohmann::json& manifest, const AnalyzeOptions& opt) {
   std::vector<Replica> reps;
   for (const auto& [id, m] : manifest.at("replicas").items()) {
     if (m.value("status", "") != "done") continue;
@@ -269,15 +266,13 @@ nlohmann::json analyze(const std::string& dir, const AnalyzeOptions& opt, std::s
     reps.push_back(std::move(r));
   }
 
-  nlohmann::json out;
-  out["folder"] = dir;
-  out["options"] = {{"tau_min", opt.tau_min}, {"tau_min_factor", opt.tau_min_factor},
-                    {"quiet_factor", opt.quiet_factor}, {"exclude_slipping", opt.exclude_slipping},
-                    {"from_last_slip", opt.from_last_slip}};
-  if (opt.with_rotation) out["options"]["with_rotation"] = true;  // written only when set: older summaries stay as they were
+  return reps;
+}
+
+// Per replica: its JSON record and its row of the table; the usable Q = 1 replicas.
+std::vector<const Replica*> replica_records(const std::vector<Replica>& reps, const AnalyzeOptions& opt,
+                                            nlohmann::json& out, std::ostringstream& tab) {
   std::vector<const Replica*> q1;
-  std::map<const Replica*, std::size_t> joint_index;  // each Q = 1 curve's place in the joint fit
-  std::ostringstream tab;
   tab << fmt::format("{:<16} {:>8} {:>6} {:>10} {:>14} {:>14} {:>16} {:>8}  {}\n", "replica", "delta", "Q", "A",
                      "psi1", "psi2", "tau_c", "rms_ln", "note");
   for (const auto& r : reps) {
@@ -310,6 +305,11 @@ nlohmann::json analyze(const std::string& dir, const AnalyzeOptions& opt, std::s
     if (r.usable && r.Q == 1.0) q1.push_back(&r);
   }
 
+  return q1;
+}
+
+void running_exponent_record(const std::vector<const Replica*>& q1, const AnalyzeOptions& opt, nlohmann::json& out,
+                             std::ostringstream& tab) {
   // The running exponent over the Q = 1 replicas that reach into both windows.
   {
     std::vector<CurvePoints> pts;
@@ -343,8 +343,14 @@ nlohmann::json analyze(const std::string& dir, const AnalyzeOptions& opt, std::s
     }
   }
 
+}
+
+// The joint fit over the Q = 1 replicas (and, through it, the collapse across slips).
+void joint_fit_and_slip_collapse(const std::vector<const Replica*>& q1, nlohmann::json& out, std::ostringstream& tab) {
   // Joint fit over the Q = 1 replicas, and the averages the paper reports.
-  if (q1.size() >= 2) {
+  if (q1.size() < 2) return;
+  std::map<const Replica*, std::size_t> joint_index;  // each Q = 1 curve's place in the joint fit
+  {
     std::vector<Curve> curves;
     for (const auto* r : q1) curves.push_back(r->curve);
     const JointFit jf = fit_eq1_joint(curves);
@@ -430,6 +436,9 @@ nlohmann::json analyze(const std::string& dir, const AnalyzeOptions& opt, std::s
                            c["raw_spread"].get<double>(), c["noise_bound"].get<double>());
     }
   }
+}
+
+void loss_scaling_table(nlohmann::json& out, std::ostringstream& tab) {  // (out non-const: "replicas" may be absent)
   // Loss scaling (Fig. 4) per replica (tau_c its own, else the joint fit's): eps from the slopes before and after tau_c.
   auto eps_of = [](const nlohmann::json& w) { return w.is_null() ? std::string("-") : fmt::format("{:.3f}", w["epsilon"].get<double>()); };
   bool header = false;
@@ -452,6 +461,9 @@ nlohmann::json analyze(const std::string& dir, const AnalyzeOptions& opt, std::s
                        eps_of(d["per_collision"]["before_tau_c"]), eps_of(d["per_collision"]["after_tau_c"]));
   }
 
+}
+
+void collapses_across_q_and_delta(const std::vector<Replica>& reps, nlohmann::json& out) {
   // Across Q (same slip and delta) and across delta (same slip, Q = 1).
   std::map<std::pair<int, double>, std::vector<const Replica*>> by_slip_delta;
   std::map<int, std::vector<const Replica*>> by_slip;
@@ -516,6 +528,27 @@ nlohmann::json analyze(const std::string& dir, const AnalyzeOptions& opt, std::s
       }
       out["collapse"]["across_delta"].push_back(j);
     }
+}
+
+nlohmann::json analyze(const std::string& dir, const AnalyzeOptions& opt, std::string* table) {
+  const fs::path root(dir);
+  std::ifstream in(root / "manifest.json");
+  if (!in) throw InputError(dir + ": no manifest.json (not a granref campaign folder)");
+  nlohmann::json manifest;
+  in >> manifest;
+  const std::vector<Replica> reps = load_replicas(root, manifest, opt);
+  nlohmann::json out;
+  out["folder"] = dir;
+  out["options"] = {{"tau_min", opt.tau_min}, {"tau_min_factor", opt.tau_min_factor},
+                    {"quiet_factor", opt.quiet_factor}, {"exclude_slipping", opt.exclude_slipping},
+                    {"from_last_slip", opt.from_last_slip}};
+  if (opt.with_rotation) out["options"]["with_rotation"] = true;  // written only when set: older summaries stay as they were
+  std::ostringstream tab;
+  const std::vector<const Replica*> q1 = replica_records(reps, opt, out, tab);
+  running_exponent_record(q1, opt, out, tab);
+  joint_fit_and_slip_collapse(q1, out, tab);
+  loss_scaling_table(out, tab);
+  collapses_across_q_and_delta(reps, out);
   tab << against_the_paper(reps, out);
   if (table) *table = tab.str();
   return out;
