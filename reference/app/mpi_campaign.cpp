@@ -20,7 +20,11 @@ namespace granref::app {
 int launcher_world_size() {
   for (const char* var : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
     if (const char* v = std::getenv(var)) return std::atoi(v);
-  return std::getenv("PMIX_RANK") ? -1 : 0;
+  if (!std::getenv("PMIX_RANK")) return 0;
+  // PMIx (srun --mpi=pmix) does not put the size in the environment; srun
+  // does, as the step's task count.
+  const char* tasks = std::getenv("SLURM_STEP_NUM_TASKS");
+  return tasks ? std::atoi(tasks) : -1;
 }
 
 #ifndef GRANREF_HAVE_MPI

@@ -20,9 +20,9 @@
 namespace granref::app {
 
 // The world size an MPI launcher announces in this process's environment
-// (Open MPI's mpirun, MPICH's hydra, srun with PMI2 or PMIx); 0 when no
-// launcher started this process, and -1 when one did without saying how many
-// ranks (PMIx under srun: the size comes from MPI itself).
+// (Open MPI's mpirun, MPICH's hydra, srun with PMI2 or PMIx: its step's
+// task count); 0 when no launcher started this process, and -1 when one did
+// without saying how many ranks (the size then comes from MPI itself).
 int launcher_world_size();
 
 // Whether this granref was built with MPI (libopenmpi-dev found by CMake).
