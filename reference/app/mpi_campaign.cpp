@@ -130,7 +130,7 @@ int campaign_over_ranks(const Params& P) {
                                "{} failed); manifest {}\n",
                                size, rep.slips_found, rep.replicas_total, total[0], rep.replicas_run,
                                total[1] + rep.replicas_failed, rep.manifest);
-      return int(total[1] + rep.replicas_failed ? kUnstable : kDone);
+      return int(total[1] + rep.replicas_failed > 0 ? kUnstable : kDone);
     });
   }
   return from_rank0(rc);

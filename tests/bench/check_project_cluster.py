@@ -2,11 +2,12 @@
 """project_cluster.py's schedule against the two cases it must meet exactly:
 one core runs all the work back to back (the makespan is the sum of every
 recorded time), and as many cores as jobs reach the floor (the longest
-driven run + replica). Also that the docs' table is what the script prints
-for the committed paper-friction manifest.
+driven run + replica). Also that the docs' table is what the script gives
+for the committed manifests each row names.
 
     /usr/bin/python3 tests/bench/check_project_cluster.py SOURCE_DIR
 """
+import glob
 import importlib.util
 import os
 import re
@@ -35,9 +36,15 @@ for cores in (2, 3, 4):
     assert floor <= w + 1e-9 and w <= work / cores + floor + 1e-9, (cores, w)  # Graham's bound for list schedules
 
 doc = open(os.path.join(src, "docs/performance.md")).read()
-row = re.search(r"^\| paper friction .*$", doc, re.M).group(0)
-cells = [c.strip() for c in row.strip("|").split("|")]
-expect = [f"{work / 3600:.1f} h", f"{floor / 3600:.2f} h"] + [f"{pc.makespan(campaigns, 2 * n) / 3600:.{1 if n == 1 else 2}f} h"
-                                                             for n in (1, 10, 100)]
-assert cells[1:] == expect, (cells[1:], expect)
-print("project_cluster: one core = all the work, enough cores = the floor, Graham's bound, the docs' row")
+# Each row of the docs' table against the script on the committed manifests it names.
+rows = {"paper friction": [manifest],
+        "the screen's": sorted(glob.glob(os.path.join(src, "validation/screen/*/manifest.json")))}
+for start, manifests in rows.items():
+    cs = [pc.jobs_of(m) for m in manifests]
+    w = sum(d + sum(r) for d, r in cs)
+    fl = max(d + max(r) for d, r in cs)
+    row = re.search(r"^\| " + re.escape(start) + r".*$", doc, re.M).group(0)
+    cells = [c.strip() for c in row.strip("|").split("|")]
+    expect = [f"{w / 3600:.1f} h", f"{fl / 3600:.2f} h"] + [f"{pc.makespan(cs, 2 * n) / 3600:.2f} h" for n in (1, 10, 100)]
+    assert cells[1:] == expect, (start, cells[1:], expect)
+print("project_cluster: one core = all the work, enough cores = the floor, Graham's bound, the docs' rows")

@@ -34,7 +34,7 @@ same_replicas() {  # same_replicas A B: every replica file of A is in B with the
 import glob, json, os, sys
 def strip(x):
     if isinstance(x, dict):
-        # (a resumed replica's source_checkpoint names the rolling checkpoint it went on from)
+        # (source_checkpoint is compared on its own, below)
         return {k: strip(v) for k, v in x.items()
                 if "wall_seconds" not in k and k not in ("seconds_per_particle_step", "source_checkpoint")}
     if isinstance(x, list):
@@ -43,8 +43,14 @@ def strip(x):
 a, b = sys.argv[1], sys.argv[2]
 for f in glob.glob(os.path.join(a, "replicas", "s*-d*-q*.json")):
     other = os.path.join(b, "replicas", os.path.basename(f))
-    if strip(json.load(open(f))) != strip(json.load(open(other))):
+    ja, jb = json.load(open(f)), json.load(open(other))
+    if strip(ja) != strip(jb):
         sys.exit(f"{other} differs from {f}")
+    # The same start, or, for a replica resumed, the rolling checkpoint it went on from.
+    sa, sb = ja["source_checkpoint"], jb["source_checkpoint"]
+    rid = os.path.basename(f)[:-len(".json")]
+    if sb != sa and not sb.endswith(f"/replicas/{rid}.latest.ckpt"):
+        sys.exit(f"{other} started from {sb}, {f} from {sa}")
 PY
   [ "$n" -ge 9 ] || fail "$a has $n replica files, expected 3 replicas x 3"
 }

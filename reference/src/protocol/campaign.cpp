@@ -109,6 +109,11 @@ Params driven_params(const Params& P0, const fs::path& root) {
 fs::path entry_path(const fs::path& root, const std::string& id) { return root / "entries" / (id + ".json"); }
 fs::path lock_path(const fs::path& root, const std::string& id) { return root / "locks" / (id + ".lock"); }
 
+// A job's parameters, as its plan task, its entry and its manifest record all begin.
+nlohmann::json job_fields(const Job& j) {
+  return {{"slip", j.slip}, {"delta", j.delta}, {"Q", j.Q}, {"tau_max", j.tau_max}};
+}
+
 // Why a replica's recorded result cannot be trusted, or "" when it can: its
 // entry (entries/<id>.json, written after the replica's outputs) says
 // done, and every file it lists is there with the size it recorded.
@@ -143,7 +148,7 @@ nlohmann::json run_job(const Params& P0, const fs::path& root, const Job& j,
   R.replica.delta = j.delta;
   R.replica.Q = j.Q;
   R.replica.tau_max = j.tau_max;
-  nlohmann::json entry = {{"slip", j.slip}, {"delta", j.delta}, {"Q", j.Q}, {"tau_max", j.tau_max}};
+  nlohmann::json entry = job_fields(j);
   fs::remove(entry_path(root, j.id));  // a redo: the old entry no longer describes the files
   try {
     // A replica killed mid-way goes on from its rolling checkpoint (its
@@ -155,7 +160,8 @@ nlohmann::json run_job(const Params& P0, const fs::path& root, const Job& j,
     if (r.interrupted) {  // no entry: the next invocation resumes it from its rolling checkpoint
       say(fmt::format("replica {} interrupted at tau = {:.4g}; it resumes from {} when the campaign runs again", j.id,
                       r.tau_end, fs::relative(latest, root).string()));
-      return {{"status", "interrupted"}, {"slip", j.slip}, {"delta", j.delta}, {"Q", j.Q}, {"tau_max", j.tau_max}};
+      entry["status"] = "interrupted";
+      return entry;
     }
     std::vector<std::string> files;
     std::vector<std::uintmax_t> sizes;
@@ -201,6 +207,26 @@ std::pair<Taken, nlohmann::json> take_job(const Params& P0, const fs::path& root
   return {Taken::ran, run_job(P0, root, j, say)};
 }
 
+// What became of the jobs a process took, counted by its workers together.
+struct Tally {
+  std::atomic<int> run{0}, failed{0}, elsewhere{0}, done{0}, interrupted{0};
+  void add(Taken taken, const nlohmann::json& entry) {
+    if (taken == Taken::elsewhere) ++elsewhere;
+    else if (taken == Taken::done) ++done;
+    else if (entry.value("status", "") == "done") ++run;
+    else if (entry.value("status", "") == "interrupted") ++interrupted;
+    else ++failed;
+  }
+  // Into rep; the jobs found done go to replicas_skipped on top of those skipped before.
+  void report(CampaignReport& rep) const {
+    rep.replicas_run = run;
+    rep.replicas_failed = failed;
+    rep.replicas_elsewhere = elsewhere;
+    rep.replicas_skipped += done;
+    rep.replicas_interrupted = interrupted;
+  }
+};
+
 [[noreturn]] void throw_interrupted(int replicas) {
   throw std::runtime_error(fmt::format("interrupted by a signal: {} replica(s) stopped at their rolling checkpoints; run "
                                        "the same command again to resume", replicas));
@@ -221,7 +247,9 @@ void on_workers(int workers, const std::function<void()>& worker) {
 }
 
 nlohmann::json job_to_json(const Job& j) {
-  return {{"id", j.id}, {"slip", j.slip}, {"delta", j.delta}, {"Q", j.Q}, {"tau_max", j.tau_max}};
+  nlohmann::json t = job_fields(j);
+  t["id"] = j.id;
+  return t;
 }
 Job job_from_json(const nlohmann::json& t) {
   return {t.at("id").get<std::string>(), t.at("slip").get<int>(), t.at("delta").get<double>(), t.at("Q").get<double>(),
@@ -271,32 +299,22 @@ CampaignReport run_tasks(const Params& P0, std::ostream* log, const CampaignMode
   };
   const int workers = mode.task >= 0 ? 1 : worker_count(P0, std::size_t(n));
   std::atomic<std::size_t> next{0};
-  std::atomic<int> n_run{0}, n_failed{0}, n_elsewhere{0}, n_done{0}, n_interrupted{0};
+  Tally tally;
   auto worker = [&] {
     for (std::size_t i = next++; i < order.size() && !stop_requested(); i = next++) {
       const int k = order[i];
       const Job j = job_from_json(tasks[std::size_t(k)]);
       const auto [taken, entry] = take_job(P0, root, j, say);
-      if (taken == Taken::elsewhere) {
-        // Another process's: in a share, the tasks after this process's own
-        // are the others' to begin with, and their running needs no word.
-        if (mode.task >= 0 || k % mode.share_size == mode.share_rank)
-          say(fmt::format("task {} (replica {}): running in another process; left to it", k, j.id));
-        ++n_elsewhere;
-      } else if (taken == Taken::done) {
-        if (mode.task >= 0) say(fmt::format("task {} (replica {}): already done", k, j.id));
-        ++n_done;
-      } else {
-        ++(entry.value("status", "") == "done" ? n_run : entry.value("status", "") == "interrupted" ? n_interrupted : n_failed);
-      }
+      tally.add(taken, entry);
+      // Another process's: in a share, the tasks after this process's own
+      // are the others' to begin with, and their running needs no word.
+      if (taken == Taken::elsewhere && (mode.task >= 0 || k % mode.share_size == mode.share_rank))
+        say(fmt::format("task {} (replica {}): running in another process; left to it", k, j.id));
+      if (taken == Taken::done && mode.task >= 0) say(fmt::format("task {} (replica {}): already done", k, j.id));
     }
   };
   on_workers(workers, worker);
-  rep.replicas_run = n_run;
-  rep.replicas_failed = n_failed;
-  rep.replicas_elsewhere = n_elsewhere;
-  rep.replicas_skipped = n_done;
-  rep.replicas_interrupted = n_interrupted;
+  tally.report(rep);
   rep.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (stop_requested()) throw_interrupted(rep.replicas_interrupted);
   return rep;
@@ -428,7 +446,8 @@ std::vector<Job> jobs_to_run(const std::vector<Job>& jobs, Gatherer& g, Campaign
       ++rep.replicas_skipped;
       continue;
     }
-    m = {{"status", "pending"}, {"slip", j.slip}, {"delta", j.delta}, {"Q", j.Q}, {"tau_max", j.tau_max}};
+    m = job_fields(j);
+    m["status"] = "pending";
     todo.push_back(j);
   }
   g.save();
@@ -459,7 +478,7 @@ void write_plan(const std::vector<Job>& jobs, std::size_t slips_found, const std
 int run_jobs(const Params& P0, const std::vector<Job>& todo, Gatherer& g, CampaignReport& rep) {
   const int workers = worker_count(P0, todo.size());
   std::atomic<std::size_t> next{0};
-  std::atomic<int> n_run{0}, n_failed{0}, n_elsewhere{0}, n_done_since{0}, n_interrupted{0};
+  Tally tally;
   auto say = [&](const std::string& line) { g.say(line); };
   auto worker = [&] {
     for (std::size_t k = next++; k < todo.size() && !stop_requested(); k = next++) {
@@ -473,25 +492,18 @@ int run_jobs(const Params& P0, const std::vector<Job>& todo, Gatherer& g, Campai
       // (say takes the lock itself: before the guard)
       if (taken == Taken::elsewhere) g.say("replica " + j.id + ": running in another process; left to it");
       if (taken == Taken::done) g.say("replica " + j.id + ": done by another process meanwhile");
+      tally.add(taken, entry);
       std::lock_guard<std::mutex> guard(g.lock);
-      if (taken == Taken::elsewhere) {  // a --task process has it: its entry is gathered by the next invocation
+      if (taken == Taken::elsewhere)  // a --task process has it: its entry is gathered by the next invocation
         g.manifest["replicas"][j.id]["status"] = "running elsewhere";
-        ++n_elsewhere;
-      } else {
-        if (taken == Taken::done) ++n_done_since;
-        else ++(entry.value("status", "") == "done" ? n_run : entry.value("status", "") == "interrupted" ? n_interrupted : n_failed);
+      else
         g.manifest["replicas"][j.id] = entry;
-      }
       g.save();
     }
   };
   g.say(fmt::format("{} replicas to run on {} worker(s)", todo.size(), workers));
   on_workers(workers, worker);
-  rep.replicas_run = n_run;
-  rep.replicas_failed = n_failed;
-  rep.replicas_elsewhere = n_elsewhere;
-  rep.replicas_skipped += n_done_since;
-  rep.replicas_interrupted = n_interrupted;
+  tally.report(rep);
   return workers;
 }
 
