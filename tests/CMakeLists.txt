@@ -15,6 +15,7 @@ add_executable(granref_tests
   unit/test_case_file.cpp
   unit/test_slip_detector.cpp
   unit/test_drive.cpp
+  unit/test_resumable_run.cpp
   unit/test_checkpoint.cpp
   unit/test_periodic_z.cpp
   unit/test_scene.cpp

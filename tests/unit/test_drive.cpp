@@ -35,7 +35,7 @@ TEST_CASE("a short driven run writes its series, catalogue, dump and parameters"
   // extra or an empty list fails here, not only a missing file).
   const std::string stem = P.output.dir + "/run";
   CHECK(rep.files == std::vector<std::string>{stem + ".series.tsv", stem + ".slips.tsv", stem + ".json",
-                                              stem + ".dump", stem + ".pvd"});
+                                              stem + ".pvd", stem + ".dump"});
   for (const auto& f : rep.files) CHECK(fs::exists(f));
   const std::string series = slurp(P.output.dir + "/run.series.tsv");
   CHECK(series.find("# t\tX\tVX\tZ") != std::string::npos);

@@ -16,6 +16,7 @@
 #include "granref/protocol/cadence.hpp"
 #include "granref/observe/metadata.hpp"
 #include "granref/protocol/prepare.hpp"
+#include "granref/protocol/resumable_run.hpp"
 #include "granref/protocol/stop.hpp"
 
 namespace granref {
@@ -28,48 +29,28 @@ const std::vector<std::string> kSeriesColumns = {
 const std::vector<std::string> kSlipColumns = {"index", "t_start", "t_s", "duration", "S",
                                                "stress_drop", "F_before", "F_after"};
 
-struct Writers {
-  std::unique_ptr<TsvWriter> series, slips;
-  std::unique_ptr<LammpsDumpWriter> dump;
-  std::unique_ptr<VtuSeriesWriter> vtu;  // with the dump: <prefix>.NNNNNN.vtu + <prefix>.pvd
-};
-
 std::string stem_of(const Params& P) {
   return (std::filesystem::path(P.output.dir) / P.output.prefix).string();
 }
 
-Writers fresh_writers(const Params& P) {
-  const std::string stem = stem_of(P);
-  Writers w;
-  w.series = std::make_unique<TsvWriter>(
-      stem + ".series.tsv",
-      std::vector<std::string>{"granref " GRANREF_VERSION " run: driven stick-slip; parameters in " + P.output.prefix +
-                                   ".json",
-                               "energies in k_m d^2; E_total = K_grains + K_rot + K_plate + U_elastic + U_t + "
-                               "U_spring + U_pressure + D - W_drive; residual = E_total - E0; D = D_n + D_t + "
-                               "D_slide to first order in dt"},
-      kSeriesColumns);
-  w.slips = std::make_unique<TsvWriter>(
-      stem + ".slips.tsv", std::vector<std::string>{"granref " GRANREF_VERSION " slip catalogue; S = plate displacement"},
-      kSlipColumns);
-  if (P.run.dump_every > 0) {
-    w.dump = std::make_unique<LammpsDumpWriter>(stem + ".dump");
-    w.vtu = std::make_unique<VtuSeriesWriter>(stem);
-  }
-  return w;
+// The run's tables, in the order of ResumableRun's table(i).
+enum Table : std::size_t { kSeries, kSlips };
+std::vector<TableSpec> tables_of(const Params& P) {
+  return {{"series",
+           {"granref " GRANREF_VERSION " run: driven stick-slip; parameters in " + P.output.prefix + ".json",
+            "energies in k_m d^2; E_total = K_grains + K_rot + K_plate + U_elastic + U_t + "
+            "U_spring + U_pressure + D - W_drive; residual = E_total - E0; D = D_n + D_t + "
+            "D_slide to first order in dt"},
+           kSeriesColumns},
+          {"slips", {"granref " GRANREF_VERSION " slip catalogue; S = plate displacement"}, kSlipColumns}};
 }
 
-Writers resumed_writers(const Params& P, const nlohmann::json& outputs) {
-  const std::string stem = stem_of(P);
-  Writers w;
-  w.series = std::make_unique<TsvWriter>(stem + ".series.tsv", kSeriesColumns.size(), outputs.at("series"));
-  w.slips = std::make_unique<TsvWriter>(stem + ".slips.tsv", kSlipColumns.size(), outputs.at("slips"));
-  if (P.run.dump_every > 0) {
-    w.dump = std::make_unique<LammpsDumpWriter>(stem + ".dump", outputs.at("dump"));
-    w.vtu = std::make_unique<VtuSeriesWriter>(
-        stem, outputs.at("vtu_frames").get<std::vector<std::pair<double, std::string>>>());
-  }
-  return w;
+ResumableRun fresh_run(const Params& P) {
+  return ResumableRun(CheckpointKind::driven, stem_of(P), tables_of(P), P.run.dump_every > 0);
+}
+
+ResumableRun resumed_run(const Params& P, const nlohmann::json& outputs) {
+  return ResumableRun(CheckpointKind::driven, stem_of(P), tables_of(P), P.run.dump_every > 0, outputs);
 }
 
 nlohmann::json prepare_json(const PrepareReport& r) {
@@ -85,7 +66,7 @@ PrepareReport prepare_from_json(const nlohmann::json& j) {
 // The loop shared by a fresh and a resumed run. Checkpoints are written at the
 // end of an iteration, after every output of that step, so a resumed loop
 // carries on with the next step exactly as the uninterrupted one does.
-DriveReport drive_loop(const Params& P, System& s, Engine& engine, SlipDetector& detector, Writers& w,
+DriveReport drive_loop(const Params& P, System& s, Engine& engine, SlipDetector& detector, ResumableRun& run,
                        const PrepareReport& prep, const Progress& progress, const std::string& resumed_from) {
   DriveReport rep;
   rep.prepare = prep;
@@ -96,7 +77,7 @@ DriveReport drive_loop(const Params& P, System& s, Engine& engine, SlipDetector&
   auto sample = [&] {
     integ->synchronize(s, engine);  // the ledger reads s.last
     const Ledger l = ledger(s);
-    w.series->row({s.t, s.top.X, s.top.VX, s.top.Z, s.top.VZ, s.X_end, spring_force(), l.K_grains, l.K_plate,
+    run.table(kSeries).row({s.t, s.top.X, s.top.VX, s.top.Z, s.top.VZ, s.X_end, spring_force(), l.K_grains, l.K_plate,
                    l.U_elastic, l.U_spring, l.U_pressure, l.D, l.W_drive, l.E_total, l.residual,
                    double(s.last.n_contacts), s.last.max_overlap, l.K_rot, l.U_t, l.D_n, l.D_t, l.D_slide,
                    double(s.last.n_sliding)});
@@ -105,16 +86,9 @@ DriveReport drive_loop(const Params& P, System& s, Engine& engine, SlipDetector&
   const long long n_steps = std::llround(P.run.t_max / cfg.dt);
   const long long sample_steps = cadence.steps_of(P.run.sample_every);
   auto checkpoint = [&](const std::string& path, const nlohmann::json& extra) {
-    nlohmann::json proto = protocol_record(CheckpointKind::driven, {
-                            {"detector", state_to_json(detector.state())},
-                            {"prepare", prepare_json(prep)},
-                            {"outputs", {{"series", w.series->bytes()}, {"slips", w.slips->bytes()},
-                                         {"dump", w.dump ? w.dump->bytes() : 0},
-                                         {"vtu_frames", w.vtu ? w.vtu->frames()
-                                                              : std::vector<std::pair<double, std::string>>{}}}}});
-    proto.update(extra);
-    integ->synchronize(s, engine);
-    write_checkpoint(path, s, P, proto);
+    nlohmann::json fields = {{"detector", state_to_json(detector.state())}, {"prepare", prepare_json(prep)}};
+    fields.update(extra);
+    run.checkpoint(path, s, P, *integ, engine, std::move(fields));
   };
   const auto stop_reached = [&] {
     return P.run.stop_after_slips > 0 && int(detector.slips().size()) >= P.run.stop_after_slips;
@@ -123,20 +97,20 @@ DriveReport drive_loop(const Params& P, System& s, Engine& engine, SlipDetector&
 
   if (resumed_from.empty()) {  // a fresh run: the initial state opens the outputs
     sample();
-    if (w.dump) { w.dump->frame(s); w.vtu->frame(s, s.t); }
+    if (run.dump()) { run.dump()->frame(s); run.vtu()->frame(s, s.t); }
   }
   std::optional<Slip> slip;  // of the step just done
   cadence
       .each_step([&](long long) {
         slip = detector.update(s.t, s.top.X, s.top.VX, spring_force());
         if (slip)
-          w.slips->row({double(slip->index), slip->t_start, slip->t_s, slip->duration, slip->S, slip->stress_drop,
+          run.table(kSlips).row({double(slip->index), slip->t_start, slip->t_s, slip->duration, slip->S, slip->stress_drop,
                         slip->F_before, slip->F_after});
       })
       .every(sample_steps, [&](long long) { sample(); })
-      .every(w.dump ? cadence.steps_or_never(P.run.dump_every) : 0, [&](long long) {
-        w.dump->frame(s);
-        w.vtu->frame(s, s.t);
+      .every(run.dump() ? cadence.steps_or_never(P.run.dump_every) : 0, [&](long long) {
+        run.dump()->frame(s);
+        run.vtu()->frame(s, s.t);
       })
       .each_step([&](long long) {
         if (!slip) return;
@@ -148,14 +122,11 @@ DriveReport drive_loop(const Params& P, System& s, Engine& engine, SlipDetector&
       .every(cadence.steps_of(1.0), [&](long long) { if (progress) progress("drive", s.t, P.run.t_max); });
   const auto wall0 = std::chrono::steady_clock::now();
   const long long step0 = s.step;
-  try {
-    long long k = s.step;  // the cadence counts the state's own steps
-    cadence.run(k, n_steps, [&] { integ->step(s, engine); }, [&] { return stop_reached() || stop_requested(); });
-    rep.stop_reason = stop_reached() ? "stop_after_slips" : stop_requested() ? "signal" : "t_max";
-  } catch (const InstabilityError& e) {
-    rep.error = e.what();
-    rep.stop_reason = "instability";
-  }
+  long long k = s.step;  // the cadence counts the state's own steps
+  rep.error = ResumableRun::run_loop(cadence, k, n_steps, [&] { integ->step(s, engine); },
+                                     [&] { return stop_reached() || stop_requested(); });
+  rep.stop_reason = !rep.error.empty() ? "instability" : stop_reached() ? "stop_after_slips"
+                    : stop_requested()  ? "signal" : "t_max";
   if (rep.stop_reason == "signal") checkpoint(stem_of(P) + ".latest.ckpt", nlohmann::json::object());
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (s.step % sample_steps != 0 || !rep.error.empty()) sample();  // the last state is always in the series
@@ -190,13 +161,9 @@ DriveReport drive_loop(const Params& P, System& s, Engine& engine, SlipDetector&
     rep.final_state = s;
     return rep;
   }
-  w.series->commit();
-  w.slips->commit();
-  if (w.dump) w.dump->commit();
+  rep.files = run.commit();
   write_json_atomic(stem + ".json", j);
-  rep.files = {w.series->path(), w.slips->path(), stem + ".json"};
-  if (w.dump) rep.files.push_back(stem + ".dump");
-  if (w.vtu && !w.vtu->frames().empty()) rep.files.push_back(w.vtu->pvd_path());
+  rep.files.insert(rep.files.begin() + 2, stem + ".json");  // after the series and the slips
   rep.final_state = s;
   return rep;
 }
@@ -214,9 +181,9 @@ DriveReport run_driven(const Params& P, const Progress& progress) {
   const PrepareReport prep =
       prepare_packing(s, *engine, P, [&](double t) { if (progress) progress("prepare", t, P.prepare.t_max); });
   start_drive(s, *engine, P);
-  Writers w = fresh_writers(P);
+  ResumableRun run = fresh_run(P);
   SlipDetector detector(P.run.slip_threshold, P.run.slip_min_duration, P.scene.Lx * P.scene.Ly);
-  return drive_loop(P, s, *engine, detector, w, prep, progress, "");
+  return drive_loop(P, s, *engine, detector, run, prep, progress, "");
 }
 
 DriveReport resume_driven(const std::string& path, const Progress& progress, const std::string& output_dir) {
@@ -228,8 +195,8 @@ DriveReport resume_driven(const std::string& path, const Progress& progress, con
   auto engine = make_engine(P.integrate.engine, engine_config_for(c.system, P.integrate));
   SlipDetector detector(P.run.slip_threshold, P.run.slip_min_duration, P.scene.Lx * P.scene.Ly);
   detector.restore(state_from_json(c.protocol.at("detector")));
-  Writers w = resumed_writers(P, c.protocol.at("outputs"));
-  return drive_loop(P, c.system, *engine, detector, w, prepare_from_json(c.protocol.at("prepare")), progress, path);
+  ResumableRun run = resumed_run(P, c.protocol.at("outputs"));
+  return drive_loop(P, c.system, *engine, detector, run, prepare_from_json(c.protocol.at("prepare")), progress, path);
 }
 
 }  // namespace granref

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <iterator>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -21,6 +20,7 @@
 #include "granref/protocol/cadence.hpp"
 #include "granref/observe/metadata.hpp"
 #include "granref/protocol/prepare.hpp"
+#include "granref/protocol/resumable_run.hpp"
 #include "granref/protocol/stop.hpp"
 
 namespace granref {
@@ -265,41 +265,41 @@ namespace {
 // contact window, the slip detector, the loop state and the writers of the
 // .partial outputs. A rolling checkpoint holds all of it.
 struct ReplicaLoop {
-  explicit ReplicaLoop(const Params& P)
+  ReplicaLoop(const Params& P, ResumableRun r)
       : bins(P.replica.bins_per_decade, kQuantities),
-        detector(P.run.slip_threshold, P.run.slip_min_duration, P.scene.Lx * P.scene.Ly) {}
+        detector(P.run.slip_threshold, P.run.slip_min_duration, P.scene.Lx * P.scene.Ly), run(std::move(r)) {}
   LogBins bins;
   PersistentContacts window;
   SlipDetector detector;
   LoopState L;
-  std::unique_ptr<TsvWriter> classifications;
-  std::unique_ptr<VtuSeriesWriter> vtu;
-  std::unique_ptr<LammpsDumpWriter> dump;
+  ResumableRun run;  // the classifications table (table 0) and the snapshots
 };
+
+std::vector<TableSpec> replica_tables() {
+  return {{"rattlers",
+           {"granref " GRANREF_VERSION " replica: rattler classification at the end of each "
+            "window W; n_changed and jaccard compare with the previous one"},
+           kRattlerColumns}};
+}
 
 // The loop of a replica's rolling checkpoint (its protocol record pr), with
 // its outputs reopened at the byte counts it recorded.
 ReplicaLoop restored_loop(const nlohmann::json& pr, const Params& P, const std::string& stem) {
-  ReplicaLoop r(P);
-  r.L = pr.at("loop").get<LoopState>();
+  const LoopState L = pr.at("loop").get<LoopState>();
+  ReplicaLoop r(P, ResumableRun(CheckpointKind::replica_running, stem, replica_tables(), P.replica.snapshots,
+                                pr.at("outputs"), L.wall_before));
+  r.L = L;
   r.bins.restore(pr.at("bins"));
   r.window.restore(pr.at("window").at("counts").get<std::vector<std::pair<std::uint64_t, int>>>(),
                    pr.at("window").at("n_samples").get<int>());
   r.detector.restore(state_from_json(pr.at("detector")));
-  const auto& out = pr.at("outputs");
-  r.classifications = std::make_unique<TsvWriter>(stem + ".rattlers.tsv", kRattlerColumns.size(),
-                                                  out.at("rattlers").get<std::uint64_t>());
-  if (P.replica.snapshots) {
-    r.vtu = std::make_unique<VtuSeriesWriter>(stem, out.at("vtu_frames").get<std::vector<std::pair<double, std::string>>>());
-    r.dump = std::make_unique<LammpsDumpWriter>(stem + ".dump", out.at("dump").get<std::uint64_t>());
-  }
   return r;
 }
 
 // A fresh loop at t_c (state s, classification is_rattler), with new outputs.
 ReplicaLoop fresh_loop(const System& s, Engine& engine, const Params& P, const ReplicaReport& rep,
                        const std::vector<int>& is_rattler, const std::string& stem, double dt) {
-  ReplicaLoop r(P);
+  ReplicaLoop r(P, ResumableRun(CheckpointKind::replica_running, stem, replica_tables(), P.replica.snapshots));
   LoopState& L = r.L;
   L.n_steps = std::max<long long>(0, std::llround((P.replica.tau_max - (s.t - rep.t_s)) / dt));
   L.X_c = L.X_mid = s.top.X;
@@ -309,18 +309,55 @@ ReplicaLoop fresh_loop(const System& s, Engine& engine, const Params& P, const R
   L.is_rattler = is_rattler;
   L.prev_rattler_contacts = rattler_contacts(engine.contact_pairs(s.p), is_rattler);
   L.decade_of_last_snapshot = std::floor(std::log10(std::max(s.t - rep.t_s, dt)));
-  r.classifications = std::make_unique<TsvWriter>(
-      stem + ".rattlers.tsv",
-      std::vector<std::string>{"granref " GRANREF_VERSION " replica: rattler classification at the end of each "
-                               "window W; n_changed and jaccard compare with the previous one"},
-      kRattlerColumns);
-  if (P.replica.snapshots) {
-    r.vtu = std::make_unique<VtuSeriesWriter>(stem);
-    r.dump = std::make_unique<LammpsDumpWriter>(stem + ".dump");
-  }
   return r;
 }
 
+}  // namespace
+
+namespace {
+// Where a replica starts, by its checkpoint's kind: at a driven run's slip end
+// (steps 1-2: the slip's end, the approach to t_c, classification and
+// rescaling), at its own start state, or (resuming) at the start its rolling
+// checkpoint carries. Returns the start protocol; fills is_rattler (at t_c)
+// and the replica's identity in rep and P.replica.
+nlohmann::json choose_start(const std::string& path, Checkpoint& c, Engine& engine, Integrator& integ, Params& P,
+                            const std::string& stem, ReplicaReport& rep, std::vector<int>& is_rattler) {
+  const std::optional<CheckpointKind> kind = kind_of(c.protocol);
+  if (kind == CheckpointKind::driven) {
+    if (!c.protocol.contains("slip"))
+      throw CheckpointError(path + ": a rolling checkpoint, not one at a slip end (use <prefix>.slip-NNNN.ckpt)");
+    return start_from_slip(c, engine, integ, P, stem, rep, is_rattler);
+  }
+  if (kind == CheckpointKind::replica_start || kind == CheckpointKind::replica_running) {
+    const nlohmann::json start = kind == CheckpointKind::replica_start ? c.protocol : c.protocol.at("start");
+    is_rattler = read_start(start, c.system.p.size(), P, rep);
+    return start;
+  }
+  if (kind == CheckpointKind::replica_end)
+    throw CheckpointError(path + ": the end state of a finished replica (its outputs are whole): nothing to resume");
+  throw CheckpointError(path + ": checkpoint kind " + kind_text(c.protocol) + " cannot start a replica");
+}
+
+// Step 7, a finished (or unstable) replica's outputs: the bins, the
+// classifications and snapshots made whole, the metadata; and when it
+// finished, its end state (for later measurements), its rolling checkpoint
+// removed.
+void write_outputs(const std::string& path, const std::string& stem, const Params& P, System& s, ReplicaLoop& loop,
+                   const nlohmann::json& start_proto, const nlohmann::json& cages, Integrator& integ, Engine& engine,
+                   ReplicaReport& rep) {
+  namespace fs = std::filesystem;
+  rep.files.push_back(write_bins(stem, loop.bins, s.contact.friction(), P));
+  for (const std::string& f : loop.run.commit()) rep.files.push_back(f);
+  write_json_atomic(stem + ".json", replica_json(path, P, s, rep, cages, integ, engine));
+  rep.files.push_back(stem + ".json");
+  if (rep.error.empty()) {
+    write_checkpoint(stem + ".end.ckpt", s, P,
+                     protocol_record(CheckpointKind::replica_end, {{"start", start_proto}, {"t_c", rep.t_c},
+                                                                   {"rattlers", rattler_indices(loop.L.is_rattler)}}));
+    rep.files.push_back(stem + ".end.ckpt");
+    fs::remove(stem + ".latest.ckpt");
+  }
+}
 }  // namespace
 
 ReplicaReport run_replica(const std::string& path, const Params& settings,
@@ -351,22 +388,7 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
   const std::string latest = stem + ".latest.ckpt";
   ReplicaReport rep;
   std::vector<int> is_rattler;  // at t_c
-  nlohmann::json start_proto;
-  if (kind == CheckpointKind::driven) {
-    if (!c.protocol.contains("slip"))
-      throw CheckpointError(path + ": a rolling checkpoint, not one at a slip end (use <prefix>.slip-NNNN.ckpt)");
-    start_proto = start_from_slip(c, *engine, *integ, P, stem, rep, is_rattler);
-  } else if (kind == CheckpointKind::replica_start) {
-    start_proto = c.protocol;
-    is_rattler = read_start(start_proto, s.p.size(), P, rep);
-  } else if (resuming) {
-    start_proto = c.protocol.at("start");
-    is_rattler = read_start(start_proto, s.p.size(), P, rep);
-  } else if (kind == CheckpointKind::replica_end) {
-    throw CheckpointError(path + ": the end state of a finished replica (its outputs are whole): nothing to resume");
-  } else {
-    throw CheckpointError(path + ": checkpoint kind " + kind_text(c.protocol) + " cannot start a replica");
-  }
+  const nlohmann::json start_proto = choose_start(path, c, *engine, *integ, P, stem, rep, is_rattler);
   rep.t_c = resuming ? c.protocol.at("t_c").get<double>() : s.t;
   rep.at_start = compare_classifications(is_rattler, is_rattler, s.n_grains);
   rep.plate_V_start = resuming ? c.protocol.at("plate_V_start").get<double>() : s.top.VX;
@@ -380,33 +402,24 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
   PersistentContacts& window = loop.window;
   SlipDetector& detector = loop.detector;
   LoopState& L = loop.L;
-  auto& classifications = loop.classifications;
-  auto& vtu = loop.vtu;
-  auto& dump = loop.dump;
+  ResumableRun& run = loop.run;
+  TsvWriter& classifications = run.table(0);
   auto snapshot = [&] {
-    if (!vtu) return;
-    vtu->frame(s, s.t - rep.t_s, &L.is_rattler, "rattler");
-    dump->frame(s);
+    if (!run.vtu()) return;
+    run.vtu()->frame(s, s.t - rep.t_s, &L.is_rattler, "rattler");
+    run.dump()->frame(s);
   };
   const long long n_steps = L.n_steps;
   const bool friction = s.contact.friction();
   auto spring_force = [&] { return s.k_m * (s.X_end - s.top.X); };
-  const auto wall0 = std::chrono::steady_clock::now();
-  auto wall_total = [&] {
-    return L.wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  };
   auto rolling_checkpoint = [&] {
     LoopState saved = L;
-    saved.wall_before = wall_total();
-    const nlohmann::json proto = protocol_record(CheckpointKind::replica_running, {
-        {"start", start_proto}, {"t_c", rep.t_c}, {"plate_V_start", rep.plate_V_start},
-        {"loop", saved}, {"bins", bins.state()},
-        {"window", {{"counts", window.counts()}, {"n_samples", window.n_samples()}}},
-        {"detector", state_to_json(detector.state())},
-        {"outputs", {{"rattlers", classifications->bytes()}, {"dump", dump ? dump->bytes() : 0},
-                     {"vtu_frames", vtu ? vtu->frames() : std::vector<std::pair<double, std::string>>{}}}}});
-    integ->synchronize(s, *engine);
-    write_checkpoint(latest, s, P, proto);
+    saved.wall_before = run.wall_seconds();
+    run.checkpoint(latest, s, P, *integ, *engine,
+                   {{"start", start_proto}, {"t_c", rep.t_c}, {"plate_V_start", rep.plate_V_start},
+                    {"loop", saved}, {"bins", bins.state()},
+                    {"window", {{"counts", window.counts()}, {"n_samples", window.n_samples()}}},
+                    {"detector", state_to_json(detector.state())}});
   };
   // The loop's tasks, in the order of their outputs (cadence.hpp); the
   // contacts of a step are found once, by the first task that needs them.
@@ -481,7 +494,7 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
         const auto next = classify_rattlers(s.p.body, window.persistent(P.rattler.persistence), z_min);
         const RattlerStats st = compare_classifications(L.is_rattler, next, s.n_grains);
         const double Kr = kinetic_energy_of(s, next, GrainSet::rattlers), Kt = kinetic_energy_grains(s);
-        classifications->row({s.t, tau, double(window.n_samples()), double(st.n_rattlers), st.fraction,
+        classifications.row({s.t, tau, double(window.n_samples()), double(st.n_rattlers), st.fraction,
                               double(st.n_changed), st.jaccard, Kt > 0 ? Kr / Kt : 0.0});
         ++L.n_classifications;
         L.end_rattler_fraction = st.fraction;
@@ -497,7 +510,7 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
       .each_step([&](long long k) {
         if (2 * k == n_steps || 2 * k == n_steps + 1) L.X_mid = s.top.X;
         L.plate_max_displacement = std::max(L.plate_max_displacement, std::abs(s.top.X - L.X_c));
-        if (vtu && std::floor(std::log10(tau)) > L.decade_of_last_snapshot) {  // first step into a new decade
+        if (run.vtu() && std::floor(std::log10(tau)) > L.decade_of_last_snapshot) {  // first step into a new decade
           L.decade_of_last_snapshot = std::floor(std::log10(tau));
           snapshot();
         }
@@ -508,20 +521,18 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
       })
       .every(2000, [&](long long) { if (progress) progress(tau, P.replica.tau_max); });
   if (!resuming) snapshot();
-  try {
-    cadence.run(L.k, n_steps, [&] { integ->step(s, *engine); }, [] { return stop_requested(); });
-  } catch (const InstabilityError& e) {
-    rep.error = e.what();  // the last rolling checkpoint stays: the last good state
-  }
+  // After an instability the last rolling checkpoint stays: the last good state.
+  rep.error = ResumableRun::run_loop(cadence, L.k, n_steps, [&] { integ->step(s, *engine); },
+                                     [] { return stop_requested(); });
   if (rep.error.empty() && L.k < n_steps) {  // stopped by a request, after step L.k and all its outputs
     rolling_checkpoint();
     rep.interrupted = true;
-    rep.wall_seconds = wall_total();
+    rep.wall_seconds = run.wall_seconds();
     rep.tau_end = s.t - rep.t_s;
     rep.files = {latest};
     return rep;
   }
-  rep.wall_seconds = wall_total();
+  rep.wall_seconds = run.wall_seconds();
   rep.steps = s.step;
   rep.K_end = kinetic_energy_grains(s);
   rep.slips_during = detector.slips();
@@ -531,30 +542,9 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
   const double tau0 = std::max(rep.delta, P.replica.sample_every);
   const double decades = std::log10((s.t - rep.t_s) / tau0);
   rep.wall_seconds_per_decade = decades > 0 ? rep.wall_seconds / decades : 0.0;
-  if (vtu) snapshot();
+  if (run.vtu()) snapshot();
 
-  const nlohmann::json cages = cages_json(s, L.is_rattler, rep);
-
-  // Outputs: the bins, the classifications, the metadata.
-  rep.files.push_back(write_bins(stem, bins, friction, P));
-  classifications->commit();
-  rep.files.push_back(classifications->path());
-  if (vtu) {
-    dump->commit();
-    rep.files.push_back(vtu->pvd_path());
-    rep.files.push_back(stem + ".dump");
-  }
-
-  nlohmann::json j = replica_json(path, P, s, rep, cages, *integ, *engine);
-  write_json_atomic(stem + ".json", j);
-  rep.files.push_back(stem + ".json");
-  if (rep.error.empty()) {  // finished: the outputs are whole; the end state stays for later measurements
-    write_checkpoint(stem + ".end.ckpt", s, P,
-                     protocol_record(CheckpointKind::replica_end, {{"start", start_proto}, {"t_c", rep.t_c},
-                                                                   {"rattlers", rattler_indices(L.is_rattler)}}));
-    rep.files.push_back(stem + ".end.ckpt");
-    fs::remove(latest);
-  }
+  write_outputs(path, stem, P, s, loop, start_proto, cages_json(s, L.is_rattler, rep), *integ, *engine, rep);
   return rep;
 }
 
