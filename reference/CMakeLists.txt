@@ -56,7 +56,7 @@ set(granref_libs_observe nlohmann_json::nlohmann_json fmt::fmt)
 set(granref_libs_io Boost::headers tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt)
 set(granref_libs_analysis GSL::gsl nlohmann_json::nlohmann_json fmt::fmt)
 set(granref_libs_protocol nlohmann_json::nlohmann_json fmt::fmt)
-set(granref_libs_validate nlohmann_json::nlohmann_json fmt::fmt)
+set(granref_libs_validate Boost::headers nlohmann_json::nlohmann_json fmt::fmt)
 set(granref_libs_scene fmt::fmt)
 
 foreach(layer IN LISTS granref_layers)

@@ -3,7 +3,7 @@
 //  - hertz (Silbert's model H): the undamped contact time 2.943 delta_max / v,
 //    ~ v^(-1/5); the restitution against impact speed with the dashpot, against
 //    the continuous law integrated by Boost.Odeint's RK4 at a step far below
-//    granref's, and its 1 - e ~ v^(1/5) at weak damping;
+//    granref's (validate/hertz_impact.hpp), and its 1 - e ~ v^(1/5) at weak damping;
 //  - rolling sds: a sphere spinning on a fixed sphere under a pressing load
 //    slows at the slider's constant torque mu_r R_eff f_n / I exactly; below
 //    the slider's limit the rolling spring oscillates with the period
@@ -15,45 +15,16 @@
 #include <cmath>
 #include <functional>
 
-#include <boost/numeric/odeint.hpp>
-
 #include "granref/contact/hertz.hpp"
 #include "granref/engine/reference_engine.hpp"
 #include "granref/integrate/velocity_verlet.hpp"
 #include "granref/protocol/collision.hpp"
 #include "granref/scene/binary_collision.hpp"
+#include "granref/validate/hertz_impact.hpp"
 
 using namespace granref;
 
 namespace {
-
-// The continuous Hertzian collision m_eff delta'' = -sqrt(delta/d) (k_n delta +
-// eta delta') from delta = 0 at speed v until delta returns to 0: the
-// restitution -delta'(end) / v. RK4 with 2e5 steps per contact time; the end
-// found by linear interpolation between the steps around the crossing.
-double hertz_restitution_continuous(double k_n, double eta, double m_eff, double d, double v) {
-  using State = std::array<double, 2>;
-  auto rhs = [&](const State& y, State& dy, double) {
-    const double delta = std::max(y[0], 0.0);
-    dy[0] = y[1];
-    dy[1] = -std::sqrt(delta / d) * (k_n * delta + eta * y[1]) / m_eff;
-  };
-  const double h = contact::hertz_contact_time(k_n, d, m_eff, v) / 2e5;
-  boost::numeric::odeint::runge_kutta4<State> rk;
-  State y{0.0, v};
-  double t = 0.0;
-  for (long long k = 0; k < 10000000; ++k) {
-    const State before = y;
-    rk.do_step(rhs, y, t, h);
-    t += h;
-    if (k > 10 && y[0] < 0.0) {
-      const double f = before[0] / (before[0] - y[0]);
-      return -(before[1] + f * (y[1] - before[1])) / v;
-    }
-  }
-  FAIL("the continuous collision did not end");
-  return 0.0;
-}
 
 BinaryCollisionSpec hertz_on_plate(double e, double v) {
   BinaryCollisionSpec spec;
@@ -109,7 +80,7 @@ TEST_CASE("hertz: restitution against impact speed follows the continuous law, i
     const BinaryCollisionSpec spec = hertz_on_plate(0.88, v);
     const System s0 = binary_collision(spec);
     const double eta = s0.contact.eta_of(Body::grain, Body::fixed);
-    const double e_ref = hertz_restitution_continuous(spec.k_n, eta, 1.0, spec.d, v);
+    const double e_ref = validation::hertz_restitution(spec.k_n, eta, 1.0, spec.d, v);
     const double t_c = contact::hertz_contact_time(spec.k_n, spec.d, 1.0, v);
     double previous_jitter = INFINITY;
     for (int n : {20, 40, 80}) {
@@ -131,8 +102,8 @@ TEST_CASE("hertz: the restitution rises as impacts slow, 1 - e ~ v^(1/5) at weak
   // first, so the log-log slope over two decades is 1/5 to 1%.
   const double k_n = 1000, d = 1;
   const double eta = contact::eta_for(0.999, 1.0, k_n);
-  const double a = 1 - hertz_restitution_continuous(k_n, eta, 1.0, d, 0.01);
-  const double b = 1 - hertz_restitution_continuous(k_n, eta, 1.0, d, 1.0);
+  const double a = 1 - validation::hertz_restitution(k_n, eta, 1.0, d, 0.01);
+  const double b = 1 - validation::hertz_restitution(k_n, eta, 1.0, d, 1.0);
   CHECK(std::log(b / a) / std::log(100.0) == Approx(0.2).epsilon(0.01));
   // And granref's own collisions at the paper's damping: e falls as v grows.
   const double e_slow = phase_averaged_restitution(hertz_on_plate(0.88, 0.01), 1e-3, 8, "cell_list").mean;

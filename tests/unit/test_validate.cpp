@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "granref/io/lammps_export.hpp"
+#include "granref/scene/binary_collision.hpp"
 #include "granref/validate/stick_slip_case.hpp"
 #include "granref/validate/validate.hpp"
 #include "support/files.hpp"
@@ -18,9 +20,9 @@ TEST_CASE("a validate check passes only within a finite tolerance", "[validate]"
   CHECK_FALSE(Check{"q", 1.0, NAN, 0.2, ""}.pass());
   CHECK_FALSE(Check{"q", 1.0, 1.0, NAN, ""}.pass());
   CHECK_FALSE(Check{"q", 1.0, INFINITY, INFINITY, ""}.pass());
-  CHECK_FALSE(CaseResult{"c", {}, ""}.pass());  // no check: nothing shown
-  CHECK_FALSE(CaseResult{"c", {Check{"q", 1.0, 1.0, 0.1, ""}}, "it crashed"}.pass());
-  CHECK(CaseResult{"c", {Check{"q", 1.0, 1.0, 0.1, ""}}, ""}.pass());
+  CHECK_FALSE(CaseResult{"c", {}, "", ""}.pass());  // no check: nothing shown
+  CHECK_FALSE(CaseResult{"c", {Check{"q", 1.0, 1.0, 0.1, ""}}, "it crashed", ""}.pass());
+  CHECK(CaseResult{"c", {Check{"q", 1.0, 1.0, 0.1, ""}}, "", ""}.pass());
 }
 
 namespace {
@@ -56,6 +58,43 @@ TEST_CASE("a code with wrong results or none fails its case, naming it", "[valid
   const auto j = to_json({b}, "broken");
   CHECK(j["pass"] == false);
   CHECK(j["cases"][0]["error"] == "broken: no output");
+}
+
+namespace {
+// A code whose deck cannot express the law, as export-liggghts for model H.
+class NoHertz : public Code {
+ public:
+  std::string name() const override { return "nohertz"; }
+  System advance(const System& s, const Params&, long long, const std::string&) override {
+    if (s.contact.normal == contact::Normal::hertz) throw LawNotExported("nohertz: hooke only");
+    return s;
+  }
+};
+}  // namespace
+
+TEST_CASE("a case whose law the code's deck cannot express is not run: neither a pass nor a failure", "[validate]") {
+  const std::string dir = granref::test::scratch_dir("validate-not-run").string();
+  NoHertz code;
+  const CaseResult r = run_case("hertz_normal_impact", code, dir);
+  CHECK(r.not_run == "nohertz: hooke only");
+  CHECK(r.error.empty());
+  CHECK(r.checks.empty());
+  CHECK_FALSE(r.pass());
+  const CaseResult f = run_case("normal_impact_grain_grain", code, dir);  // hooke: runs, and fails (frozen)
+  CHECK(f.not_run.empty());
+  CHECK(table({r}).find("NOT RUN: nohertz: hooke only") != std::string::npos);
+  CHECK(table({r}).find("not run (law not exported to this code): hertz_normal_impact") != std::string::npos);
+  CHECK(to_json({r}, "nohertz")["pass"] == true);  // the verdict of the other cases stands
+  CHECK(to_json({r}, "nohertz")["cases"][0]["not_run"] == "nohertz: hooke only");
+  CHECK(to_json({r, f}, "nohertz")["pass"] == false);
+  // The LIGGGHTS deck writer refuses model H with this exception.
+  Params P;
+  System s = binary_collision([] {
+    BinaryCollisionSpec spec;
+    spec.normal = contact::Normal::hertz;
+    return spec;
+  }());
+  CHECK_THROWS_AS(export_liggghts(s, P, dir + "/liggghts", 1), LawNotExported);
 }
 
 TEST_CASE("the stick-slip statistics count the slips of S >= 1 d and their onset friction", "[validate]") {

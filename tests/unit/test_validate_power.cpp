@@ -12,6 +12,8 @@
 //    the forces and torques at the state;
 //  - restitution 0.86 instead of 0.88 in the cooling gas (a cooling rate 15%
 //    high): T / T_Haff at both times;
+//  - the hooke law in place of model H: every check of hertz_normal_impact;
+//    k_n 1% high: the Hertz packing's forces and its trajectory;
 //  - no friction at all in the driven cell (the onset friction a third
 //    lower): the stick-slip case's friction check.
 #include <catch2/catch.hpp>
@@ -138,6 +140,19 @@ TEST_CASE("validate's packing cases: k_t 1% high fails the trajectory but not th
   const auto forces = failing(run_case("packing_forces", gt, dir("gt-forces")));
   CHECK(forces.count("force, max deviation / max |value|"));
   CHECK(forces.count("torque, max deviation / max |value|"));
+}
+
+TEST_CASE("validate's Hertz cases fail a code that runs the hooke law, and a k_n 1% high", "[validate][power]") {
+  // hooke with the same eta rebounds at e = 0.88 whatever the speed; model H
+  // at 0.96-0.98, more than 4 times the widest tolerance (0.020 at v_n = 1) away.
+  FaultyCode hooke([](System& s, Params&) { s.contact.normal = contact::Normal::hooke; });
+  CHECK(failing(run_case("hertz_normal_impact", hooke, dir("hertz-hooke"))).size() == 6);
+  FaultyCode kn([](System& s, Params&) { s.contact.k_n *= 1.01; });
+  const auto forces = failing(run_case("hertz_packing_forces", kn, dir("hertz-kn")));
+  CHECK(forces.count("force, max deviation / max |value|"));
+  const auto path = failing(run_case("hertz_packing_trajectory", kn, dir("hertz-kn-path")));
+  CHECK(path.count("position, max deviation / d"));
+  CHECK(path.count("velocity, max deviation / max |value|"));
 }
 
 TEST_CASE("validate's cooling gas fails a cooling rate 15% high", "[validate][power][slow]") {

@@ -12,8 +12,9 @@ The report names its code. For each code the findings say which checks fail
 must have. Fails, naming the check, if the code or granref changes any of it:
 a finding that disappears fails too.
 
-LAMMPS (Debian's lmp, pair gran/hooke and gran/hooke/history):
-  every check passes (homogeneous cooling included). It is scored in its own
+LAMMPS (Debian's lmp, pair gran/hooke, gran/hooke/history and, for the
+hertz_ cases, gran/hertz/history):
+  every check passes (homogeneous cooling and Silbert's model H included). It is scored in its own
   damping convention: against a fixed sphere gran/hooke rebounds with the
   restitution of its one gamma_n, the deck's gamma_n = eta_gg / m_eff,gg, so
   with m_eff = m the damping ratio is sqrt(2) zeta and the expected e' =
@@ -21,7 +22,8 @@ LAMMPS (Debian's lmp, pair gran/hooke and gran/hooke/history):
   normal_impact_grain_wall checks must expect exactly that.
 LIGGGHTS (Debian's liggghts 3.8, pair gran model hooke/stiffness tangential
 history, absolute damping per type pair):
-  the normal impacts, the homogeneous cooling and the driven stick-slip
+  the hertz_ cases are not run (export-liggghts writes the hooke law only,
+  and says so); the normal impacts, the homogeneous cooling and the driven stick-slip
   case pass (per-type damping: granref's law for every pair; the deck takes
   the plate's unwrapped position from fix rigid, since LIGGGHTS' group xcm
   of the rigid plate wraps at the periodic x face);
@@ -95,7 +97,8 @@ def main(path, granref_path=None):
     doc = json.load(open(path))
     code = doc.get("code")
     need = ["normal_impact_grain_grain", "normal_impact_grain_wall", "oblique_impact_sliding", "oblique_impact_sticking",
-            "packing_forces", "packing_trajectory", "homogeneous_cooling", "stick_slip_short"]
+            "packing_forces", "packing_trajectory", "hertz_normal_impact", "hertz_packing_forces",
+            "hertz_packing_trajectory", "homogeneous_cooling", "stick_slip_short"]
     bad = [f"case {n} is not in the report (run every case)" for n in need
            if n not in {c["name"] for c in doc["cases"]}]
     granref_spin = {}  # granref's own values of the spin check (torque at R), from its report
@@ -106,6 +109,15 @@ def main(path, granref_path=None):
     for case in doc["cases"]:
         if "error" in case:
             bad.append(f"{case['name']}: did not run: {case['error']}")
+            continue
+        hertz = case["name"].startswith("hertz_")
+        if code == "liggghts" and hertz:  # export-liggghts writes the hooke law only
+            if "not_run" not in case or "only the hooke normal model" not in case["not_run"]:
+                bad.append(f"{case['name']}: ran on LIGGGHTS; the finding is that its deck cannot carry model H "
+                           "(update the findings)")
+            continue
+        if "not_run" in case:
+            bad.append(f"{case['name']}: not run: {case['not_run']}")
             continue
         for c in case["checks"]:
             if code == "lammps":

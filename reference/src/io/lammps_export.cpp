@@ -129,7 +129,7 @@ std::string pair_style(const contact::ContactModel& c, double gamma_n) {
   const auto& tan = c.tangential;
   if (c.rolling_on()) {
     if (c.normal != contact::Normal::hooke)
-      throw std::invalid_argument("export-lammps: a rolling model is exported with pair granular's hooke only");
+      throw LawNotExported("export-lammps: a rolling model is exported with pair granular's hooke only");
     return fmt::format("pair_style granular\npair_coeff * * hooke {} {} tangential linear_history {} {} {} "
                        "damping mass_velocity rolling sds {} {} {}\n",
                        c.k_n, gamma_n, tan.k_t, tan.gamma_t / gamma_n, tan.mu, c.roll.k_r, c.roll.gamma_r, c.roll.mu_r);
@@ -184,7 +184,9 @@ LammpsExport export_liggghts(const System& s, const Params& P, const std::string
   // hooke/stiffness with absolute damping: f_n = k_n delta - eta v_n with eta per type
   // pair, granref's restitution damping exactly; the history's tangential spring.
   if (t.normal != contact::Normal::hooke || t.rolling_on())
-    throw std::invalid_argument("export-liggghts: only the hooke normal model without rolling is exported to LIGGGHTS");
+    throw LawNotExported("export-liggghts: only the hooke normal model without rolling is exported to LIGGGHTS (this "
+                         "state's law: " + std::string(contact::name_of(t.normal)) +
+                         (t.rolling_on() ? " with rolling" : "") + ")");
   deck += fmt::format("pair_style gran model hooke/stiffness tangential history absolute_damping on "
                       "tangential_damping {} limitForce {}\npair_coeff * *\n",
                       t.tangential.gamma_t > 0.0 ? "on" : "off", t.clamp ? "on" : "off");

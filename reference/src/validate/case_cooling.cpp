@@ -18,7 +18,7 @@ namespace granref::validation {
 // A dilute gas (phi = 0.02, mean free path 5.7 d in a box of 29.7 d) of 1000
 // grains with the paper's restitution, cooling freely for two Haff times.
 CaseResult homogeneous_cooling(Code& code, const std::string& dir) {
-  CaseResult r{"homogeneous_cooling", {}, {}};
+  CaseResult r{"homogeneous_cooling", {}, {}, {}};
   CoolingSpec spec;
   spec.N = 1000;
   spec.phi = 0.02;

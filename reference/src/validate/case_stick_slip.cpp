@@ -70,7 +70,7 @@ StickSlipStatistics stick_slip_statistics(const std::vector<PlateSample>& path, 
 }
 
 CaseResult stick_slip_short(Code& code, const std::string& dir) {
-  CaseResult r{"stick_slip_short", {}, {}};
+  CaseResult r{"stick_slip_short", {}, {}, {}};
   const Params P = stick_slip_case_params();
   const System s0 = stick_slip_case_start(P);
   const long long steps = std::llround(kStickSlipDuration / P.integrate.dt);

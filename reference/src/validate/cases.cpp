@@ -10,13 +10,16 @@
 
 #include <fmt/format.h>
 
+#include "granref/contact/hertz.hpp"
 #include "granref/contact/spring_dashpot.hpp"
+#include "granref/io/lammps_export.hpp"
 #include "granref/core/random.hpp"
 #include "granref/integrate/velocity_verlet.hpp"
 #include "granref/scene/binary_collision.hpp"
 #include "granref/scene/packing.hpp"
 #include "granref/protocol/prepare.hpp"
 #include "granref/scene/stick_slip.hpp"
+#include "granref/validate/hertz_impact.hpp"
 #include "granref/validate/stick_slip_case.hpp"
 #include "granref/validate/validate.hpp"
 #include "case_cooling.hpp"
@@ -50,7 +53,7 @@ double restitution_between(const System& before, const System& after) {
 
 // Normal impacts of a grain on a grain or on a fixed sphere at several speeds.
 CaseResult normal_impact(const std::string& name, bool against_fixed, Code& code, const std::string& dir) {
-  CaseResult r{name, {}, {}};
+  CaseResult r{name, {}, {}, {}};
   Params P;
   P.contact.mu = 0.0;
   // The law is scale-free (linear spring and dashpot): e depends on where in
@@ -92,6 +95,51 @@ CaseResult normal_impact(const std::string& name, bool against_fixed, Code& code
   return r;
 }
 
+// Two grains head-on with Silbert's model H (contact.normal = hertz) at
+// several speeds: the restitution against the continuous law's, which rises
+// as impacts slow (1 - e ~ v^(1/5) at weak damping), and against velocity
+// Verlet. eta is the hooke eta of e = 0.88 at the grain-grain m_eff, in the
+// code's damping convention (the same for a grain-grain pair in both).
+CaseResult hertz_normal_impact(Code& code, const std::string& dir) {
+  CaseResult r{"hertz_normal_impact", {}, {}, {}};
+  Params P;
+  P.contact.mu = 0.0;
+  P.contact.normal = "hertz";
+  const double speeds[3] = {0.01, 0.1, 1.0}, phases[3] = {0.83, 0.11, 0.47};
+  for (int k = 0; k < 3; ++k) {
+    const double v = speeds[k], dt = P.integrate.dt;
+    BinaryCollisionSpec spec;
+    spec.normal = contact::Normal::hertz;
+    spec.k_n = P.contact.k_n;
+    spec.e = P.contact.e;
+    spec.speed = v;
+    spec.damping = code.damping_convention();
+    spec.gap = phases[k] * v * dt;  // contact begins inside the first step, at this phase of it
+    const System s0 = binary_collision(spec);
+    const double d = s0.contact.d;
+    const double eta = s0.contact.eta_of(Body::grain, Body::grain), m_eff = s0.contact.m_eff_of(Body::grain, Body::grain);
+    const double t_c = contact::hertz_contact_time(spec.k_n, d, m_eff, v);  // undamped: longer than the damped contact
+    const long long steps = 1 + (long long)std::ceil(3.0 * t_c / dt);
+    const System expected = reference_trajectory(s0, P, steps);
+    const System got = code.advance(s0, P, steps, (std::filesystem::path(dir) / fmt::format("v{}", v)).string());
+    const double e_ref = restitution_between(s0, expected), e_got = restitution_between(s0, got);
+    // Where the contact begins and ends inside a step: velocity Verlet applies
+    // the force of the step's end for the whole step, so each end misplaces
+    // at most the force at an overlap of v dt for dt, sqrt(v dt / d) (k_n v dt
+    // + eta v) dt, that is sqrt(v dt / d) (k_n dt + eta) dt / m_eff of e; and
+    // the scheme's own error over the contact, (pi dt / t_c)^2.
+    const double tol = 2.0 * std::sqrt(v * dt / d) * (spec.k_n * dt + eta) * dt / m_eff + std::pow(M_PI * dt / t_c, 2);
+    r.checks.push_back({fmt::format("e at v_n = {}", v), hertz_restitution(spec.k_n, eta, m_eff, d, v), e_got, tol,
+                        "e of the continuous law m_eff delta'' = -sqrt(delta/d) (k_n delta + eta delta') (RK4 at "
+                        "t_c / 2e5); tolerance 2 sqrt(v dt / d) (k_n dt + eta) dt / m_eff for where the contact "
+                        "starts and ends inside a step, plus (pi dt / t_c)^2 for the scheme"});
+    r.checks.push_back({fmt::format("e at v_n = {}, vs velocity Verlet", v), e_ref, e_got, 1e-9,
+                        "granref's reference engine from the same state at the same dt: the same arithmetic, so "
+                        "round-off only"});
+  }
+  return r;
+}
+
 // The oblique impacts' scene: a grain at -x of a fixed sphere moving +x at
 // v_n, contact beginning at `phase` of the first step, restitution e, with
 // friction (P.contact's mu, k_t, gamma_t) and one gamma_n (LAMMPS'
@@ -119,7 +167,7 @@ System grain_on_fixed_sphere(const Params& P, double v_n, double phase, double e
 // while the slip exceeds (7/2) mu (1 + e) v_n = 3.3 v_n, the most it can lose),
 // so the Coulomb limit holds at every step and the impulses follow.
 CaseResult oblique_impact_sliding(Code& code, const std::string& dir) {
-  CaseResult r{"oblique_impact_sliding", {}, {}};
+  CaseResult r{"oblique_impact_sliding", {}, {}, {}};
   Params P;
   P.contact.mu = 0.5;
   P.contact.gamma_t = 0.0;
@@ -187,7 +235,7 @@ double contact_point_slip(const System& s) {
 // spring and the normal force keep the ratio (2/7) u0 / v_n = 1/7 < mu: the
 // contact sticks throughout and separates with its slip reversed, beta = 1.
 CaseResult oblique_impact_sticking(Code& code, const std::string& dir) {
-  CaseResult r{"oblique_impact_sticking", {}, {}};
+  CaseResult r{"oblique_impact_sticking", {}, {}, {}};
   Params P;
   P.contact.mu = 0.5;
   P.contact.gamma_t = 0.0;
@@ -231,7 +279,7 @@ CaseResult oblique_impact_sticking(Code& code, const std::string& dir) {
 // reference engine, each quantity relative to its largest magnitude.
 CaseResult against_reference(const std::string& name, const System& s0, const Params& P, long long K, Code& code,
                              const std::string& dir) {
-  CaseResult r{name, {}, {}};
+  CaseResult r{name, {}, {}, {}};
   const System expected = reference_trajectory(s0, P, K);
   const System got = code.advance(s0, P, K, dir);
   if (got.p.size() != expected.p.size())
@@ -295,9 +343,11 @@ CaseResult against_reference(const std::string& name, const System& s0, const Pa
 
 // A moving, colliding, sliding packing: the stick-slip case's 60-grain cell
 // (one gamma_n) with tangential damping, prepared, agitated, every contact new.
-CaseResult packing(const std::string& name, long long K, Code& code, const std::string& dir) {
+CaseResult packing(const std::string& name, long long K, Code& code, const std::string& dir,
+                   const std::string& normal = "hooke") {
   Params P = stick_slip_case_params();
   P.contact.gamma_t = 1.0;
+  P.contact.normal = normal;
   const System s0 = packing(prepared_stick_slip(P, "reference"), {0.3, 0.6 / P.scene.d, P.scene.seed});
   return against_reference(name, s0, P, K, code, dir);
 }
@@ -336,6 +386,19 @@ const std::vector<Entry>& registry() {
         "the same packing after 40 steps: every particle's position, velocity, spin, force and torque against "
         "granref's reference engine"},
        [](Code& c, const std::string& d) { return packing("packing_trajectory", 40, c, d); }},
+      {{"hertz_normal_impact",
+        "two grains head-on with Silbert's model H (contact.normal = hertz: spring and dashpot times "
+        "sqrt(delta/d)) at v_n = 0.01, 0.1, 1: restitution against the continuous law's, which rises as impacts "
+        "slow, and against velocity Verlet at that dt"},
+       [](Code& c, const std::string& d) { return hertz_normal_impact(c, d); }},
+      {{"hertz_packing_forces",
+        "the packing cases' state with model H (k_t and gamma_t times sqrt(delta/d) too): every particle's force "
+        "and torque against granref's reference engine"},
+       [](Code& c, const std::string& d) { return packing("hertz_packing_forces", 0, c, d, "hertz"); }},
+      {{"hertz_packing_trajectory",
+        "the same after 40 steps: every particle's position, velocity, spin, force and torque against granref's "
+        "reference engine"},
+       [](Code& c, const std::string& d) { return packing("hertz_packing_trajectory", 40, c, d, "hertz"); }},
       {{"homogeneous_cooling",
         "1000 grains, a gas at phi = 0.02 in a box periodic in x, y and z (29.7 d), T0 = 0.16, e = 0.88, "
         "frictionless, cooling freely for two Haff times: T(t) against Haff's law with Enskog's t0, and the gas's "
@@ -383,8 +446,12 @@ CaseResult run_state_case(const std::string& name, const System& s0, const Param
     fresh.history.clear();
     if (name == "state_forces") return against_reference(name, fresh, P, 0, code, dir);
     if (name == "state_trajectory") return against_reference(name, fresh, P, 40, code, dir);
+  } catch (const LawNotExported& ex) {
+    CaseResult r{name, {}, {}, {}};
+    r.not_run = ex.what();
+    return r;
   } catch (const std::exception& ex) {
-    return CaseResult{name, {}, fmt::format("{}: {}", code.name(), ex.what())};
+    return CaseResult{name, {}, fmt::format("{}: {}", code.name(), ex.what()), {}};
   }
   throw std::invalid_argument(fmt::format("unknown state case '{}' (state_forces, state_trajectory)", name));
 }
@@ -396,8 +463,12 @@ CaseResult run_case(const std::string& name, Code& code, const std::string& work
       try {
         std::filesystem::create_directories(dir);
         return e.run(code, dir);
+      } catch (const LawNotExported& ex) {
+        CaseResult r{name, {}, {}, {}};
+        r.not_run = ex.what();
+        return r;
       } catch (const std::exception& ex) {
-        CaseResult r{name, {}, fmt::format("{}: {}", code.name(), ex.what())};
+        CaseResult r{name, {}, fmt::format("{}: {}", code.name(), ex.what()), {}};
         return r;
       }
     }

@@ -282,7 +282,8 @@ Report run_validation(const std::string& code_name, const std::string& bin, cons
   // replace: a foreign program's log quoted in an error may hold bytes that are not UTF-8
   write_file_atomic(rep.json_path,
                     to_json(rep.results, code->name()).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-  rep.pass = std::all_of(rep.results.begin(), rep.results.end(), [](const CaseResult& r) { return r.pass(); });
+  rep.pass = std::all_of(rep.results.begin(), rep.results.end(),
+                         [](const CaseResult& r) { return r.pass() || !r.not_run.empty(); });
   return rep;
 }
 
@@ -296,8 +297,13 @@ std::string table(const std::vector<CaseResult>& results) {
   std::string t = fmt::format("{:<{}} {:<{}} {:>13} {:>13} {:>10} {:>9}  {}\n", "case", wc, "quantity", wq, "expected",
                               "measured", "deviation", "tolerance", "");
   int failed = 0, total = 0;
-  std::vector<std::string> failed_cases;
+  std::vector<std::string> failed_cases, not_run;
   for (const auto& r : results) {
+    if (!r.not_run.empty()) {
+      t += fmt::format("{:<{}} {:<{}} {}\n", r.name, wc, "(not run)", wq, "NOT RUN: " + r.not_run);
+      not_run.push_back(r.name);
+      continue;
+    }
     if (!r.pass()) failed_cases.push_back(r.name);
     if (!r.error.empty()) {
       t += fmt::format("{:<{}} {:<{}} {}\n", r.name, wc, "(did not run)", wq, "FAIL: " + r.error);
@@ -313,11 +319,15 @@ std::string table(const std::vector<CaseResult>& results) {
       ++total;
     }
   }
-  std::string which;
-  for (const auto& n : failed_cases) which += (which.empty() ? "" : ", ") + n;
-  t += fmt::format("{} of {} checks pass{}; tolerances and their derivations: the JSON (basis) and "
+  auto listed = [](const std::vector<std::string>& names) {
+    std::string s;
+    for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+    return s;
+  };
+  t += fmt::format("{} of {} checks pass{}{}; tolerances and their derivations: the JSON (basis) and "
                    "docs/validation-of-other-codes.md\n", total - failed, total,
-                   failed_cases.empty() ? "" : "; failed cases: " + which);
+                   failed_cases.empty() ? "" : "; failed cases: " + listed(failed_cases),
+                   not_run.empty() ? "" : "; not run (law not exported to this code): " + listed(not_run));
   return t;
 }
 
@@ -326,11 +336,12 @@ nlohmann::json to_json(const std::vector<CaseResult>& results, const std::string
   for (const auto& r : results) {
     nlohmann::json c = {{"name", r.name}, {"pass", r.pass()}, {"checks", nlohmann::json::array()}};
     if (!r.error.empty()) c["error"] = r.error;
+    if (!r.not_run.empty()) c["not_run"] = r.not_run;
     for (const auto& k : r.checks)
       c["checks"].push_back({{"quantity", k.quantity}, {"expected", k.expected}, {"measured", k.measured},
                              {"deviation", k.deviation()}, {"tolerance", k.tolerance}, {"basis", k.basis},
                              {"pass", k.pass()}, {"known_difference", k.known_difference}});
-    if (!r.pass()) j["pass"] = false;
+    if (!r.pass() && r.not_run.empty()) j["pass"] = false;
     j["cases"].push_back(c);
   }
   return j;

@@ -22,12 +22,20 @@
 //  - LAMMPS clamps nothing either (gran/hooke may pull at the end of a contact, like granref
 //    with contact.clamp = false);
 //  - the top plate's mass is the sum of its members' (one m each: the default M = N_plate m).
+#include <stdexcept>
 #include <string>
 
 #include "granref/core/params.hpp"
 #include "granref/core/system.hpp"
 
 namespace granref {
+
+// A contact law the target code's deck does not express (what() names the
+// law and what is exported): `granref validate` reports a case needing it as
+// not run on that code, not as the code's failure.
+struct LawNotExported : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
 
 struct LammpsExport {
   std::string data, deck;  // paths written
@@ -48,6 +56,7 @@ LammpsExport export_lammps(const System& s, const Params& P, const std::string& 
 // that k_n, k_t, eta and m_eff gamma_t are given per pair of atom types from
 // granref's contact table (granref's law for every pair kind, whichever
 // contact.damping); coefficientFriction = mu; limitForce as contact.clamp.
+// Only the hooke normal model without rolling: LawNotExported otherwise.
 LammpsExport export_liggghts(const System& s, const Params& P, const std::string& dir, long long steps,
                              long long dump_every = 0, long long series_every = 0);
 

@@ -5,7 +5,9 @@
 // granref state by velocity-Verlet steps: granref's own engines in process, or
 // an external program (LAMMPS) fed the state as its input and read back from
 // its output. A case that cannot be run (the program is missing, crashes,
-// writes nothing or garbage) is a failure naming the case, never a pass.
+// writes nothing or garbage) is a failure naming the case, never a pass; a
+// case whose contact law granref cannot write in the code's deck is reported
+// as not run, with the reason.
 #include <functional>
 #include <memory>
 #include <string>
@@ -39,6 +41,11 @@ struct CaseResult {
   std::string name;
   std::vector<Check> checks;
   std::string error;  // non-empty: the case did not run (a failure)
+  // Non-empty: the case needs a contact law granref does not export to this
+  // code (io/lammps_export.hpp LawNotExported; why). Neither a pass nor a
+  // failure of the code: the table says NOT RUN and the reason, and the
+  // verdict of the other cases stands.
+  std::string not_run;
   bool pass() const;
 };
 
