@@ -10,6 +10,10 @@
 
 #include "granref/contact/contact_law.hpp"
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 namespace granref {
 namespace {
 // std::round (half away from zero) without a library call: x86-64's baseline
@@ -327,7 +331,9 @@ ForceSummary force_loop(Particles& p, const PairData& a, const contact::ContactM
 // adds zeros and keeps no history); (2) the law over the
 // gathered contacts, one independent evaluation each, a loop the compiler
 // vectorises (contact_force's Coulomb step has no branch); (3) each result
-// added in pair order, with torques and the new histories (ascending keys).
+// added in pair order: forces and torques into the particles' (x, y, z, 0)
+// quadruples F and T (scatter_block; copied into p by unpack_sums at the
+// end), then the energies, counts and new histories (ascending keys).
 // Per contact the same operations on the same numbers, in pair order, as a
 // loop that evaluates and adds one contact at a time (the threaded path's
 // pass 1 and 2): bitwise the same result (tests/unit/test_threads.cpp).
@@ -409,18 +415,85 @@ void law_of_block(const contact::ContactModel& law, FrictionBlock& b, RollingBlo
   law_of_block_impl<L>(law, b, rb, m, dt);  // baseline x86-64
 }
 
+// Step (3)'s forces and torques: each contact's added to its particles'
+// (x, y, z, 0) quadruples in pair order, F_j += f, F_i -= f, T_i += t, T_j += t
+// (and the rolling torque: T_i += t_r, T_j -= t_r), each component the same
+// IEEE addition in the same order as on separate x, y, z arrays (the fourth
+// lane adds zeros), so the sums are those bits; one 4-wide operation per
+// quadruple with AVX2, componentwise otherwise.
+// Contact q's particles' quadruples: the force sums of its i and j, the torque sums of its i and j.
+struct Quads {
+  double *Fi, *Fj, *Ti, *Tj;
+};
+inline __attribute__((always_inline)) Quads quads_of(const FrictionBlock& b, std::size_t q, double* F, double* T) {
+  const std::size_t i = 4 * std::size_t(b.i[q]), j = 4 * std::size_t(b.j[q]);
+  return {F + i, F + j, T + i, T + j};
+}
+template <class L>
+inline __attribute__((always_inline)) void scatter_block_impl(const FrictionBlock& b, const RollingBlockOf<L>& rb,
+                                                               std::size_t m, double* F, double* T) {
+  for (std::size_t q = 0; q < m; ++q) {
+    const Quads at = quads_of(b, q, F, T);
+    double *Fi = at.Fi, *Fj = at.Fj, *Ti = at.Ti, *Tj = at.Tj;
+    for (int d = 0; d < 3; ++d) { Fj[d] += b.f[d][q]; Fi[d] -= b.f[d][q]; }
+    for (int d = 0; d < 3; ++d) { Ti[d] += b.torque[d][q]; Tj[d] += b.torque[d][q]; }
+    if constexpr (L::rolling)
+      for (int d = 0; d < 3; ++d) { Ti[d] += rb.torque_roll[d][q]; Tj[d] -= rb.torque_roll[d][q]; }
+    else
+      (void)rb;
+  }
+}
+#if defined(__x86_64__)
+template <class L>
+__attribute__((target("avx2"))) void scatter_block_avx2(const FrictionBlock& b, const RollingBlockOf<L>& rb,
+                                                        std::size_t m, double* F, double* T) {
+  for (std::size_t q = 0; q < m; ++q) {
+    const Quads at = quads_of(b, q, F, T);
+    double *Fi = at.Fi, *Fj = at.Fj, *Ti = at.Ti, *Tj = at.Tj;
+    const __m256d f = _mm256_set_pd(0.0, b.f[2][q], b.f[1][q], b.f[0][q]);
+    const __m256d t = _mm256_set_pd(0.0, b.torque[2][q], b.torque[1][q], b.torque[0][q]);
+    _mm256_storeu_pd(Fj, _mm256_add_pd(_mm256_loadu_pd(Fj), f));
+    _mm256_storeu_pd(Fi, _mm256_sub_pd(_mm256_loadu_pd(Fi), f));
+    _mm256_storeu_pd(Ti, _mm256_add_pd(_mm256_loadu_pd(Ti), t));
+    _mm256_storeu_pd(Tj, _mm256_add_pd(_mm256_loadu_pd(Tj), t));
+    if constexpr (L::rolling) {
+      const __m256d tr = _mm256_set_pd(0.0, rb.torque_roll[2][q], rb.torque_roll[1][q], rb.torque_roll[0][q]);
+      _mm256_storeu_pd(Ti, _mm256_add_pd(_mm256_loadu_pd(Ti), tr));
+      _mm256_storeu_pd(Tj, _mm256_sub_pd(_mm256_loadu_pd(Tj), tr));
+    } else {
+      (void)rb;
+    }
+  }
+}
+#endif
+template <class L>
+void scatter_block(const FrictionBlock& b, const RollingBlockOf<L>& rb, std::size_t m, double* F, double* T) {
+#if defined(__x86_64__)
+  if (g_law_loop_avx2.load(std::memory_order_relaxed)) return scatter_block_avx2<L>(b, rb, m, F, T);
+#endif
+  scatter_block_impl<L>(b, rb, m, F, T);
+}
+
+// The quadruples' sums into p's force and torque arrays, each quadruple
+// zeroed behind (the next evaluation starts from zeros, as the arrays did).
+void unpack_sums(Particles& p, double* F, double* T) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    double* Fi = F + 4 * i;
+    double* Ti = T + 4 * i;
+    p.fx[i] = Fi[0]; p.fy[i] = Fi[1]; p.fz[i] = Fi[2];
+    p.tx[i] = Ti[0]; p.ty[i] = Ti[1]; p.tz[i] = Ti[2];
+    Fi[0] = Fi[1] = Fi[2] = 0.0;
+    Ti[0] = Ti[1] = Ti[2] = 0.0;
+  }
+}
+
 template <class L>
 ForceSummary friction_force_loop(Particles& p, const PairData& a, const contact::ContactModel& law_in,
-                                 const ContactHistory& history, ContactHistory& next, double dt) {
+                                 const ContactHistory& history, ContactHistory& next, double dt, double* F,
+                                 double* T) {
   FrictionBlock b;  // ~17 KB on the stack: stays in L1
   RollingBlockOf<L> rb;
-  const contact::ContactModel law = law_in;  // a local copy: the stores into p.f cannot alias it
-  double* fx = p.fx.data();
-  double* fy = p.fy.data();
-  double* fz = p.fz.data();
-  double* tx = p.tx.data();
-  double* ty = p.ty.data();
-  double* tz = p.tz.data();
+  const contact::ContactModel law = law_in;  // a local copy: the stores into F and T cannot alias it
   HistoryCursor cursor(history);
   HistoryWriter writer(next, a.n, L::rolling);
   double U = 0.0, P = 0.0, max_overlap = 0.0, U_t = 0.0, P_t = 0.0, E_slide = 0.0;
@@ -450,21 +523,16 @@ ForceSummary friction_force_loop(Particles& p, const PairData& a, const contact:
       ++m;
     }
     law_of_block<L>(law, b, rb, m, dt);  // (2)
-    for (std::size_t q = 0; q < m; ++q) {  // (3)
+    scatter_block<L>(b, rb, m, F, T);      // (3)
+    for (std::size_t q = 0; q < m; ++q) {
       const int i = b.i[q], j = b.j[q];
       max_overlap = std::max(max_overlap, b.delta[q]);
-      fx[j] += b.f[0][q]; fy[j] += b.f[1][q]; fz[j] += b.f[2][q];
-      fx[i] -= b.f[0][q]; fy[i] -= b.f[1][q]; fz[i] -= b.f[2][q];
       U += b.U_n[q];
       P += b.P_n[q];
-      tx[i] += b.torque[0][q]; ty[i] += b.torque[1][q]; tz[i] += b.torque[2][q];
-      tx[j] += b.torque[0][q]; ty[j] += b.torque[1][q]; tz[j] += b.torque[2][q];
       U_t += b.U_t[q]; P_t += b.P_t[q]; E_slide += b.E_slide[q]; n_sliding += b.sliding[q] != 0.0;
       n_near_limit += b.near_limit[q] != 0.0;
       const double xi[3] = {b.xi[0][q], b.xi[1][q], b.xi[2][q]};
       if constexpr (L::rolling) {
-        tx[i] += rb.torque_roll[0][q]; ty[i] += rb.torque_roll[1][q]; tz[i] += rb.torque_roll[2][q];
-        tx[j] -= rb.torque_roll[0][q]; ty[j] -= rb.torque_roll[1][q]; tz[j] -= rb.torque_roll[2][q];
         U_r += rb.U_r[q]; P_r += rb.P_r[q]; E_slide_r += rb.E_slide_r[q];
         const double roll[3] = {rb.roll[0][q], rb.roll[1][q], rb.roll[2][q]};
         writer.add(pair_key(std::uint32_t(i), std::uint32_t(j)), xi, roll);
@@ -474,6 +542,7 @@ ForceSummary friction_force_loop(Particles& p, const PairData& a, const contact:
     }
   }
   writer.finish();
+  unpack_sums(p, F, T);
   ForceSummary sum;
   sum.U_elastic = U;
   sum.P_dissipation = P;
@@ -540,18 +609,21 @@ ForceSummary CellListEngine::compute_forces(Particles& p, const ContactHistory& 
   if (needs_rebuild(p)) rebuild(p);
   next.clear();
   if (threads_ > 1) return compute_forces_threaded(p, history, next, dt_history);
-  std::fill(p.fx.begin(), p.fx.end(), 0.0);
-  std::fill(p.fy.begin(), p.fy.end(), 0.0);
-  std::fill(p.fz.begin(), p.fz.end(), 0.0);
-  if (model_.friction()) {
-    std::fill(p.tx.begin(), p.tx.end(), 0.0);
-    std::fill(p.ty.begin(), p.ty.end(), 0.0);
-    std::fill(p.tz.begin(), p.tz.end(), 0.0);
-  }
   const PairData a = pair_data(p);
+  if (model_.friction()) {  // the sums start at zero in the quadruples (and are left at zero)
+    if (acc_force_.size() != 4 * p.size()) {
+      acc_force_.assign(4 * p.size(), 0.0);
+      acc_torque_.assign(4 * p.size(), 0.0);
+    }
+  } else {
+    std::fill(p.fx.begin(), p.fx.end(), 0.0);
+    std::fill(p.fy.begin(), p.fy.end(), 0.0);
+    std::fill(p.fz.begin(), p.fz.end(), 0.0);
+  }
   return contact::dispatch(model_, [&](auto law) {
     using L = decltype(law);
-    if constexpr (L::friction) return friction_force_loop<L>(p, a, model_, history, next, dt_history);
+    if constexpr (L::friction)
+      return friction_force_loop<L>(p, a, model_, history, next, dt_history, acc_force_.data(), acc_torque_.data());
     else return force_loop<L>(p, a, model_);
   });
 }
