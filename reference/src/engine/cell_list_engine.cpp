@@ -607,7 +607,12 @@ detail::PairData CellListEngine::pair_data(const Particles& p) const {
 ForceSummary CellListEngine::compute_forces(Particles& p, const ContactHistory& history, ContactHistory& next,
                                             double dt_history) {
   if (needs_rebuild(p)) rebuild(p);
-  next.clear();
+  // The serial frictional loop's HistoryWriter overwrites next from its start
+  // and cuts it to what it wrote: next is not cleared first, so that growing
+  // it to the candidate count zero-fills only what lies beyond its old size
+  // (the integrator swaps the two histories: that of two steps before).
+  const bool writer_fills_next = model_.friction() && threads_ == 1;
+  if (!writer_fills_next) next.clear();
   if (threads_ > 1) return compute_forces_threaded(p, history, next, dt_history);
   const PairData a = pair_data(p);
   if (model_.friction()) {  // the sums start at zero in the quadruples (and are left at zero)

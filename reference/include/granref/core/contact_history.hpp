@@ -35,14 +35,18 @@ struct ContactHistory {
   }
 };
 
-// Appends to a history whose final size is known to be at most `capacity`
-// (an engine's candidate count): plain stores instead of push_back's checks.
+// Writes a history from its first entry, its final size known to be at most
+// `capacity` (an engine's candidate count): plain stores instead of
+// push_back's checks. What h held before is overwritten and cut off by
+// finish(), so h need not be cleared first (growing it then zero-fills only
+// what lies beyond its old size).
 class HistoryWriter {
  public:
   HistoryWriter(ContactHistory& h, std::size_t capacity, bool rolling = false) : h_(h), rolling_(rolling) {
     h_.pair.resize(capacity);
     h_.xi.resize(3 * capacity);
     if (rolling_) h_.roll.resize(3 * capacity);
+    else h_.roll.clear();
     key_ = h_.pair.data();
     xi_ = h_.xi.data();
     roll_ = rolling_ ? h_.roll.data() : nullptr;
