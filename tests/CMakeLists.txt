@@ -249,6 +249,14 @@ granref_validate_failure(missing_series stdout
   "stick_slip_short +\\(did not run\\) +FAIL: .*plate.series: no plate series written"
   --bin ${FAKE_LMP}/silent.sh --only stick_slip_short)
 set_tests_properties(crosscode_validate_granref PROPERTIES LABELS "crosscode")
+# A case NOT RUN (its law not exported to the code) does not decide the exit
+# status: LIGGGHTS on model H (not exported) and a hooke impact (passes) exits 0,
+# the table naming the case not run and why.
+add_test(NAME crosscode_validate_not_run
+  COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:granref>;validate;--code;liggghts;--only;hertz_normal_impact;normal_impact_grain_grain;-o;${CMAKE_CURRENT_BINARY_DIR}/validate-not-run"
+          "-DEXPECT=hertz_normal_impact +\\(not run\\) +NOT RUN: export-liggghts: only the hooke normal model.*6 of 6 checks pass; not run \\(law not exported to this code\\): hertz_normal_impact"
+          -DSTREAM=stdout -DRC=0 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.cmake)
+set_tests_properties(crosscode_validate_not_run PROPERTIES LABELS "crosscode")
 # The cases on a state the user brings (--state): granref on the committed
 # frictional replica start (1200 particles, plates, spins), every check passing;
 # a state case without --state, and a state that is no checkpoint, refused.
