@@ -415,12 +415,6 @@ void law_of_block(const contact::ContactModel& law, FrictionBlock& b, RollingBlo
   law_of_block_impl<L>(law, b, rb, m, dt);  // baseline x86-64
 }
 
-// Step (3)'s forces and torques: each contact's added to its particles'
-// (x, y, z, 0) quadruples in pair order, F_j += f, F_i -= f, T_i += t, T_j += t
-// (and the rolling torque: T_i += t_r, T_j -= t_r), each component the same
-// IEEE addition in the same order as on separate x, y, z arrays (the fourth
-// lane adds zeros), so the sums are those bits; one 4-wide operation per
-// quadruple with AVX2, componentwise otherwise.
 // Contact q's particles' quadruples: the force sums of its i and j, the torque sums of its i and j.
 struct Quads {
   double *Fi, *Fj, *Ti, *Tj;
@@ -429,6 +423,12 @@ inline __attribute__((always_inline)) Quads quads_of(const FrictionBlock& b, std
   const std::size_t i = 4 * std::size_t(b.i[q]), j = 4 * std::size_t(b.j[q]);
   return {F + i, F + j, T + i, T + j};
 }
+// Step (3)'s forces and torques: each contact's added to its particles'
+// (x, y, z, 0) quadruples in pair order, F_j += f, F_i -= f, T_i += t, T_j += t
+// (and the rolling torque: T_i += t_r, T_j -= t_r), each component the same
+// IEEE addition in the same order as on separate x, y, z arrays (the fourth
+// lane adds zeros), so the sums are those bits; one 4-wide operation per
+// quadruple with AVX2 (scatter_block_avx2), componentwise otherwise.
 template <class L>
 inline __attribute__((always_inline)) void scatter_block_impl(const FrictionBlock& b, const RollingBlockOf<L>& rb,
                                                                std::size_t m, double* F, double* T) {

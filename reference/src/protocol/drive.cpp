@@ -163,7 +163,7 @@ DriveReport drive_loop(const Params& P, System& s, Engine& engine, SlipDetector&
   }
   rep.files = run.commit();
   write_json_atomic(stem + ".json", j);
-  rep.files.insert(rep.files.begin() + 2, stem + ".json");  // after the series and the slips
+  rep.files.insert(rep.files.begin() + kSlips + 1, stem + ".json");  // after the tables
   rep.final_state = s;
   return rep;
 }

@@ -257,13 +257,9 @@ nlohmann::json replica_json(const std::string& path, const Params& P, System& s,
   return j;
 }
 
-}  // namespace
-
-namespace {
-
 // What the evolution loop carries besides the System: the log bins, the
-// contact window, the slip detector, the loop state and the writers of the
-// .partial outputs. A rolling checkpoint holds all of it.
+// contact window, the slip detector, the loop state and its ResumableRun (the
+// .partial outputs). A rolling checkpoint holds all of it.
 struct ReplicaLoop {
   ReplicaLoop(const Params& P, ResumableRun r)
       : bins(P.replica.bins_per_decade, kQuantities),
@@ -312,9 +308,6 @@ ReplicaLoop fresh_loop(const System& s, Engine& engine, const Params& P, const R
   return r;
 }
 
-}  // namespace
-
-namespace {
 // Where a replica starts, by its checkpoint's kind: at a driven run's slip end
 // (steps 1-2: the slip's end, the approach to t_c, classification and
 // rescaling), at its own start state, or (resuming) at the start its rolling

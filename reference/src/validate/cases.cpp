@@ -12,9 +12,9 @@
 
 #include "granref/contact/hertz.hpp"
 #include "granref/contact/spring_dashpot.hpp"
-#include "granref/io/lammps_export.hpp"
 #include "granref/core/random.hpp"
 #include "granref/integrate/velocity_verlet.hpp"
+#include "granref/io/lammps_export.hpp"
 #include "granref/scene/binary_collision.hpp"
 #include "granref/scene/packing.hpp"
 #include "granref/protocol/prepare.hpp"
@@ -29,6 +29,8 @@ namespace granref::validation {
 bool Check::pass() const {
   return std::isfinite(measured) && std::isfinite(tolerance) && std::abs(deviation()) <= tolerance;
 }
+
+bool CaseResult::fails() const { return !pass() && not_run.empty(); }
 
 bool CaseResult::pass() const {
   return error.empty() && !checks.empty() &&
@@ -49,6 +51,18 @@ double restitution_between(const System& before, const System& after) {
   const double v1 = pair_normal_speed(after, after.contact.d, gap1);
   if (!(gap1 > 0.0)) throw std::runtime_error(fmt::format("the spheres are still in contact at the end (gap {:.3g})", gap1));
   return -v1 / v0;
+}
+
+// A head-on collision's restitution, steps from s0, on granref's reference
+// engine (e_ref) and on the code (e_got, its work files in dir/v<v>).
+struct Restitutions {
+  double e_ref, e_got;
+};
+Restitutions impact_restitutions(const System& s0, const Params& P, long long steps, Code& code,
+                                 const std::string& dir, double v) {
+  const System expected = reference_trajectory(s0, P, steps);
+  const System got = code.advance(s0, P, steps, (std::filesystem::path(dir) / fmt::format("v{}", v)).string());
+  return {restitution_between(s0, expected), restitution_between(s0, got)};
 }
 
 // Normal impacts of a grain on a grain or on a fixed sphere at several speeds.
@@ -77,9 +91,7 @@ CaseResult normal_impact(const std::string& name, bool against_fixed, Code& code
     const double eta = s0.contact.eta_of(Body::grain, partner), m_eff = s0.contact.m_eff_of(Body::grain, partner);
     const double t_c = contact::contact_time(spec.k_n, eta, m_eff);
     const long long steps = 1 + (long long)std::ceil(3.0 * t_c / dt);  // the contact and two more of its length
-    const System expected = reference_trajectory(s0, P, steps);
-    const System got = code.advance(s0, P, steps, (std::filesystem::path(dir) / fmt::format("v{}", speed)).string());
-    const double e_ref = restitution_between(s0, expected), e_got = restitution_between(s0, got);
+    const auto [e_ref, e_got] = impact_restitutions(s0, P, steps, code, dir, speed);
     const bool own = spec.damping == contact::Damping::mass_velocity && against_fixed;
     const double e_law = contact::restitution(spec.k_n, eta, m_eff);  // e itself with per-pair eta
     const std::string tol_basis = "tolerance 2 eta dt / m_eff: the dashpot force jumps by eta v_n at the start and end "
@@ -120,9 +132,7 @@ CaseResult hertz_normal_impact(Code& code, const std::string& dir) {
     const double eta = s0.contact.eta_of(Body::grain, Body::grain), m_eff = s0.contact.m_eff_of(Body::grain, Body::grain);
     const double t_c = contact::hertz_contact_time(spec.k_n, d, m_eff, v);  // undamped: longer than the damped contact
     const long long steps = 1 + (long long)std::ceil(3.0 * t_c / dt);
-    const System expected = reference_trajectory(s0, P, steps);
-    const System got = code.advance(s0, P, steps, (std::filesystem::path(dir) / fmt::format("v{}", v)).string());
-    const double e_ref = restitution_between(s0, expected), e_got = restitution_between(s0, got);
+    const auto [e_ref, e_got] = impact_restitutions(s0, P, steps, code, dir, v);
     // Where the contact begins and ends inside a step: velocity Verlet applies
     // the force of the step's end for the whole step, so each end misplaces
     // at most the force at an overlap of v dt for dt, sqrt(v dt / d) (k_n v dt
@@ -413,6 +423,24 @@ const std::vector<Entry>& registry() {
   return all;
 }
 
+// A case run in its own folder work_dir/name, what the code throws made its
+// result: a law the code's deck cannot express makes it not run, any other
+// exception a failure naming the code and why.
+CaseResult run_guarded(const std::string& name, Code& code, const std::string& work_dir,
+                       const std::function<CaseResult(const std::string& dir)>& run) {
+  const std::string dir = (std::filesystem::path(work_dir) / name).string();
+  try {
+    std::filesystem::create_directories(dir);
+    return run(dir);
+  } catch (const LawNotExported& ex) {
+    CaseResult r{name, {}, {}, {}};
+    r.not_run = ex.what();
+    return r;
+  } catch (const std::exception& ex) {
+    return CaseResult{name, {}, fmt::format("{}: {}", code.name(), ex.what()), {}};
+  }
+}
+
 }  // namespace
 
 const std::vector<CaseInfo>& cases() {
@@ -437,41 +465,20 @@ const std::vector<CaseInfo>& state_cases() {
 
 CaseResult run_state_case(const std::string& name, const System& s0, const Params& P, Code& code,
                           const std::string& work_dir) {
-  const std::string dir = (std::filesystem::path(work_dir) / name).string();
-  try {
-    std::filesystem::create_directories(dir);
+  const long long K = name == "state_forces" ? 0 : name == "state_trajectory" ? 40 : -1;
+  if (K < 0) throw std::invalid_argument(fmt::format("unknown state case '{}' (state_forces, state_trajectory)", name));
+  return run_guarded(name, code, work_dir, [&](const std::string& dir) {
     // Every contact new: another code's input (a LAMMPS data file) carries no
     // contact histories, so the common ground is the state without them.
     System fresh = s0;
     fresh.history.clear();
-    if (name == "state_forces") return against_reference(name, fresh, P, 0, code, dir);
-    if (name == "state_trajectory") return against_reference(name, fresh, P, 40, code, dir);
-  } catch (const LawNotExported& ex) {
-    CaseResult r{name, {}, {}, {}};
-    r.not_run = ex.what();
-    return r;
-  } catch (const std::exception& ex) {
-    return CaseResult{name, {}, fmt::format("{}: {}", code.name(), ex.what()), {}};
-  }
-  throw std::invalid_argument(fmt::format("unknown state case '{}' (state_forces, state_trajectory)", name));
+    return against_reference(name, fresh, P, K, code, dir);
+  });
 }
 
 CaseResult run_case(const std::string& name, Code& code, const std::string& work_dir) {
   for (const auto& e : registry())
-    if (e.info.name == name) {
-      const std::string dir = (std::filesystem::path(work_dir) / name).string();
-      try {
-        std::filesystem::create_directories(dir);
-        return e.run(code, dir);
-      } catch (const LawNotExported& ex) {
-        CaseResult r{name, {}, {}, {}};
-        r.not_run = ex.what();
-        return r;
-      } catch (const std::exception& ex) {
-        CaseResult r{name, {}, fmt::format("{}: {}", code.name(), ex.what()), {}};
-        return r;
-      }
-    }
+    if (e.info.name == name) return run_guarded(name, code, work_dir, [&](const std::string& dir) { return e.run(code, dir); });
   std::string names;
   for (const auto& e : registry()) names += (names.empty() ? "" : ", ") + e.info.name;
   throw std::invalid_argument(fmt::format("unknown case '{}' (cases: {})", name, names));

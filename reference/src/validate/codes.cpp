@@ -282,8 +282,7 @@ Report run_validation(const std::string& code_name, const std::string& bin, cons
   // replace: a foreign program's log quoted in an error may hold bytes that are not UTF-8
   write_file_atomic(rep.json_path,
                     to_json(rep.results, code->name()).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-  rep.pass = std::all_of(rep.results.begin(), rep.results.end(),
-                         [](const CaseResult& r) { return r.pass() || !r.not_run.empty(); });
+  rep.pass = std::none_of(rep.results.begin(), rep.results.end(), [](const CaseResult& r) { return r.fails(); });
   return rep;
 }
 
@@ -341,7 +340,7 @@ nlohmann::json to_json(const std::vector<CaseResult>& results, const std::string
       c["checks"].push_back({{"quantity", k.quantity}, {"expected", k.expected}, {"measured", k.measured},
                              {"deviation", k.deviation()}, {"tolerance", k.tolerance}, {"basis", k.basis},
                              {"pass", k.pass()}, {"known_difference", k.known_difference}});
-    if (!r.pass() && r.not_run.empty()) j["pass"] = false;
+    if (r.fails()) j["pass"] = false;
     j["cases"].push_back(c);
   }
   return j;

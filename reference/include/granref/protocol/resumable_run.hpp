@@ -51,7 +51,6 @@ class ResumableRun {
   TsvWriter& table(std::size_t i) { return *tables_.at(i); }
   LammpsDumpWriter* dump() { return dump_.get(); }  // nullptr without snapshots
   VtuSeriesWriter* vtu() { return vtu_.get(); }
-  const std::string& stem() const { return stem_; }
 
   nlohmann::json outputs();  // the offsets record (flushes the files)
   double wall_seconds() const;  // wall_before + since construction

@@ -47,6 +47,7 @@ struct CaseResult {
   // verdict of the other cases stands.
   std::string not_run;
   bool pass() const;
+  bool fails() const;  // neither passed nor not run: what makes a report fail
 };
 
 struct CaseInfo {
