@@ -114,12 +114,13 @@ add_test(NAME cli_export_lammps_runs
 set_tests_properties(cli_export_lammps_runs PROPERTIES LABELS "cli")
 
 # The paper campaigns' committed outputs (validation/campaign/paper: frictionless,
-# paper-friction: frictional; docs/validation.md): the analysis re-run on them
+# paper-friction: frictional, screen-closest: the early-regime screen's closest
+# variant's Fig. 5 set; docs/validation.md): the analysis re-run on them
 # reports the numbers of docs/validation.md (expected-analysis.json, within
 # their error bars: check_analysis.py), and one replica of each re-simulated
 # from its committed start to tau = 100 reproduces its committed bins digit for
 # digit (engine drift: the pile is chaotic, any change of arithmetic shows).
-foreach(pair "paper:s0003-d10-q1" "paper-friction:s0013-d2-q1")
+foreach(pair "paper:s0003-d10-q1" "paper-friction:s0013-d2-q1" "screen-closest:s0001-d10-q1")
   string(REPLACE ":" ";" pair "${pair}")
   list(GET pair 0 name)
   list(GET pair 1 drift)
@@ -147,25 +148,29 @@ foreach(pair "paper:s0003-d10-q1" "paper-friction:s0013-d2-q1")
 endforeach()
 # The tau_c collapse of Eq. 2 across slips (docs/analysis.md "The collapse
 # test"), recomputed from the committed bins: it fails unless the data show the
-# verdict recorded here and the joint psi1, psi2 are those recorded. The
-# frictionless campaign does not collapse with alpha derived from its psi1
-# (docs/validation.md).
-add_test(NAME campaign_paper_collapse
-  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/campaign/check_collapse.py
-          ${CMAKE_CURRENT_BINARY_DIR}/campaign-paper ${PROJECT_SOURCE_DIR}/validation/campaign/paper/expected-analysis.json
-          --expect "no collapse")
-set_tests_properties(campaign_paper_collapse PROPERTIES FIXTURES_REQUIRED campaign_paper_analysed LABELS "campaign")
-# The frictional campaign's slips (Fig. 5 set, Delta = 10, to tau = 1e5): the
-# joint Eq. 1 fit does not converge and no tau_c is determined (the curves are
-# one power law to 1e5), so Eq. 2 cannot be tested; the test holds that, the
-# raw curves agreeing within the replica noise, and the shared psi.
-add_test(NAME campaign_paper_friction_collapse
-  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/campaign/check_collapse.py
-          ${CMAKE_CURRENT_BINARY_DIR}/campaign-paper-friction
-          ${PROJECT_SOURCE_DIR}/validation/campaign/paper-friction/expected-analysis.json
-          --expect "tau_c not determined: raw curves agree within noise")
-set_tests_properties(campaign_paper_friction_collapse PROPERTIES FIXTURES_REQUIRED campaign_paper_friction_analysed
-  LABELS "campaign")
+# verdict recorded here and the joint psi1, psi2 are those recorded
+# (docs/validation.md):
+# - frictionless: no collapse with alpha derived from its psi1;
+# - frictional (Fig. 5 set, Delta = 10, to tau = 1e5): the joint Eq. 1 fit does
+#   not converge and no tau_c is determined (one power law to 1e5), so Eq. 2
+#   cannot be tested; the raw curves agree within the replica noise, with the
+#   shared psi;
+# - the early-regime screen's closest variant (mu = 0.1, its Fig. 5 set to
+#   1e5): the joint fit converges (psi1 near the paper's 1.3, but tau_c of
+#   17-315), and Eq. 2 with the derived alpha leaves the rescaled spread beyond
+#   the noise bound.
+set(collapse_verdict_paper "no collapse")
+set(collapse_verdict_paper-friction "tau_c not determined: raw curves agree within noise")
+set(collapse_verdict_screen-closest "no collapse")
+foreach(name paper paper-friction screen-closest)
+  string(REPLACE "-" "_" tag "${name}")
+  add_test(NAME campaign_${tag}_collapse
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/campaign/check_collapse.py
+            ${CMAKE_CURRENT_BINARY_DIR}/campaign-${name}
+            ${PROJECT_SOURCE_DIR}/validation/campaign/${name}/expected-analysis.json
+            --expect "${collapse_verdict_${name}}")
+  set_tests_properties(campaign_${tag}_collapse PROPERTIES FIXTURES_REQUIRED campaign_${tag}_analysed LABELS "campaign")
+endforeach()
 # granref tile and the interleaved granref bench of two checkpoints (the scaling harness's tools).
 add_test(NAME cli_tile_and_bench
   COMMAND ${CMAKE_COMMAND} -DGRANREF=$<TARGET_FILE:granref> -DCASE=${CASES}/tiny.toml
@@ -288,14 +293,15 @@ add_test(NAME cli_import_lammps_roundtrip
           -DDIR=${CMAKE_CURRENT_BINARY_DIR}/cli-import -DCOMPARE=${PROJECT_SOURCE_DIR}/validation/lammps/compare_forces.py
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/import_roundtrip.cmake)
 set_tests_properties(cli_import_lammps_roundtrip PROPERTIES LABELS "cli")
-# docs/validation.md's three-column table (paper | frictionless | frictional) is
-# what report.py prints from the analyses the campaign tests just ran.
+# docs/validation.md's four-column table (paper | frictionless | frictional |
+# the screen's closest variant) is what report.py prints from the analyses the campaign tests just ran.
 add_test(NAME docs_validation_table
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_doc_table.py ${PROJECT_SOURCE_DIR}/docs/validation.md
           --block 1 -- /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/campaign/report.py
-          --friction ${CMAKE_CURRENT_BINARY_DIR}/campaign-paper-friction ${CMAKE_CURRENT_BINARY_DIR}/campaign-paper)
+          --friction ${CMAKE_CURRENT_BINARY_DIR}/campaign-paper-friction
+          --closest ${CMAKE_CURRENT_BINARY_DIR}/campaign-screen-closest ${CMAKE_CURRENT_BINARY_DIR}/campaign-paper)
 set_tests_properties(docs_validation_table PROPERTIES LABELS "docs"
-  FIXTURES_REQUIRED "campaign_paper_analysed;campaign_paper_friction_analysed")
+  FIXTURES_REQUIRED "campaign_paper_analysed;campaign_paper_friction_analysed;campaign_screen_closest_analysed")
 
 # docs/validation.md's early-regime screen table is what report.py prints from
 # the committed variants' outputs (validation/screen/<variant>/) analysed now.

@@ -144,12 +144,33 @@ def rows(folder):
 MODEL_SECTIONS = ("contact", "scene", "drive", "integrate", "prepare", "rattler")  # not the protocol's own
 
 
+# Parameters a later granref records in a manifest, with the value an older
+# one (whose manifest lacks them) ran with: Hooke's normal law, no rolling
+# sub-model, gamma_n from e.
+ADDED_LATER = {"contact": {"gamma_n": 0.0, "gamma_r": 0.0, "k_r": 0.0, "mu_r": 0.0, "normal": "hooke",
+                           "rolling": "none"}}
+
+
 def model_difference(base, other):
     """The model parameters in which campaign folder `other` differs from
-    `base` (their manifests' parameters), as "section.key = value, ..."."""
+    `base` (their manifests' parameters), as "section.key = value, ...". A
+    parameter one manifest lacks counts at the value of ADDED_LATER; one
+    lacking there too is an error, not a silent match."""
     pa, pb = (json.load(open(os.path.join(f, "manifest.json")))["parameters"] for f in (base, other))
-    diff = [f"{sec}.{k} = {pb[sec][k]:g}" if isinstance(pb[sec][k], float) else f"{sec}.{k} = {pb[sec][k]}"
-            for sec in MODEL_SECTIONS for k in sorted(pb.get(sec, {})) if pa.get(sec, {}).get(k) != pb[sec][k]]
+
+    def value(p, sec, k, folder):
+        if k in p.get(sec, {}):
+            return p[sec][k]
+        if k in ADDED_LATER.get(sec, {}):
+            return ADDED_LATER[sec][k]
+        raise SystemExit(f"report.py: {folder}/manifest.json has no parameter {sec}.{k}")
+
+    keys = [(sec, k) for sec in MODEL_SECTIONS for k in sorted(set(pa.get(sec, {})) | set(pb.get(sec, {})))]
+    diff = []
+    for sec, k in keys:
+        va, vb = value(pa, sec, k, base), value(pb, sec, k, other)
+        if va != vb:
+            diff.append(f"{sec}.{k} = {vb:g}" if isinstance(vb, float) else f"{sec}.{k} = {vb}")
     return ", ".join(diff) if diff else "the same model"
 
 
