@@ -97,6 +97,8 @@ TEST_CASE("the crossover time of exact Eq. 1 is where psi crosses midway", "[ana
 
   const Crossover none = crossover_of_curve(c.tau, c.K, CrossoverWindows{20, 300, 3e5, 3e6});
   CHECK(!none.covers_windows);
+  CHECK(std::isnan(none.psi_early));  // not measured: NaN (null in analysis.json), never a number
+  CHECK(std::isnan(none.psi_late));
   const CurvePoints short_curve = eq1_points(p, 10, 1e4);  // ends inside the late window [3000, 3e4]
   CHECK(!crossover_of_curve(short_curve.tau, short_curve.K, w).covers_windows);
   const CurvePoints flat = eq1_points({1, 1.8, 1.8, 1}, 10, 1e5);

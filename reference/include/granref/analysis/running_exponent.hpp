@@ -35,6 +35,7 @@
 // crossing can jump to a fluctuation and the error understates it. (A
 // jackknife over replicas fails for the same reason: the first crossing jumps
 // from one centre to the next, a statistic that is not smooth in the data.)
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -71,7 +72,8 @@ struct CrossoverWindows {
 };
 
 struct Crossover {
-  double psi_early = 0, se_psi_early = 0, psi_late = 0, se_psi_late = 0;
+  // NaN (null in analysis.json) where the data do not cover both windows
+  double psi_early = NAN, se_psi_early = NAN, psi_late = NAN, se_psi_late = NAN;
   double tau_x = 0;          // NaN: no crossing
   double se_ln_tau_x = 0;    // over replicas, the delta method's (NaN: one replica, or psi not running toward psi_late at tau_x)
   bool covers_windows = true;  // the data reach into both the early and the late window
