@@ -340,7 +340,6 @@ ForceSummary force_loop(Particles& p, const PairData& a, const contact::ContactM
 constexpr std::size_t kBlock = 64;
 struct FrictionBlock {
   std::int32_t i[kBlock], j[kBlock];
-  std::size_t k[kBlock];  // the contact's candidate index
   double dx[kBlock], dy[kBlock], dz[kBlock], r2[kBlock], eta[kBlock], m_eff[kBlock];
   double dv[3][kBlock], w_i[3][kBlock], w_j[3][kBlock], xi0[3][kBlock];
   double f[3][kBlock], torque[3][kBlock], xi[3][kBlock];
@@ -500,33 +499,28 @@ ForceSummary friction_force_loop(Particles& p, const PairData& a, const contact:
   double U = 0.0, P = 0.0, max_overlap = 0.0, U_t = 0.0, P_t = 0.0, E_slide = 0.0;
   double U_r = 0.0, P_r = 0.0, E_slide_r = 0.0;
   std::size_t n_contacts = 0, n_sliding = 0, n_near_limit = 0;
-  bool any_at_zero = false;  // a contact at r == 0 seen: delta = d, no force, no history
   for (std::size_t k = 0; k < a.n;) {
-    // (1a) Candidates' separations until the block holds kBlock contacts,
-    // compacted without a branch on contact: each candidate is written at m,
-    // and m moves on only for a contact at r > 0.
     std::size_t m = 0;
-    for (; k < a.n && m < kBlock; ++k) {
+    for (; k < a.n && m < kBlock; ++k) {  // (1)
       const Separation s = separation(a, k);
-      b.i[m] = s.i; b.j[m] = s.j; b.k[m] = k;
+      if (s.r2 >= a.d2) continue;
+      ++n_contacts;
+      if (s.r2 == 0.0) {  // r == 0: delta = d, no force, no history
+        max_overlap = std::max(max_overlap, law.d);
+        continue;
+      }
+      const int i = s.i, j = s.j;
+      const HistoryEntry old = cursor.find_entry(key_of(s));
+      b.i[m] = i; b.j[m] = j;
       b.dx[m] = s.dx; b.dy[m] = s.dy; b.dz[m] = s.dz; b.r2[m] = s.r2;
-      const bool touching = s.r2 < a.d2, at_zero = s.r2 == 0.0;
-      n_contacts += std::size_t(touching);
-      any_at_zero |= at_zero;
-      m += std::size_t(touching & !at_zero);
-    }
-    // (1b) The contacts' relative velocities, spins, constants and histories.
-    for (std::size_t q = 0; q < m; ++q) {
-      const int i = b.i[q], j = b.j[q];
-      const std::size_t kq = b.k[q];
-      const HistoryEntry old = cursor.find_entry(pair_key(std::uint32_t(i), std::uint32_t(j)));
-      b.dv[0][q] = a.vx[j] - a.vx[i]; b.dv[1][q] = a.vy[j] - a.vy[i]; b.dv[2][q] = a.vz[j] - a.vz[i];
-      b.w_i[0][q] = a.wx[i]; b.w_i[1][q] = a.wy[i]; b.w_i[2][q] = a.wz[i];
-      b.w_j[0][q] = a.wx[j]; b.w_j[1][q] = a.wy[j]; b.w_j[2][q] = a.wz[j];
-      for (int d = 0; d < 3; ++d) b.xi0[d][q] = old.xi ? old.xi[d] : 0.0;  // 0.0 + v dt == v dt: a new contact
+      b.dv[0][m] = a.vx[j] - a.vx[i]; b.dv[1][m] = a.vy[j] - a.vy[i]; b.dv[2][m] = a.vz[j] - a.vz[i];
+      b.w_i[0][m] = a.wx[i]; b.w_i[1][m] = a.wy[i]; b.w_i[2][m] = a.wz[i];
+      b.w_j[0][m] = a.wx[j]; b.w_j[1][m] = a.wy[j]; b.w_j[2][m] = a.wz[j];
+      for (int q = 0; q < 3; ++q) b.xi0[q][m] = old.xi ? old.xi[q] : 0.0;  // 0.0 + v dt == v dt: a new contact
       if constexpr (L::rolling)
-        for (int d = 0; d < 3; ++d) rb.roll0[d][q] = old.roll ? old.roll[d] : 0.0;
-      b.eta[q] = a.eta[kq]; b.m_eff[q] = a.m_eff[kq];
+        for (int q = 0; q < 3; ++q) rb.roll0[q][m] = old.roll ? old.roll[q] : 0.0;
+      b.eta[m] = a.eta[k]; b.m_eff[m] = a.m_eff[k];
+      ++m;
     }
     law_of_block<L>(law, b, rb, m, dt);  // (2)
     scatter_block<L>(b, rb, m, F, T);      // (3)
@@ -547,8 +541,6 @@ ForceSummary friction_force_loop(Particles& p, const PairData& a, const contact:
       }
     }
   }
-  // The largest overlap is a max, the same whatever order its terms come in.
-  if (any_at_zero) max_overlap = std::max(max_overlap, law.d);
   writer.finish();
   unpack_sums(p, F, T);
   ForceSummary sum;
