@@ -178,3 +178,34 @@ TEMPLATE_LIST_TEST_CASE("the instability guard stops every integrator at a far t
     CHECK(threw);
   }
 }
+
+TEST_CASE("the instability guard stops a state with any non-finite position or velocity or spin", "[integrate]") {
+  // Every grain's x, v and (with friction) w enter the guard's finiteness test:
+  // a single NaN or infinity in any of them, in any grain, must stop the run,
+  // and a finite state must not. The plates' and the energies' are tested too.
+  using Field = std::vector<double> Particles::*;
+  const Field fields[] = {&Particles::x,  &Particles::y,  &Particles::z,  &Particles::vx, &Particles::vy,
+                          &Particles::vz, &Particles::wx, &Particles::wy, &Particles::wz};
+  const double bad_values[] = {std::nan(""), HUGE_VAL, -HUGE_VAL};
+  BinaryCollisionSpec spec;
+  spec.mu = 0.5;  // friction: the spins are part of the state
+  spec.gap = 0.5;
+  const System good = binary_collision(spec);
+  REQUIRE(good.n_grains == 2);
+  const StepConfig config;
+  CHECK_NOTHROW(check_stability(good, config));
+  for (Field field : fields)
+    for (std::size_t grain = 0; grain < good.n_grains; ++grain)
+      for (double bad : bad_values) {
+        System s = good;
+        (s.p.*field)[grain] = bad;
+        INFO("grain " << grain << ", value " << bad);
+        CHECK_THROWS_WITH(check_stability(s, config), Catch::Matchers::Contains("not finite"));
+      }
+  System s = good;
+  s.last.U_elastic = std::nan("");
+  CHECK_THROWS_WITH(check_stability(s, config), Catch::Matchers::Contains("not finite"));
+  s = good;
+  s.last.max_overlap = 2.0 * config.max_overlap;
+  CHECK_THROWS_WITH(check_stability(s, config), Catch::Matchers::Contains("exceeds the bound"));
+}
