@@ -151,32 +151,12 @@ void finish_step(System& s, const StepConfig& config, double dissipated) {
   finish_step(s, config);
 }
 
-namespace {
-// The sum of the grains' positions and velocities (and spins), non-finite if
-// any of them is a NaN or an infinity (or the sum passes DBL_MAX, itself an
-// instability). Four partial sums over interleaved grains: a single running
-// sum is one chain of 6 (9 with spins) additions per grain, each waiting for
-// the one before (~3 cycles each), about a sixth of the whole step's time; the
-// order of these additions changes no result, only which of the equally
-// non-finite sums is reported (docs/performance.md "The stability check").
-double grain_state_sum(const Particles& p, std::size_t n, bool spins) {
-  auto row = [&](std::size_t i) {
-    const double t = ((p.x[i] + p.y[i]) + (p.z[i] + p.vx[i])) + (p.vy[i] + p.vz[i]);
-    return spins ? t + ((p.wx[i] + p.wy[i]) + p.wz[i]) : t;
-  };
-  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-  std::size_t i = 0;
-  for (; i + 4 <= n; i += 4) {
-    s0 += row(i); s1 += row(i + 1); s2 += row(i + 2); s3 += row(i + 3);
-  }
-  for (; i < n; ++i) s0 += row(i);
-  return (s0 + s1) + (s2 + s3);
-}
-}  // namespace
-
 void check_stability(const System& s, const StepConfig& config) {
-  const double sum = s.last.U_elastic + s.last.P_dissipation + s.top.X + s.top.Z + s.top.VX + s.top.VZ +
-                     grain_state_sum(s.p, s.n_grains, s.contact.friction());
+  const Particles& p = s.p;
+  double sum = s.last.U_elastic + s.last.P_dissipation + s.top.X + s.top.Z + s.top.VX + s.top.VZ;
+  for (std::size_t i = 0; i < s.n_grains; ++i) sum += p.x[i] + p.y[i] + p.z[i] + p.vx[i] + p.vy[i] + p.vz[i];
+  if (s.contact.friction())
+    for (std::size_t i = 0; i < s.n_grains; ++i) sum += p.wx[i] + p.wy[i] + p.wz[i];
   const bool finite = std::isfinite(sum);
   const bool overlap_ok = s.last.max_overlap <= config.max_overlap;
   if (finite && overlap_ok) return;
