@@ -108,10 +108,11 @@ TEST_CASE("cell-list trajectories are bitwise independent of the skin", "[engine
   }
 }
 
-// The frictional loop's law step runs in AVX2 where the CPU has it, else in
-// baseline x86-64 (SSE2): the same IEEE operations per contact at another
-// width, so a trajectory is bitwise the same whichever runs.
-TEST_CASE("the frictional law loop gives the same bits in AVX2 and in baseline x86-64", "[engine][simd]") {
+// The serial loops' law and scatter steps (frictional and frictionless) run
+// in AVX2 where the CPU has it, else in baseline x86-64 (SSE2): the same IEEE
+// operations per contact at another width, so a trajectory is bitwise the
+// same whichever runs.
+TEST_CASE("the serial law loops give the same bits in AVX2 and in baseline x86-64", "[engine][simd]") {
   const bool avx2 = law_loop_avx2();
   if (!avx2) {
     WARN("this CPU has no AVX2: only the baseline build runs here");
@@ -119,9 +120,9 @@ TEST_CASE("the frictional law loop gives the same bits in AVX2 and in baseline x
     return;
   }
   Params P = test::small_cell(160);
-  P.contact.mu = 0.5;
+  P.contact.mu = GENERATE(0.5, 0.0);
   System base = test::prepared<CellListEngine>(P);
-  heat(base, base.p.vz);  // contacts open, close and slide; the lists are rebuilt
+  heat(base, base.p.vz);  // contacts open, close and (with friction) slide; the lists are rebuilt
   const StepConfig cfg{P.integrate.dt, P.integrate.max_overlap};
   auto run = [&](bool use_avx2) {
     set_law_loop_avx2(use_avx2);
@@ -138,7 +139,8 @@ TEST_CASE("the frictional law loop gives the same bits in AVX2 and in baseline x
   const auto [a, sliding_a] = run(true);
   const auto [b, sliding_b] = run(false);
   set_law_loop_avx2(avx2);
-  CHECK(sliding_a > 0);  // the Coulomb step's both outcomes were taken
+  INFO("mu = " << P.contact.mu);
+  if (P.contact.mu > 0) CHECK(sliding_a > 0);  // the Coulomb step's both outcomes were taken
   CHECK(sliding_a == sliding_b);
   CHECK(first_difference(a, b).empty());
 }

@@ -291,40 +291,6 @@ inline ContactTerm contact_term(const PairData& a, const contact::ContactModel& 
 
 std::uint64_t key_of(const Separation& s) { return pair_key(std::uint32_t(s.i), std::uint32_t(s.j)); }
 
-// The serial loop without friction: each contact's force added to j and
-// subtracted from i in pair order. (A contact at r == 0 adds zeros, which
-// change no bit: the sums start at +0 and are never -0, and a + (+-0) == a
-// for every other a.)
-template <class L>
-ForceSummary force_loop(Particles& p, const PairData& a, const contact::ContactModel& law_in) {
-  static_assert(!L::friction, "force_loop is the frictionless loop");
-  const contact::ContactModel law = law_in;  // a local copy: the stores into p.f cannot alias it
-  double* fx = p.fx.data();
-  double* fy = p.fy.data();
-  double* fz = p.fz.data();
-  double U = 0.0, P = 0.0, max_overlap = 0.0;
-  std::size_t n_contacts = 0;
-  for (std::size_t k = 0; k < a.n; ++k) {
-    const Separation s = separation(a, k);
-    if (s.r2 >= a.d2) continue;
-    const ContactTerm t = contact_term<L>(a, law, k, s, HistoryEntry{}, 0.0);
-    ++n_contacts;
-    max_overlap = std::max(max_overlap, t.delta);
-    const int i = s.i, j = s.j;
-    const contact::PairForce& c = t.c;
-    fx[j] += c.f[0]; fy[j] += c.f[1]; fz[j] += c.f[2];
-    fx[i] -= c.f[0]; fy[i] -= c.f[1]; fz[i] -= c.f[2];
-    U += c.U_n;
-    P += c.P_n;
-  }
-  ForceSummary sum;
-  sum.U_elastic = U;
-  sum.P_dissipation = P;
-  sum.max_overlap = max_overlap;
-  sum.n_contacts = n_contacts;
-  return sum;
-}
-
 // The serial loop with friction, in blocks of candidates: (1) the block's
 // contacts at r > 0 gathered, in pair order, into arrays (their separation,
 // relative velocity, spins and histories; a contact at r == 0 only counted: it
@@ -346,6 +312,31 @@ struct FrictionBlock {
   double delta[kBlock], U_n[kBlock], P_n[kBlock], U_t[kBlock], P_t[kBlock], E_slide[kBlock];
   double sliding[kBlock], near_limit[kBlock];  // 1.0 or 0.0: doubles, so that the vectorised loop can store them
 };
+// Step (1)'s walk of both serial loops: from candidate k on, each contact
+// counted, and each at r > 0 handed to gather(s, k, m) as the block's m-th,
+// until the block is full or the list ends (k is left at the next candidate).
+// A contact at r == 0 only counts, with delta = d: it adds zeros (which change
+// no bit, since the sums start at +0 and are never -0, and a + (+-0) == a for
+// every other a) and keeps no history. Returns the number gathered.
+template <class Gather>
+inline __attribute__((always_inline)) std::size_t gather_block(const PairData& a, std::size_t& k, double d,
+                                                              std::size_t& n_contacts, double& max_overlap,
+                                                              Gather&& gather) {
+  std::size_t m = 0;
+  for (; k < a.n && m < kBlock; ++k) {
+    const Separation s = separation(a, k);
+    if (s.r2 >= a.d2) continue;
+    ++n_contacts;
+    if (s.r2 == 0.0) {
+      max_overlap = std::max(max_overlap, d);
+      continue;
+    }
+    gather(s, k, m);
+    ++m;
+  }
+  return m;
+}
+
 // With a rolling sub-model, beside it: the rolling histories and results.
 struct RollingBlock {
   double roll0[3][kBlock], roll[3][kBlock], torque_roll[3][kBlock];
@@ -500,15 +491,8 @@ ForceSummary friction_force_loop(Particles& p, const PairData& a, const contact:
   double U_r = 0.0, P_r = 0.0, E_slide_r = 0.0;
   std::size_t n_contacts = 0, n_sliding = 0, n_near_limit = 0;
   for (std::size_t k = 0; k < a.n;) {
-    std::size_t m = 0;
-    for (; k < a.n && m < kBlock; ++k) {  // (1)
-      const Separation s = separation(a, k);
-      if (s.r2 >= a.d2) continue;
-      ++n_contacts;
-      if (s.r2 == 0.0) {  // r == 0: delta = d, no force, no history
-        max_overlap = std::max(max_overlap, law.d);
-        continue;
-      }
+    const std::size_t m = gather_block(a, k, law.d, n_contacts, max_overlap, [&](const Separation& s, std::size_t cand,
+                                                                                 std::size_t m) {  // (1)
       const int i = s.i, j = s.j;
       const HistoryEntry old = cursor.find_entry(key_of(s));
       b.i[m] = i; b.j[m] = j;
@@ -519,9 +503,8 @@ ForceSummary friction_force_loop(Particles& p, const PairData& a, const contact:
       for (int q = 0; q < 3; ++q) b.xi0[q][m] = old.xi ? old.xi[q] : 0.0;  // 0.0 + v dt == v dt: a new contact
       if constexpr (L::rolling)
         for (int q = 0; q < 3; ++q) rb.roll0[q][m] = old.roll ? old.roll[q] : 0.0;
-      b.eta[m] = a.eta[k]; b.m_eff[m] = a.m_eff[k];
-      ++m;
-    }
+      b.eta[m] = a.eta[cand]; b.m_eff[m] = a.m_eff[cand];
+    });
     law_of_block<L>(law, b, rb, m, dt);  // (2)
     scatter_block<L>(b, rb, m, F, T);      // (3)
     for (std::size_t q = 0; q < m; ++q) {
@@ -551,6 +534,108 @@ ForceSummary friction_force_loop(Particles& p, const PairData& a, const contact:
   sum.U_tangential = U_t; sum.P_tangential = P_t; sum.E_slide = E_slide; sum.n_sliding = n_sliding;
   sum.n_near_limit = n_near_limit;
   sum.U_rolling = U_r; sum.P_rolling = P_r; sum.E_slide_rolling = E_slide_r;
+  return sum;
+}
+
+// The serial loop without friction, in blocks of candidates as the
+// frictional one: (1) the block's contacts at r > 0 gathered in pair order
+// (gather_block); (2) the normal law over them, one independent evaluation each, a loop the
+// compiler vectorises (AVX2 where the CPU has it, bitwise the same as the
+// baseline build, as law_of_block); (3) each force added in pair order into the
+// particles' (x, y, z, 0) quadruples, F_j += f, F_i -= f (one 4-wide operation
+// each with AVX2), and U, P and the largest overlap in pair order. Per contact
+// the same operations on the same numbers in the same order as a loop that
+// adds one contact at a time (the threaded path): bitwise the same.
+struct NormalBlock {
+  std::int32_t i[kBlock], j[kBlock];
+  double dx[kBlock], dy[kBlock], dz[kBlock], r2[kBlock], eta[kBlock];
+  double dv[3][kBlock];
+  double f[3][kBlock], delta[kBlock], U_n[kBlock], P_n[kBlock];
+};
+template <class L>
+inline __attribute__((always_inline)) void normal_law_of_block_impl(const contact::ContactModel& law_in,
+                                                                     NormalBlock& b, std::size_t m) {
+  static_assert(!L::friction, "the frictionless block");
+  const contact::ContactModel law = law_in;  // a local copy: the stores into b cannot alias it
+#pragma GCC ivdep
+  for (std::size_t q = 0; q < m; ++q) {
+    const double r = std::sqrt(b.r2[q]);
+    const double dv[3] = {b.dv[0][q], b.dv[1][q], b.dv[2][q]};
+    const contact::PairForce c =
+        contact_force<L>(law, b.dx[q], b.dy[q], b.dz[q], r, dv, b.eta[q], 0.0, nullptr, nullptr, nullptr, nullptr, 0.0);
+    b.delta[q] = law.d - r;
+    for (int d = 0; d < 3; ++d) b.f[d][q] = c.f[d];
+    b.U_n[q] = c.U_n;
+    b.P_n[q] = c.P_n;
+  }
+}
+inline __attribute__((always_inline)) void normal_scatter_impl(const NormalBlock& b, std::size_t m, double* F) {
+  for (std::size_t q = 0; q < m; ++q) {
+    double* Fi = F + 4 * std::size_t(b.i[q]);
+    double* Fj = F + 4 * std::size_t(b.j[q]);
+    for (int d = 0; d < 3; ++d) { Fj[d] += b.f[d][q]; Fi[d] -= b.f[d][q]; }
+  }
+}
+#if defined(__x86_64__)
+template <class L>
+__attribute__((target("avx2"))) void normal_block_avx2(const contact::ContactModel& law, NormalBlock& b, std::size_t m,
+                                                       double* F) {
+  normal_law_of_block_impl<L>(law, b, m);
+  for (std::size_t q = 0; q < m; ++q) {
+    double* Fi = F + 4 * std::size_t(b.i[q]);
+    double* Fj = F + 4 * std::size_t(b.j[q]);
+    const __m256d f = _mm256_set_pd(0.0, b.f[2][q], b.f[1][q], b.f[0][q]);
+    _mm256_storeu_pd(Fj, _mm256_add_pd(_mm256_loadu_pd(Fj), f));
+    _mm256_storeu_pd(Fi, _mm256_sub_pd(_mm256_loadu_pd(Fi), f));
+  }
+}
+#endif
+// Steps (2) and (3)'s forces.
+template <class L>
+void normal_block(const contact::ContactModel& law, NormalBlock& b, std::size_t m, double* F) {
+#if defined(__x86_64__)
+  if (g_law_loop_avx2.load(std::memory_order_relaxed)) return normal_block_avx2<L>(law, b, m, F);
+#endif
+  normal_law_of_block_impl<L>(law, b, m);  // baseline x86-64
+  normal_scatter_impl(b, m, F);
+}
+
+// The quadruples' force sums into p's force arrays, each quadruple zeroed behind.
+void unpack_forces(Particles& p, double* F) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    double* Fi = F + 4 * i;
+    p.fx[i] = Fi[0]; p.fy[i] = Fi[1]; p.fz[i] = Fi[2];
+    Fi[0] = Fi[1] = Fi[2] = 0.0;
+  }
+}
+
+template <class L>
+ForceSummary normal_force_loop(Particles& p, const PairData& a, const contact::ContactModel& law, double* F) {
+  NormalBlock b;  // ~7 KB on the stack: stays in L1
+  double U = 0.0, P = 0.0, max_overlap = 0.0;
+  std::size_t n_contacts = 0;
+  for (std::size_t k = 0; k < a.n;) {
+    const std::size_t m = gather_block(a, k, law.d, n_contacts, max_overlap, [&](const Separation& s, std::size_t cand,
+                                                                                 std::size_t m) {  // (1)
+      const int i = s.i, j = s.j;
+      b.i[m] = i; b.j[m] = j;
+      b.dx[m] = s.dx; b.dy[m] = s.dy; b.dz[m] = s.dz; b.r2[m] = s.r2;
+      b.dv[0][m] = a.vx[j] - a.vx[i]; b.dv[1][m] = a.vy[j] - a.vy[i]; b.dv[2][m] = a.vz[j] - a.vz[i];
+      b.eta[m] = a.eta[cand];
+    });
+    normal_block<L>(law, b, m, F);  // (2) and (3)
+    for (std::size_t q = 0; q < m; ++q) {
+      max_overlap = std::max(max_overlap, b.delta[q]);
+      U += b.U_n[q];
+      P += b.P_n[q];
+    }
+  }
+  unpack_forces(p, F);
+  ForceSummary sum;
+  sum.U_elastic = U;
+  sum.P_dissipation = P;
+  sum.max_overlap = max_overlap;
+  sum.n_contacts = n_contacts;
   return sum;
 }
 
@@ -615,21 +700,15 @@ ForceSummary CellListEngine::compute_forces(Particles& p, const ContactHistory& 
   if (!writer_fills_next) next.clear();
   if (threads_ > 1) return compute_forces_threaded(p, history, next, dt_history);
   const PairData a = pair_data(p);
-  if (model_.friction()) {  // the sums start at zero in the quadruples (and are left at zero)
-    if (acc_force_.size() != 4 * p.size()) {
-      acc_force_.assign(4 * p.size(), 0.0);
-      acc_torque_.assign(4 * p.size(), 0.0);
-    }
-  } else {
-    std::fill(p.fx.begin(), p.fx.end(), 0.0);
-    std::fill(p.fy.begin(), p.fy.end(), 0.0);
-    std::fill(p.fz.begin(), p.fz.end(), 0.0);
+  if (acc_force_.size() != 4 * p.size()) {  // the sums start at zero in the quadruples (and are left at zero)
+    acc_force_.assign(4 * p.size(), 0.0);
+    acc_torque_.assign(4 * p.size(), 0.0);
   }
   return contact::dispatch(model_, [&](auto law) {
     using L = decltype(law);
     if constexpr (L::friction)
       return friction_force_loop<L>(p, a, model_, history, next, dt_history, acc_force_.data(), acc_torque_.data());
-    else return force_loop<L>(p, a, model_);
+    else return normal_force_loop<L>(p, a, model_, acc_force_.data());
   });
 }
 

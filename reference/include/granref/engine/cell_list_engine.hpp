@@ -108,7 +108,7 @@ class CellListEngine final : public Engine {
   std::vector<double> inc_sign_;
   detail::PairBuffers buffers_;
   std::vector<HistoryEntry> hist_of_pair_;  // with friction: each candidate's histories in the evaluated state
-  // serial frictional path: each particle's force and torque sums as (x, y, z, 0) quadruples, added by one
+  // serial path: each particle's force (and with friction torque) sums as (x, y, z, 0) quadruples, added by one
   // 4-wide operation per contact; all zeros between evaluations
   std::vector<double> acc_force_, acc_torque_;
 };
