@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "granref/protocol/state.hpp"
 #include "granref/io/case_file.hpp"
 #include "granref/io/checkpoint.hpp"
@@ -223,4 +225,33 @@ TEST_CASE("a replica whose plate slips again reports the slip", "[replica]") {
   REQUIRE(!r.slips_during.empty());
   CHECK(r.slips_during.front().S > 1.0);
   CHECK(r.plate_max_displacement > 1.0);
+}
+
+TEST_CASE("a replica at its own step replica.dt runs every step from the slip end at it", "[replica]") {
+  const std::string start = first_slip_checkpoint("own-dt");
+  const double dt_driven = load_checkpoint(start).params.integrate.dt;
+  Params R = replica_settings("own-dt");
+  R.replica.delta = 2.0;
+  R.replica.tau_max = 12.0;
+  R.replica.checkpoint_every = 5.0;
+  R.replica.dt = 0.5 * dt_driven;
+  const ReplicaReport r = run_replica(start, R);
+  REQUIRE(r.error.empty());
+  // From t_c to tau_max, (tau_max - tau(t_c)) / dt steps of the replica's own
+  // size: twice the driven step's count (rounded to a whole step).
+  const fs::path stem = folder("own-dt") / "own-dt";
+  const Checkpoint at_t_c = load_checkpoint(stem.string() + ".start.ckpt");
+  const Checkpoint at_end = load_checkpoint(stem.string() + ".end.ckpt");
+  const long long expected = std::llround((R.replica.tau_max - (r.t_c - r.t_s)) / R.replica.dt);
+  CHECK(at_end.system.step - at_t_c.system.step == expected);
+  CHECK(r.tau_end == Approx(R.replica.tau_max).margin(R.replica.dt));
+  // Its start checkpoint carries the step (a re-run or a resume keeps it) ...
+  CHECK(at_t_c.params.integrate.dt == R.replica.dt);
+  // ... and its parameters record both.
+  const auto j = nlohmann::json::parse(slurp(stem.string() + ".json"));
+  CHECK(j.at("parameters").at("integrate").at("dt").get<double>() == R.replica.dt);
+  CHECK(j.at("parameters").at("replica").at("dt").get<double>() == R.replica.dt);
+  // A sampling interval below the replica's own step is refused by name.
+  R.replica.dt = 2 * R.replica.sample_every;
+  CHECK_THROWS_WITH(run_replica(start, R), Catch::Contains("at least replica.dt"));
 }

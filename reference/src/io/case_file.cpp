@@ -110,6 +110,7 @@ std::vector<Field> schema(Params& P) {
       {"replica", "snapshots", &re.snapshots},
       {"replica", "collision_sample_every", &re.collision_sample_every, 0, inf, false, true},
       {"replica", "checkpoint_every", &re.checkpoint_every, 0, inf, false, true},
+      {"replica", "dt", &re.dt, 0, inf, false, true},
       {"campaign", "n_slips", &P.campaign.n_slips, 1, 1e6},
       {"campaign", "workers", &P.campaign.workers, 0, 1024},
       {"output", "dir", &o.dir},
@@ -218,12 +219,15 @@ ReplicaSet parse_replica_set(const toml::table& t, const std::string& src, std::
 }  // namespace
 
 void validate_replica(const Params& P, const std::string& src) {
-  if (P.replica.sample_every < P.integrate.dt || P.rattler.sample_every < P.integrate.dt)
-    fail(src, fmt::format("replica.sample_every = {} and rattler.sample_every = {} must be at least integrate.dt = {}",
-                          P.replica.sample_every, P.rattler.sample_every, P.integrate.dt));
-  if (P.replica.collision_sample_every > 0 && P.replica.collision_sample_every < P.integrate.dt)
-    fail(src, fmt::format("replica.collision_sample_every = {} must be 0 (off) or at least integrate.dt = {}",
-                          P.replica.collision_sample_every, P.integrate.dt));
+  // The step the replica runs at: its own, or the driven run's.
+  const double dt = P.replica.dt > 0 ? P.replica.dt : P.integrate.dt;
+  const std::string step = P.replica.dt > 0 ? "replica.dt" : "integrate.dt";
+  if (P.replica.sample_every < dt || P.rattler.sample_every < dt)
+    fail(src, fmt::format("replica.sample_every = {} and rattler.sample_every = {} must be at least {} = {}",
+                          P.replica.sample_every, P.rattler.sample_every, step, dt));
+  if (P.replica.collision_sample_every > 0 && P.replica.collision_sample_every < dt)
+    fail(src, fmt::format("replica.collision_sample_every = {} must be 0 (off) or at least {} = {}",
+                          P.replica.collision_sample_every, step, dt));
   if (P.replica.dtau < P.replica.sample_every)
     fail(src, fmt::format("replica.dtau = {} must be at least replica.sample_every = {}", P.replica.dtau,
                           P.replica.sample_every));

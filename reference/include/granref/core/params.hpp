@@ -119,6 +119,8 @@ struct ReplicaParams {
   bool snapshots = false;          // VTU (+ .pvd) and LAMMPS dump at t_c and every decade of tau
   double checkpoint_every = 1000.0; // time between rolling checkpoints <prefix>.latest.ckpt during the
                                    // evolution (0: none); a killed replica resumes from the last one
+  double dt = 0.0;                 // the replica's time step from the slip end on (0: the driven run's
+                                   // integrate.dt): a stiff scene driven at a coarser step, its replica at a finer one
 };
 
 // Which replicas a campaign makes: for each listed slip (or each slip of size
