@@ -184,3 +184,28 @@ TEST_CASE("the early-regime criterion holds for the paper's curve and fails for 
   CHECK(flat_v.plateau);
   CHECK(!flat_v.meets);
 }
+
+TEST_CASE("a curve that stops before the late window still gives its early window's exponent", "[analysis]") {
+  const CrossoverWindows w;
+  // An exact power law K = tau^-1.3 to tau = 3000: the early window's
+  // least-squares exponent is exact (to round-off of the log fit).
+  CurvePoints power;
+  for (int b = 10; b < 35; ++b) {  // bin middles 10^(b + 0.5)/10, tau = 11 .. 2818
+    const double tau = std::pow(10.0, (b + 0.5) / 10);
+    power.tau.push_back(tau);
+    power.K.push_back(std::pow(tau, -1.3));
+  }
+  const Crossover x = crossover_of_curve(power.tau, power.K, w);
+  CHECK(!x.covers_windows);
+  CHECK(std::isnan(x.psi_early));  // the pair of windows is not covered: no psi_early, no tau_x ...
+  CHECK(std::isnan(x.tau_x));
+  CHECK(x.psi_early_window == Approx(1.3).epsilon(1e-12));  // ... but the early window is
+  CHECK(std::abs(x.se_psi_early_window) < 1e-12);
+  // Where both are covered the two early exponents are one fit.
+  const CurvePoints c = eq1_points({1.0, 1.3, 1.8, 7000}, 10, 1e5);
+  const Crossover both = crossover_of_curve(c.tau, c.K, w);
+  CHECK(both.psi_early_window == both.psi_early);
+  // A curve that starts after tau = 20 (a replica whose plate slipped again) covers neither.
+  const CurvePoints late_start = eq1_points({1.0, 1.3, 1.8, 7000}, 100, 3000);
+  CHECK(std::isnan(crossover_of_curve(late_start.tau, late_start.K, w).psi_early_window));
+}

@@ -44,7 +44,9 @@ nlohmann::json running_json(const RunningExponent& r) {
 nlohmann::json crossover_json(const Crossover& c) {
   auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
   nlohmann::json j = {{"psi_early", num(c.psi_early)}, {"se_psi_early", num(c.se_psi_early)},
-                      {"psi_late", num(c.psi_late)}, {"se_psi_late", num(c.se_psi_late)}, {"tau_x", num(c.tau_x)},
+                      {"psi_late", num(c.psi_late)}, {"se_psi_late", num(c.se_psi_late)},
+                      {"psi_early_window", num(c.psi_early_window)}, {"se_psi_early_window", num(c.se_psi_early_window)},
+                      {"tau_x", num(c.tau_x)},
                       {"se_ln_tau_x", num(c.se_ln_tau_x)}, {"why_not", c.why_not},
                       {"running_exponent", running_json(c.curve)}};
   return j;

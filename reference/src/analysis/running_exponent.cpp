@@ -104,8 +104,15 @@ Crossover crossover_of_curve(const std::vector<double>& tau, const std::vector<d
   // inside the late window would give its exponent over part of it only; a
   // replica's first bin past tau = 20 has its mean tau near 22).
   const double slack = std::pow(10.0, 1.0 / w.per_decade);
-  const bool covers = !tau.empty() && *std::min_element(tau.begin(), tau.end()) <= w.early_lo * slack &&
-                      *std::max_element(tau.begin(), tau.end()) >= w.late_hi / slack;
+  const bool covers_early = !tau.empty() && *std::min_element(tau.begin(), tau.end()) <= w.early_lo * slack &&
+                            *std::max_element(tau.begin(), tau.end()) >= w.early_hi / slack;
+  const bool covers = covers_early && *std::max_element(tau.begin(), tau.end()) >= w.late_hi / slack;
+  if (covers_early) {
+    try {
+      const PowerLawFit e = fit_power_law(tau, K, w.early_lo, w.early_hi);
+      c.psi_early_window = e.psi; c.se_psi_early_window = e.se_psi;
+    } catch (const std::invalid_argument&) {}  // too few bins in it: stays NaN
+  }
   try {
     if (!covers) throw std::invalid_argument("windows not covered");
     const PowerLawFit e = fit_power_law(tau, K, w.early_lo, w.early_hi), l = fit_power_law(tau, K, w.late_lo, w.late_hi);

@@ -74,6 +74,9 @@ struct CrossoverWindows {
 struct Crossover {
   // NaN (null in analysis.json) where the data do not cover both windows
   double psi_early = NAN, se_psi_early = NAN, psi_late = NAN, se_psi_late = NAN;
+  // The early window's exponent wherever the data cover that window, the late
+  // one or not (a replica run to tau = 3000 only); equal to psi_early when both are.
+  double psi_early_window = NAN, se_psi_early_window = NAN;
   double tau_x = 0;          // NaN: no crossing
   double se_ln_tau_x = 0;    // over replicas, the delta method's (NaN: one replica, or psi not running toward psi_late at tau_x)
   bool covers_windows = true;  // the data reach into both the early and the late window
