@@ -2,7 +2,9 @@
 # Copies a finished screen variant's compact outputs into the repository
 # (validation/screen/<variant>/): the campaign's summaries, slip catalogue and
 # every replica's log bins and summary (validation/campaign/collect.sh), and
-# run.gap.tsv, the top plate's height every 10 time units of the driven run.
+# run.gap.tsv, the top plate's height every 10 time units of the driven run
+# (the sample nearest each multiple of 10: with a step such as 3.5e-4 the
+# sample times are not exact multiples).
 # Refuses a variant whose campaign has not finished (a replica not done).
 #   bash validation/screen/collect.sh results/screen VARIANT
 set -euo pipefail
@@ -20,4 +22,4 @@ EOF
 bash "$here/../campaign/collect.sh" "$src" "$here/$v"
 awk -F'\t' '/^# t\t/ {for (i = 1; i <= NF; i++) if ($i == "Z") z = i; print "# t\tZ"; next}
             /^#/ {next}
-            z && ($1 % 10 == 0) {print $1 "\t" $z}' "$src/driven/run.series.tsv" > "$here/$v/driven/run.gap.tsv"
+            z && ($1 % 10 < 0.5 || $1 % 10 > 9.5) {print $1 "\t" $z}' "$src/driven/run.series.tsv" > "$here/$v/driven/run.gap.tsv"

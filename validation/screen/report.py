@@ -5,6 +5,9 @@ the committed variants (validation/screen/regenerate.sh makes them).
 
     /usr/bin/python3 validation/screen/report.py WORK_DIR [FIGURE.png]
 
+(With FIGURE.png also FIGURE_short.png: the replicas of the variants run
+to tau = 3000 only, each curve on its own.)
+
 WORK_DIR holds one folder per variant (a campaign folder after `granref
 analyze`: manifest.json, analysis.json, driven/, replicas/). A folder named
 <variant>+rotation is that variant analysed with K = K + K_rot (`granref
@@ -12,7 +15,11 @@ analyze --with-rotation`). Prints the markdown table (one row per variant)
 and a JSON summary (WORK_DIR/screen.json); draws psi(tau) per variant.
 
 Per variant, from its three long replicas (tau to 3e4: after its two largest
-slips and its first small one) unless said otherwise:
+slips and its first small one) unless said otherwise. A variant run to tau =
+3000 only (kn-2e5, kn-2e5-dt14) stands in all its replicas for the long
+ones, with psi early from the early window alone
+(analysis.json's psi_early_window); it has no late window, so psi late,
+tau_x, Eq. 1, the criterion and the distance are "-".
 - psi early, late: the mean over those replicas of the power-law exponent on
   [20, 300] and on [3000, 3e4], +- the standard error of that mean;
 - tau_x: where the replicas' mean running exponent first crosses midway
@@ -64,6 +71,8 @@ PSI1, PSI1_TOLERANCE, TAU_X_RANGE, PSI_LATE_MIN = 1.3, 0.15, (2000.0, 2e4), 1.6 
 WHAT = {  # the axis each variant moves, as the table's second column
     "baseline": "today's defaults (mu = 0.5, k_n = 1e3, gamma_t = 0, M = 100, roughness 0.5)",
     "kn-4e3": "k_n = 4e3 (dt / 2)", "kn-1.6e4": "k_n = 1.6e4 (dt / 4)",
+    "kn-2e5": "k_n = 2e5, Silbert's: driven at dt = 3.5e-4 (t_c/dt = 14), the replica at dt = 5e-5 (t_c/dt = 99); to tau = 3000 only",
+    "kn-2e5-dt14": "k_n = 2e5, every step at dt = 3.5e-4 (t_c/dt = 14); to tau = 3000 only",
     "gammat-half": "gamma_t = gamma_n / 2", "gammat-full": "gamma_t = gamma_n",
     "rolling-0.01": "rolling sds, mu_r = 0.01", "rolling-0.1": "rolling sds, mu_r = 0.1",
     "hertz": "Hertzian contacts (model H)", "plate-M10": "top plate M = 10", "plate-M1000": "top plate M = 1000",
@@ -103,14 +112,21 @@ def variant(folder):
     reps = manifest["replicas"]
     long_ids = sorted(k for k, r in reps.items() if r.get("tau_max") == LONG_TAU and r.get("status") == "done")
     small = {int(s["index"]): s["S"] for s in read_tsv(os.path.join(folder, "driven", "run.slips.tsv"))}
-    out = {"variant": name, "long": long_ids}
-    early = [by_id[i]["crossover"]["psi_early"] for i in long_ids if "crossover" in by_id.get(i, {})]
+    short_only = not long_ids  # run to tau = 3000 only: all its replicas stand in
+    if short_only:
+        long_ids = sorted(k for k, r in reps.items() if r.get("status") == "done")
+    out = {"variant": name, "long": long_ids, "short_only": short_only}
+    early_key = "psi_early_window" if short_only else "psi_early"  # the early window alone: no late one to pair
+    early = [by_id[i]["crossover"][early_key] for i in long_ids if "crossover" in by_id.get(i, {})]
     late = [by_id[i]["crossover"]["psi_late"] for i in long_ids if "crossover" in by_id.get(i, {})]
     out["psi_early"], out["psi_late"] = early, late
     group = analysis.get("running_exponent", {})
     out["tau_x"], out["se_ln_tau_x"] = group.get("tau_x"), group.get("se_ln_tau_x")
     out["tau_x_why_not"] = group.get("why_not", "no replica covers both windows")
     out["running"] = group.get("running_exponent")
+    # each replica's own curve (drawn for the variants run to tau = 3000 only)
+    out["replica_curves"] = {i: by_id[i]["crossover"]["running_exponent"] for i in long_ids
+                             if "crossover" in by_id.get(i, {})}
     determined = 0
     for i in long_ids:
         f = by_id.get(i, {}).get("eq1")
@@ -170,8 +186,10 @@ def row(v):
     share = lambda key: " / ".join(fmt_mse(p[t][key], 3) if p[t][key] else "-" for t in PROBES)
     s = v["slips"]
     jam = f"{v['small_jammed']} of {v['small_slips']}" if v["small_slips"] else "no small slip"
+    eq1, crit = ("-", "-") if v["short_only"] else (f"{v['eq1_determined']} of {len(v['long'])}",
+                                                     f"{v['criterion']} of {len(v['long'])}")
     return (f"| {name} | {what} | {fmt_mse(v['psi_early'])} | {fmt_mse(v['psi_late'])} | {tx} | "
-            f"{v['eq1_determined']} of {len(v['long'])} | {v['criterion']} of {len(v['long'])} | "
+            f"{eq1} | {crit} | "
             f"{'-' if v['distance'] is None else format(v['distance'], '.2f')} | "
             f"{share('sliding')} | {share('near')} | {fmt_mse(p[300.0]['Kb'], 2)} / {fmt_mse(p[3000.0]['Kb'], 2)} | "
             f"{fmt_mse(p[3000.0]['rot'], 2, 'g')} | "
@@ -210,10 +228,35 @@ def figure(variants, path):
         ax.set_ylim(0, 3.5)
         if group:
             ax.legend(fontsize=8)
-    axes[0].set_ylabel("running exponent -d ln K / d ln tau (mean of 3 replicas +- se)")
+    axes[0].set_ylabel("running exponent -d ln K / d ln tau (mean of the replicas +- se)")
     fig.suptitle("Early-regime screen: grey band psi = 1.3 +- 0.15, light band tau_x in [2000, 2e4], dashed psi2 = 1.8")
     fig.tight_layout()
     os.makedirs(os.path.dirname(path), exist_ok=True)
+    fig.savefig(path, dpi=110)
+
+
+def figure_short(variants, path):
+    """The variants run to tau = 3000 only: each replica's own running
+    exponent (one replica each: no error band), over the band of the
+    criterion's early plateau."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for v in (v for v in variants if v.get("short_only")):
+        for rid, r in sorted(v["replica_curves"].items()):
+            if r["tau"]:
+                ax.plot(r["tau"], r["psi"], marker=".", label=f"{v['variant']} {rid}")
+    ax.axhspan(1.15, 1.45, color="0.6", alpha=0.3, zorder=0)
+    ax.axhline(1.8, color="0.5", lw=0.8, ls="--")
+    ax.set_xscale("log")
+    ax.set_xlim(10, 3000)
+    ax.set_ylim(0, 3.5)
+    ax.set_xlabel("tau = t - t_s (each curve from its fit start: after an aftershock, twice its end)")
+    ax.set_ylabel("running exponent -d ln K / d ln tau")
+    ax.set_title("k_n = 2e5, replicas to tau = 3000: grey band psi = 1.3 +- 0.15, dashed 1.8", fontsize=10)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
     fig.savefig(path, dpi=110)
 
 
@@ -228,6 +271,8 @@ def main(work, fig_path=None):
         json.dump(variants, f, indent=1)
     if fig_path:
         figure(variants, fig_path)
+        if any(v.get("short_only") for v in variants):
+            figure_short(variants, fig_path.replace(".png", "_short.png"))
     return 0
 
 
