@@ -13,7 +13,7 @@ constexpr double eps = std::numeric_limits<double>::epsilon();
 // terms (a sphere's kissing number) of magnitude <= F_max, accumulated in a
 // different order by the two engines: the round-off difference is bounded by
 // ~2 * 12 * eps * F_max ~ 5e-15 F_max. We require 1e-12 relative to the
-// largest pair force in the configuration (the bound, 200x the
+// largest pair force in the configuration (the bound granref holds engines to, 200x the
 // round-off estimate), which is also the absolute floor for components that
 // cancel to ~0.
 constexpr double force_rel_tol = 1e-12;
