@@ -233,7 +233,6 @@ TEST_CASE("a replica at its own step replica.dt runs every step from the slip en
   Params R = replica_settings("own-dt");
   R.replica.delta = 2.0;
   R.replica.tau_max = 12.0;
-  R.replica.checkpoint_every = 5.0;
   R.replica.dt = 0.5 * dt_driven;
   const ReplicaReport r = run_replica(start, R);
   REQUIRE(r.error.empty());

@@ -3,8 +3,9 @@
 # (validation/screen/<variant>/): the campaign's summaries, slip catalogue and
 # every replica's log bins and summary (validation/campaign/collect.sh), and
 # run.gap.tsv, the top plate's height every 10 time units of the driven run
-# (the sample nearest each multiple of 10: with a step such as 3.5e-4 the
-# sample times are not exact multiples).
+# (the samples within 0.5 of each multiple of 10, one per multiple at
+# run.sample_every = 1: with a step such as 3.5e-4 the sample times are not
+# exact multiples).
 # Refuses a variant whose campaign has not finished (a replica not done).
 #   bash validation/screen/collect.sh results/screen VARIANT
 set -euo pipefail

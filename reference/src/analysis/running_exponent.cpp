@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "granref/analysis/fits.hpp"
@@ -104,19 +105,23 @@ Crossover crossover_of_curve(const std::vector<double>& tau, const std::vector<d
   // inside the late window would give its exponent over part of it only; a
   // replica's first bin past tau = 20 has its mean tau near 22).
   const double slack = std::pow(10.0, 1.0 / w.per_decade);
-  const bool covers_early = !tau.empty() && *std::min_element(tau.begin(), tau.end()) <= w.early_lo * slack &&
-                            *std::max_element(tau.begin(), tau.end()) >= w.early_hi / slack;
-  const bool covers = covers_early && *std::max_element(tau.begin(), tau.end()) >= w.late_hi / slack;
+  const bool any = !tau.empty();
+  const double tau_lo = any ? *std::min_element(tau.begin(), tau.end()) : 0.0;
+  const double tau_hi = any ? *std::max_element(tau.begin(), tau.end()) : 0.0;
+  const bool covers_early = any && tau_lo <= w.early_lo * slack && tau_hi >= w.early_hi / slack;
+  const bool covers = covers_early && tau_hi >= w.late_hi / slack;
+  // The early window's fit, whether or not the late window is covered.
+  std::optional<PowerLawFit> early;
   if (covers_early) {
     try {
-      const PowerLawFit e = fit_power_law(tau, K, w.early_lo, w.early_hi);
-      c.psi_early_window = e.psi; c.se_psi_early_window = e.se_psi;
+      early = fit_power_law(tau, K, w.early_lo, w.early_hi);
+      c.psi_early_window = early->psi; c.se_psi_early_window = early->se_psi;
     } catch (const std::invalid_argument&) {}  // too few bins in it: stays NaN
   }
   try {
-    if (!covers) throw std::invalid_argument("windows not covered");
-    const PowerLawFit e = fit_power_law(tau, K, w.early_lo, w.early_hi), l = fit_power_law(tau, K, w.late_lo, w.late_hi);
-    c.psi_early = e.psi; c.se_psi_early = e.se_psi;
+    if (!covers || !early) throw std::invalid_argument("windows not covered");
+    const PowerLawFit l = fit_power_law(tau, K, w.late_lo, w.late_hi);
+    c.psi_early = early->psi; c.se_psi_early = early->se_psi;
     c.psi_late = l.psi; c.se_psi_late = l.se_psi;
   } catch (const std::invalid_argument&) {
     c.tau_x = NAN;

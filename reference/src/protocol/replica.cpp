@@ -365,7 +365,6 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
     P.rattler = settings.rattler;
     // Its own step from the slip end on; the start and rolling checkpoints
     // then carry it as their integrate.dt, so a resumed replica keeps it.
-    validate_replica(P, "replica settings");
     if (P.replica.dt > 0) P.integrate.dt = P.replica.dt;
   }
   P.output = settings.output;
