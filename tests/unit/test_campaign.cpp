@@ -157,6 +157,8 @@ TEST_CASE("a replica set selects slips by size range and order", "[campaign]") {
     Slip s;
     s.index = k;
     s.S = sizes[k];
+    s.t_start = 100.0 * k;  // each slip lasts 10; the stick after slip k lasts 90, but 5 after slip 2
+    s.t_s = k == 2 ? 295.0 : 100.0 * k + 10.0;
     slips.push_back(s);
   }
   ReplicaSet set;
@@ -183,5 +185,22 @@ TEST_CASE("a replica set selects slips by size range and order", "[campaign]") {
     set.max_slip_size = 1.0;
     set.min_slip_size = 0.5;
     CHECK(select_slips(set, slips) == std::vector<int>{6});
+  }
+  SECTION("a quiet-time bound drops a foreshock and the last slip, whose stick is unknown") {
+    set.min_quiet_after = 50.0;
+    CHECK(select_slips(set, slips) == std::vector<int>{0, 1, 3, 4, 5});
+    set.min_quiet_after = 5.0;  // inclusive
+    CHECK(select_slips(set, slips) == std::vector<int>{0, 1, 2, 3, 4, 5});
+    set.min_quiet_after = 0.0;
+    CHECK(select_slips(set, slips) == std::vector<int>{0, 1, 2, 3, 4, 5, 6});
+  }
+  SECTION("the start-up left out: slips from first_slip on, in time or size order") {
+    set.first_slip = 3;
+    CHECK(select_slips(set, slips) == std::vector<int>{3, 4, 5, 6});
+    set.order = "size";
+    set.max_slips = 2;
+    CHECK(select_slips(set, slips) == std::vector<int>{3, 5});
+    set.first_slip = 7;
+    CHECK(select_slips(set, slips).empty());
   }
 }

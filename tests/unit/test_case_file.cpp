@@ -109,11 +109,13 @@ TEST_CASE("bad case files are refused with the key and the accepted range", "[ca
   check_refused("[[campaign.set]]\ntau_max = -1.0\n", {"campaign.set[0].tau_max", "[0, inf)"});
   check_refused("[replica]\ncheckpoint_every = -1.0\n", {"replica.checkpoint_every", "[0, inf)"});
   check_refused("[[campaign.set]]\nmax_slip_size = -0.1\n", {"campaign.set[0].max_slip_size", "[0, inf)"});
+  check_refused("[[campaign.set]]\nmin_quiet_after = -1.0\n", {"campaign.set[0].min_quiet_after", "[0, inf)"});
+  check_refused("[[campaign.set]]\nfirst_slip = -1\n", {"campaign.set[0].first_slip", "[0, 1000000]"});
   check_refused("[[campaign.set]]\norder = \"biggest\"\n", {"campaign.set[0].order", "\"time\" \"size\""});
 }
 
 TEST_CASE("a campaign set's size range and order round-trip and are written to JSON only when set", "[case]") {
-  const Params P = parse_case("[[campaign.set]]\nmax_slip_size = 0.1\norder = \"size\"\n[[campaign.set]]\n");
+  const Params P = parse_case("[[campaign.set]]\nmax_slip_size = 0.1\norder = \"size\"\nmin_quiet_after = 50.0\nfirst_slip = 4\n[[campaign.set]]\n");
   REQUIRE(P.campaign.sets.size() == 2);
   CHECK(P.campaign.sets[0].max_slip_size == 0.1);
   CHECK(P.campaign.sets[0].order == "size");
@@ -123,6 +125,10 @@ TEST_CASE("a campaign set's size range and order round-trip and are written to J
   CHECK(j["campaign"]["set"][0]["order"] == "size");
   CHECK(!j["campaign"]["set"][1].contains("order"));  // manifests of older campaigns stay as they were
   CHECK(!j["campaign"]["set"][1].contains("max_slip_size"));
+  CHECK(j["campaign"]["set"][0]["min_quiet_after"] == 50.0);
+  CHECK(!j["campaign"]["set"][1].contains("min_quiet_after"));
+  CHECK(j["campaign"]["set"][0]["first_slip"] == 4);
+  CHECK(!j["campaign"]["set"][1].contains("first_slip"));
   CHECK(params_to_json(parse_case(params_to_toml(P))) == j);
 }
 

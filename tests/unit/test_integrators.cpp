@@ -209,3 +209,24 @@ TEST_CASE("the instability guard stops a state with any non-finite position or v
   s.last.max_overlap = 2.0 * config.max_overlap;
   CHECK_THROWS_WITH(check_stability(s, config), Catch::Matchers::Contains("exceeds the bound"));
 }
+
+TEST_CASE("an overlap beyond the bound blames dt only where dt resolves the contact in too few steps",
+          "[integrate]") {
+  // The grain-grain contact time t_c at the defaults (k_n = 1000) is ~0.070;
+  // at dt = t_c / 56 the step is ample and the bound, not dt, is what the
+  // message must name; at t_c / 5 it must name dt.
+  BinaryCollisionSpec spec;
+  spec.gap = 0.5;
+  System s = binary_collision(spec);
+  const double t_c = contact::contact_time(s.contact.k_n, s.contact.eta_grain_grain(), s.contact.m_eff_grain_grain());
+  s.last.max_overlap = 0.2;
+  const StepConfig ample{t_c / 56.0, 0.1}, coarse{t_c / 5.0, 0.1};
+  CHECK_THROWS_WITH(check_stability(s, ample), Catch::Matchers::Contains("too soft for the bound, not dt") &&
+                                                   Catch::Matchers::Contains("integrate.max_overlap") &&
+                                                   Catch::Matchers::Contains("scene.plate_block_overlap"));
+  CHECK_THROWS_WITH(check_stability(s, coarse), Catch::Matchers::Contains("is too large for k_n"));
+  // A non-finite state blames dt at any step.
+  s.last.max_overlap = 0.0;
+  s.p.vx[0] = std::nan("");
+  CHECK_THROWS_WITH(check_stability(s, ample), Catch::Matchers::Contains("is too large for k_n"));
+}

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "granref/protocol/state.hpp"
+#include "granref/engine/cell_list_engine.hpp"
 #include "granref/engine/reference_engine.hpp"
 #include "granref/io/checkpoint.hpp"
 #include "granref/protocol/cadence.hpp"
@@ -120,4 +121,28 @@ TEST_CASE("the cadence runs its tasks in order at their intervals and stops when
   c.run(k, 100, [&] { ++stepped; }, [&] { return k >= 2; });
   CHECK(k == 2);
   CHECK(log == std::vector<std::string>{"each 1", "each 2", "half 2"});
+}
+
+TEST_CASE("a frictionless preparation compresses as mu = 0 does and hands over a frictional packing at rest",
+          "[scene][drive]") {
+  // prepare.frictionless runs the compression on the frictionless model: the
+  // packing must be bit for bit the one a mu = 0 scene prepares (same seed,
+  // same normal law and damping), then carry the model's friction with no
+  // history and no spin. Without the key the frictional compression differs.
+  Params P0 = test::small_cell(60);
+  Params P = P0;
+  P.contact.mu = 0.5;
+  P.prepare.frictionless = true;
+  const System frictionless = test::prepared<CellListEngine>(P0);
+  const System handed_over = test::prepared<CellListEngine>(P);
+  CHECK(handed_over.contact.friction());
+  CHECK(handed_over.contact.tangential.mu == 0.5);
+  CHECK(handed_over.history.empty());
+  CHECK(handed_over.p.x == frictionless.p.x);
+  CHECK(handed_over.p.z == frictionless.p.z);
+  CHECK(handed_over.top.Z == frictionless.top.Z);
+  for (std::size_t i = 0; i < handed_over.n_grains; ++i) CHECK(handed_over.p.wx[i] == 0.0);
+  P.prepare.frictionless = false;
+  const System frictional = test::prepared<CellListEngine>(P);
+  CHECK(frictional.top.Z != frictionless.top.Z);
 }

@@ -148,7 +148,8 @@ MODEL_SECTIONS = ("contact", "scene", "drive", "integrate", "prepare", "rattler"
 # one (whose manifest lacks them) ran with: Hooke's normal law, no rolling
 # sub-model, gamma_n from e.
 ADDED_LATER = {"contact": {"gamma_n": 0.0, "gamma_r": 0.0, "k_r": 0.0, "mu_r": 0.0, "normal": "hooke",
-                           "rolling": "none"}}
+                           "rolling": "none"},
+               "prepare": {"frictionless": False}}
 
 
 def model_difference(base, other):

@@ -170,9 +170,19 @@ void check_stability(const System& s, const StepConfig& config) {
   else
     msg << "overlap " << s.last.max_overlap << " d exceeds the bound integrate.max_overlap = "
         << config.max_overlap << " d";
-  msg << ". Likely cause: dt = " << config.dt << " is too large for k_n = " << tab.k_n
-      << " (grain-grain contact time t_c = " << t_c << ", " << t_c / config.dt
-      << " steps per contact; keep at least ~10), or grains were placed overlapping.";
+  // Velocity Verlet's accuracy needs ~10 steps per contact; at twice that dt
+  // is not what failed when an overlap passes the bound: the contacts are too
+  // soft for it at their load.
+  const double steps_per_contact = t_c / config.dt;
+  if (finite && steps_per_contact >= kAmpleStepsPerContact)
+    msg << ". Likely cause: the contacts are too soft for the bound, not dt (dt = " << config.dt
+        << " resolves the grain-grain contact, t_c = " << t_c << ", in " << steps_per_contact
+        << " steps): at k_n = " << tab.k_n << " the load presses grains deeper than integrate.max_overlap; raise it "
+        << "(and scene.plate_block_overlap, which must be at least as large), or stiffen the contacts.";
+  else
+    msg << ". Likely cause: dt = " << config.dt << " is too large for k_n = " << tab.k_n
+        << " (grain-grain contact time t_c = " << t_c << ", " << steps_per_contact
+        << " steps per contact; keep at least ~10), or grains were placed overlapping.";
   throw InstabilityError(msg.str(), s.step, s.t);
 }
 

@@ -89,6 +89,7 @@ std::vector<Field> schema(Params& P) {
       {"prepare", "t_max", &pr.t_max, 0, inf, true, true},
       {"prepare", "rest_ke", &pr.rest_ke, 0, inf, true, true},
       {"prepare", "rest_plate_speed", &pr.rest_plate_speed, 0, inf, true, true},
+      {"prepare", "frictionless", &pr.frictionless},
       {"run", "t_max", &r.t_max, 0, inf, true, true},
       {"run", "stop_after_slips", &r.stop_after_slips, 0, 1e9},
       {"run", "sample_every", &r.sample_every, 0, inf, true, true},
@@ -190,6 +191,14 @@ ReplicaSet parse_replica_set(const toml::table& t, const std::string& src, std::
       if (!node.is_number() || !(*node.value<double>() >= 0) || !std::isfinite(*node.value<double>()))
         fail(src, "key '" + name + "' must be a number in [0, inf) (0: no upper limit)");
       r.max_slip_size = *node.value<double>();
+    } else if (key == "min_quiet_after") {
+      if (!node.is_number() || !(*node.value<double>() >= 0) || !std::isfinite(*node.value<double>()))
+        fail(src, "key '" + name + "' must be a number in [0, inf) (0: any slip)");
+      r.min_quiet_after = *node.value<double>();
+    } else if (key == "first_slip") {
+      if (!node.is_integer() || *node.value<std::int64_t>() < 0 || *node.value<std::int64_t>() > 1000000)
+        fail(src, "key '" + name + "' must be an integer in [0, 1000000]");
+      r.first_slip = int(*node.value<std::int64_t>());
     } else if (key == "order") {
       const auto v = node.value<std::string>();
       if (!v || (*v != "time" && *v != "size"))
@@ -210,7 +219,7 @@ ReplicaSet parse_replica_set(const toml::table& t, const std::string& src, std::
         fail(src, "key '" + name + "' must be a number in [0, inf) (0: replica.tau_max)");
       r.tau_max = *node.value<double>();
     } else {
-      fail(src, "unknown key '" + name + "' (accepted: slips, min_slip_size, max_slip_size, order, max_slips, deltas, qs, tau_max)");
+      fail(src, "unknown key '" + name + "' (accepted: slips, min_slip_size, max_slip_size, min_quiet_after, first_slip, order, max_slips, deltas, qs, tau_max)");
     }
   }
   return r;
@@ -360,6 +369,8 @@ nlohmann::json params_to_json(const Params& P0) {
     const ReplicaSet& r = P.campaign.sets[n];
     if (r.tau_max > 0) j["campaign"]["set"][n]["tau_max"] = r.tau_max;
     if (r.max_slip_size > 0) j["campaign"]["set"][n]["max_slip_size"] = r.max_slip_size;
+    if (r.min_quiet_after > 0) j["campaign"]["set"][n]["min_quiet_after"] = r.min_quiet_after;
+    if (r.first_slip > 0) j["campaign"]["set"][n]["first_slip"] = r.first_slip;
     if (r.order != "time") j["campaign"]["set"][n]["order"] = r.order;
   }
   return j;
@@ -403,6 +414,8 @@ std::string params_to_toml(const Params& P0) {
     out += "slips = [" + slips + "]\n";
     out += "min_slip_size = " + num(r.min_slip_size) + "\n";
     out += "max_slip_size = " + num(r.max_slip_size) + "    # 0: no upper limit; else S < this\n";
+    out += "min_quiet_after = " + num(r.min_quiet_after) + "    # 0: any; else the next slip starts at least this long after\n";
+    out += fmt::format("first_slip = {}    # only slips of index >= this\n", r.first_slip);
     out += "order = \"" + r.order + "\"    # \"time\": the first max_slips; \"size\": the largest max_slips\n";
     out += fmt::format("max_slips = {}    # 0: no limit\n", r.max_slips);
     out += "deltas = " + list(r.deltas) + "\n";

@@ -329,9 +329,18 @@ std::vector<int> select_slips(const ReplicaSet& set, const std::vector<Slip>& sl
       if (k < int(slips.size())) chosen.push_back(k);
     return chosen;
   }
+  // The stick after slip k: until slip k + 1 starts. The last slip's is
+  // unknown (the driven run stopped at its end), so a quiet-time bound excludes it.
+  auto quiet_enough = [&](std::size_t k) {
+    if (set.min_quiet_after <= 0) return true;
+    return k + 1 < slips.size() && slips[k + 1].t_start - slips[k].t_s >= set.min_quiet_after;
+  };
   std::vector<Slip> eligible;
-  for (const auto& sl : slips)
-    if (sl.S >= set.min_slip_size && (set.max_slip_size == 0 || sl.S < set.max_slip_size)) eligible.push_back(sl);
+  for (std::size_t k = std::size_t(set.first_slip); k < slips.size(); ++k) {
+    const Slip& sl = slips[k];
+    if (sl.S >= set.min_slip_size && (set.max_slip_size == 0 || sl.S < set.max_slip_size) && quiet_enough(k))
+      eligible.push_back(sl);
+  }
   if (set.order == "size")
     std::stable_sort(eligible.begin(), eligible.end(), [](const Slip& a, const Slip& b) { return a.S > b.S; });
   for (const auto& sl : eligible)

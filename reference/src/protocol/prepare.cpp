@@ -22,6 +22,27 @@ EngineConfig engine_config_for(const System& s, const IntegrateParams& integrate
 
 PrepareReport prepare_packing(System& s, Engine& engine, const Params& P,
                               const std::function<void(double)>& progress) {
+  if (P.prepare.frictionless && s.contact.friction()) {
+    // Compressed without friction on an engine of the frictionless model; at
+    // rest the model's own is switched back on. Its tangential and rolling
+    // laws then start from no history and no spin, and the normal forces that
+    // carry the pressure are the same, so the packing is still at rest.
+    const contact::ContactModel model = s.contact;
+    s.contact.tangential.mu = 0.0;
+    s.contact.rolling = contact::Rolling::none;
+    s.history.clear();
+    auto frictionless = make_engine(engine.name(), engine_config_for(s, P.integrate));
+    Params P0 = P;
+    P0.prepare.frictionless = false;
+    const PrepareReport rep = prepare_packing(s, *frictionless, P0, progress);
+    s.contact = model;
+    s.history.clear();
+    std::fill(s.p.wx.begin(), s.p.wx.end(), 0.0);
+    std::fill(s.p.wy.begin(), s.p.wy.end(), 0.0);
+    std::fill(s.p.wz.begin(), s.p.wz.end(), 0.0);
+    evaluate_forces(s, engine);
+    return rep;
+  }
   const StepConfig cfg{P.integrate.dt, P.integrate.max_overlap};
   const double damp = std::exp(-P.prepare.drag * cfg.dt);
   const double k_m = s.k_m;

@@ -78,6 +78,8 @@ struct PrepareParams {
   double t_max = 1000.0;           // give up preparing after this time (error)
   double rest_ke = 1e-8;           // at rest when grain kinetic energy per grain is below this
   double rest_plate_speed = 1e-5;  // ... and the top plate's speed is below this
+  bool frictionless = false;       // compress with mu = 0 (no tangential or rolling law), the model's
+                                   // friction switched on once at rest, every contact then new
 };
 
 struct RunParams {
@@ -124,12 +126,16 @@ struct ReplicaParams {
 };
 
 // Which replicas a campaign makes: for each listed slip (or each slip of size
-// S in [min_slip_size, max_slip_size), the first max_slips of them in time or
-// in size order), one replica per (delta, Q).
+// S in [min_slip_size, max_slip_size) of index >= first_slip, followed by at
+// least min_quiet_after of stick before the next slip, the first max_slips of
+// them in time or in size order), one replica per (delta, Q).
 struct ReplicaSet {
   std::vector<int> slips;          // explicit slip indices (empty: select by size)
   double min_slip_size = 0.0;
   double max_slip_size = 0.0;      // 0: no upper limit; else only slips with S < this
+  double min_quiet_after = 0.0;    // 0: any; else only slips whose next slip (in the driven run) starts at
+                                   // least this long after their end: not a foreshock of the next
+  int first_slip = 0;              // only slips of index >= this (a driven run's start-up left out)
   std::string order = "time";      // "time": the first max_slips slips; "size": the largest max_slips
   int max_slips = 0;               // 0: no limit
   std::vector<double> deltas = {10.0};

@@ -59,7 +59,11 @@ void drift(System& s, double h);
 void advance_clock(System& s, double dt);
 // One velocity-Verlet step of s.
 void velocity_verlet_step(System& s, Engine& engine, const StepConfig& config);
-// Throws InstabilityError if the state is not finite or an overlap is beyond the bound.
+// Throws InstabilityError if the state is not finite or an overlap is beyond
+// the bound. Its message blames dt below kAmpleStepsPerContact grain-grain
+// contact times per step (twice the ~10 velocity Verlet's accuracy needs), and
+// the contacts' softness against integrate.max_overlap above.
+constexpr double kAmpleStepsPerContact = 20.0;
 void check_stability(const System& s, const StepConfig& config);
 // The end of every accepted step of every method: the clock advanced, then
 // the stability check. With `dissipated` (the step's normal dissipation, by

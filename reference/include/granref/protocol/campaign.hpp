@@ -69,10 +69,11 @@ CampaignReport run_campaign(const Params& P, std::ostream* log = nullptr, const 
 std::string replica_id(int slip, double delta, double Q);
 
 // The slips a set names, from the driven run's catalogue: its explicit
-// indices (those that occurred), or the slips with S in [min_slip_size,
-// max_slip_size) (no upper limit at 0), in time order or, with order =
-// "size", the largest first (equal sizes in time order), at most max_slips
-// of them (0: all).
+// indices (those that occurred), or the slips of index >= first_slip with S
+// in [min_slip_size, max_slip_size) (no upper limit at 0) whose next slip starts at least
+// min_quiet_after after their end (the last slip, with no next, only when
+// min_quiet_after is 0), in time order or, with order = "size", the largest
+// first (equal sizes in time order), at most max_slips of them (0: all).
 std::vector<int> select_slips(const ReplicaSet& set, const std::vector<Slip>& slips);
 
 }  // namespace granref
