@@ -14,7 +14,6 @@
 #include <stdexcept>
 
 #include "granref/core/errors.hpp"
-#include "granref/integrate/velocity_verlet.hpp"
 
 namespace granref::app {
 

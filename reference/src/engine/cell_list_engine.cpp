@@ -8,7 +8,8 @@
 #include <string>
 #include <type_traits>
 
-#include "granref/contact/contact_law.hpp"
+#include "granref/contact/dispatch.hpp"
+#include "granref/contact/law_block.hpp"
 
 #if defined(__x86_64__)
 #include <immintrin.h>
@@ -30,7 +31,7 @@ inline double round_half_away(double v) {
 }  // namespace
 
 CellListEngine::CellListEngine(const EngineConfig& config, CellCap cap)
-    : box_(config.box), model_(config.model), skin_(config.skin), r_list_(config.model.d + config.skin),
+    : box_(config.box), model_(config.model), skin_(config.skin), r_list_(config.model.max_contact_distance() + config.skin),
       cell_cap_(cap), threads_(config.threads) {
   if (!(skin_ > 0.0)) throw std::invalid_argument("cell_list engine: skin must be > 0");
   if (threads_ < 1) throw std::invalid_argument("cell_list engine: threads must be >= 1");
@@ -180,8 +181,9 @@ void CellListEngine::rebuild(const Particles& p) {
     for (const auto& cand : row) {
       pair_i_.push_back(a); pair_j_.push_back(cand.j);
       shift_x_.push_back(cand.sx); shift_y_.push_back(cand.sy); shift_z_.push_back(cand.sz);
-      pair_eta_.push_back(model_.eta_of(p.body[a], p.body[std::size_t(cand.j)]));
-      pair_m_eff_.push_back(model_.m_eff_of(p.body[a], p.body[std::size_t(cand.j)]));
+      const contact::PairConstants c = model_.pair_constants(p, std::size_t(a), std::size_t(cand.j));
+      pair_eta_.push_back(c.eta);
+      pair_m_eff_.push_back(c.m_eff);
     }
   }
   if (threads_ > 1) build_incidence(n);
@@ -205,19 +207,21 @@ void CellListEngine::build_incidence(std::size_t n) {
 }
 
 namespace detail {
-// What the force loops read: the particle arrays, the candidate pairs and the
-// contact constants, copied into locals once per evaluation (nothing is
+// What the force loops read: the particle arrays, the candidate pairs and
+// their constants, copied into locals once per evaluation (nothing is
 // reloaded per pair).
 struct PairData {
   const double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz;
   const std::int32_t *i, *j;
   const double *shift_x, *shift_y, *shift_z, *eta, *m_eff;
-  double d2;
+  const Particles* p;  // for the law's per-particle inputs (radii)
   std::size_t n;
 };
 }  // namespace detail
 
 namespace {
+using contact::kBlock;
+using contact::LawBlock;
 using detail::PairData;
 
 // Candidate k = (i, j)'s separation (x_j - x_i with the stored periodic
@@ -226,7 +230,7 @@ struct Separation {
   int i, j;
   double dx, dy, dz, r2;
 };
-// (Forced inline: with eight Law instantiations calling it, GCC 12 stopped
+// (Forced inline: with many Law instantiations calling it, GCC 12 stopped
 // inlining it, and the call with its 40-byte result through memory made the
 // frictionless step 1.23x slower; docs/performance.md "Where the step's
 // instructions go".)
@@ -238,157 +242,73 @@ inline __attribute__((always_inline)) Separation separation(const PairData& a, s
   return {i, j, dx, dy, dz, dx * dx + dy * dy + dz * dz};
 }
 
-// The contact law of a pair at r > 0 from its separation (dx, dy, dz; r),
-// relative velocity dv = v_j - v_i and, with friction, its spins and
-// histories: the arithmetic every force loop shares (the same in all is what
-// makes them bitwise equal).
+std::uint64_t key_of(int i, int j) { return pair_key(std::uint32_t(i), std::uint32_t(j)); }
+
+// Candidate k's law inputs.
 template <class L>
-inline contact::PairForce contact_force(const contact::ContactModel& law, double dx, double dy, double dz, double r,
-                                        const double dv[3], double eta, double m_eff, const double* w_i,
-                                        const double* w_j, const double* xi_old, const double* roll_old, double dt) {
-  const double inv_r = 1.0 / r;
-  contact::PairKinematics kin;
-  kin.n[0] = dx * inv_r; kin.n[1] = dy * inv_r; kin.n[2] = dz * inv_r;
-  kin.delta = law.d - r;
-  kin.dv[0] = dv[0]; kin.dv[1] = dv[1]; kin.dv[2] = dv[2];
-  kin.v_n = kin.dv[0] * kin.n[0] + kin.dv[1] * kin.n[1] + kin.dv[2] * kin.n[2];
-  if constexpr (L::friction) return contact::pair_force<L>(law, kin, eta, m_eff, w_i, w_j, xi_old, roll_old, dt);
-  return contact::pair_force<L>(law, kin, eta, 0.0, nullptr, nullptr, nullptr, nullptr, 0.0);
+inline __attribute__((always_inline)) typename L::Inputs inputs_of(const PairData& a, std::size_t k, int i, int j) {
+  return L::inputs(contact::PairConstants{a.eta[k], a.m_eff[k]}, *a.p, std::size_t(i), std::size_t(j));
 }
 
-// The terms of a candidate in contact (r^2 < d^2), for the frictionless
-// serial loop and the threaded one: delta = d - r and the contact law's
-// result for the pair's geometry. At r == 0 the normal is undefined: the pair
-// counts as a contact with no force (c is zero, normal = false) and keeps no
-// history.
-struct ContactTerm {
-  double delta;
-  bool normal;
-  contact::PairForce c;
+// One particle's force or torque sum, an (x, y, z, 0) quadruple: each term
+// the same IEEE addition as on separate x, y, z arrays (the fourth lane adds
+// zeros). Componentwise, and with one 4-wide operation (AVX2).
+struct QuadSum {
+  struct V { double x, y, z; };
+  static inline __attribute__((always_inline)) V pack(double x, double y, double z) { return {x, y, z}; }
+  double* q;
+  inline __attribute__((always_inline)) void add(const V& v) { q[0] += v.x; q[1] += v.y; q[2] += v.z; }
+  inline __attribute__((always_inline)) void sub(const V& v) { q[0] -= v.x; q[1] -= v.y; q[2] -= v.z; }
 };
-template <class L>
-inline ContactTerm contact_term(const PairData& a, const contact::ContactModel& law, std::size_t k, const Separation& s,
-                                const HistoryEntry& old, double dt) {
-  const double r = std::sqrt(s.r2);
-  ContactTerm t;
-  t.delta = law.d - r;
-  t.normal = r != 0.0;
-  if (!t.normal) {
-    t.c = contact::zero_pair_force();
-    return t;
+#if defined(__x86_64__)
+struct QuadSumAvx2 {
+  using V = QuadSum::V;  // made a 4-wide register where it is added (the same two are formed once)
+  static inline __attribute__((always_inline)) V pack(double x, double y, double z) { return {x, y, z}; }
+  double* q;
+  __attribute__((target("avx2"))) inline void add(const V& v) {
+    _mm256_storeu_pd(q, _mm256_add_pd(_mm256_loadu_pd(q), _mm256_set_pd(0.0, v.z, v.y, v.x)));
   }
-  const int i = s.i, j = s.j;
-  const double dv[3] = {a.vx[j] - a.vx[i], a.vy[j] - a.vy[i], a.vz[j] - a.vz[i]};
-  if constexpr (L::friction) {
-    const double w_i[3] = {a.wx[i], a.wy[i], a.wz[i]}, w_j[3] = {a.wx[j], a.wy[j], a.wz[j]};
-    t.c = contact_force<L>(law, s.dx, s.dy, s.dz, r, dv, a.eta[k], a.m_eff[k], w_i, w_j, old.xi, old.roll, dt);
-  } else {
-    (void)old;
-    t.c = contact_force<L>(law, s.dx, s.dy, s.dz, r, dv, a.eta[k], 0.0, nullptr, nullptr, nullptr, nullptr, 0.0);
+  __attribute__((target("avx2"))) inline void sub(const V& v) {
+    _mm256_storeu_pd(q, _mm256_sub_pd(_mm256_loadu_pd(q), _mm256_set_pd(0.0, v.z, v.y, v.x)));
   }
-  return t;
-}
-
-std::uint64_t key_of(const Separation& s) { return pair_key(std::uint32_t(s.i), std::uint32_t(s.j)); }
-
-// The serial loop with friction, in blocks of candidates: (1) the block's
-// contacts at r > 0 gathered, in pair order, into arrays (their separation,
-// relative velocity, spins and histories; a contact at r == 0 only counted: it
-// adds zeros and keeps no history); (2) the law over the
-// gathered contacts, one independent evaluation each, a loop the compiler
-// vectorises (contact_force's Coulomb step has no branch); (3) each result
-// added in pair order: forces and torques into the particles' (x, y, z, 0)
-// quadruples F and T (scatter_block; copied into p by unpack_sums at the
-// end), then the energies, counts and new histories (ascending keys).
-// Per contact the same operations on the same numbers, in pair order, as a
-// loop that evaluates and adds one contact at a time (the threaded path's
-// pass 1 and 2): bitwise the same result (tests/unit/test_threads.cpp).
-constexpr std::size_t kBlock = 64;
-struct FrictionBlock {
-  std::int32_t i[kBlock], j[kBlock];
-  double dx[kBlock], dy[kBlock], dz[kBlock], r2[kBlock], eta[kBlock], m_eff[kBlock];
-  double dv[3][kBlock], w_i[3][kBlock], w_j[3][kBlock], xi0[3][kBlock];
-  double f[3][kBlock], torque[3][kBlock], xi[3][kBlock];
-  double delta[kBlock], U_n[kBlock], P_n[kBlock], U_t[kBlock], P_t[kBlock], E_slide[kBlock];
-  double sliding[kBlock], near_limit[kBlock];  // 1.0 or 0.0: doubles, so that the vectorised loop can store them
 };
-// Step (1)'s walk of both serial loops: from candidate k on, each contact
-// counted, and each at r > 0 handed to gather(s, k, m) as the block's m-th,
-// until the block is full or the list ends (k is left at the next candidate).
-// A contact at r == 0 only counts, with delta = d: it adds zeros (which change
-// no bit, since the sums start at +0 and are never -0, and a + (+-0) == a for
-// every other a) and keeps no history. Returns the number gathered.
-template <class Gather>
-inline __attribute__((always_inline)) std::size_t gather_block(const PairData& a, std::size_t& k, double d,
-                                                              std::size_t& n_contacts, double& max_overlap,
-                                                              Gather&& gather) {
-  std::size_t m = 0;
-  for (; k < a.n && m < kBlock; ++k) {
-    const Separation s = separation(a, k);
-    if (s.r2 >= a.d2) continue;
-    ++n_contacts;
-    if (s.r2 == 0.0) {
-      max_overlap = std::max(max_overlap, d);
-      continue;
-    }
-    gather(s, k, m);
-    ++m;
-  }
-  return m;
-}
+#endif
 
-// With a rolling sub-model, beside it: the rolling histories and results.
-struct RollingBlock {
-  double roll0[3][kBlock], roll[3][kBlock], torque_roll[3][kBlock];
-  double U_r[kBlock], P_r[kBlock], E_slide_r[kBlock];
-};
-struct NoRollingBlock {};
-template <class L>
-using RollingBlockOf = std::conditional_t<L::rolling, RollingBlock, NoRollingBlock>;
-
-// Step (2) of friction_force_loop: the law of each gathered contact, one
-// independent evaluation per contact, a loop the compiler vectorises. Built
-// twice, for AVX2 (4 contacts per instruction) and for baseline x86-64 (2,
-// SSE2); the AVX2 build runs where the CPU has it (law_loop_avx2). The two are
-// bitwise the same: each lane does the IEEE operations of the source (add,
-// multiply, divide, sqrt: correctly rounded at any width) and nothing is fused
-// (-ffp-contract=off; FMA is not among AVX2's instructions).
-template <class L>
-inline __attribute__((always_inline)) void law_of_block_impl(const contact::ContactModel& law_in, FrictionBlock& b,
-                                                              RollingBlockOf<L>& rb, std::size_t m, double dt) {
-  const contact::ContactModel law = law_in;  // a local copy: the stores into b cannot alias it
-#pragma GCC ivdep
+// The serial loop, in blocks of candidates: (1) the block's contacts at r > 0
+// gathered in pair order (gather_block; a contact at r == 0 only counted: it
+// adds zeros and keeps no history); (2) the law over them, one independent
+// evaluation each, a loop the compiler vectorises (LawBlock::evaluate), then
+// each result added to its particles' (x, y, z, 0) force and torque
+// quadruples by the law's sign rule, in pair order (evaluate_and_add; copied
+// into p by unpack_sums at the end); (3) the results summed into the summary
+// and their histories kept, in pair order. Per contact the same operations on
+// the same numbers, in pair order, as the threaded path's pass 1 and 2:
+// bitwise the same result (tests/unit/test_threads.cpp).
+//
+// Step (2) is built twice, for AVX2 (4 contacts per instruction) and for
+// baseline x86-64 (2, SSE2); the AVX2 build runs where the CPU has it. The two
+// are bitwise the same: each lane does the IEEE operations of the source
+// (add, multiply, divide, sqrt: correctly rounded at any width) and nothing is
+// fused (-ffp-contract=off; FMA is not among AVX2's instructions).
+template <class L, class Sum>
+inline __attribute__((always_inline)) void add_block_impl(const LawBlock<L>& b, std::size_t m, double* F, double* T) {
   for (std::size_t q = 0; q < m; ++q) {
-    const double r = std::sqrt(b.r2[q]);
-    const double dv[3] = {b.dv[0][q], b.dv[1][q], b.dv[2][q]};
-    const double w_i[3] = {b.w_i[0][q], b.w_i[1][q], b.w_i[2][q]}, w_j[3] = {b.w_j[0][q], b.w_j[1][q], b.w_j[2][q]};
-    const double xi0[3] = {b.xi0[0][q], b.xi0[1][q], b.xi0[2][q]};
-    const double* roll0 = nullptr;
-    double roll0_q[3];
-    if constexpr (L::rolling) {
-      for (int d = 0; d < 3; ++d) roll0_q[d] = rb.roll0[d][q];
-      roll0 = roll0_q;
-    } else {
-      (void)rb; (void)roll0_q;
-    }
-    const contact::PairForce c =
-        contact_force<L>(law, b.dx[q], b.dy[q], b.dz[q], r, dv, b.eta[q], b.m_eff[q], w_i, w_j, xi0, roll0, dt);
-    b.delta[q] = law.d - r;
-    for (int d = 0; d < 3; ++d) { b.f[d][q] = c.f[d]; b.torque[d][q] = c.torque[d]; b.xi[d][q] = c.xi[d]; }
-    b.U_n[q] = c.U_n; b.P_n[q] = c.P_n; b.U_t[q] = c.U_t; b.P_t[q] = c.P_t; b.E_slide[q] = c.E_slide;
-    b.sliding[q] = c.sliding ? 1.0 : 0.0;
-    b.near_limit[q] = c.near_limit ? 1.0 : 0.0;
-    if constexpr (L::rolling) {
-      for (int d = 0; d < 3; ++d) { rb.roll[d][q] = c.roll[d]; rb.torque_roll[d][q] = c.torque_roll[d]; }
-      rb.U_r[q] = c.U_r; rb.P_r[q] = c.P_r; rb.E_slide_r[q] = c.E_slide_r;
-    }
+    const typename L::Result c = b.result(q);
+    const std::size_t i = 4 * std::size_t(b.i[q]), j = 4 * std::size_t(b.j[q]);
+    L::on_pair(c, Sum{F + i}, Sum{F + j}, Sum{T + i}, Sum{T + j});
   }
 }
 #if defined(__x86_64__)
 template <class L>
-__attribute__((target("avx2"))) void law_of_block_avx2(const contact::ContactModel& law, FrictionBlock& b,
-                                                       RollingBlockOf<L>& rb, std::size_t m, double dt) {
-  law_of_block_impl<L>(law, b, rb, m, dt);
+__attribute__((target("avx2"))) void evaluate_block_avx2(const contact::ContactModel& law, LawBlock<L>& b,
+                                                         std::size_t m, double dt) {
+  b.evaluate(law, m, dt);
+}
+// (flatten: the law's sign rule and QuadSumAvx2's adds inlined here, in AVX2.)
+template <class L>
+__attribute__((target("avx2"), flatten)) void add_block_avx2(const LawBlock<L>& b, std::size_t m, double* F,
+                                                             double* T) {
+  add_block_impl<L, QuadSumAvx2>(b, m, F, T);
 }
 bool cpu_has_avx2() {
   __builtin_cpu_init();  // it may run from a static initialiser, before libgcc's own
@@ -399,75 +319,56 @@ bool cpu_has_avx2() { return false; }
 #endif
 std::atomic<bool> g_law_loop_avx2{cpu_has_avx2()};
 template <class L>
-void law_of_block(const contact::ContactModel& law, FrictionBlock& b, RollingBlockOf<L>& rb, std::size_t m, double dt) {
+void evaluate_and_add(const contact::ContactModel& law, LawBlock<L>& b, std::size_t m, double dt, double* F, double* T) {
 #if defined(__x86_64__)
-  if (g_law_loop_avx2.load(std::memory_order_relaxed)) return law_of_block_avx2<L>(law, b, rb, m, dt);
+  if (g_law_loop_avx2.load(std::memory_order_relaxed)) {
+    evaluate_block_avx2<L>(law, b, m, dt);
+    add_block_avx2<L>(b, m, F, T);
+    return;
+  }
 #endif
-  law_of_block_impl<L>(law, b, rb, m, dt);  // baseline x86-64
+  b.evaluate(law, m, dt);  // baseline x86-64
+  add_block_impl<L, QuadSum>(b, m, F, T);
 }
 
-// Contact q's particles' quadruples: the force sums of its i and j, the torque sums of its i and j.
-struct Quads {
-  double *Fi, *Fj, *Ti, *Tj;
-};
-inline __attribute__((always_inline)) Quads quads_of(const FrictionBlock& b, std::size_t q, double* F, double* T) {
-  const std::size_t i = 4 * std::size_t(b.i[q]), j = 4 * std::size_t(b.j[q]);
-  return {F + i, F + j, T + i, T + j};
-}
-// Step (3)'s forces and torques: each contact's added to its particles'
-// (x, y, z, 0) quadruples in pair order, F_j += f, F_i -= f, T_i += t, T_j += t
-// (and the rolling torque: T_i += t_r, T_j -= t_r), each component the same
-// IEEE addition in the same order as on separate x, y, z arrays (the fourth
-// lane adds zeros), so the sums are those bits; one 4-wide operation per
-// quadruple with AVX2 (scatter_block_avx2), componentwise otherwise.
-template <class L>
-inline __attribute__((always_inline)) void scatter_block_impl(const FrictionBlock& b, const RollingBlockOf<L>& rb,
-                                                               std::size_t m, double* F, double* T) {
-  for (std::size_t q = 0; q < m; ++q) {
-    const Quads at = quads_of(b, q, F, T);
-    double *Fi = at.Fi, *Fj = at.Fj, *Ti = at.Ti, *Tj = at.Tj;
-    for (int d = 0; d < 3; ++d) { Fj[d] += b.f[d][q]; Fi[d] -= b.f[d][q]; }
-    for (int d = 0; d < 3; ++d) { Ti[d] += b.torque[d][q]; Tj[d] += b.torque[d][q]; }
-    if constexpr (L::rolling)
-      for (int d = 0; d < 3; ++d) { Ti[d] += rb.torque_roll[d][q]; Tj[d] -= rb.torque_roll[d][q]; }
-    else
-      (void)rb;
-  }
-}
-#if defined(__x86_64__)
-template <class L>
-__attribute__((target("avx2"))) void scatter_block_avx2(const FrictionBlock& b, const RollingBlockOf<L>& rb,
-                                                        std::size_t m, double* F, double* T) {
-  for (std::size_t q = 0; q < m; ++q) {
-    const Quads at = quads_of(b, q, F, T);
-    double *Fi = at.Fi, *Fj = at.Fj, *Ti = at.Ti, *Tj = at.Tj;
-    const __m256d f = _mm256_set_pd(0.0, b.f[2][q], b.f[1][q], b.f[0][q]);
-    const __m256d t = _mm256_set_pd(0.0, b.torque[2][q], b.torque[1][q], b.torque[0][q]);
-    _mm256_storeu_pd(Fj, _mm256_add_pd(_mm256_loadu_pd(Fj), f));
-    _mm256_storeu_pd(Fi, _mm256_sub_pd(_mm256_loadu_pd(Fi), f));
-    _mm256_storeu_pd(Ti, _mm256_add_pd(_mm256_loadu_pd(Ti), t));
-    _mm256_storeu_pd(Tj, _mm256_add_pd(_mm256_loadu_pd(Tj), t));
-    if constexpr (L::rolling) {
-      const __m256d tr = _mm256_set_pd(0.0, rb.torque_roll[2][q], rb.torque_roll[1][q], rb.torque_roll[0][q]);
-      _mm256_storeu_pd(Ti, _mm256_add_pd(_mm256_loadu_pd(Ti), tr));
-      _mm256_storeu_pd(Tj, _mm256_sub_pd(_mm256_loadu_pd(Tj), tr));
-    } else {
-      (void)rb;
+// Step (1)'s walk: from candidate k on, each contact (the law's contact test)
+// counted, and each at r > 0 handed to gather(s, k, m) as the block's m-th,
+// until the block is full or the list ends (k is left at the next candidate).
+// A contact at r == 0 only counts, with delta = its contact distance: it adds
+// zeros (which change no bit, since the sums start at +0 and are never -0,
+// and a + (+-0) == a for every other a) and keeps no history. Returns the
+// number gathered.
+template <class Geometry, class Gather>
+inline __attribute__((always_inline)) std::size_t gather_block(const PairData& a, const Geometry& geometry,
+                                                              std::size_t& k, std::size_t& n_contacts,
+                                                              double& max_overlap, Gather&& gather) {
+  std::size_t m = 0;
+  for (; k < a.n && m < kBlock; ++k) {
+    const Separation s = separation(a, k);
+    if (!geometry.touching(s.r2, std::size_t(s.i), std::size_t(s.j))) continue;
+    ++n_contacts;
+    if (s.r2 == 0.0) {
+      max_overlap = std::max(max_overlap, geometry.distance(std::size_t(s.i), std::size_t(s.j)));
+      continue;
     }
+    gather(s, k, m);
+    ++m;
   }
-}
-#endif
-template <class L>
-void scatter_block(const FrictionBlock& b, const RollingBlockOf<L>& rb, std::size_t m, double* F, double* T) {
-#if defined(__x86_64__)
-  if (g_law_loop_avx2.load(std::memory_order_relaxed)) return scatter_block_avx2<L>(b, rb, m, F, T);
-#endif
-  scatter_block_impl<L>(b, rb, m, F, T);
+  return m;
 }
 
-// The quadruples' sums into p's force and torque arrays, each quadruple
-// zeroed behind (the next evaluation starts from zeros, as the arrays did).
+// The quadruples' sums into p's force arrays and, with torques (T not null),
+// its torque arrays, each quadruple zeroed behind (the next evaluation starts
+// from zeros, as the arrays did).
 void unpack_sums(Particles& p, double* F, double* T) {
+  if (!T) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      double* Fi = F + 4 * i;
+      p.fx[i] = Fi[0]; p.fy[i] = Fi[1]; p.fz[i] = Fi[2];
+      Fi[0] = Fi[1] = Fi[2] = 0.0;
+    }
+    return;
+  }
   for (std::size_t i = 0; i < p.size(); ++i) {
     double* Fi = F + 4 * i;
     double* Ti = T + 4 * i;
@@ -478,207 +379,127 @@ void unpack_sums(Particles& p, double* F, double* T) {
   }
 }
 
+// The histories a law writes (with HistoryWriter's plain stores), none for a
+// law without (next then emptied).
 template <class L>
-ForceSummary friction_force_loop(Particles& p, const PairData& a, const contact::ContactModel& law_in,
-                                 const ContactHistory& history, ContactHistory& next, double dt, double* F,
-                                 double* T) {
-  FrictionBlock b;  // ~17 KB on the stack: stays in L1
-  RollingBlockOf<L> rb;
-  const contact::ContactModel law = law_in;  // a local copy: the stores into F and T cannot alias it
-  HistoryCursor cursor(history);
-  HistoryWriter writer(next, a.n, L::rolling);
-  double U = 0.0, P = 0.0, max_overlap = 0.0, U_t = 0.0, P_t = 0.0, E_slide = 0.0;
-  double U_r = 0.0, P_r = 0.0, E_slide_r = 0.0;
-  std::size_t n_contacts = 0, n_sliding = 0, n_near_limit = 0;
-  for (std::size_t k = 0; k < a.n;) {
-    const std::size_t m = gather_block(a, k, law.d, n_contacts, max_overlap, [&](const Separation& s, std::size_t cand,
-                                                                                 std::size_t m) {  // (1)
-      const int i = s.i, j = s.j;
-      const HistoryEntry old = cursor.find_entry(key_of(s));
-      b.i[m] = i; b.j[m] = j;
-      b.dx[m] = s.dx; b.dy[m] = s.dy; b.dz[m] = s.dz; b.r2[m] = s.r2;
-      b.dv[0][m] = a.vx[j] - a.vx[i]; b.dv[1][m] = a.vy[j] - a.vy[i]; b.dv[2][m] = a.vz[j] - a.vz[i];
-      b.w_i[0][m] = a.wx[i]; b.w_i[1][m] = a.wy[i]; b.w_i[2][m] = a.wz[i];
-      b.w_j[0][m] = a.wx[j]; b.w_j[1][m] = a.wy[j]; b.w_j[2][m] = a.wz[j];
-      for (int q = 0; q < 3; ++q) b.xi0[q][m] = old.xi ? old.xi[q] : 0.0;  // 0.0 + v dt == v dt: a new contact
-      if constexpr (L::rolling)
-        for (int q = 0; q < 3; ++q) rb.roll0[q][m] = old.roll ? old.roll[q] : 0.0;
-      b.eta[m] = a.eta[cand]; b.m_eff[m] = a.m_eff[cand];
-    });
-    law_of_block<L>(law, b, rb, m, dt);  // (2)
-    scatter_block<L>(b, rb, m, F, T);      // (3)
-    for (std::size_t q = 0; q < m; ++q) {
-      const int i = b.i[q], j = b.j[q];
-      max_overlap = std::max(max_overlap, b.delta[q]);
-      U += b.U_n[q];
-      P += b.P_n[q];
-      U_t += b.U_t[q]; P_t += b.P_t[q]; E_slide += b.E_slide[q]; n_sliding += b.sliding[q] != 0.0;
-      n_near_limit += b.near_limit[q] != 0.0;
-      const double xi[3] = {b.xi[0][q], b.xi[1][q], b.xi[2][q]};
-      if constexpr (L::rolling) {
-        U_r += rb.U_r[q]; P_r += rb.P_r[q]; E_slide_r += rb.E_slide_r[q];
-        const double roll[3] = {rb.roll[0][q], rb.roll[1][q], rb.roll[2][q]};
-        writer.add(pair_key(std::uint32_t(i), std::uint32_t(j)), xi, roll);
-      } else {
-        writer.add(pair_key(std::uint32_t(i), std::uint32_t(j)), xi);
-      }
-    }
-  }
-  writer.finish();
-  unpack_sums(p, F, T);
-  ForceSummary sum;
-  sum.U_elastic = U;
-  sum.P_dissipation = P;
-  sum.max_overlap = max_overlap;
-  sum.n_contacts = n_contacts;
-  sum.U_tangential = U_t; sum.P_tangential = P_t; sum.E_slide = E_slide; sum.n_sliding = n_sliding;
-  sum.n_near_limit = n_near_limit;
-  sum.U_rolling = U_r; sum.P_rolling = P_r; sum.E_slide_rolling = E_slide_r;
-  return sum;
-}
-
-// The serial loop without friction, in blocks of candidates as the
-// frictional one: (1) the block's contacts at r > 0 gathered in pair order
-// (gather_block); (2) the normal law over them, one independent evaluation each, a loop the
-// compiler vectorises (AVX2 where the CPU has it, bitwise the same as the
-// baseline build, as law_of_block); (3) each force added in pair order into the
-// particles' (x, y, z, 0) quadruples, F_j += f, F_i -= f (one 4-wide operation
-// each with AVX2), and U, P and the largest overlap in pair order. Per contact
-// the same operations on the same numbers in the same order as a loop that
-// adds one contact at a time (the threaded path): bitwise the same.
-struct NormalBlock {
-  std::int32_t i[kBlock], j[kBlock];
-  double dx[kBlock], dy[kBlock], dz[kBlock], r2[kBlock], eta[kBlock];
-  double dv[3][kBlock];
-  double f[3][kBlock], delta[kBlock], U_n[kBlock], P_n[kBlock];
+struct HistoryOut {
+  HistoryOut(ContactHistory& next, std::size_t capacity) : writer(next, L::history_width > 0 ? capacity : 0, L::rolling) {}
+  HistoryWriter writer;
 };
-template <class L>
-inline __attribute__((always_inline)) void normal_law_of_block_impl(const contact::ContactModel& law_in,
-                                                                     NormalBlock& b, std::size_t m) {
-  static_assert(!L::friction, "the frictionless block");
-  const contact::ContactModel law = law_in;  // a local copy: the stores into b cannot alias it
-#pragma GCC ivdep
-  for (std::size_t q = 0; q < m; ++q) {
-    const double r = std::sqrt(b.r2[q]);
-    const double dv[3] = {b.dv[0][q], b.dv[1][q], b.dv[2][q]};
-    const contact::PairForce c =
-        contact_force<L>(law, b.dx[q], b.dy[q], b.dz[q], r, dv, b.eta[q], 0.0, nullptr, nullptr, nullptr, nullptr, 0.0);
-    b.delta[q] = law.d - r;
-    for (int d = 0; d < 3; ++d) b.f[d][q] = c.f[d];
-    b.U_n[q] = c.U_n;
-    b.P_n[q] = c.P_n;
-  }
-}
-inline __attribute__((always_inline)) void normal_scatter_impl(const NormalBlock& b, std::size_t m, double* F) {
-  for (std::size_t q = 0; q < m; ++q) {
-    double* Fi = F + 4 * std::size_t(b.i[q]);
-    double* Fj = F + 4 * std::size_t(b.j[q]);
-    for (int d = 0; d < 3; ++d) { Fj[d] += b.f[d][q]; Fi[d] -= b.f[d][q]; }
-  }
-}
-#if defined(__x86_64__)
-template <class L>
-__attribute__((target("avx2"))) void normal_block_avx2(const contact::ContactModel& law, NormalBlock& b, std::size_t m,
-                                                       double* F) {
-  normal_law_of_block_impl<L>(law, b, m);
-  for (std::size_t q = 0; q < m; ++q) {
-    double* Fi = F + 4 * std::size_t(b.i[q]);
-    double* Fj = F + 4 * std::size_t(b.j[q]);
-    const __m256d f = _mm256_set_pd(0.0, b.f[2][q], b.f[1][q], b.f[0][q]);
-    _mm256_storeu_pd(Fj, _mm256_add_pd(_mm256_loadu_pd(Fj), f));
-    _mm256_storeu_pd(Fi, _mm256_sub_pd(_mm256_loadu_pd(Fi), f));
-  }
-}
-#endif
-// Steps (2) and (3)'s forces.
-template <class L>
-void normal_block(const contact::ContactModel& law, NormalBlock& b, std::size_t m, double* F) {
-#if defined(__x86_64__)
-  if (g_law_loop_avx2.load(std::memory_order_relaxed)) return normal_block_avx2<L>(law, b, m, F);
-#endif
-  normal_law_of_block_impl<L>(law, b, m);  // baseline x86-64
-  normal_scatter_impl(b, m, F);
-}
-
-// The quadruples' force sums into p's force arrays, each quadruple zeroed behind.
-void unpack_forces(Particles& p, double* F) {
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    double* Fi = F + 4 * i;
-    p.fx[i] = Fi[0]; p.fy[i] = Fi[1]; p.fz[i] = Fi[2];
-    Fi[0] = Fi[1] = Fi[2] = 0.0;
-  }
-}
 
 template <class L>
-ForceSummary normal_force_loop(Particles& p, const PairData& a, const contact::ContactModel& law, double* F) {
-  NormalBlock b;  // ~7 KB on the stack: stays in L1
-  double U = 0.0, P = 0.0, max_overlap = 0.0;
+ForceSummary serial_force_loop(Particles& p, const PairData& a, const contact::ContactModel& law_in,
+                               const ContactHistory& history, ContactHistory& next, double dt, double* F, double* T) {
+  LawBlock<L> b;  // ~7-26 KB on the stack, by the law: stays in L1
+  const contact::ContactModel law = law_in;  // a local copy: the stores into F and T cannot alias it
+  const typename L::Geometry geometry = L::geometry(law, p);
+  HistoryCursor cursor(history);
+  HistoryOut<L> kept(next, a.n);
+  ForceSummary sum;  // a local (not the return slot): its sums stay in registers
+  double max_overlap = 0.0;
   std::size_t n_contacts = 0;
   for (std::size_t k = 0; k < a.n;) {
-    const std::size_t m = gather_block(a, k, law.d, n_contacts, max_overlap, [&](const Separation& s, std::size_t cand,
-                                                                                 std::size_t m) {  // (1)
+    const std::size_t m = gather_block(a, geometry, k, n_contacts, max_overlap,
+                                       [&](const Separation& s, std::size_t cand, std::size_t m) {  // (1)
       const int i = s.i, j = s.j;
-      b.i[m] = i; b.j[m] = j;
-      b.dx[m] = s.dx; b.dy[m] = s.dy; b.dz[m] = s.dz; b.r2[m] = s.r2;
-      b.dv[0][m] = a.vx[j] - a.vx[i]; b.dv[1][m] = a.vy[j] - a.vy[i]; b.dv[2][m] = a.vz[j] - a.vz[i];
-      b.eta[m] = a.eta[cand];
+      const HistoryEntry old = L::history_width > 0 ? cursor.find_entry(key_of(i, j)) : HistoryEntry{};
+      b.set(m, i, j, s.dx, s.dy, s.dz, s.r2, geometry.distance(std::size_t(i), std::size_t(j)),
+            {a.vx[j] - a.vx[i], a.vy[j] - a.vy[i], a.vz[j] - a.vz[i]}, inputs_of<L>(a, cand, i, j),
+            {a.wx[i], a.wy[i], a.wz[i]}, {a.wx[j], a.wy[j], a.wz[j]}, old);
     });
-    normal_block<L>(law, b, m, F);  // (2) and (3)
-    for (std::size_t q = 0; q < m; ++q) {
+    evaluate_and_add<L>(law, b, m, dt, F, T);  // (2)
+    for (std::size_t q = 0; q < m; ++q) {      // (3)
       max_overlap = std::max(max_overlap, b.delta[q]);
-      U += b.U_n[q];
-      P += b.P_n[q];
+      const typename L::Result c = b.result(q);
+      L::accumulate(c, sum);
+      L::keep(c, key_of(b.i[q], b.j[q]), kept.writer);
     }
   }
-  unpack_forces(p, F);
-  ForceSummary sum;
-  sum.U_elastic = U;
-  sum.P_dissipation = P;
-  sum.max_overlap = max_overlap;
-  sum.n_contacts = n_contacts;
-  return sum;
+  kept.writer.finish();
+  unpack_sums(p, F, law.friction() ? T : nullptr);
+  ForceSummary out = sum;
+  out.max_overlap = max_overlap;
+  out.n_contacts = n_contacts;
+  return out;
 }
 
-// Pass 1 of the threaded path: every candidate's terms into per-pair
-// buffers, zeros for a candidate out of contact. hist[k]: candidate k's
-// histories (nullptrs: none), found by a serial walk before.
+// One particle's force or torque sum in local variables (the threaded path's pass 2).
+struct LocalSum {
+  struct V { double x, y, z; };
+  static V pack(double a, double b, double c) { return {a, b, c}; }
+  double x = 0.0, y = 0.0, z = 0.0;
+  void add(const V& v) { x += v.x; y += v.y; z += v.z; }
+  void sub(const V& v) { x -= v.x; y -= v.y; z -= v.z; }
+};
+
+// The threaded path for law L. Pass 1 (threads over pairs): each candidate's
+// result (the kinematics and the law as the serial loop computes them), a
+// zero result for a candidate out of contact. Pass 2 (threads over
+// particles): each particle adds its pairs' results in ascending pair order
+// by the law's sign rule, as the serial loop's additions into that particle
+// in the serial loop's order; zero results change no bit. Pass 3 (serial,
+// over pairs): the contact count, the largest overlap, the summary's sums and
+// the new histories in pair order.
 template <class L>
-void pair_terms_parallel(const PairData& a, const contact::ContactModel& law_in, int threads, const HistoryEntry* hist,
-                         double dt, detail::PairBuffers& g) {
+ForceSummary threaded_force_loop(Particles& p, const PairData& a, const contact::ContactModel& law_in, int threads,
+                                 const HistoryEntry* hist, double dt, std::vector<std::max_align_t>& buffer,
+                                 std::vector<double>& delta, std::vector<std::uint8_t>& state,
+                                 const std::vector<std::int32_t>& inc_start, const std::vector<std::int32_t>& inc_pair,
+                                 const std::vector<double>& inc_sign, ContactHistory& next) {
+  using Result = typename L::Result;
   const contact::ContactModel law = law_in;
-  const long long np = (long long)a.n;
+  const typename L::Geometry geometry = L::geometry(law, p);
+  const std::size_t np = a.n, n = p.size();
+  buffer.resize((np * sizeof(Result) + sizeof(std::max_align_t) - 1) / sizeof(std::max_align_t) + 1);
+  Result* res = reinterpret_cast<Result*>(buffer.data());
+  delta.resize(np);
+  state.resize(np);
+  const long long np_ll = (long long)np;
 #pragma omp parallel for schedule(static) num_threads(threads)
-  for (long long kk = 0; kk < np; ++kk) {
+  for (long long kk = 0; kk < np_ll; ++kk) {
     const std::size_t k = std::size_t(kk);
     const Separation s = separation(a, k);
-    ContactTerm t;
-    g.state[k] = 0;
-    if (s.r2 < a.d2) {
-      t = contact_term<L>(a, law, k, s, L::friction ? hist[k] : HistoryEntry{}, dt);
-      g.state[k] = t.normal ? 1 : 2;
-    } else {  // zeros: change no bit of the sums (see compute_forces_threaded)
-      t.delta = 0.0;
-      t.c = contact::zero_pair_force();
-    }
-    const contact::PairForce& c = t.c;
-    g.f[3 * k] = c.f[0]; g.f[3 * k + 1] = c.f[1]; g.f[3 * k + 2] = c.f[2];
-    g.U[k] = c.U_n; g.P[k] = c.P_n; g.delta[k] = t.delta;
-    if constexpr (L::friction) {
-      for (int q = 0; q < 3; ++q) {
-        g.torque[3 * k + q] = c.torque[q];
-        g.xi[3 * k + q] = c.xi[q];
-      }
-      g.U_t[k] = c.U_t; g.P_t[k] = c.P_t; g.E_slide[k] = c.E_slide; g.sliding[k] = c.sliding;
-      g.near_limit[k] = c.near_limit;
-    }
-    if constexpr (L::rolling) {
-      for (int q = 0; q < 3; ++q) {
-        g.torque_roll[3 * k + q] = c.torque_roll[q];
-        g.roll[3 * k + q] = c.roll[q];
-      }
-      g.U_r[k] = c.U_r; g.P_r[k] = c.P_r; g.E_slide_r[k] = c.E_slide_r;
-    }
+    const std::size_t i = std::size_t(s.i), j = std::size_t(s.j);
+    state[k] = 0;
+    delta[k] = 0.0;
+    res[k] = L::zero_result();
+    if (!geometry.touching(s.r2, i, j)) continue;
+    const double r = std::sqrt(s.r2);
+    delta[k] = geometry.distance(i, j) - r;
+    state[k] = 2;  // in contact at r = 0: no normal, no force, no history
+    if (r == 0.0) continue;
+    state[k] = 1;
+    const double dv[3] = {a.vx[j] - a.vx[i], a.vy[j] - a.vy[i], a.vz[j] - a.vz[i]};
+    const double w_i[3] = {a.wx[i], a.wy[i], a.wz[i]}, w_j[3] = {a.wx[j], a.wy[j], a.wz[j]};
+    const contact::PairKinematics kin = contact::separation_kinematics(s.dx, s.dy, s.dz, r, geometry.distance(i, j), dv);
+    res[k] = L::evaluate(law, kin, inputs_of<L>(a, k, s.i, s.j), w_i, w_j, hist[k].xi, hist[k].roll, dt);
   }
+  double* fx = p.fx.data(); double* fy = p.fy.data(); double* fz = p.fz.data();
+  double* tx = p.tx.data(); double* ty = p.ty.data(); double* tz = p.tz.data();
+  const bool torques = law.friction();
+  const long long n_ll = (long long)n;
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (long long ii = 0; ii < n_ll; ++ii) {
+    const std::size_t i = std::size_t(ii);
+    LocalSum F, T;
+    for (std::int32_t m = inc_start[i]; m < inc_start[i + 1]; ++m) {
+      const Result& c = res[std::size_t(inc_pair[std::size_t(m)])];
+      if (inc_sign[std::size_t(m)] < 0) L::on_i(c, F, T);  // particle i is the pair's i
+      else L::on_j(c, F, T);
+    }
+    fx[i] = F.x; fy[i] = F.y; fz[i] = F.z;
+    if (torques) { tx[i] = T.x; ty[i] = T.y; tz[i] = T.z; }
+  }
+  ForceSummary sum;
+  contact::HistoryAppender kept{next};
+  for (std::size_t k = 0; k < np; ++k) {
+    sum.n_contacts += state[k] != 0;
+    sum.max_overlap = std::max(sum.max_overlap, delta[k]);
+    if (state[k] != 1) continue;
+    L::accumulate(res[k], sum);
+    L::keep(res[k], key_of(a.i[k], a.j[k]), kept);
+  }
+  return sum;
 }
 }  // namespace
 
@@ -686,125 +507,65 @@ detail::PairData CellListEngine::pair_data(const Particles& p) const {
   return PairData{p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(),
                   p.wx.data(), p.wy.data(), p.wz.data(),
                   pair_i_.data(), pair_j_.data(), shift_x_.data(), shift_y_.data(), shift_z_.data(), pair_eta_.data(),
-                  pair_m_eff_.data(), model_.d * model_.d, pair_i_.size()};
+                  pair_m_eff_.data(), &p, pair_i_.size()};
 }
 
 ForceSummary CellListEngine::compute_forces(Particles& p, const ContactHistory& history, ContactHistory& next,
                                             double dt_history) {
   if (needs_rebuild(p)) rebuild(p);
-  // The serial frictional loop's HistoryWriter overwrites next from its start
-  // and cuts it to what it wrote: next is not cleared first, so that growing
-  // it to the candidate count zero-fills only what lies beyond its old size
-  // (the integrator swaps the two histories: that of two steps before).
-  const bool writer_fills_next = model_.friction() && threads_ == 1;
-  if (!writer_fills_next) next.clear();
-  if (threads_ > 1) return compute_forces_threaded(p, history, next, dt_history);
+  // The serial loop's HistoryWriter overwrites next from its start and cuts
+  // it to what it wrote: next is not cleared first, so that growing it to the
+  // candidate count zero-fills only what lies beyond its old size (the
+  // integrator swaps the two histories: that of two steps before).
+  if (threads_ > 1) {
+    next.clear();
+    return compute_forces_threaded(p, history, next, dt_history);
+  }
   const PairData a = pair_data(p);
   if (acc_force_.size() != 4 * p.size()) {  // the sums start at zero in the quadruples (and are left at zero)
     acc_force_.assign(4 * p.size(), 0.0);
     acc_torque_.assign(4 * p.size(), 0.0);
   }
   return contact::dispatch(model_, [&](auto law) {
-    using L = decltype(law);
-    if constexpr (L::friction)
-      return friction_force_loop<L>(p, a, model_, history, next, dt_history, acc_force_.data(), acc_torque_.data());
-    else return normal_force_loop<L>(p, a, model_, acc_force_.data());
+    return serial_force_loop<decltype(law)>(p, a, model_, history, next, dt_history, acc_force_.data(),
+                                            acc_torque_.data());
   });
 }
 
-// Pass 1 (threads over pairs): each candidate's terms (contact_term, as the
-// serial loop computes them), zeros for a candidate out of contact. Pass 2
-// (threads over particles): each particle adds its pairs' forces in ascending
-// pair order with their signs, the serial loop's additions in the serial
-// loop's order (fx[j] += g for the pair's j, fx[i] -= g, i.e. += (-1) g, for
-// its i), and likewise the torques (the tangential one the same on both
-// spheres of a pair, the rolling one added on i and subtracted on j). The
-// zeros of pairs out of contact change no bit (as in the serial loop). Pass
-// 3 (serial, over pairs): U, P, the largest overlap, the counts and the new
-// histories in pair order, zeros again changing nothing. No branch on
-// contact in pass 2 (it would be mispredicted about every other pair).
+// The threaded path (threaded_force_loop), after each candidate's histories
+// are found by one serial walk in pair order.
 ForceSummary CellListEngine::compute_forces_threaded(Particles& p, const ContactHistory& history, ContactHistory& next,
                                                      double dt) {
-  const std::size_t np = pair_i_.size(), n = p.size();
-  const bool friction = model_.friction(), rolling = model_.rolling_on();
-  detail::PairBuffers& g = buffers_;
-  g.resize(np, friction, rolling);
+  const std::size_t np = pair_i_.size();
   const PairData a = pair_data(p);
-  if (friction) {  // each candidate's histories, by one walk in pair order
-    hist_of_pair_.assign(np, HistoryEntry{});
+  hist_of_pair_.assign(np, HistoryEntry{});
+  if (model_.friction()) {
     HistoryCursor cursor(history);
-    for (std::size_t k = 0; k < np; ++k) {
-      const Separation s = separation(a, k);
-      if (s.r2 < a.d2) hist_of_pair_[k] = cursor.find_entry(key_of(s));
-    }
-  }
-  const HistoryEntry* hist = hist_of_pair_.data();
-  contact::dispatch(model_, [&](auto law) { pair_terms_parallel<decltype(law)>(a, model_, threads_, hist, dt, g); });
-  double* fx = p.fx.data(); double* fy = p.fy.data(); double* fz = p.fz.data();
-  double* tx = p.tx.data(); double* ty = p.ty.data(); double* tz = p.tz.data();
-  const long long n_ll = (long long)n;
-#pragma omp parallel for schedule(static) num_threads(threads_)
-  for (long long ii = 0; ii < n_ll; ++ii) {
-    const std::size_t i = std::size_t(ii);
-    double ax = 0.0, ay = 0.0, az = 0.0;
-    for (std::int32_t m = inc_start_[i]; m < inc_start_[i + 1]; ++m) {
-      const std::size_t k = std::size_t(inc_pair_[std::size_t(m)]);
-      const double sgn = inc_sign_[std::size_t(m)];
-      const double* f = &g.f[3 * k];
-      ax += sgn * f[0]; ay += sgn * f[1]; az += sgn * f[2];
-    }
-    fx[i] = ax; fy[i] = ay; fz[i] = az;
-    if (friction) {
-      double bx = 0.0, by = 0.0, bz = 0.0;
-      for (std::int32_t m = inc_start_[i]; m < inc_start_[i + 1]; ++m) {
-        const std::size_t k = std::size_t(inc_pair_[std::size_t(m)]);
-        const double* t = &g.torque[3 * k];
-        bx += t[0]; by += t[1]; bz += t[2];
-        if (rolling) {  // on the pair's i (sign -1): + torque_roll; on its j: - torque_roll
-          const double* tr = &g.torque_roll[3 * k];
-          if (inc_sign_[std::size_t(m)] < 0) { bx += tr[0]; by += tr[1]; bz += tr[2]; }
-          else { bx -= tr[0]; by -= tr[1]; bz -= tr[2]; }
-        }
+    contact::dispatch(model_, [&](auto law) {
+      const typename decltype(law)::Geometry geometry = decltype(law)::geometry(model_, p);
+      for (std::size_t k = 0; k < np; ++k) {
+        const Separation s = separation(a, k);
+        if (geometry.touching(s.r2, std::size_t(s.i), std::size_t(s.j))) hist_of_pair_[k] = cursor.find_entry(key_of(s.i, s.j));
       }
-      tx[i] = bx; ty[i] = by; tz[i] = bz;
-    }
+    });
   }
-  ForceSummary sum;
-  double U = 0.0, P = 0.0, max_overlap = 0.0;
-  std::size_t n_contacts = 0;
-  for (std::size_t k = 0; k < np; ++k) {
-    n_contacts += g.state[k] != 0;
-    max_overlap = std::max(max_overlap, g.delta[k]);
-    U += g.U[k];
-    P += g.P[k];
-  }
-  sum.U_elastic = U; sum.P_dissipation = P; sum.max_overlap = max_overlap; sum.n_contacts = n_contacts;
-  if (friction) {
-    for (std::size_t k = 0; k < np; ++k) {
-      if (g.state[k] != 1) continue;
-      sum.U_tangential += g.U_t[k]; sum.P_tangential += g.P_t[k]; sum.E_slide += g.E_slide[k];
-      sum.n_sliding += g.sliding[k];
-      sum.n_near_limit += g.near_limit[k];
-      const std::uint64_t key = pair_key(std::uint32_t(pair_i_[k]), std::uint32_t(pair_j_[k]));
-      if (rolling) {
-        sum.U_rolling += g.U_r[k]; sum.P_rolling += g.P_r[k]; sum.E_slide_rolling += g.E_slide_r[k];
-        next.push_back(key, &g.xi[3 * k], &g.roll[3 * k]);
-      } else {
-        next.push_back(key, g.xi[3 * k], g.xi[3 * k + 1], g.xi[3 * k + 2]);
-      }
-    }
-  }
-  return sum;
+  return contact::dispatch(model_, [&](auto law) {
+    return threaded_force_loop<decltype(law)>(p, a, model_, threads_, hist_of_pair_.data(), dt, buffers_.result,
+                                              buffers_.delta, buffers_.state, inc_start_, inc_pair_, inc_sign_, next);
+  });
 }
 
 std::vector<std::pair<int, int>> CellListEngine::contact_pairs(const Particles& p) {
   if (needs_rebuild(p)) rebuild(p);
   std::vector<std::pair<int, int>> out;
   const PairData a = pair_data(p);
-  for (std::size_t k = 0; k < a.n; ++k) {
-    const Separation s = separation(a, k);
-    if (s.r2 < a.d2) out.emplace_back(s.i, s.j);
-  }
+  contact::dispatch(model_, [&](auto law) {
+    const typename decltype(law)::Geometry geometry = decltype(law)::geometry(model_, p);
+    for (std::size_t k = 0; k < a.n; ++k) {
+      const Separation s = separation(a, k);
+      if (geometry.touching(s.r2, std::size_t(s.i), std::size_t(s.j))) out.emplace_back(s.i, s.j);
+    }
+  });
   return out;  // ascending already: the list is kept in canonical (i, j) order
 }
 

@@ -3,21 +3,37 @@
 #include <algorithm>
 #include <cmath>
 
-#include "granref/contact/contact_law.hpp"
+#include "granref/contact/dispatch.hpp"
 
 namespace granref {
 namespace {
 
+// One particle's force or torque sum in p's x, y, z arrays.
+struct ArraySum {
+  struct V { double x, y, z; };
+  static V pack(double a, double b, double c) { return {a, b, c}; }
+  double& x;
+  double& y;
+  double& z;
+  void add(const V& v) { x += v.x; y += v.y; z += v.z; }
+  void sub(const V& v) { x -= v.x; y -= v.y; z -= v.z; }
+};
+ArraySum force_of(Particles& p, std::size_t i) { return {p.fx[i], p.fy[i], p.fz[i]}; }
+ArraySum torque_of(Particles& p, std::size_t i) { return {p.tx[i], p.ty[i], p.tz[i]}; }
+
 // For every pair i < j of interacting particles, in ascending order:
-// separation by the minimum image (positions are unwrapped; z periodic when box.Lz > 0), and
-// if the spheres overlap, the contact law (contact_law.hpp) of the model's sub-models L.
+// separation by the minimum image (positions are unwrapped; z periodic when
+// box.Lz > 0), and if the spheres touch (the law's contact test), the law
+// L (contact_law.hpp): its result added to i and j by its sign rule, summed
+// into the summary, its histories kept.
 template <class L>
 ForceSummary all_pairs(Particles& p, const Box& box, const contact::ContactModel& law, const ContactHistory& history,
                        ContactHistory& next, double dt_history) {
   const std::size_t n = p.size();
   ForceSummary sum;
   HistoryCursor cursor(history);
-  const double d = law.d;
+  contact::HistoryAppender kept{next};
+  const typename L::Geometry geometry = L::geometry(law, p);
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
       if (!law.interacts_of(p.body[i], p.body[j])) continue;
@@ -26,9 +42,9 @@ ForceSummary all_pairs(Particles& p, const Box& box, const contact::ContactModel
       double dz = p.z[j] - p.z[i];
       box.minimum_image(dx, dy, dz);
       const double r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 >= d * d) continue;
+      if (!geometry.touching(r2, i, j)) continue;
       const double r = std::sqrt(r2);
-      const double delta = d - r;
+      const double delta = geometry.distance(i, j) - r;
       sum.n_contacts += 1;
       sum.max_overlap = std::max(sum.max_overlap, delta);
       if (r == 0.0) continue;  // coincident centres: no normal; max_overlap = d trips the guard
@@ -40,32 +56,11 @@ ForceSummary all_pairs(Particles& p, const Box& box, const contact::ContactModel
       const std::uint64_t key = pair_key(std::uint32_t(i), std::uint32_t(j));
       const double w_i[3] = {p.wx[i], p.wy[i], p.wz[i]}, w_j[3] = {p.wx[j], p.wy[j], p.wz[j]};
       const HistoryEntry old = L::friction ? cursor.find_entry(key) : HistoryEntry{};
-      const contact::PairForce c = contact::pair_force<L>(law, k, law.eta_of(p.body[i], p.body[j]),
-                                                          law.m_eff_of(p.body[i], p.body[j]), w_i, w_j, old.xi,
-                                                          old.roll, dt_history);
-      p.fx[j] += c.f[0]; p.fy[j] += c.f[1]; p.fz[j] += c.f[2];
-      p.fx[i] -= c.f[0]; p.fy[i] -= c.f[1]; p.fz[i] -= c.f[2];
-      sum.U_elastic += c.U_n;
-      sum.P_dissipation += c.P_n;
-      if constexpr (L::friction) {
-        p.tx[i] += c.torque[0]; p.ty[i] += c.torque[1]; p.tz[i] += c.torque[2];
-        p.tx[j] += c.torque[0]; p.ty[j] += c.torque[1]; p.tz[j] += c.torque[2];
-        sum.U_tangential += c.U_t;
-        sum.P_tangential += c.P_t;
-        sum.E_slide += c.E_slide;
-        sum.n_sliding += c.sliding;
-        sum.n_near_limit += c.near_limit;
-        if constexpr (L::rolling) {
-          p.tx[i] += c.torque_roll[0]; p.ty[i] += c.torque_roll[1]; p.tz[i] += c.torque_roll[2];
-          p.tx[j] -= c.torque_roll[0]; p.ty[j] -= c.torque_roll[1]; p.tz[j] -= c.torque_roll[2];
-          sum.U_rolling += c.U_r;
-          sum.P_rolling += c.P_r;
-          sum.E_slide_rolling += c.E_slide_r;
-          next.push_back(key, c.xi, c.roll);
-        } else {
-          next.push_back(key, c.xi[0], c.xi[1], c.xi[2]);
-        }
-      }
+      const auto c = L::evaluate(law, k, L::inputs(law.pair_constants(p, i, j), p, i, j), w_i, w_j, old.xi, old.roll,
+                                 dt_history);
+      L::on_pair(c, force_of(p, i), force_of(p, j), torque_of(p, i), torque_of(p, j));
+      L::accumulate(c, sum);
+      L::keep(c, key, kept);
     }
   }
   return sum;
@@ -91,14 +86,17 @@ ForceSummary ReferenceEngine::compute_forces(Particles& p, const ContactHistory&
 
 std::vector<std::pair<int, int>> ReferenceEngine::contact_pairs(const Particles& p) {
   std::vector<std::pair<int, int>> out;
-  const double d = model_.d;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    for (std::size_t j = i + 1; j < p.size(); ++j) {
-      if (!model_.interacts_of(p.body[i], p.body[j])) continue;
-      double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
-      box_.minimum_image(dx, dy, dz);
-      if (dx * dx + dy * dy + dz * dz < d * d) out.emplace_back(int(i), int(j));
-    }
+  contact::dispatch(model_, [&](auto law) {
+    using L = decltype(law);
+    const typename L::Geometry geometry = L::geometry(model_, p);
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::size_t j = i + 1; j < p.size(); ++j) {
+        if (!model_.interacts_of(p.body[i], p.body[j])) continue;
+        double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
+        box_.minimum_image(dx, dy, dz);
+        if (geometry.touching(dx * dx + dy * dy + dz * dz, i, j)) out.emplace_back(int(i), int(j));
+      }
+  });
   return out;
 }
 

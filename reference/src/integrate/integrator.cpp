@@ -65,6 +65,10 @@ void Integrator::synchronize(System& s, Engine& engine) {
 }
 
 void Integrator::require_frictionless(const System& s) const {
+  if (own_sizes(s))
+    throw std::invalid_argument(std::string("integrate.method = \"") + info().name +
+                                "\" takes every grain's mass as the scene's m: with grains of their own sizes "
+                                "and masses, accepted: velocity_verlet");
   if (!s.contact.friction()) return;
   throw std::invalid_argument(std::string("integrate.method = \"") + info().name +
                               "\" cannot run with friction (contact.mu > 0): it evaluates forces at trial states "

@@ -38,24 +38,35 @@ namespace {
 template <bool kPower>
 double kick_pass(System& s, double h) {
   Particles& p = s.p;
-  const double c = h / s.m;
   double P = 0.0;
   auto power = [&](std::size_t i) { return p.fx[i] * p.vx[i] + p.fy[i] * p.vy[i] + p.fz[i] * p.vz[i]; };
-  for (std::size_t i = 0; i < s.n_grains; ++i) {
+  auto spin_power = [&](std::size_t i) { return p.tx[i] * p.wx[i] + p.ty[i] * p.wy[i] + p.tz[i] * p.wz[i]; };
+  // v += c F, w += c_rot tau, with c = h / m and c_rot = h / I: one each for
+  // equal grains, per grain for grains of their own sizes (two loops: the
+  // first's arithmetic is that of equal grains whatever the second does).
+  auto kick_grain = [&](std::size_t i, double c) {
     if (kPower) P += power(i);
     p.vx[i] += c * p.fx[i];
     p.vy[i] += c * p.fy[i];
     p.vz[i] += c * p.fz[i];
-  }
-  if (s.contact.friction()) {  // solid spheres: w += h tau / I (nve/sphere in LAMMPS)
-    const double c_rot = h / sphere_inertia(s.m, s.contact.d);
-    auto spin_power = [&](std::size_t i) { return p.tx[i] * p.wx[i] + p.ty[i] * p.wy[i] + p.tz[i] * p.wz[i]; };
-    for (std::size_t i = 0; i < s.n_grains; ++i) {
-      if (kPower) P += spin_power(i);
-      p.wx[i] += c_rot * p.tx[i];
-      p.wy[i] += c_rot * p.ty[i];
-      p.wz[i] += c_rot * p.tz[i];
+  };
+  auto kick_spin = [&](std::size_t i, double c_rot) {  // solid spheres: w += h tau / I (nve/sphere in LAMMPS)
+    if (kPower) P += spin_power(i);
+    p.wx[i] += c_rot * p.tx[i];
+    p.wy[i] += c_rot * p.ty[i];
+    p.wz[i] += c_rot * p.tz[i];
+  };
+  if (!own_sizes(s)) {
+    const double c = h / s.m;
+    for (std::size_t i = 0; i < s.n_grains; ++i) kick_grain(i, c);
+    if (s.contact.friction()) {
+      const double c_rot = h / sphere_inertia(s.m, s.contact.d);
+      for (std::size_t i = 0; i < s.n_grains; ++i) kick_spin(i, c_rot);
     }
+  } else {
+    for (std::size_t i = 0; i < s.n_grains; ++i) kick_grain(i, h / p.mass[i]);
+    if (s.contact.friction())
+      for (std::size_t i = 0; i < s.n_grains; ++i) kick_spin(i, h / inertia_of(s, i));
   }
   if (s.top.present) {
     auto plate_power = [&] { return s.top.FX_contact * s.top.VX + s.top.FZ_contact * s.top.VZ; };

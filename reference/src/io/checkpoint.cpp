@@ -70,6 +70,8 @@ std::vector<ArraySpec<S>> arrays_of(S& s, std::uint32_t version = kCheckpointVer
   }
   if (s.contact.rolling_on()) a.push_back(A{"history_roll", &s.history.roll});  // a rolling model's psi
   if (ids) a.push_back(A{"ids", nullptr, nullptr, &s.ids});
+  if (s.contact.sizes == contact::Sizes::per_particle)  // version 4: each particle's radius and mass
+    for (A r : {A{"radius", &p.radius}, A{"mass", &p.mass}}) a.push_back(r);
   return a;
 }
 
@@ -86,6 +88,9 @@ nlohmann::json contact_table_json(const contact::ContactModel& c) {
                       {"normal", contact::name_of(c.normal)}, {"damping", contact::name_of(c.damping)},
                       {"rolling", contact::name_of(c.rolling)}};
   if (c.rolling_on()) j["roll"] = {{"mu_r", c.roll.mu_r}, {"k_r", c.roll.k_r}, {"gamma_r", c.roll.gamma_r}};
+  if (c.sizes == contact::Sizes::per_particle)  // version 4
+    j["per_particle"] = {{"reach", c.reach}, {"inv_mass_kind", c.inv_mass_kind}, {"zeta", c.zeta},
+                         {"gamma_n", c.gamma_n}};
   return j;
 }
 contact::ContactModel contact_table_from_json(const nlohmann::json& j) {
@@ -98,6 +103,14 @@ contact::ContactModel contact_table_from_json(const nlohmann::json& j) {
   c.damping = contact::parse_damping(j.value("damping", c.dashpot_exponent != 0.0 ? "power" : "restitution"));
   c.rolling = contact::parse_rolling(j.value("rolling", "none"));
   if (c.rolling_on()) c.roll = {j.at("roll").at("mu_r"), j.at("roll").at("k_r"), j.at("roll").at("gamma_r")};
+  if (j.contains("per_particle")) {
+    const auto& pp = j.at("per_particle");
+    c.sizes = contact::Sizes::per_particle;
+    c.reach = pp.at("reach");
+    pp.at("inv_mass_kind").get_to(c.inv_mass_kind);
+    c.zeta = pp.at("zeta");
+    c.gamma_n = pp.at("gamma_n");
+  }
   c.check();
   return c;
 }
@@ -129,7 +142,10 @@ nlohmann::json scalars_of(const System& s) {
 }
 
 // The oldest version that holds the state (docs in checkpoint.hpp).
-std::uint32_t version_for(const System& s) { return s.box.periodic_z() ? 3u : 2u; }
+std::uint32_t version_for(const System& s) {
+  if (s.contact.sizes == contact::Sizes::per_particle) return 4u;
+  return s.box.periodic_z() ? 3u : 2u;
+}
 
 // Version 1 headers lack the friction scalars: they are zero there.
 void restore_scalars(System& s, const nlohmann::json& j) {
@@ -246,7 +262,7 @@ Checkpoint parse_checkpoint(const std::string& b, const std::string& src) {
                                  : name == "ids"          ? n
                                  : name == "history_pair" ? n_hist
                                  : name == "history_xi" || name == "history_roll" ? 3 * n_hist
-                                                                                  : n;
+                                                                                  : n;  // radius, mass too
       if (listed[k].at("name") != a.name || listed[k].at("type") != a.type() || count != expect)
         refuse(src, fmt::format("array '{}' has {} entries, expected {}", a.name, count, expect));
       const std::size_t bytes = count * a.element_bytes();
@@ -273,9 +289,19 @@ Checkpoint parse_checkpoint(const std::string& b, const std::string& src) {
         refuse(src, "contact history keys are not ascending pairs i < j of particles");
     }
     if (version < 2 && c.params.contact.mu > 0) refuse(src, "a version 1 checkpoint cannot hold friction");
-    if ((version >= 3) != s.box.periodic_z() || !std::isfinite(s.box.Lz))
+    const bool own = s.contact.sizes == contact::Sizes::per_particle;
+    if (own != (version >= 4))
+      refuse(src, fmt::format("format version {} {} per-particle sizes (version 4 holds them, versions 1 to 3 do not)",
+                              version, own ? "with" : "without"));
+    if ((version == 3) != (s.box.periodic_z() && !own) || !std::isfinite(s.box.Lz))
       refuse(src, fmt::format("format version {} with Lz = {} (version 3 holds a periodic z, Lz > 0; versions 1 and 2 "
-                              "an open one)", version, s.box.Lz));
+                              "an open one; version 4 either)", version, s.box.Lz));
+    if (own)
+      for (std::size_t i = 0; i < n; ++i)
+        if (!(s.p.radius[i] > 0.0 && std::isfinite(s.p.radius[i]) && s.p.mass[i] > 0.0 && std::isfinite(s.p.mass[i]) &&
+              2.0 * s.p.radius[i] <= s.contact.reach))
+          refuse(src, fmt::format("particle {}: radius {} and mass {} must be finite and > 0, the diameter at most "
+                                  "the contact table's reach {}", i, s.p.radius[i], s.p.mass[i], s.contact.reach));
     // The scene; files written before it was recorded hold the stick-slip scene.
     try {
       s.scene = parse_scene_kind(sys.value("scene", std::string("stick_slip")));

@@ -4,6 +4,11 @@ namespace granref {
 
 double kinetic_energy_grains(const System& s) {
   double k = 0.0;
+  if (own_sizes(s)) {  // each grain's own mass
+    for (std::size_t i = 0; i < s.n_grains; ++i)
+      k += s.p.mass[i] * (s.p.vx[i] * s.p.vx[i] + s.p.vy[i] * s.p.vy[i] + s.p.vz[i] * s.p.vz[i]);
+    return 0.5 * k;
+  }
   for (std::size_t i = 0; i < s.n_grains; ++i)
     k += s.p.vx[i] * s.p.vx[i] + s.p.vy[i] * s.p.vy[i] + s.p.vz[i] * s.p.vz[i];
   return 0.5 * s.m * k;
@@ -11,6 +16,11 @@ double kinetic_energy_grains(const System& s) {
 
 double rotational_energy_grains(const System& s) {
   double k = 0.0;
+  if (own_sizes(s)) {
+    for (std::size_t i = 0; i < s.n_grains; ++i)
+      k += inertia_of(s, i) * (s.p.wx[i] * s.p.wx[i] + s.p.wy[i] * s.p.wy[i] + s.p.wz[i] * s.p.wz[i]);
+    return 0.5 * k;
+  }
   for (std::size_t i = 0; i < s.n_grains; ++i)
     k += s.p.wx[i] * s.p.wx[i] + s.p.wy[i] * s.p.wy[i] + s.p.wz[i] * s.p.wz[i];
   return 0.5 * sphere_inertia(s.m, s.contact.d) * k;

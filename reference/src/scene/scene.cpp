@@ -31,6 +31,14 @@ void check_scene_state(const System& s, SceneKind kind) {
   if (!(s.box.Lx > 0.0 && s.box.Ly > 0.0 && s.box.Lz >= 0.0)) fail("the box needs Lx, Ly > 0 and Lz >= 0");
   if (!(s.contact.d > 0.0 && s.contact.k_n > 0.0)) fail("the contact table needs d > 0 and k_n > 0");
   if (!(s.m > 0.0)) fail("the grain mass must be > 0");
+  const bool own = s.contact.sizes == contact::Sizes::per_particle;
+  if (own != !p.radius.empty() || (own && (p.radius.size() != n || p.mass.size() != n)) || (!own && !p.mass.empty()))
+    fail("per-particle sizes need a radius and a mass for every particle, and the contact table's sizes per_particle");
+  if (own)
+    for (std::size_t i = 0; i < n; ++i)
+      if (!(p.radius[i] > 0.0 && p.mass[i] > 0.0 && 2.0 * p.radius[i] <= s.contact.reach))
+        fail(fmt::format("particle {}: radius {} and mass {} must be > 0, the diameter at most the reach {}", i,
+                         p.radius[i], p.mass[i], s.contact.reach));
 }
 
 }  // namespace granref

@@ -7,36 +7,41 @@
 // here), a Law parameter and a case of dispatch(), and its tests.
 #include <array>
 
+#include "granref/contact/contact_law.hpp"
 #include "granref/contact/spring_dashpot.hpp"
 #include "granref/core/contact_model.hpp"
 
 namespace granref::contact {
 
-// One combination of sub-models as a type: the force loops are templates on
-// it, so that no loop branches on a sub-model per pair.
-template <Normal kNormal, bool kPowerDashpot, bool kFriction, bool kRolling>
-struct Law {
-  static constexpr Normal normal = kNormal;
-  static constexpr bool power_dashpot = kPowerDashpot;
-  static constexpr bool friction = kFriction;
-  static constexpr bool rolling = kRolling;
-};
-
-// Calls f(Law<...>{}) with the model's combination: the one dispatch of
-// granref, used by both engines' serial, threaded and vectorised loops.
-// Adding a sub-model means a Law parameter, a case here, and its evaluator.
+// Calls f(Law<...>{}) with the model's combination of sub-models
+// (contact_law.hpp): the one dispatch of granref, used by both engines'
+// serial, threaded and vectorised loops, so that no loop branches on a
+// sub-model per pair. Adding a sub-model means its evaluator, a Law
+// parameter and a case here, and its tests.
 template <class F>
 decltype(auto) dispatch(const ContactModel& m, F&& f) {
   m.check();
   const bool power = m.damping == Damping::power;
-  if (m.normal == Normal::hertz) {
-    if (!m.friction()) return f(Law<Normal::hertz, false, false, false>{});
-    if (!m.rolling_on()) return f(Law<Normal::hertz, false, true, false>{});
-    return f(Law<Normal::hertz, false, true, true>{});
+  if (m.sizes == Sizes::per_particle) {  // the power dashpot is the toy model's, of equal spheres (check())
+    constexpr Sizes S = Sizes::per_particle;
+    if (m.normal == Normal::hertz) {
+      if (!m.friction()) return f(Law<S, Normal::hertz, false, false, false>{});
+      if (!m.rolling_on()) return f(Law<S, Normal::hertz, false, true, false>{});
+      return f(Law<S, Normal::hertz, false, true, true>{});
+    }
+    if (!m.friction()) return f(Law<S, Normal::hooke, false, false, false>{});
+    if (!m.rolling_on()) return f(Law<S, Normal::hooke, false, true, false>{});
+    return f(Law<S, Normal::hooke, false, true, true>{});
   }
-  if (!m.friction()) return power ? f(Law<Normal::hooke, true, false, false>{}) : f(Law<Normal::hooke, false, false, false>{});
-  if (!m.rolling_on()) return power ? f(Law<Normal::hooke, true, true, false>{}) : f(Law<Normal::hooke, false, true, false>{});
-  return power ? f(Law<Normal::hooke, true, true, true>{}) : f(Law<Normal::hooke, false, true, true>{});
+  constexpr Sizes U = Sizes::uniform;
+  if (m.normal == Normal::hertz) {
+    if (!m.friction()) return f(Law<U, Normal::hertz, false, false, false>{});
+    if (!m.rolling_on()) return f(Law<U, Normal::hertz, false, true, false>{});
+    return f(Law<U, Normal::hertz, false, true, true>{});
+  }
+  if (!m.friction()) return power ? f(Law<U, Normal::hooke, true, false, false>{}) : f(Law<U, Normal::hooke, false, false, false>{});
+  if (!m.rolling_on()) return power ? f(Law<U, Normal::hooke, true, true, false>{}) : f(Law<U, Normal::hooke, false, true, false>{});
+  return power ? f(Law<U, Normal::hooke, true, true, true>{}) : f(Law<U, Normal::hooke, false, true, true>{});
 }
 
 
@@ -51,6 +56,9 @@ inline ContactModel make_model(double d, double k_n, double e, bool clamp, const
   t.d = d; t.k_n = k_n; t.clamp = clamp; t.damping = damping;
   const double m_gg = reduced_mass(inv_mass[0], inv_mass[0]);
   const double gamma_n = gamma_n_given > 0.0 ? gamma_n_given : eta_for(e, m_gg, k_n) / m_gg;
+  t.inv_mass_kind = inv_mass;  // the rules of the tables below, for per-particle masses (ContactModel::pair_constants)
+  t.zeta = damping_ratio(e);
+  t.gamma_n = gamma_n;
   for (int a = 0; a < n_body_kinds; ++a)
     for (int b = 0; b < n_body_kinds; ++b) {
       const bool on = bodies_interact(Body(a), Body(b)) && (inv_mass[a] + inv_mass[b]) > 0.0;

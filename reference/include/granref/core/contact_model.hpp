@@ -20,6 +20,8 @@
 //   rolling     none or sds (contact/rolling_sds.hpp; needs the tangential
 //               history: only then do spins exist)
 #include <array>
+#include <cmath>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -27,6 +29,9 @@
 
 namespace granref::contact {
 
+// The spheres' sizes: one diameter d for all (the paper's scenes), or each
+// particle's own radius and (grains) mass (Particles::radius, ::mass).
+enum class Sizes { uniform, per_particle };
 enum class Normal { hooke, hertz };
 enum class Damping { restitution, mass_velocity, power };
 enum class Tangential { none, history };
@@ -71,11 +76,20 @@ struct RollingParams {
   double gamma_r = 0.0;  // rolling damping (absolute)
 };
 
+// A pair's constants beside its geometry: its reduced mass and its normal
+// dashpot's eta.
+struct PairConstants {
+  double eta, m_eff;
+};
+
 struct ContactModel {
+  Sizes sizes = Sizes::uniform;
   Normal normal = Normal::hooke;
   Damping damping = Damping::restitution;
   Rolling rolling = Rolling::none;
-  double d = 1.0;        // contact distance (all spheres have diameter d)
+  double d = 1.0;        // uniform: every sphere's diameter, the contact distance; per-particle
+                         // sizes: the unit diameter of model H's factor (hertz.hpp)
+  double reach = 0.0;    // per-particle sizes: the largest contact distance of any pair (2 R_max)
   double k_n = 1000.0;
   bool clamp = false;
   // damping = power: eta (|v_n|/v_ref)^dashpot_exponent, dashpot_exponent = 2 eps
@@ -86,7 +100,25 @@ struct ContactModel {
   std::array<std::array<double, n_body_kinds>, n_body_kinds> eta{};
   std::array<std::array<double, n_body_kinds>, n_body_kinds> m_eff{};
   std::array<std::array<bool, n_body_kinds>, n_body_kinds> interacts{};
+  // Per-particle sizes: a particle's inverse mass by body kind where it has no
+  // own mass (0 for fixed spheres, 1/M for the top plate's), and eta's rule:
+  // restitution 2 zeta sqrt(m_eff k_n) with zeta of e, mass_velocity m_eff gamma_n.
+  std::array<double, n_body_kinds> inv_mass_kind{};
+  double zeta = 0.0;
+  double gamma_n = 0.0;
 
+  // The largest contact distance: the cell list's list radius less its skin.
+  double max_contact_distance() const { return sizes == Sizes::per_particle ? reach : d; }
+  // Pair (i, j)'s constants: uniform, by their body kinds; per-particle, from
+  // their masses (a grain's own, the others' by kind).
+  PairConstants pair_constants(const Particles& p, std::size_t i, std::size_t j) const {
+    const Body a = p.body[i], b = p.body[j];
+    if (sizes == Sizes::uniform) return {eta_of(a, b), m_eff_of(a, b)};
+    const double inv_a = a == Body::grain ? 1.0 / p.mass[i] : inv_mass_kind[int(a)];
+    const double inv_b = b == Body::grain ? 1.0 / p.mass[j] : inv_mass_kind[int(b)];
+    const double m = 1.0 / (inv_a + inv_b);
+    return {damping == Damping::mass_velocity ? m * gamma_n : 2.0 * zeta * std::sqrt(m * k_n), m};
+  }
   double eta_of(Body a, Body b) const { return eta[int(a)][int(b)]; }
   double m_eff_of(Body a, Body b) const { return m_eff[int(a)][int(b)]; }
   bool interacts_of(Body a, Body b) const { return interacts[int(a)][int(b)]; }
@@ -131,6 +163,10 @@ struct ContactModel {
                                   "without it grains do not spin");
     if (rolling_on() && !(roll.k_r > 0.0))
       throw std::invalid_argument("contact model: rolling = sds needs k_r > 0");
+    if (sizes == Sizes::per_particle && damping == Damping::power)
+      throw std::invalid_argument("contact model: the power dashpot is the toy model's, of equal spheres only");
+    if (sizes == Sizes::per_particle && !(reach > 0.0))
+      throw std::invalid_argument("contact model: per-particle sizes need their largest contact distance (reach > 0)");
   }
 };
 

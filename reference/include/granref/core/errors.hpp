@@ -3,9 +3,11 @@
 // that granref reads and refuses. Each names the file, the field (key, line,
 // column) and what is accepted; the program exits with code 2 on any of them
 // (docs/protocol.md "Exit codes"). A run that goes unstable is an
-// InstabilityError (integrate/velocity_verlet.hpp, code 3); everything else
-// that stops a command is an I/O error or a failed check (code 1).
+// InstabilityError (thrown by the integrator's guard, integrate/velocity_verlet.hpp;
+// code 3); everything else that stops a command is an I/O error or a failed
+// check (code 1).
 #include <stdexcept>
+#include <string>
 
 namespace granref {
 
@@ -26,6 +28,16 @@ class UsageError : public InputError {
 class DataFileError : public InputError {
  public:
   using InputError::InputError;
+};
+
+// A run that went unstable (a non-finite state, an overlap beyond the bound):
+// what() names the step, the symptom and the likely cause.
+class InstabilityError : public std::runtime_error {
+ public:
+  InstabilityError(const std::string& what, long long step, double t)
+      : std::runtime_error(what), step(step), t(t) {}
+  long long step;
+  double t;
 };
 
 }  // namespace granref

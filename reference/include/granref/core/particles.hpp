@@ -34,6 +34,10 @@ struct Particles {
   std::vector<double> wx, wy, wz;
   std::vector<double> tx, ty, tz;
   std::vector<Body> body;
+  // Per-particle sizes (ContactModel::sizes): each particle's radius and, for
+  // a grain, its mass (others': by body kind); empty when every sphere has
+  // the scene's diameter d and every grain its mass m.
+  std::vector<double> radius, mass;
 
   std::size_t size() const { return x.size(); }
   void add(double x0, double y0, double z0, Body b) {

@@ -91,6 +91,15 @@ struct System {
   std::function<void(System&)> external_forces;
 };
 
+// Per-particle sizes or the scene's one: particle i's radius, grain i's mass
+// and moment of inertia (a solid sphere's, (2/5) m R^2).
+inline bool own_sizes(const System& s) { return !s.p.radius.empty(); }
+inline double radius_of(const System& s, std::size_t i) { return own_sizes(s) ? s.p.radius[i] : 0.5 * s.contact.d; }
+inline double mass_of(const System& s, std::size_t i) { return own_sizes(s) ? s.p.mass[i] : s.m; }
+inline double inertia_of(const System& s, std::size_t i) {
+  return own_sizes(s) ? sphere_inertia(s.p.mass[i], 2.0 * s.p.radius[i]) : sphere_inertia(s.m, s.contact.d);
+}
+
 // Particle i's id in outputs (LAMMPS dumps, data files, forces).
 inline std::uint64_t particle_id(const System& s, std::size_t i) { return s.ids.empty() ? i + 1 : s.ids[i]; }
 

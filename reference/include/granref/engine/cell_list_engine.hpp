@@ -15,6 +15,7 @@
 // the same additions in the same order as the serial loop, so the forces and
 // the totals are bitwise those of one thread, for any number of threads.
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -23,23 +24,13 @@
 namespace granref {
 namespace detail {
 struct PairData;  // what the force loops read (cell_list_engine.cpp)
-// The threaded path's per-pair results (zeros for a pair out of contact).
+// The threaded path's per-pair results: each candidate's law result (an
+// array of the law's Result, stored as raw aligned words), its overlap and
+// its state (0: not in contact, 1: in contact, 2: in contact at r = 0, no force).
 struct PairBuffers {
-  std::vector<double> f;  // (fx, fy, fz) of pair k at 3k: one cache line per pair for the gather
-  std::vector<double> U, P, delta;
-  std::vector<std::uint8_t> state;  // 0: not in contact, 1: in contact, 2: in contact at r = 0 (no force)
-  std::vector<double> torque, xi, U_t, P_t, E_slide;  // with friction only
-  std::vector<std::uint8_t> sliding, near_limit;
-  std::vector<double> torque_roll, roll, U_r, P_r, E_slide_r;  // with rolling only
-  void resize(std::size_t np, bool friction, bool rolling) {
-    f.resize(3 * np); U.resize(np); P.resize(np); delta.resize(np); state.resize(np);
-    if (!friction) return;
-    torque.resize(3 * np); xi.resize(3 * np);
-    U_t.resize(np); P_t.resize(np); E_slide.resize(np); sliding.resize(np); near_limit.resize(np);
-    if (!rolling) return;
-    torque_roll.resize(3 * np); roll.resize(3 * np);
-    U_r.resize(np); P_r.resize(np); E_slide_r.resize(np);
-  }
+  std::vector<std::max_align_t> result;
+  std::vector<double> delta;
+  std::vector<std::uint8_t> state;
 };
 }  // namespace detail
 

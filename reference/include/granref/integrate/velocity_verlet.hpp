@@ -26,6 +26,7 @@
 #include <string>
 
 #include "granref/core/system.hpp"
+#include "granref/core/errors.hpp"  // InstabilityError, thrown by the guard
 #include "granref/engine/engine.hpp"
 
 namespace granref {
@@ -33,15 +34,6 @@ namespace granref {
 struct StepConfig {
   double dt = 5e-3;
   double max_overlap = 0.1;  // guard: any overlap above this stops the run
-};
-
-// Thrown by the guard; what() names the step, the symptom and the likely cause.
-class InstabilityError : public std::runtime_error {
- public:
-  InstabilityError(const std::string& what, long long step, double t)
-      : std::runtime_error(what), step(step), t(t) {}
-  long long step;
-  double t;
 };
 
 // Evaluates the forces of the current state and the plate's total force.

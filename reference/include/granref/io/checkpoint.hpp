@@ -39,7 +39,11 @@ namespace granref {
 // name the scene that built the state ("scene") and hold its contact table
 // ("contact_table", every constant); a reader finds them absent in files
 // written before and takes the stick-slip scene of the parameters then.
-constexpr std::uint32_t kCheckpointVersion = 3;
+// Version 4 holds grains of their own sizes (arrays radius and mass, the
+// contact table's sizes, reach and per-particle constants), with z open or
+// periodic; a state of equal spheres is still written as version 2 or 3, so
+// that older readers read every file they can hold.
+constexpr std::uint32_t kCheckpointVersion = 4;
 
 class CheckpointError : public InputError {
  public:
