@@ -12,6 +12,7 @@ add_executable(granref_tests
   unit/test_ledger.cpp
   differential/test_engines_agree.cpp
   unit/test_plates.cpp
+  unit/test_polydisperse.cpp
   unit/test_case_file.cpp
   unit/test_slip_detector.cpp
   unit/test_drive.cpp

@@ -14,6 +14,7 @@
 #include "granref/integrate/velocity_verlet.hpp"
 #include "granref/observe/ledger.hpp"
 #include "support/generators.hpp"
+#include "support/polydisperse.hpp"
 #include "support/scenes.hpp"
 #include "support/tolerances.hpp"
 
@@ -88,79 +89,135 @@ ContactHistory random_history(std::size_t n, bool rolling) {
   return h;
 }
 
+// Both engines on one state: the same contacts, forces, torques, histories
+// and every field of the force summary (within round-off: the engines find
+// their separations differently), Newton's third law. mu > 0: histories
+// kept, one per contact with a normal; rolling: psi beside xi.
+void compare_engines(const Config& c, const contact::ContactModel& table, double mu, bool rolling,
+                     const ContactHistory& history, double dt) {
+  const EngineConfig cfg{c.box, table, c.skin};
+  ReferenceEngine ref(cfg);
+  CellListEngine cell(cfg);
+  Particles a = c.p, b = c.p;
+  ContactHistory next_a, next_b;
+  const ForceSummary sa = ref.compute_forces(a, history, next_a, dt);
+  const ForceSummary sb = cell.compute_forces(b, history, next_b, dt);
+
+  RC_ASSERT(ref.contact_pairs(a) == cell.contact_pairs(b));  // never misses (nor invents) a contact
+  RC_ASSERT(cell.n_candidates() >= sb.n_contacts);
+  RC_ASSERT(sa.n_contacts == sb.n_contacts);
+
+  // Scale: the largest pair force is at most k_n d + eta v_max.
+  double f_max = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    f_max = std::max({f_max, std::abs(a.fx[i]), std::abs(a.fy[i]), std::abs(a.fz[i])});
+  const double tol = test::force_rel_tol * std::max(f_max, 1.0);
+  double sum[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    RC_ASSERT(std::abs(a.fx[i] - b.fx[i]) <= tol);
+    RC_ASSERT(std::abs(a.fy[i] - b.fy[i]) <= tol);
+    RC_ASSERT(std::abs(a.fz[i] - b.fz[i]) <= tol);
+    sum[0] += b.fx[i]; sum[1] += b.fy[i]; sum[2] += b.fz[i];
+  }
+  // Newton's third law: pair forces cancel up to round-off, which grows at
+  // most like the number of terms summed (2 per contact) times eps F_max.
+  const double third_tol = 4.0 * double(sb.n_contacts + 1) * test::eps * std::max(f_max, 1.0);
+  for (double s : sum) RC_ASSERT(std::abs(s) <= third_tol);
+  // Torques: sums of the same tangential terms, R |F_t| <= F_max R_max each
+  // (R_max <= 1.2 d in every state here).
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    RC_ASSERT(std::abs(a.tx[i] - b.tx[i]) <= 1.2 * tol);
+    RC_ASSERT(std::abs(a.ty[i] - b.ty[i]) <= 1.2 * tol);
+    RC_ASSERT(std::abs(a.tz[i] - b.tz[i]) <= 1.2 * tol);
+  }
+  // The same histories kept, for the same pairs: one per contact with friction, none without.
+  RC_ASSERT(next_a.pair == next_b.pair);
+  // (a contact at r = 0 has no normal, hence no force and no history)
+  std::size_t with_normal = 0;
+  for (const auto& [i, j] : ref.contact_pairs(a)) {
+    double dx = a.x[j] - a.x[i], dy = a.y[j] - a.y[i], dz = a.z[j] - a.z[i];
+    c.box.minimum_image(dx, dy, dz);
+    with_normal += (dx * dx + dy * dy + dz * dz) > 0.0;
+  }
+  RC_ASSERT(next_a.size() == (mu > 0 ? with_normal : 0u));
+  for (std::size_t k = 0; k < next_a.xi.size(); ++k) RC_ASSERT(std::abs(next_a.xi[k] - next_b.xi[k]) <= 1e-15);
+  // the rolling histories likewise (|psi| <= 0.02 + |v_r| dt: 1e-15 is a few ulps of it)
+  RC_ASSERT(next_a.roll.size() == (rolling ? next_a.xi.size() : 0u));
+  RC_ASSERT(next_b.roll.size() == next_a.roll.size());
+  for (std::size_t k = 0; k < next_a.roll.size(); ++k) RC_ASSERT(std::abs(next_a.roll[k] - next_b.roll[k]) <= 1e-15);
+  // Every field of the summary: the counts exactly, the sums of energies and
+  // rates to round-off of their size (1e-12 relative: thousands of terms of a
+  // few ulps each).
+  auto close = [](double x, double y) { return std::abs(x - y) <= 1e-12 * std::max({1.0, std::abs(x), std::abs(y)}); };
+  RC_ASSERT(close(sa.U_elastic, sb.U_elastic));
+  RC_ASSERT(close(sa.P_dissipation, sb.P_dissipation));
+  RC_ASSERT(sa.max_overlap == sb.max_overlap);
+  RC_ASSERT(close(sa.U_tangential, sb.U_tangential));
+  RC_ASSERT(close(sa.P_tangential, sb.P_tangential));
+  RC_ASSERT(close(sa.E_slide, sb.E_slide));
+  RC_ASSERT(sa.n_sliding == sb.n_sliding);
+  RC_ASSERT(sa.n_near_limit == sb.n_near_limit);
+  RC_ASSERT(close(sa.U_rolling, sb.U_rolling));
+  RC_ASSERT(close(sa.P_rolling, sb.P_rolling));
+  RC_ASSERT(close(sa.E_slide_rolling, sb.E_slide_rolling));
+}
+
+// A contact model with friction mu (0: none), rolling or not, and a random
+// normal law: hooke with the linear dashpot (the paper's) or the toy model's
+// power law (eps = 0.3, whose cell-list path no other test runs; equal
+// spheres only), or hertz.
+contact::ContactModel random_model(double mu, bool rolling, bool power_allowed) {
+  auto table = contact::make_model(1.0, 1000.0, 0.88, *rc::gen::arbitrary<bool>(), {1.0, 0.0, 0.01});
+  table.with_friction(mu, 2.0 / 7.0, *rc::gen::element(0.0, 5.0));
+  const int normal = *rc::gen::inRange(power_allowed ? 0 : 1, 3);
+  if (normal == 0) table.with_power_dashpot(0.6);
+  if (normal == 2) table.normal = contact::Normal::hertz;
+  if (rolling) table.with_rolling(*rc::gen::element(0.01, 0.1, 1.0), 0.0, *rc::gen::element(0.0, 2.0));
+  return table;
+}
+
 }  // namespace
 
 TEST_CASE("cell list matches reference on random configurations", "[engines]") {
-  rc::prop("forces, torques, histories, contacts, third law", [] {
+  rc::prop("forces, torques, histories, contacts, third law, every field of the summary", [] {
     Config c = random_config();
-    auto table = contact::make_model(1.0, 1000.0, 0.88, *rc::gen::arbitrary<bool>(), {1.0, 0.0, 0.01});
     const double mu = *rc::gen::element(0.0, 0.3, 0.5, 1.0);
-    table.with_friction(mu, 2.0 / 7.0, *rc::gen::element(0.0, 5.0));
-    // The normal law: hooke with the linear dashpot (the paper's) or the toy
-    // model's power law (eps = 0.3, whose cell-list path no other test runs),
-    // or hertz; with friction, rolling sds or none.
-    const int normal = *rc::gen::inRange(0, 3);
-    if (normal == 1) table.with_power_dashpot(0.6);
-    if (normal == 2) table.normal = contact::Normal::hertz;
     const bool rolling = mu > 0 && *rc::gen::arbitrary<bool>();
-    if (rolling) table.with_rolling(*rc::gen::element(0.01, 0.1, 1.0), 0.0, *rc::gen::element(0.0, 2.0));
-    const EngineConfig cfg{c.box, table, c.skin};
-    ReferenceEngine ref(cfg);
-    CellListEngine cell(cfg);
-    Particles a = c.p, b = c.p;
-    const ContactHistory history = random_history(c.p.size(), rolling);
-    const double dt = *rc::gen::element(0.0, 5e-3);
-    ContactHistory next_a, next_b;
-    const ForceSummary sa = ref.compute_forces(a, history, next_a, dt);
-    const ForceSummary sb = cell.compute_forces(b, history, next_b, dt);
+    const contact::ContactModel table = random_model(mu, rolling, true);
+    compare_engines(c, table, mu, rolling, random_history(c.p.size(), rolling), *rc::gen::element(0.0, 5e-3));
+  });
+}
 
-    RC_ASSERT(ref.contact_pairs(a) == cell.contact_pairs(b));  // never misses (nor invents) a contact
-    RC_ASSERT(cell.n_candidates() >= sb.n_contacts);
-    RC_ASSERT(sa.n_contacts == sb.n_contacts);
-
-    // Scale: the largest pair force is at most k_n d + eta v_max.
-    double f_max = 0.0;
-    for (std::size_t i = 0; i < a.size(); ++i)
-      f_max = std::max({f_max, std::abs(a.fx[i]), std::abs(a.fy[i]), std::abs(a.fz[i])});
-    const double tol = test::force_rel_tol * std::max(f_max, 1.0);
-    double sum[3] = {0, 0, 0};
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      RC_ASSERT(std::abs(a.fx[i] - b.fx[i]) <= tol);
-      RC_ASSERT(std::abs(a.fy[i] - b.fy[i]) <= tol);
-      RC_ASSERT(std::abs(a.fz[i] - b.fz[i]) <= tol);
-      sum[0] += b.fx[i]; sum[1] += b.fy[i]; sum[2] += b.fz[i];
+TEST_CASE("cell list matches reference on random polydisperse configurations", "[engines][polydisperse]") {
+  // Grains of size ratios 1:1.2, 1:2 and 1:5 (test::polydisperse_gas, some of
+  // them overlapping by up to 10% of their contact distance), with fixed and
+  // top-plate spheres of their own radii among them, friction and rolling.
+  rc::prop("the same, with every pair's own contact distance, m_eff, R_eff and lever arms", [] {
+    test::PolydisperseSpec sp;
+    sp.N = *rc::gen::inRange(2, 120);
+    sp.ratio = *rc::gen::element(1.2, 2.0, 5.0);
+    sp.phi = *in(0.05, 0.3);
+    sp.overlap = 0.1;
+    sp.seed = *rc::gen::inRange(1, 1000000);
+    System s = test::polydisperse_gas(sp);
+    for (std::size_t i = 0; i < s.p.size(); ++i) {  // one sphere in ten fixed, one in ten a top-plate member
+      const int kind = *rc::gen::inRange(0, 10);
+      if (kind == 0) s.p.body[i] = Body::fixed;
+      if (kind == 1) s.p.body[i] = Body::top_plate;
+      if (s.p.body[i] == Body::grain) {
+        s.p.wx[i] = *in(-2, 2); s.p.wy[i] = *in(-2, 2); s.p.wz[i] = *in(-2, 2);
+      }
     }
-    // Newton's third law: pair forces cancel up to round-off, which grows at
-    // most like the number of terms summed (2 per contact) times eps F_max.
-    const double third_tol = 4.0 * double(sb.n_contacts + 1) * test::eps * std::max(f_max, 1.0);
-    for (double s : sum) RC_ASSERT(std::abs(s) <= third_tol);
-    // Torques: sums of the same tangential terms, R |F_t| <= F_max / 2 each.
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      RC_ASSERT(std::abs(a.tx[i] - b.tx[i]) <= tol);
-      RC_ASSERT(std::abs(a.ty[i] - b.ty[i]) <= tol);
-      RC_ASSERT(std::abs(a.tz[i] - b.tz[i]) <= tol);
-    }
-    // The same histories kept, for the same pairs: one per contact with friction, none without.
-    RC_ASSERT(next_a.pair == next_b.pair);
-    // (a contact at r = 0 has no normal, hence no force and no history)
-    std::size_t with_normal = 0;
-    for (const auto& [i, j] : ref.contact_pairs(a)) {
-      double dx = a.x[j] - a.x[i], dy = a.y[j] - a.y[i], dz = a.z[j] - a.z[i];
-      c.box.minimum_image(dx, dy, dz);
-      with_normal += (dx * dx + dy * dy + dz * dz) > 0.0;
-    }
-    RC_ASSERT(next_a.size() == (mu > 0 ? with_normal : 0u));
-    for (std::size_t k = 0; k < next_a.xi.size(); ++k) RC_ASSERT(std::abs(next_a.xi[k] - next_b.xi[k]) <= 1e-15);
-    // the rolling histories likewise (|psi| <= 0.02 + |v_r| dt: 1e-15 is a few ulps of it)
-    RC_ASSERT(next_a.roll.size() == (rolling ? next_a.xi.size() : 0u));
-    RC_ASSERT(next_b.roll.size() == next_a.roll.size());
-    for (std::size_t k = 0; k < next_a.roll.size(); ++k) RC_ASSERT(std::abs(next_a.roll[k] - next_b.roll[k]) <= 1e-15);
-    RC_ASSERT(std::abs(sa.U_rolling - sb.U_rolling) <= 1e-12 * std::max(1.0, sa.U_rolling));
-    RC_ASSERT(sa.n_sliding == sb.n_sliding);
-    RC_ASSERT(std::abs(sa.U_tangential - sb.U_tangential) <= 1e-12 * std::max(1.0, sa.U_tangential));
-    RC_ASSERT(std::abs(sa.U_elastic - sb.U_elastic) <= 1e-12 * std::max(1.0, sa.U_elastic));
-    RC_ASSERT(std::abs(sa.P_dissipation - sb.P_dissipation) <= 1e-12 * std::max(1.0, sa.P_dissipation));
-    RC_ASSERT(sa.max_overlap == sb.max_overlap);
+    Config c;
+    c.box = s.box;
+    c.skin = *in(0.01, 0.999) * (0.5 * s.box.Lx - s.contact.reach);
+    c.p = s.p;
+    const double mu = *rc::gen::element(0.0, 0.3, 0.5, 1.0);
+    const bool rolling = mu > 0 && *rc::gen::arbitrary<bool>();
+    contact::ContactModel table = random_model(mu, rolling, false);
+    table.sizes = contact::Sizes::per_particle;
+    table.reach = s.contact.reach;
+    compare_engines(c, table, mu, rolling, random_history(c.p.size(), rolling), *rc::gen::element(0.0, 5e-3));
   });
 }
 

@@ -2,9 +2,11 @@
 // The whole dynamical state of a scene: particles, the rigid top plate, the
 // drive spring, the clock and the ledger's two path integrals. Builders in
 // scene/ fill it (scene/scene.hpp); the integrator advances it; observe/ reads it.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "granref/core/box.hpp"
@@ -98,6 +100,19 @@ inline double radius_of(const System& s, std::size_t i) { return own_sizes(s) ? 
 inline double mass_of(const System& s, std::size_t i) { return own_sizes(s) ? s.p.mass[i] : s.m; }
 inline double inertia_of(const System& s, std::size_t i) {
   return own_sizes(s) ? sphere_inertia(s.p.mass[i], 2.0 * s.p.radius[i]) : sphere_inertia(s.m, s.contact.d);
+}
+
+// Gives every particle its own radius and (grains) mass: the contact model's
+// sizes become per_particle, its reach the largest diameter. A grain's mass
+// is its own; a fixed sphere's and a top-plate member's stay their body
+// kind's (ContactModel::inv_mass_kind), whatever `mass` holds for them.
+inline void give_own_sizes(System& s, std::vector<double> radius, std::vector<double> mass) {
+  double reach = 0.0;
+  for (double r : radius) reach = std::max(reach, 2.0 * r);
+  s.p.radius = std::move(radius);
+  s.p.mass = std::move(mass);
+  s.contact.sizes = contact::Sizes::per_particle;
+  s.contact.reach = reach;
 }
 
 // Particle i's id in outputs (LAMMPS dumps, data files, forces).
