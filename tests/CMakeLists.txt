@@ -13,6 +13,7 @@ add_executable(granref_tests
   differential/test_engines_agree.cpp
   unit/test_plates.cpp
   unit/test_polydisperse.cpp
+  unit/test_walls.cpp
   unit/test_case_file.cpp
   unit/test_slip_detector.cpp
   unit/test_drive.cpp
@@ -200,6 +201,10 @@ add_test(NAME docs_restitution_table
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_doc_table.py ${PROJECT_SOURCE_DIR}/docs/design.md
           -- $<TARGET_FILE:restitution_convergence>)
 set_tests_properties(docs_restitution_table PROPERTIES LABELS "docs")
+add_test(NAME docs_tsuji_table
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_doc_table.py ${PROJECT_SOURCE_DIR}/docs/model.md
+          -- $<TARGET_FILE:tsuji_restitution>)
+set_tests_properties(docs_tsuji_table PROPERTIES LABELS "docs")
 # docs/model.md's parameter tables say what `granref defaults` says (every key,
 # default and range), and every pointer in the repository leads inside it (a
 # cited section exists; nothing points outside or to issue numbers).
@@ -328,6 +333,27 @@ add_test(NAME cli_pour_recipe
           -DCOMPARE=${PROJECT_SOURCE_DIR}/validation/lammps/compare_forces.py -DDIR=${CMAKE_CURRENT_BINARY_DIR}/cli-pour
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/pour_recipe.cmake)
 set_tests_properties(cli_pour_recipe PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "agree on 3 frames of 972 atoms")
+# Grains of many sizes (0.8-1.2) poured on a floor under gravity, replayed in
+# granref and LAMMPS with the state's law, floor and gravity: hooke
+# (gran/hooke/history), Silbert's model H (gran/hertz/history, its
+# coefficients given as LAMMPS takes them) and Hertz-Mindlin from material
+# constants (pair granular hertz/material, tsuji, mindlin; two materials and
+# a floor of the second, on the hooke pour's state).
+foreach(spec "hooke;pour-poly.in;pour-poly.data;pour-poly.toml"
+             "hertz;pour-poly-hertz.in;pour-poly-hertz.data;pour-poly-hertz.toml"
+             "material;pour-poly.in;pour-poly.data;pour-poly-material.toml")
+  list(GET spec 0 law)
+  list(GET spec 1 deck)
+  list(GET spec 2 data)
+  list(GET spec 3 case)
+  add_test(NAME crosscode_lammps_pour_${law}
+    COMMAND ${CMAKE_COMMAND} -DGRANREF=$<TARGET_FILE:granref> -DDATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/lammps
+            -DDECK=${deck} -DDATA=${data} -DCASE=${case} -DATOMS=441
+            -DCOMPARE=${PROJECT_SOURCE_DIR}/validation/lammps/compare_forces.py
+            -DDIR=${CMAKE_CURRENT_BINARY_DIR}/crosscode-pour-${law} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/pour_replay.cmake)
+  set_tests_properties(crosscode_lammps_pour_${law} PROPERTIES LABELS "crosscode"
+    PASS_REGULAR_EXPRESSION "agree on 3 frames of 441 atoms")
+endforeach()
 
 # docs/protocol.md "Output files": every column and key the program writes is
 # documented, and every documented one is written (a frictional campaign for

@@ -17,3 +17,7 @@ set_target_properties(haff_cooling PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_C
 add_executable(stick_slip_reference accuracy/stick_slip_reference.cpp)
 target_link_libraries(stick_slip_reference PRIVATE granref_lib)
 set_target_properties(stick_slip_reference PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/accuracy)
+# The restitution of Tsuji's damping (docs/model.md "Hertz-Mindlin from material constants").
+add_executable(tsuji_restitution accuracy/tsuji_restitution.cpp)
+target_link_libraries(tsuji_restitution PRIVATE granref_lib)
+set_target_properties(tsuji_restitution PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/accuracy)

@@ -246,6 +246,14 @@ int cmd_validate(const std::string& code, const std::string& bin, const std::vec
 
 int cmd_defaults() {
   std::cout << params_to_toml(Params{});
+  // The tables a case has none of by default, commented (for imported states, not the stick-slip scene).
+  std::cout << "\n# [[wall]]    # a flat wall normal to z: none by default\n"
+               "# z = 0.0    # any finite number\n"
+               "# side = \"floor\"    # one of \"floor\" \"ceiling\"\n"
+               "# material = 1    # [1, 4]\n"
+               "\n# [[material]]    # hertz_material's materials (1 to 4): none by default\n"
+               "# E = (required)    # (0, inf)\n"
+               "# nu = (required)    # (-1, 0.5)\n";
   return kDone;
 }
 

@@ -18,6 +18,9 @@ def program_keys(granref):
     out = subprocess.run([granref, "defaults"], check=True, capture_output=True, text=True).stdout
     keys, section = {}, None
     for line in out.splitlines():
+        # the tables a case has none of by default are printed commented: "# [[wall]]", "# key = value    # range"
+        if line.startswith("# [[") or (section in ("wall", "material") and line.startswith("# ")):
+            line = line[2:]
         m = re.match(r"^\[\[?([a-z_.]+)\]\]?", line)
         if m:
             section = m.group(1)
@@ -48,7 +51,7 @@ def main(doc, granref):
         if dv != value:
             bad.append(f"{doc}:{n}: {key} default `{dv}`, the program's is `{value}`")
         # a [[campaign.set]] key's comment is a note, not a range
-        if rng is not None and not key.startswith("campaign.set.") and dr != rng:
+        if rng is not None and not key.startswith("campaign.set.") and dr != rng.split("    #")[0]:
             bad.append(f"{doc}:{n}: {key} range '{dr}', the program's is '{rng}'")
     optional = {"campaign.set.tau_max"}  # printed only when set
     for key, (_, _, n) in rows.items():

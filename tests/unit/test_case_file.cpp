@@ -101,7 +101,8 @@ TEST_CASE("bad case files are refused with the key and the accepted range", "[ca
   check_refused("[integrate]\nengine = \"gpu\"\n", {"integrate.engine", "cell_list", "reference"});
   check_refused("[contact]\ne = nan\n", {"contact.e"});
   check_refused("[scene]\nLx = 2.0\n", {"scene.Lx", "2 (scene.d + integrate.skin)"});
-  check_refused("[integrate]\nmax_overlap = 0.2\n", {"integrate.max_overlap", "plate_block_overlap"});
+  // (max_overlap above plate_block_overlap is the stick-slip scene's refusal, test_scene.cpp: a state
+  // without plates may take deep overlaps)
   check_refused("[prepare]\nspacing = 0.9\n", {"prepare.spacing", "scene.d"});
   check_refused("[contact\ne = 0.5\n", {"bad.toml", "line 1"});
   check_refused("e = 0.5\n", {"unknown section", "e"});

@@ -18,7 +18,10 @@
 #include "granref/integrate/velocity_verlet.hpp"
 #include "granref/io/checkpoint.hpp"
 #include "granref/protocol/drive.hpp"
+#include "granref/engine/walls.hpp"
+#include "granref/protocol/prepare.hpp"
 #include "support/engines.hpp"
+#include "support/polydisperse.hpp"
 #include "support/files.hpp"
 #include "support/scenes.hpp"
 
@@ -265,4 +268,61 @@ TEST_CASE("every single-byte corruption of a checkpoint is refused", "[checkpoin
     b[at] = char(std::uint8_t(b[at]) ^ std::uint8_t(mask));
     RC_ASSERT_THROWS_AS(load_checkpoint_bytes(b, "flipped"), CheckpointError);
   });
+}
+
+TEST_CASE("grains of their own sizes and materials, walls and gravity are written as version 4 and resume bitwise",
+          "[checkpoint][polydisperse][walls]") {
+  // A gas of size ratio 1:2 and two materials (hertz_material, mindlin)
+  // falling on a floor (material 2) under gravity: the radii, masses,
+  // materials, walls, gravity and the walls' histories travel in a version 4
+  // checkpoint, and a run resumed from it is bitwise the uninterrupted one.
+  test::PolydisperseSpec sp;
+  sp.N = 120;
+  sp.phi = 0.15;
+  sp.w_rms = 1.0;
+  System s = test::polydisperse_gas(sp);
+  s.box.Lz = 0.0;  // open in z: a wall below
+  Params P;
+  P.contact.normal = "hertz_material";
+  P.contact.damping = "tsuji";
+  P.contact.e = 0.7;
+  P.contact.mu = 0.4;
+  P.contact.tangential = "mindlin";
+  P.contact.gamma_t_ratio = 0.5;
+  P.materials = {MaterialParams{5e4, 0.3}, MaterialParams{2e4, 0.25}};
+  P.integrate.dt = 0.002;
+  P.integrate.max_overlap = 0.3;
+  s.contact = contact_model_for(P);
+  give_own_sizes(s, s.p.radius, s.p.mass);
+  for (std::size_t i = 0; i < s.p.size(); ++i) s.p.material.push_back(std::uint8_t(i % 2));
+  give_walls(s, {Wall{-1.0, +1, 1}});
+  s.gravity[2] = -1.0;
+  CellListEngine engine(engine_config_for(s, P.integrate));
+  evaluate_forces(s, engine);
+  const StepConfig cfg{P.integrate.dt, P.integrate.max_overlap};
+  for (int k = 0; k < 1500; ++k) velocity_verlet_step(s, engine, cfg);
+  REQUIRE(!s.wall_history.empty());  // grains lie on the floor, with friction
+  const std::string bytes = checkpoint_bytes(s, P, {{"kind", "test"}});
+  std::uint32_t version = 0;
+  std::memcpy(&version, &bytes[16], 4);
+  CHECK(version == 4u);
+  Checkpoint c = load_checkpoint_bytes(bytes, "memory");
+  CHECK(first_difference(c.system, s).empty());
+  CHECK(c.system.p.material == s.p.material);
+  CHECK(c.system.wall_history.pair == s.wall_history.pair);
+  CHECK(c.system.walls.size() == 1);
+  CHECK(c.system.walls[0].material == 1);
+  CHECK(c.system.gravity[2] == -1.0);
+  CHECK(c.system.contact.material_pairs[0][1].k_hertz == s.contact.material_pairs[0][1].k_hertz);
+  System resumed = c.system;
+  CellListEngine e2(engine_config_for(resumed, P.integrate));
+  // (the forces are part of the state: the step starts from the checkpoint's)
+  for (int k = 0; k < 500; ++k) { velocity_verlet_step(s, engine, cfg); velocity_verlet_step(resumed, e2, cfg); }
+  CHECK(first_difference(resumed, s).empty());
+  // A version 3 file cannot claim them.
+  std::string b = bytes;
+  const std::uint32_t three = 3;
+  std::memcpy(&b[16], &three, 4);
+  reseal(b);
+  CHECK_THROWS_WITH(load_checkpoint_bytes(b, "claims"), Catch::Contains("version 4 holds them"));
 }

@@ -16,6 +16,9 @@
 #include <functional>
 
 #include "granref/contact/hertz.hpp"
+#include "granref/contact/hertz_material.hpp"
+#include "granref/scene/stick_slip.hpp"
+#include "support/engines.hpp"
 #include "granref/engine/reference_engine.hpp"
 #include "granref/integrate/velocity_verlet.hpp"
 #include "granref/protocol/collision.hpp"
@@ -214,5 +217,67 @@ TEST_CASE("rolling sds: below the slider the rolling spring oscillates and holds
                                  p.s.history.roll[2] * p.s.history.roll[2]);
     CHECK(psi == Approx(tau / (p.R_eff * p.s.contact.roll.k_r)).epsilon(1e-6));
     CHECK(std::abs(p.s.p.wx[0]) < 1e-10);
+  }
+}
+
+TEMPLATE_LIST_TEST_CASE("hertz_material with tsuji: the restitution is tsuji_restitution(alpha) at every speed",
+                        "[contact][material]", test::EngineTypes) {
+  // Two grains of steel-like constants in SI (R = 0.01 m, rho = 7800 kg/m^3,
+  // E = 2e11 Pa, nu = 0.3) head on at 0.1 and at 3 m/s, frictionless: Tsuji's
+  // dashpot scales as the Hertzian spring, so the restitution is the
+  // dimensionless collision's, tsuji_restitution(alpha), whatever the speed.
+  // At t_c / 2000 per step velocity Verlet's error in e is O((dt/t_c)),
+  // within 1e-3 (the hooke law's modified-equation shift at this resolution
+  // is eta dt / m_eff ~ 4e-4, docs/design.md "Integrator").
+  //
+  // Tsuji's alpha(e) (LAMMPS' polynomial) is a fit for a dashpot of twice
+  // the reduced mass, alpha sqrt(2 m_eff k): the restitution it gives there is
+  // e to 2e-3 over e in [0.3, 0.95]. pair granular (and granref, to agree with
+  // it) puts m_eff: the realised restitution is then above e (0.853 for e =
+  // 0.8), known from tsuji_restitution (docs/model.md "Hertz-Mindlin from
+  // material constants").
+  for (double e_fit : {0.3, 0.5, 0.7, 0.8, 0.9, 0.95})
+    CHECK(std::abs(contact::tsuji_restitution(std::sqrt(2.0) * contact::tsuji_alpha(e_fit), false) - e_fit) < 2e-3);
+  const double R = 0.01, rho = 7800.0, E = 2e11, nu = 0.3, e = 0.8;
+  const double m = rho * 4.0 / 3.0 * M_PI * R * R * R;
+  const double alpha = contact::tsuji_alpha(e);
+  const double e_exact = contact::tsuji_restitution(alpha, false);
+  CHECK(e_exact > e + 0.05);  // 0.8534: LAMMPS' tsuji at e = 0.8
+  for (double v : {0.1, 3.0}) {
+    System s;
+    s.box = Box{1.0, 1.0};
+    s.m = m;
+    Params P;
+    P.contact.normal = "hertz_material";
+    P.contact.damping = "tsuji";
+    P.contact.e = e;
+    P.contact.mu = 0.0;
+    P.materials = {MaterialParams{E, nu}};
+    P.scene.d = 2.0 * R;
+    P.scene.m = m;
+    s.contact = contact_model_for(P);
+    s.p.add(0.5 - R - 1e-4, 0.5, 0.5, Body::grain);
+    s.p.add(0.5 + R + 1e-4, 0.5, 0.5, Body::grain);
+    s.p.vx[0] = 0.5 * v;
+    s.p.vx[1] = -0.5 * v;
+    s.n_grains = s.bottom_begin = s.bottom_end = 2;
+    give_own_sizes(s, {R, R}, {m, m});
+    // undamped Hertzian contact time of the pair (m_eff = m/2, R* = R/2, E* = E/(2(1-nu^2)))
+    const double E_star = E / (2.0 * (1.0 - nu * nu));
+    const double t_c = contact::hertz_contact_time(4.0 / 3.0 * E_star * std::sqrt(0.5 * R), 1.0, 0.5 * m, v);
+    const double dt = t_c / 2000.0;
+    TestType engine(EngineConfig{s.box, s.contact});
+    evaluate_forces(s, engine);
+    const StepConfig cfg{dt, 0.5 * R};
+    bool touched = false;
+    for (int k = 0; k < 1000000; ++k) {
+      velocity_verlet_step(s, engine, cfg);
+      touched = touched || s.last.n_contacts > 0;
+      if (touched && s.last.n_contacts == 0) break;
+    }
+    REQUIRE(touched);
+    const double e_measured = (s.p.vx[1] - s.p.vx[0]) / v;
+    INFO("v = " << v << ": e measured " << e_measured << ", tsuji_restitution " << e_exact);
+    CHECK(std::abs(e_measured - e_exact) <= 1e-3);
   }
 }

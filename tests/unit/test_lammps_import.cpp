@@ -135,8 +135,7 @@ TEST_CASE("import-lammps refuses what granref cannot represent, and a file cut s
     const std::string path = write("bad.data", text);
     CHECK_THROWS_WITH(import_file(path, P, ImportRoles{}), Catch::Contains(why));
   };
-  refused(head + "1 1 1 1.9 1 1 1\n2 1 1.2 1.9 3 3 3\n", "granref's spheres are one size");
-  refused(head + "1 1 1 1.9 1 1 1\n2 1 1 2.5 3 3 3\n", "granref's grains have one mass");
+  refused(head + "1 1 1 0 1 1 1\n2 1 1 1.9 3 3 3\n", "bad.data:11: diameter and density must be > 0");
   refused(head + "1 1 1 1.9 1 1 1\n2 4 1 1.9 3 3 3\n", "bad.data:12: type 4");
   refused(head + "1 1 1 1.9 1 1 1\n2 1 1 1.9 3 x 3\n", "bad.data:12: 'x' is not a finite number");
   refused(head + "1 1 1 1.9 1 1 1\n", "the header says 2 atoms, the Atoms section holds 1");
@@ -148,4 +147,39 @@ TEST_CASE("import-lammps refuses what granref cannot represent, and a file cut s
           "the header claims 2000000000 atoms");  // refused before anything is stored
   refused(head + "1 1 1 1.9 1 1 1\n2 1 1 1.9 3 3 3\n3 1 1 1.9 5 5 5\n", "more Atoms rows than the header's 2 atoms");
   CHECK_THROWS_AS(read_lammps_data("/nonexistent.data"), DataFileError);
+}
+
+TEST_CASE("import-lammps gives atoms of many sizes and masses their own, and export writes them back", "[io][lammps]") {
+  // Diameters 0.8 and 1.2 and two densities: every particle keeps its radius,
+  // every grain its mass (density pi d^3 / 6), in granref's order with the
+  // ids; the state exports to the same data file columns.
+  Params P = test::small_cell(60);
+  P.contact.damping = "mass_velocity";
+  P.contact.gamma_n = 30.0;
+  const std::string path =
+      write("mixed.data", head + "7 1 0.8 1.9 1 1 1\n3 2 1.2 2.5 3 3 3\n\nVelocities\n\n3 0 0 0.5 0 0 0\n7 0.1 0 0 0 0 1\n");
+  const ImportedState st = import_file(path, P, ImportRoles{});
+  const System& s = st.system;
+  REQUIRE(s.n_grains == 2);
+  CHECK(s.contact.sizes == contact::Sizes::per_particle);
+  CHECK(s.ids == std::vector<std::uint64_t>{3, 7});
+  CHECK(s.p.radius == std::vector<double>{0.6, 0.4});
+  CHECK(s.p.mass[0] == 2.5 * M_PI * 1.2 * 1.2 * 1.2 / 6.0);
+  CHECK(s.p.mass[1] == 1.9 * M_PI * 0.8 * 0.8 * 0.8 / 6.0);
+  CHECK(s.contact.reach == 1.2);
+  const std::string all = [&] { std::string a; for (const auto& l : st.summary) a += l + "\n"; return a; }();
+  CHECK_THAT(all, Catch::Contains("grains of their own sizes: diameters 0.8 to 1.2"));
+  const auto dir = test::scratch_dir("lammps-export-mixed");
+  export_lammps(s, st.params, dir.string(), 0);
+  const System t = import_file((dir / "scene.data").string(), st.params).system;
+  CHECK(t.ids == s.ids);
+  CHECK(t.p.radius == s.p.radius);
+  for (std::size_t i = 0; i < 2; ++i) CHECK(t.p.mass[i] == Approx(s.p.mass[i]).epsilon(1e-15));
+  CHECK(t.p.vz[0] == 0.5);
+  // restitution damping cannot be written for LAMMPS with own sizes: it names the key
+  Params R = P;
+  R.contact.damping = "restitution";
+  R.contact.gamma_n = 0.0;
+  const ImportedState rs = import_file(path, R, ImportRoles{});
+  CHECK_THROWS_WITH(export_lammps(rs.system, rs.params, dir.string(), 0), Catch::Contains("mass_velocity"));
 }

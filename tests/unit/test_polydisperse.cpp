@@ -65,8 +65,8 @@ TEST_CASE("every kind of pair has its own m_eff, eta and R_eff", "[polydisperse]
     // restitution damping: eta = 2 zeta sqrt(m_eff k_n), so that the pair rebounds with e
     CHECK(ulps(c.eta, 2.0 * zeta * std::sqrt(x.m_eff * k_n), 8));
     CHECK(ulps(contact::restitution(k_n, c.eta, c.m_eff), 0.88, 64));
-    using L = contact::Law<contact::Sizes::per_particle, contact::Normal::hooke, false, true, false>;
-    const L::Inputs in = L::inputs(c, s.p, x.i, x.j);
+    using L = contact::Law<contact::Sizes::per_particle, contact::Normal::hooke, false, contact::Tangential::history, false>;
+    const L::Inputs in = L::inputs(model, c, s.p, x.i, x.j);
     CHECK(in.R_i == s.p.radius[x.i]);
     CHECK(in.R_j == s.p.radius[x.j]);
     CHECK(ulps(in.R_eff, x.R_eff, 4));

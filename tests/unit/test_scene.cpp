@@ -146,3 +146,23 @@ TEST_CASE("a frictionless preparation compresses as mu = 0 does and hands over a
   const System frictional = test::prepared<CellListEngine>(P);
   CHECK(frictional.top.Z != frictionless.top.Z);
 }
+
+TEST_CASE("the stick-slip scene refuses what it does not have, naming the keys", "[scene]") {
+  // Its guard keeps grains from crossing a plate: the bound may not exceed the
+  // plates' blocking overlap. It has no gravity, no flat wall, no material
+  // constants (each for imported states). A case parses them; the scene refuses.
+  Params P = test::small_cell(20);
+  P.integrate.max_overlap = 0.2;
+  CHECK_THROWS_WITH(build_stick_slip(P), Catch::Contains("integrate.max_overlap") && Catch::Contains("plate_block_overlap"));
+  P = test::small_cell(20);
+  P.gravity.z = -1.0;
+  CHECK_THROWS_WITH(build_stick_slip(P), Catch::Contains("[gravity]"));
+  P = test::small_cell(20);
+  P.walls.push_back(WallParams{});
+  CHECK_THROWS_WITH(build_stick_slip(P), Catch::Contains("[[wall]]"));
+  P = test::small_cell(20);
+  P.contact.normal = "hertz_material";
+  P.contact.damping = "tsuji";
+  P.materials.push_back(MaterialParams{1e4, 0.3});
+  CHECK_THROWS_WITH(build_stick_slip(P), Catch::Contains("hertz_material"));
+}

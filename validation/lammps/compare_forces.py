@@ -16,8 +16,11 @@ round-off and its growth, relative to each quantity's largest magnitude:
 1e-12 is the engines' own agreement bound (tests/support/tolerances.hpp:
 12 terms, a sphere's kissing number, summed in another order, 200x the
 round-off estimate, relative to the largest force); each step can amplify a difference by at most (1 + omega dt)^2,
-omega = sqrt(k_n / m_eff) with the smallest reduced mass (m/2), a bound of
-the linearised step's growth; a factor 10 for the components. Plate atoms are
+omega^2 = k_max / m_eff_min a bound of the linearised step's growth: the
+stiffest contact the deck's law can have (its pair style, pair_coeff and
+fix wall/gran lines, read whatever their spacing) at twice the largest
+overlap of the LAMMPS frames, over the smallest reduced mass of two grains
+of the data file (a wall's is a grain's own); a factor 10 for the components. Plate atoms are
 compared by position and velocity only (LAMMPS adds the drive and pressure to
 the top plate's atoms' forces and zeroes the frozen bottom plate's). Exit 1
 on any excess, naming the step, the atom, the quantity and both values.
@@ -82,26 +85,128 @@ def frames(path):
     return out
 
 
+def deck_law(deck):
+    """The deck's contact laws as (kind, stiffness coefficient) pairs: "hooke"
+    kn (dF/d delta = kn), "hertz" kn (gran/hertz/history: 1.5 kn sqrt(R delta)),
+    "material" E* ((4/3) E* sqrt(R) delta^(3/2): 2 E* sqrt(R delta)); from the
+    pair style and every pair_coeff and fix wall/gran line, tokens split on
+    any whitespace."""
+    laws = []
+    for raw in deck.splitlines():
+        tok = raw.split("#")[0].split()
+        if not tok:
+            continue
+        if tok[0] == "pair_style" and len(tok) > 2 and tok[1].startswith("gran/"):
+            laws.append(("hertz" if tok[1].startswith("gran/hertz") else "hooke", float(tok[2])))
+        args = None
+        if tok[0] == "pair_coeff" and len(tok) > 3:
+            args = tok[3:]
+        if tok[0] == "fix" and len(tok) > 4 and tok[3] == "wall/gran":
+            args = tok[4:]
+            if args[0] in ("hooke", "hooke/history"):
+                laws.append(("hooke", float(args[1])))
+                continue
+            if args[0] == "hertz/history":
+                laws.append(("hertz", float(args[1])))
+                continue
+            if args[0] == "granular":
+                args = args[1:]
+        if args:
+            if args[0] == "hooke":
+                laws.append(("hooke", float(args[1])))
+            elif args[0] == "hertz/material":
+                E, nu = float(args[1]), float(args[3])
+                laws.append(("material", E / (2.0 * (1.0 - nu * nu))))
+    if not laws:
+        raise SystemExit("the deck names no granular law this script knows (gran/*, granular hooke or hertz/material, "
+                         "fix wall/gran)")
+    return laws
+
+
+def atoms_of(data):
+    """id -> (radius, mass) from a data file's Atoms section (atom_style sphere)."""
+    out, inside = {}, False
+    for line in data.splitlines():
+        t = line.split("#")[0].split()
+        if not t:
+            continue
+        if t[0] in ("Atoms", "Velocities"):
+            inside = t[0] == "Atoms"
+            continue
+        if inside and len(t) >= 7:
+            d, rho = float(t[2]), float(t[3])
+            out[int(t[0])] = (0.5 * d, rho * math.pi * d ** 3 / 6.0)
+    return out
+
+
+def largest_overlap(frame, radius, Lx, Ly, walls):
+    """The largest overlap of any two atoms (minimum image in x and y), or of
+    an atom and a wall (z planes), in one frame; buckets of the largest
+    diameter keep it O(N)."""
+    r_max = max(radius.values())
+    cell = 2.0 * r_max
+    buckets = {}
+    for i, a in frame.items():
+        key = (int(math.floor(a["x"] / cell)), int(math.floor(a["y"] / cell)), int(math.floor(a["z"] / cell)))
+        buckets.setdefault(key, []).append(i)
+    nx, ny = max(1, int(Lx // cell)), max(1, int(Ly // cell))
+    worst = 0.0
+    for i, a in frame.items():
+        for z, side in walls:
+            worst = max(worst, radius[i] - side * (a["z"] - z))
+        cx, cy, cz = (int(math.floor(a[c] / cell)) for c in ("x", "y", "z"))
+        for ox in (-1, 0, 1):
+            for oy in (-1, 0, 1):
+                for oz in (-1, 0, 1):
+                    for sx in ((0,) if nx > 2 else (-nx, 0, nx)):
+                        for sy in ((0,) if ny > 2 else (-ny, 0, ny)):
+                            for j in buckets.get((cx + ox + sx, cy + oy + sy, cz + oz), ()):
+                                if j <= i:
+                                    continue
+                                b = frame[j]
+                                dx, dy, dz = b["x"] - a["x"], b["y"] - a["y"], b["z"] - a["z"]
+                                dx -= Lx * round(dx / Lx)
+                                dy -= Ly * round(dy / Ly)
+                                worst = max(worst, radius[i] + radius[j] - math.sqrt(dx * dx + dy * dy + dz * dz))
+    return worst
+
+
 def main(d):
     deck = open(f"{d}/in.granref").read()
-    # The stiffness behind the growth bound: gran/hooke's k_n; gran/hertz/history's
-    # kn is granref's k_n times 2/d (d = 1 here), and the Hertzian stiffness
-    # dF/d delta = (3/2) k_n sqrt(delta/d) stays below k_n for delta < 0.44 d, so
-    # k_n bounds it; pair granular's is its hooke kn.
-    m = re.search(r"^pair_style gran/(hooke|hertz)\S* (\S+)", deck, re.M) or re.search(r"^pair_coeff \* \* (hooke) (\S+)", deck, re.M)
-    k_n = float(m.group(2)) / (2.0 if m.group(1) == "hertz" else 1.0)
-    dt = float(re.search(r"^timestep (\S+)", deck, re.M).group(1))
+    laws = deck_law(deck)
+    dt = float(re.search(r"^\s*timestep\s+(\S+)", deck, re.M).group(1))
     data = open(f"{d}/scene.data").read()
-    box = {ax: [float(v) for v in re.search(rf"^(\S+) (\S+) {ax}lo {ax}hi", data, re.M).groups()] for ax in "xy"}
+    box = {ax: [float(v) for v in re.search(rf"^\s*(\S+)\s+(\S+)\s+{ax}lo\s+{ax}hi", data, re.M).groups()] for ax in "xy"}
     Lx, Ly = box["x"][1] - box["x"][0], box["y"][1] - box["y"][0]
+    atoms = atoms_of(data)
+    radius = {i: r for i, (r, _) in atoms.items()}
+    walls = []
+    for m in re.finditer(r"^\s*fix\s+\S+\s+\S+\s+wall/gran\s.*zplane\s+(\S+)\s+(\S+)", deck, re.M):
+        if m.group(1) != "NULL":
+            walls.append((float(m.group(1)), 1.0))
+        if m.group(2) != "NULL":
+            walls.append((float(m.group(2)), -1.0))
     lmp, gr = frames(f"{d}/dump.forces"), frames(f"{d}/granref.forces")
     common = sorted(set(lmp) & set(gr))
     if len(common) < 2:
         raise SystemExit(f"fewer than two common frames (LAMMPS {sorted(lmp)}, granref {sorted(gr)})")
-    omega = math.sqrt(k_n / 0.5)
-    granular = "pair_style granular" in deck
+    # The stiffest contact at twice the largest overlap seen, over the lightest pair.
+    delta = 2.0 * max(largest_overlap(lmp[step], radius, Lx, Ly, walls) for step in common)
+    R = max(radius.values())  # R* <= R_max (a wall's R* is the grain's radius)
+    k_max = 0.0
+    for kind, c in laws:
+        if kind == "hooke":
+            k_max = max(k_max, c)
+        elif kind == "hertz":
+            k_max = max(k_max, 1.5 * c * math.sqrt(R * max(delta, 0.0)))
+        else:
+            k_max = max(k_max, 2.0 * c * math.sqrt(R * max(delta, 0.0)))
+    m_min = min(m for _, m in atoms.values())
+    omega = math.sqrt(k_max / (0.5 * m_min))
+    granular = re.search(r"^\s*pair_style\s+granular", deck, re.M) is not None
+    rolling = granular and re.search(r"\srolling\s+sds", deck) is not None
     theta = 0.0
-    if granular:
+    if rolling:
         log = open(f"{d}/log.lammps").read()
         builds = re.search(r"Neighbor list builds = (\d+)", log)
         if not builds or int(builds.group(1)) != 0:
@@ -146,7 +251,7 @@ def main(d):
                 print(f"step {step}: atom {i} {c}: LAMMPS {a[i][c]!r}, granref {b[i][c]!r} "
                       f"(relative {rel:.3e} > tolerance {tol:.3e})")
                 bad += 1
-        extra = f" (spins and torques {tol_all + step * theta ** 2 / 2:.2e})" if granular else ""
+        extra = f" (spins and torques {tol_all + step * theta ** 2 / 2:.2e})" if rolling else ""
         print(f"step {step}: largest relative differences: " + ", ".join(report) + f"; tolerance {tol_all:.2e}{extra}")
     if bad:
         return 1

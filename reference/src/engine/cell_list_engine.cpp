@@ -246,8 +246,9 @@ std::uint64_t key_of(int i, int j) { return pair_key(std::uint32_t(i), std::uint
 
 // Candidate k's law inputs.
 template <class L>
-inline __attribute__((always_inline)) typename L::Inputs inputs_of(const PairData& a, std::size_t k, int i, int j) {
-  return L::inputs(contact::PairConstants{a.eta[k], a.m_eff[k]}, *a.p, std::size_t(i), std::size_t(j));
+inline __attribute__((always_inline)) typename L::Inputs inputs_of(const contact::ContactModel& law, const PairData& a,
+                                                                   std::size_t k, int i, int j) {
+  return L::inputs(law, contact::PairConstants{a.eta[k], a.m_eff[k]}, *a.p, std::size_t(i), std::size_t(j));
 }
 
 // One particle's force or torque sum, an (x, y, z, 0) quadruple: each term
@@ -404,7 +405,7 @@ ForceSummary serial_force_loop(Particles& p, const PairData& a, const contact::C
       const int i = s.i, j = s.j;
       const HistoryEntry old = L::history_width > 0 ? cursor.find_entry(key_of(i, j)) : HistoryEntry{};
       b.set(m, i, j, s.dx, s.dy, s.dz, s.r2, geometry.distance(std::size_t(i), std::size_t(j)),
-            {a.vx[j] - a.vx[i], a.vy[j] - a.vy[i], a.vz[j] - a.vz[i]}, inputs_of<L>(a, cand, i, j),
+            {a.vx[j] - a.vx[i], a.vy[j] - a.vy[i], a.vz[j] - a.vz[i]}, inputs_of<L>(law, a, cand, i, j),
             {a.wx[i], a.wy[i], a.wz[i]}, {a.wx[j], a.wy[j], a.wz[j]}, old);
     });
     evaluate_and_add<L>(law, b, m, dt, F, T);  // (2)
@@ -472,7 +473,7 @@ ForceSummary threaded_force_loop(Particles& p, const PairData& a, const contact:
     const double dv[3] = {a.vx[j] - a.vx[i], a.vy[j] - a.vy[i], a.vz[j] - a.vz[i]};
     const double w_i[3] = {a.wx[i], a.wy[i], a.wz[i]}, w_j[3] = {a.wx[j], a.wy[j], a.wz[j]};
     const contact::PairKinematics kin = contact::separation_kinematics(s.dx, s.dy, s.dz, r, geometry.distance(i, j), dv);
-    res[k] = L::evaluate(law, kin, inputs_of<L>(a, k, s.i, s.j), w_i, w_j, hist[k].xi, hist[k].roll, dt);
+    res[k] = L::evaluate(law, kin, inputs_of<L>(law, a, k, s.i, s.j), w_i, w_j, hist[k].xi, hist[k].roll, dt);
   }
   double* fx = p.fx.data(); double* fy = p.fy.data(); double* fz = p.fz.data();
   double* tx = p.tx.data(); double* ty = p.ty.data(); double* tz = p.tz.data();

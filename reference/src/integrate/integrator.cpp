@@ -65,6 +65,9 @@ void Integrator::synchronize(System& s, Engine& engine) {
 }
 
 void Integrator::require_frictionless(const System& s) const {
+  if (!s.walls.empty() || gravity_on(s))
+    throw std::invalid_argument(std::string("integrate.method = \"") + info().name +
+                                "\" has no flat walls nor gravity; accepted with them: velocity_verlet");
   if (own_sizes(s))
     throw std::invalid_argument(std::string("integrate.method = \"") + info().name +
                                 "\" takes every grain's mass as the scene's m: with grains of their own sizes "

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "granref/contact/spring_dashpot.hpp"
+#include "granref/engine/walls.hpp"
 
 namespace granref {
 
@@ -27,9 +28,22 @@ void evaluate_forces(System& s, Engine& engine, double dt_history) {
   thread_local ContactHistory next;
   s.last = engine.compute_forces(s.p, s.history, next, dt_history);
   if (dt_history > 0.0) std::swap(s.history, next);
+  if (!s.walls.empty()) {  // the walls' contacts after the pairs' (engine/walls.hpp), their totals added
+    thread_local ContactHistory next_walls;
+    s.last.add(wall_forces(s.p, s.n_grains, s.walls, s.contact, s.wall_history, next_walls, dt_history));
+    if (dt_history > 0.0) std::swap(s.wall_history, next_walls);
+  }
+  if (gravity_on(s))  // a body force on the grains, m g (as LAMMPS' fix gravity adds it to f)
+    for (std::size_t i = 0; i < s.n_grains; ++i) {
+      const double m = mass_of(s, i);
+      s.p.fx[i] += m * s.gravity[0];
+      s.p.fy[i] += m * s.gravity[1];
+      s.p.fz[i] += m * s.gravity[2];
+    }
   if (s.external_forces) s.external_forces(s);
   assemble_top_plate_force(s);
 }
+
 
 namespace {
 // v += h F/m (and w += h tau/I with friction) for the grains and the top
@@ -135,9 +149,13 @@ void velocity_verlet_step(System& s, Engine& engine, const StepConfig& config) {
   const double dt = config.dt;
   // the contacts' stored energy: normal and tangential springs, and the rolling
   // springs with a rolling model (added only then, so that without one the sums are as they were)
+  // (and with gravity its potential -sum m g.x: the body force is in p.f, so
+  // its work in the trapezoid below is taken back here, exactly for a linear
+  // potential, and D stays the contacts' own)
   auto stored = [&] {
     const double U = s.last.U_elastic + s.last.U_tangential;
-    return s.contact.rolling_on() ? U + s.last.U_rolling : U;
+    const double U_r = s.contact.rolling_on() ? U + s.last.U_rolling : U;
+    return gravity_on(s) ? U_r + gravity_potential(s) : U_r;
   };
   const double U0 = stored();
   kick(s, 0.5 * dt);

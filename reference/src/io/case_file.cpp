@@ -36,6 +36,7 @@ struct Field {
       for (const auto& c : choices) s += " \"" + c + "\"";
       return s;
     }
+    if (std::isinf(lo) && std::isinf(hi)) return "any finite number";
     auto num = [](double v) { return std::isinf(v) ? std::string(v < 0 ? "-inf" : "inf") : fmt::format("{}", v); };
     return fmt::format("{}{}, {}{}", lo_open ? "(" : "[", num(lo), num(hi), hi_open ? ")" : "]");
   }
@@ -62,11 +63,11 @@ std::vector<Field> schema(Params& P) {
       {"scene", "top_plate_mass", &sc.top_plate_mass, 0, inf, true, true},
       {"scene", "pressure", &sc.pressure, 0, inf, true, true},
       {"scene", "seed", &sc.seed, 0, 9.2e18},
-      {"contact", "normal", &c.normal, 0, 0, false, false, {"hooke", "hertz"}},
+      {"contact", "normal", &c.normal, 0, 0, false, false, {"hooke", "hertz", "hertz_material"}},
       {"contact", "k_n", &c.k_n, 0, inf, true, true},
       {"contact", "e", &c.e, 0, 1, true, false},
       {"contact", "clamp", &c.clamp},
-      {"contact", "damping", &c.damping, 0, 0, false, false, {"restitution", "mass_velocity"}},
+      {"contact", "damping", &c.damping, 0, 0, false, false, {"restitution", "mass_velocity", "tsuji"}},
       {"contact", "gamma_n", &c.gamma_n, 0, inf, false, true},
       {"contact", "mu", &c.mu, 0, 10},
       {"contact", "kt_over_kn", &c.kt_over_kn, 0, 10, true, false},
@@ -75,6 +76,9 @@ std::vector<Field> schema(Params& P) {
       {"contact", "mu_r", &c.mu_r, 0, 10},
       {"contact", "k_r", &c.k_r, 0, inf, false, true},
       {"contact", "gamma_r", &c.gamma_r, 0, inf, false, true},
+      {"contact", "tangential", &c.tangential, 0, 0, false, false, {"history", "mindlin"}},
+      {"contact", "gamma_t_ratio", &c.gamma_t_ratio, 0, inf, false, true},
+      {"contact", "lammps_coefficients", &c.lammps_coefficients},
       {"drive", "k_m", &dr.k_m, 0, inf, false, true},
       {"drive", "V_d", &dr.V_d, 0, inf, false, true},
       {"integrate", "dt", &in.dt, 0, inf, true, true},
@@ -116,6 +120,9 @@ std::vector<Field> schema(Params& P) {
       {"campaign", "workers", &P.campaign.workers, 0, 1024},
       {"output", "dir", &o.dir},
       {"output", "prefix", &o.prefix},
+      {"gravity", "x", &P.gravity.x},
+      {"gravity", "y", &P.gravity.y},
+      {"gravity", "z", &P.gravity.z},
   };
 }
 
@@ -167,6 +174,54 @@ std::vector<double> number_list(const toml::node& v, const std::string& name, do
     out.push_back(d);
   }
   return out;
+}
+
+WallParams parse_wall(const toml::table& t, const std::string& src, std::size_t k) {
+  WallParams w;
+  const std::string at = fmt::format("wall[{}].", k);
+  for (auto&& [key, node] : t) {
+    const std::string name = at + std::string(key.str());
+    if (key == "z") {
+      if (!node.is_number() || !std::isfinite(*node.value<double>()))
+        fail(src, "key '" + name + "' must be a finite number (the wall's height)");
+      w.z = *node.value<double>();
+    } else if (key == "side") {
+      const auto v = node.value<std::string>();
+      if (!v || (*v != "floor" && *v != "ceiling")) fail(src, "key '" + name + "' must be one of \"floor\" \"ceiling\"");
+      w.side = *v;
+    } else if (key == "material") {
+      if (!node.is_integer() || *node.value<std::int64_t>() < 1 || *node.value<std::int64_t>() > 4)
+        fail(src, "key '" + name + "' must be an integer in [1, 4] (a [[material]], 1-based)");
+      w.material = int(*node.value<std::int64_t>());
+    } else {
+      fail(src, "unknown key '" + name + "' (accepted: z, side, material)");
+    }
+  }
+  return w;
+}
+
+MaterialParams parse_material(const toml::table& t, const std::string& src, std::size_t k) {
+  MaterialParams m;
+  const std::string at = fmt::format("material[{}].", k);
+  bool has_E = false, has_nu = false;
+  for (auto&& [key, node] : t) {
+    const std::string name = at + std::string(key.str());
+    if (key == "E") {
+      if (!node.is_number() || !(*node.value<double>() > 0) || !std::isfinite(*node.value<double>()))
+        fail(src, "key '" + name + "' must be a number in (0, inf) (Young's modulus)");
+      m.E = *node.value<double>();
+      has_E = true;
+    } else if (key == "nu") {
+      if (!node.is_number() || !(*node.value<double>() > -1.0 && *node.value<double>() < 0.5))
+        fail(src, "key '" + name + "' must be a number in (-1, 0.5) (Poisson's ratio)");
+      m.nu = *node.value<double>();
+      has_nu = true;
+    } else {
+      fail(src, "unknown key '" + name + "' (accepted: E, nu)");
+    }
+  }
+  if (!has_E || !has_nu) fail(src, "[[material]] " + std::to_string(k) + " needs both E and nu");
+  return m;
 }
 
 ReplicaSet parse_replica_set(const toml::table& t, const std::string& src, std::size_t k) {
@@ -249,15 +304,30 @@ void validate(const Params& P, const std::string& src) {
                           P.scene.Lx, P.scene.Ly, 2 * r_list));
   if (P.scene.plate_roughness >= P.scene.d)
     fail(src, fmt::format("scene.plate_roughness = {} must be in [0, scene.d = {})", P.scene.plate_roughness, P.scene.d));
-  if (P.scene.plate_block_overlap >= P.scene.d || P.integrate.max_overlap > P.scene.plate_block_overlap)
-    fail(src, fmt::format("integrate.max_overlap = {} must not exceed scene.plate_block_overlap = {} (< scene.d): "
-                          "the guard is what keeps grains from crossing a plate",
-                          P.integrate.max_overlap, P.scene.plate_block_overlap));
+  if (P.scene.plate_block_overlap >= P.scene.d)
+    fail(src, fmt::format("scene.plate_block_overlap = {} must be below scene.d = {}", P.scene.plate_block_overlap,
+                          P.scene.d));
   if (0.5 * P.scene.plate_roughness >= P.scene.d - P.scene.plate_block_overlap)
     fail(src, "scene.plate_roughness / 2 must be below scene.d - scene.plate_block_overlap");
   if (P.contact.gamma_n > 0 && P.contact.damping != "mass_velocity")
     fail(src, fmt::format("contact.gamma_n = {} needs contact.damping = \"mass_velocity\" (with \"restitution\" eta "
                           "comes from contact.e per pair)", P.contact.gamma_n));
+  const bool material = P.contact.normal == "hertz_material";
+  if (material != (P.contact.damping == "tsuji"))
+    fail(src, "contact.normal = \"hertz_material\" takes contact.damping = \"tsuji\", and tsuji only hertz_material");
+  if (material && P.materials.empty())
+    fail(src, "contact.normal = \"hertz_material\" needs its materials: [[material]] tables with E and nu (1 to 4)");
+  if (P.materials.size() > 4) fail(src, fmt::format("{} [[material]] tables: accepted 1 to 4", P.materials.size()));
+  if (P.contact.tangential == "mindlin" && !material)
+    fail(src, "contact.tangential = \"mindlin\" composes with contact.normal = \"hertz_material\" only");
+  if (material && P.contact.mu > 0 && P.contact.tangential != "mindlin")
+    fail(src, "contact.normal = \"hertz_material\" with contact.mu > 0 takes contact.tangential = \"mindlin\"");
+  for (std::size_t k = 0; k < P.walls.size(); ++k)
+    if (material && P.walls[k].material > int(P.materials.size()))
+      fail(src, fmt::format("wall[{}].material = {}: accepted [1, {}] (the [[material]] tables)", k, P.walls[k].material,
+                            P.materials.size()));
+  if (P.contact.lammps_coefficients && P.contact.normal != "hertz")
+    fail(src, "contact.lammps_coefficients = true gives gran/hertz/history's coefficients: it needs contact.normal = \"hertz\"");
   if (P.contact.rolling == "sds" && !(P.contact.mu > 0))
     fail(src, "contact.rolling = \"sds\" needs contact.mu > 0: the rolling law acts on spins, and grains spin only "
               "with the tangential history");
@@ -298,12 +368,24 @@ Params parse_case_text(const std::string& text, const std::string& src, bool sto
   const std::vector<Field> fields = schema(P);
   for (auto&& [sec_key, sec_node] : tbl) {
     const std::string sec(sec_key.str());
+    if (sec == "material") {
+      const auto* arr = sec_node.as_array();
+      if (!arr || !arr->is_array_of_tables()) fail(src, "'material' must be an array of tables [[material]]");
+      for (std::size_t k = 0; k < arr->size(); ++k) P.materials.push_back(parse_material(*arr->get(k)->as_table(), src, k));
+      continue;
+    }
+    if (sec == "wall") {
+      const auto* arr = sec_node.as_array();
+      if (!arr || !arr->is_array_of_tables()) fail(src, "'wall' must be an array of tables [[wall]]");
+      for (std::size_t k = 0; k < arr->size(); ++k) P.walls.push_back(parse_wall(*arr->get(k)->as_table(), src, k));
+      continue;
+    }
     std::string known;
     bool section_known = false;
     for (const auto& f : fields)
       if (sec == f.section) { section_known = true; known += (known.empty() ? "" : ", ") + std::string(f.key); }
     if (!section_known)
-      fail(src, "unknown section [" + sec + "] (accepted: scene, contact, drive, integrate, prepare, run, rattler, replica, campaign, output)");
+      fail(src, "unknown section [" + sec + "] (accepted: scene, contact, drive, integrate, prepare, run, rattler, replica, campaign, output, gravity, [[wall]], [[material]])");
     if (!sec_node.is_table()) fail(src, "'" + sec + "' must be a [section] table");
     for (auto&& [key, node] : *sec_node.as_table()) {
       if (sec == "campaign" && key == "set") {
@@ -373,6 +455,14 @@ nlohmann::json params_to_json(const Params& P0) {
     if (r.first_slip > 0) j["campaign"]["set"][n]["first_slip"] = r.first_slip;
     if (r.order != "time") j["campaign"]["set"][n]["order"] = r.order;
   }
+  if (!P.walls.empty()) {  // written only when set, as the sets' keys
+    j["wall"] = nlohmann::json::array();
+    for (const auto& w : P.walls) j["wall"].push_back({{"z", w.z}, {"side", w.side}, {"material", w.material}});
+  }
+  if (!P.materials.empty()) {
+    j["material"] = nlohmann::json::array();
+    for (const auto& m : P.materials) j["material"].push_back({{"E", m.E}, {"nu", m.nu}});
+  }
   return j;
 }
 
@@ -421,6 +511,17 @@ std::string params_to_toml(const Params& P0) {
     out += "deltas = " + list(r.deltas) + "\n";
     out += "qs = " + list(r.qs) + "\n";
     if (r.tau_max > 0) out += "tau_max = " + num(r.tau_max) + "    # this set's replicas (0: replica.tau_max)\n";
+  }
+  for (const auto& w : P.walls) {
+    out += "\n[[wall]]    # a flat wall normal to z\n";
+    out += "z = " + num(w.z) + "\n";
+    out += "side = \"" + w.side + "\"    # \"floor\": grains above it; \"ceiling\": below\n";
+    out += fmt::format("material = {}    # hertz_material: its [[material]], 1-based\n", w.material);
+  }
+  for (const auto& m : P.materials) {
+    out += "\n[[material]]    # hertz_material: Young's modulus and Poisson's ratio\n";
+    out += "E = " + num(m.E) + "\n";
+    out += "nu = " + num(m.nu) + "\n";
   }
   return out;
 }

@@ -44,11 +44,12 @@ struct ArraySpec {
   Ptr<double> f64 = nullptr;
   Ptr<Body> u8 = nullptr;
   Ptr<std::uint64_t> u64 = nullptr;
-  const char* type() const { return f64 ? "f64" : u8 ? "u8" : "u64"; }
-  std::size_t count() const { return f64 ? f64->size() : u8 ? u8->size() : u64->size(); }
-  std::size_t element_bytes() const { return f64 ? 8 : u8 ? 1 : 8; }
+  Ptr<std::uint8_t> bytes = nullptr;  // small indices (the particles' materials), "u8" too
+  const char* type() const { return f64 ? "f64" : (u8 || bytes) ? "u8" : "u64"; }
+  std::size_t count() const { return f64 ? f64->size() : u8 ? u8->size() : bytes ? bytes->size() : u64->size(); }
+  std::size_t element_bytes() const { return f64 ? 8 : (u8 || bytes) ? 1 : 8; }
   void* data() const {
-    return f64 ? (void*)f64->data() : u8 ? (void*)u8->data() : (void*)u64->data();
+    return f64 ? (void*)f64->data() : u8 ? (void*)u8->data() : bytes ? (void*)bytes->data() : (void*)u64->data();
   }
 };
 // The arrays a checkpoint holds; ids (import-lammps' particle ids) only when
@@ -72,6 +73,13 @@ std::vector<ArraySpec<S>> arrays_of(S& s, std::uint32_t version = kCheckpointVer
   if (ids) a.push_back(A{"ids", nullptr, nullptr, &s.ids});
   if (s.contact.sizes == contact::Sizes::per_particle)  // version 4: each particle's radius and mass
     for (A r : {A{"radius", &p.radius}, A{"mass", &p.mass}}) a.push_back(r);
+  if (s.contact.n_materials > 1)  // version 4: each particle's material
+    a.push_back(A{"material", nullptr, nullptr, nullptr, &p.material});
+  if (!s.walls.empty()) {  // version 4: the walls' contact histories
+    a.push_back(A{"wall_history_pair", nullptr, nullptr, &s.wall_history.pair});
+    a.push_back(A{"wall_history_xi", &s.wall_history.xi});
+    if (s.contact.rolling_on()) a.push_back(A{"wall_history_roll", &s.wall_history.roll});
+  }
   return a;
 }
 
@@ -91,6 +99,17 @@ nlohmann::json contact_table_json(const contact::ContactModel& c) {
   if (c.sizes == contact::Sizes::per_particle)  // version 4
     j["per_particle"] = {{"reach", c.reach}, {"inv_mass_kind", c.inv_mass_kind}, {"zeta", c.zeta},
                          {"gamma_n", c.gamma_n}};
+  if (c.normal == contact::Normal::hertz_material) {  // version 4: the materials and their pairs' constants
+    nlohmann::json m = nlohmann::json::array(), pairs = nlohmann::json::array();
+    for (int a = 0; a < c.n_materials; ++a) {
+      m.push_back({c.materials[std::size_t(a)].E, c.materials[std::size_t(a)].nu});
+      for (int b = 0; b < c.n_materials; ++b)
+        pairs.push_back({c.material_pairs[std::size_t(a)][std::size_t(b)].k_hertz,
+                         c.material_pairs[std::size_t(a)][std::size_t(b)].k_mindlin});
+    }
+    j["materials"] = {{"E_nu", m}, {"pairs", pairs}, {"tsuji_e", c.tsuji_e}, {"tsuji_alpha", c.tsuji_alpha},
+                      {"gamma_t_ratio", c.gamma_t_ratio}, {"mindlin", c.mindlin}};
+  }
   return j;
 }
 contact::ContactModel contact_table_from_json(const nlohmann::json& j) {
@@ -110,6 +129,24 @@ contact::ContactModel contact_table_from_json(const nlohmann::json& j) {
     pp.at("inv_mass_kind").get_to(c.inv_mass_kind);
     c.zeta = pp.at("zeta");
     c.gamma_n = pp.at("gamma_n");
+  }
+  if (j.contains("materials")) {
+    const auto& mt = j.at("materials");
+    const auto& E_nu = mt.at("E_nu");
+    c.n_materials = int(E_nu.size());
+    if (c.n_materials < 1 || c.n_materials > contact::kMaxMaterials || mt.at("pairs").size() != E_nu.size() * E_nu.size())
+      throw std::invalid_argument("materials: 1 to 4, with a constant pair for every two of them");
+    for (int a = 0; a < c.n_materials; ++a) {
+      c.materials[std::size_t(a)] = {E_nu.at(std::size_t(a)).at(0).get<double>(), E_nu.at(std::size_t(a)).at(1).get<double>()};
+      for (int b = 0; b < c.n_materials; ++b) {
+        const auto& pr = mt.at("pairs").at(std::size_t(a * c.n_materials + b));
+        c.material_pairs[std::size_t(a)][std::size_t(b)] = {pr.at(0).get<double>(), pr.at(1).get<double>()};
+      }
+    }
+    c.tsuji_e = mt.at("tsuji_e");
+    c.tsuji_alpha = mt.at("tsuji_alpha");
+    c.gamma_t_ratio = mt.at("gamma_t_ratio");
+    c.mindlin = mt.at("mindlin");
   }
   c.check();
   return c;
@@ -133,7 +170,13 @@ nlohmann::json scalars_of(const System& s) {
                     {"E_slide", s.last.E_slide}, {"n_sliding", s.last.n_sliding}, {"n_near_limit", s.last.n_near_limit},
                     {"U_rolling", s.last.U_rolling}, {"P_rolling", s.last.P_rolling},
                     {"E_slide_rolling", s.last.E_slide_rolling}}}};
-  if (s.box.periodic_z()) j["Lz"] = s.box.Lz;  // version 3 only
+  if (s.box.periodic_z()) j["Lz"] = s.box.Lz;  // version 3 (and 4)
+  if (!s.walls.empty()) {  // version 4, written only then
+    j["walls"] = nlohmann::json::array();
+    for (const Wall& w : s.walls) j["walls"].push_back({{"z", w.z}, {"side", w.side}, {"material", w.material}});
+    j["n_wall_history"] = s.wall_history.size();
+  }
+  if (gravity_on(s)) j["gravity"] = {s.gravity[0], s.gravity[1], s.gravity[2]};
   // a box whose periodic ranges do not start at 0 (an imported state's): written only then
   if (s.box.xlo != 0.0 || s.box.ylo != 0.0 || s.box.zlo != 0.0) j["box_lo"] = {s.box.xlo, s.box.ylo, s.box.zlo};
   j["scene"] = scene_name(s.scene);
@@ -142,8 +185,11 @@ nlohmann::json scalars_of(const System& s) {
 }
 
 // The oldest version that holds the state (docs in checkpoint.hpp).
+bool needs_version_4(const System& s) {
+  return s.contact.sizes == contact::Sizes::per_particle || !s.walls.empty() || gravity_on(s);
+}
 std::uint32_t version_for(const System& s) {
-  if (s.contact.sizes == contact::Sizes::per_particle) return 4u;
+  if (needs_version_4(s)) return 4u;
   return s.box.periodic_z() ? 3u : 2u;
 }
 
@@ -152,6 +198,13 @@ void restore_scalars(System& s, const nlohmann::json& j) {
   TopPlate& T = s.top;
   const auto& t = j.at("top");
   s.box.Lx = j.at("Lx"); s.box.Ly = j.at("Ly"); s.box.Lz = j.value("Lz", 0.0);
+  s.walls.clear();
+  if (j.contains("walls"))
+    for (const auto& w : j.at("walls")) {
+      s.walls.push_back(Wall{w.at("z").get<double>(), w.at("side").get<int>(), w.value("material", 0)});
+      if (s.walls.back().side != 1 && s.walls.back().side != -1) throw nlohmann::json::other_error::create(501, "a wall's side is +1 or -1", nullptr);
+    }
+  if (j.contains("gravity")) for (int q = 0; q < 3; ++q) s.gravity[q] = j.at("gravity").at(q).get<double>();
   if (j.contains("box_lo")) { s.box.xlo = j["box_lo"].at(0); s.box.ylo = j["box_lo"].at(1); s.box.zlo = j["box_lo"].at(2); }
   s.n_grains = j.at("n_grains"); s.bottom_begin = j.at("bottom_begin"); s.bottom_end = j.at("bottom_end");
   T.present = t.at("present"); T.M = t.at("M"); T.X = t.at("X"); T.Z = t.at("Z"); T.VX = t.at("VX");
@@ -250,6 +303,7 @@ Checkpoint parse_checkpoint(const std::string& b, const std::string& src) {
     const std::size_t n = c.header.at("system").at("n_particles");
     const std::size_t n_top = s.top.end - s.top.begin;
     const std::size_t n_hist = c.header.at("system").value("n_history", std::size_t(0));
+    const std::size_t n_wall_hist = c.header.at("system").value("n_wall_history", std::size_t(0));
     std::size_t at = fixed + hdr_bytes;
     const auto& listed = c.header.at("arrays");
     auto specs = arrays_of(s, version, sys.value("ids", false));
@@ -262,6 +316,8 @@ Checkpoint parse_checkpoint(const std::string& b, const std::string& src) {
                                  : name == "ids"          ? n
                                  : name == "history_pair" ? n_hist
                                  : name == "history_xi" || name == "history_roll" ? 3 * n_hist
+                                 : name == "wall_history_pair" ? n_wall_hist
+                                 : name == "wall_history_xi" || name == "wall_history_roll" ? 3 * n_wall_hist
                                                                                   : n;  // radius, mass too
       if (listed[k].at("name") != a.name || listed[k].at("type") != a.type() || count != expect)
         refuse(src, fmt::format("array '{}' has {} entries, expected {}", a.name, count, expect));
@@ -269,6 +325,7 @@ Checkpoint parse_checkpoint(const std::string& b, const std::string& src) {
       if (at + bytes > total) refuse(src, "arrays run past the end of the file");
       if (a.f64) a.f64->resize(count);
       else if (a.u8) a.u8->resize(count);
+      else if (a.bytes) a.bytes->resize(count);
       else a.u64->resize(count);
       if (bytes) std::memcpy(a.data(), b.data() + at, bytes);
       if (a.u8)
@@ -290,9 +347,22 @@ Checkpoint parse_checkpoint(const std::string& b, const std::string& src) {
     }
     if (version < 2 && c.params.contact.mu > 0) refuse(src, "a version 1 checkpoint cannot hold friction");
     const bool own = s.contact.sizes == contact::Sizes::per_particle;
-    if (own != (version >= 4))
-      refuse(src, fmt::format("format version {} {} per-particle sizes (version 4 holds them, versions 1 to 3 do not)",
-                              version, own ? "with" : "without"));
+    if (needs_version_4(s) != (version >= 4))
+      refuse(src, fmt::format("format version {} {} per-particle sizes, walls or gravity (version 4 holds them, "
+                              "versions 1 to 3 do not)", version, needs_version_4(s) ? "with" : "without"));
+    if (!s.walls.empty() && (!own || s.box.periodic_z()))
+      refuse(src, "walls need the state's own sizes and a box open in z");
+    for (std::uint8_t mat : s.p.material)
+      if (int(mat) >= s.contact.n_materials) refuse(src, "a particle's material is not one of the contact table's");
+    for (const Wall& w : s.walls)
+      if (s.contact.normal == contact::Normal::hertz_material && w.material >= s.contact.n_materials)
+        refuse(src, "a wall's material is not one of the contact table's");
+    for (std::size_t k = 0; k < s.wall_history.size(); ++k) {
+      const std::uint64_t key = s.wall_history.pair[k];
+      if ((key >> 32) >= s.n_grains || (key & 0xffffffffu) >= s.walls.size() ||
+          (k > 0 && s.wall_history.pair[k - 1] >= key))
+        refuse(src, "wall contact history keys are not ascending (grain, wall) pairs");
+    }
     if ((version == 3) != (s.box.periodic_z() && !own) || !std::isfinite(s.box.Lz))
       refuse(src, fmt::format("format version {} with Lz = {} (version 3 holds a periodic z, Lz > 0; versions 1 and 2 "
                               "an open one; version 4 either)", version, s.box.Lz));

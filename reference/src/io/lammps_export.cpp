@@ -16,21 +16,40 @@ namespace {
 std::string data_file(const System& s) {
   const Particles& p = s.p;
   const double d = s.contact.d;
-  const double density = s.m / (M_PI * d * d * d / 6.0);  // every particle has mass m
+  const double density = s.m / (M_PI * d * d * d / 6.0);  // equal spheres: every particle has mass m
+  const bool own = own_sizes(s);
+  // Own sizes: each particle's diameter; a grain's own mass; a top-plate
+  // member its share of M (fix rigid sums them); a fixed sphere (frozen, its
+  // mass unused) the grains' unit density.
+  const std::size_t n_top = s.top.end - s.top.begin;
+  auto diameter_of = [&](std::size_t i) { return own ? 2.0 * p.radius[i] : d; };
+  auto density_of = [&](std::size_t i) {
+    if (!own) return density;
+    const double di = 2.0 * p.radius[i], vol = M_PI * di * di * di / 6.0;
+    if (p.body[i] == Body::grain) return p.mass[i] / vol;
+    if (p.body[i] == Body::top_plate) return s.top.M / double(n_top) / vol;
+    return s.m / (M_PI * d * d * d / 6.0);
+  };
   const bool pz = s.box.periodic_z();
   double zlo = 1e300, zhi = -1e300;
   for (double z : p.z) { zlo = std::min(zlo, z); zhi = std::max(zhi, z); }
   const Box& b = s.box;
-  if (pz) { zlo = b.zlo; zhi = b.zlo + b.Lz; } else { zlo -= 2 * d; zhi += 2 * d; }
+  const double reach = s.contact.max_contact_distance();
+  if (pz) { zlo = b.zlo; zhi = b.zlo + b.Lz; } else { zlo -= 2 * reach; zhi += 2 * reach; }
   std::string data = "LAMMPS data file written by granref " GRANREF_VERSION "\n\n";
-  data += fmt::format("{} atoms\n3 atom types\n\n", p.size());
+  // atom types: granref's body kinds (1 grain, 2 fixed, 3 top plate), or
+  // with materials (hertz_material, grains only) material k as type k + 1
+  const bool by_material = s.contact.normal == contact::Normal::hertz_material;
+  const int n_types = by_material ? s.contact.n_materials : 3;
+  auto type_of = [&](std::size_t i) { return by_material ? (p.material.empty() ? 0 : int(p.material[i])) + 1 : int(p.body[i]) + 1; };
+  data += fmt::format("{} atoms\n{} atom types\n\n", p.size(), n_types);
   data += fmt::format("{} {} xlo xhi\n{} {} ylo yhi\n{} {} zlo zhi\n\nAtoms # sphere\n\n", b.xlo, b.xlo + b.Lx, b.ylo,
                       b.ylo + b.Ly, zlo, zhi);
   // Image flags: the unwrapped positions, so that xcm(top,x) (the spring's
   // anchor) and fix rigid see the plate whole after members crossed a face.
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double ix = b.image(p.x[i], 0), iy = b.image(p.y[i], 1), iz = b.image(p.z[i], 2);
-    data += fmt::format("{} {} {} {} {} {} {} {} {} {}\n", particle_id(s, i), int(p.body[i]) + 1, d, density,
+    data += fmt::format("{} {} {} {} {} {} {} {} {} {}\n", particle_id(s, i), type_of(i), diameter_of(i), density_of(i),
                         b.wrap(p.x[i], 0), b.wrap(p.y[i], 1), b.wrap(p.z[i], 2), (long long)ix, (long long)iy,
                         (long long)iz);
   }
@@ -45,15 +64,23 @@ std::string data_file(const System& s) {
 // Both codes' boundary line: periodic in x and y; z periodic as the box's, else open (m).
 std::string boundary(const System& s) { return fmt::format("boundary p p {}\n", s.box.periodic_z() ? "p" : "m"); }
 
-// Both codes' decks read the data file and name the groups by granref's body kinds.
+// Both codes' decks read the data file and name the groups by granref's
+// body kinds; with materials (grains only) grains are every type, and
+// grains_k those of material k.
 constexpr const char* read_and_group =
     "read_data scene.data\ngroup grains type 1\ngroup bottom type 2\ngroup top type 3\n";
+std::string read_and_group_of(const System& s) {
+  if (s.contact.normal != contact::Normal::hertz_material) return read_and_group;
+  std::string out = "read_data scene.data\ngroup grains type 1:" + std::to_string(s.contact.n_materials) + "\n";
+  for (int k = 0; k < s.contact.n_materials; ++k) out += fmt::format("group grains_{} type {}\n", k, k + 1);
+  return out + "group bottom empty\ngroup top empty\n";
+}
 
 // What follows the pair style in both codes' decks: neighbours, the step, the
 // plate, the integration, the dump and the run.
 // liggghts: LIGGGHTS' older dialect (one dump format for the whole row, no thermo keyword time).
 std::string deck_tail(const System& s, const Params& P, long long steps, long long dump_every, long long series_every,
-                      bool liggghts) {
+                      bool liggghts, const std::string& walls_and_gravity = "") {
   const std::size_t n_top = s.top.end - s.top.begin;
   // The spring end starts at X_end; X there is the top plate's centre of mass,
   // granref's X is its reference point: the offset is the members' mean offset.
@@ -61,8 +88,12 @@ std::string deck_tail(const System& s, const Params& P, long long steps, long lo
   for (double o : s.top.ox) ox += o / double(n_top);
   const bool has_top = n_top > 0, has_fixed = s.bottom_end > s.bottom_begin;  // a collision scene: no top plate
   std::string deck;
-  deck += fmt::format("neighbor {} bin\nneigh_modify delay 0 every 1 check yes exclude type 2 2 exclude type 3 3\n",
-                      P.integrate.skin);
+  // (the plates' own pairs excluded; with materials the types are materials, and there are no plates)
+  if (s.contact.normal == contact::Normal::hertz_material)
+    deck += fmt::format("neighbor {} bin\nneigh_modify delay 0 every 1 check yes\n", P.integrate.skin);
+  else
+    deck += fmt::format("neighbor {} bin\nneigh_modify delay 0 every 1 check yes exclude type 2 2 exclude type 3 3\n",
+                        P.integrate.skin);
   deck += fmt::format("timestep {}\n", P.integrate.dt);
   if (has_top) {
     // The plate's unwrapped centre of mass. LAMMPS' fix rigid keeps its
@@ -85,6 +116,7 @@ std::string deck_tail(const System& s, const Params& P, long long steps, long lo
     }
   }
   deck += "fix move grains nve/sphere\n";
+  deck += walls_and_gravity;
   // Frozen: the pair style then takes m_eff = m against these, as granref's immovable spheres.
   if (has_fixed) deck += "fix still bottom freeze\n";
   if (dump_every > 0) {
@@ -125,37 +157,117 @@ LammpsExport write_scene(const System& s, const std::string& dir, const std::str
 // gamma_t / gamma_n) and rolling sds (k_r, gamma_r, mu_r); it rotates the
 // histories and puts the tangential torque's lever at R - delta/2 where
 // granref projects and uses R (docs/model.md "Rolling resistance").
-std::string pair_style(const contact::ContactModel& c, double gamma_n) {
+// The walls (fix wall/gran, the pair style's law: wall_style and its
+// arguments) and gravity (fix gravity), in granref's order: the walls'
+// forces after the pairs', gravity last.
+std::string material_law(const contact::ContactModel& c, int a, int b, bool explicit_pair);
+// (With materials one fix per wall and material: LAMMPS' fix wall/gran has
+// one law for every atom of its group.)
+std::string walls_and_gravity(const System& s, const std::string& wall_law) {
+  std::string out;
+  const bool by_material = s.contact.normal == contact::Normal::hertz_material;
+  for (std::size_t w = 0; w < s.walls.size(); ++w) {
+    const Wall& wall = s.walls[w];
+    const std::string plane = fmt::format("zplane {} {}", wall.side > 0 ? fmt::format("{}", wall.z) : "NULL",
+                                          wall.side > 0 ? "NULL" : fmt::format("{}", wall.z));
+    if (!by_material) {
+      out += fmt::format("fix wall{} grains wall/gran {} {}\n", w, wall_law, plane);
+      continue;
+    }
+    for (int k = 0; k < s.contact.n_materials; ++k)
+      out += fmt::format("fix wall{}_{} grains_{} wall/gran granular {} {}\n", w, k, k,
+                         material_law(s.contact, k, wall.material, true), plane);
+  }
+  if (gravity_on(s)) {
+    const double g = std::sqrt(s.gravity[0] * s.gravity[0] + s.gravity[1] * s.gravity[1] + s.gravity[2] * s.gravity[2]);
+    out += fmt::format("fix gravity grains gravity {} vector {} {} {}\n", g, s.gravity[0], s.gravity[1], s.gravity[2]);
+  }
+  return out;
+}
+
+// pair granular's arguments for the materials a and b of hertz_material
+// (the damping's coefficient: tsuji takes the restitution e itself).
+// explicit: E and 8 G* given as E = 2 E*, nu = 0 and k_t (a wall's fix, and
+// a pair of two materials: LAMMPS mixes neither as granref does).
+std::string material_law(const contact::ContactModel& c, int a, int b, bool explicit_pair) {
+  const contact::MaterialPair& mp = c.material_pairs[std::size_t(a)][std::size_t(b)];
+  const contact::Material& A = c.materials[std::size_t(a)];
+  const bool own = a == b && !explicit_pair;
+  const std::string normal = own ? fmt::format("hertz/material {} {} {}", A.E, c.tsuji_e, A.nu)
+                                 : fmt::format("hertz/material {} {} 0.0", 2.0 * (0.75 * mp.k_hertz), c.tsuji_e);
+  const std::string tangential =
+      c.friction() ? fmt::format("tangential mindlin {} {} {}", own ? std::string("NULL") : fmt::format("{}", mp.k_mindlin),
+                                 c.gamma_t_ratio, c.tangential.mu)
+                   : std::string("tangential linear_nohistory 0.0 0.0");
+  return normal + " damping tsuji " + tangential + (c.clamp ? " limit_damping" : "");
+}
+
+// The pair style's deck lines and, for fix wall/gran, the same law's
+// wall style and arguments.
+struct PairStyle {
+  std::string lines, wall;
+};
+PairStyle pair_style(const contact::ContactModel& c, double gamma_n) {
   const auto& tan = c.tangential;
+  // gran/* and pair granular's mass_velocity take one gamma_n for every pair;
+  // granref's restitution damping of grains of their own sizes gives each
+  // pair its own (eta = 2 zeta sqrt(m_eff k_n)).
+  if (c.sizes == contact::Sizes::per_particle && c.damping == contact::Damping::restitution)
+    throw LawNotExported("export-lammps: grains of their own sizes with contact.damping = \"restitution\" give every "
+                         "pair its own gamma_n = 2 zeta sqrt(k_n / m_eff), which LAMMPS' one gamma_n cannot express; "
+                         "set contact.damping = \"mass_velocity\"");
+  if (c.normal == contact::Normal::hertz_material) {
+    if (c.rolling_on())
+      throw LawNotExported("export-lammps: hertz_material with rolling is not exported (pair granular turns psi keeping "
+                           "its length, granref projects it)");
+    // One pair_coeff per pair of materials (types k + 1). For k == l, LAMMPS
+    // mixes (4/3) E* and 8 G* from the material's own E and nu as granref
+    // does; for k != l its mixing differs (no 4/3, geometric means of 8 G*),
+    // so the pair is given as a material of E = 2 E*, nu = 0 (whose own E* is
+    // E*) and the tangential stiffness 8 G* explicitly.
+    std::string lines = "pair_style granular\n";
+    for (int a = 0; a < c.n_materials; ++a)
+      for (int b = a; b < c.n_materials; ++b)
+        lines += fmt::format("pair_coeff {} {} {}\n", a + 1, b + 1, material_law(c, a, b, a != b));
+    return {lines, ""};
+  }
   if (c.rolling_on()) {
     if (c.normal != contact::Normal::hooke)
       throw LawNotExported("export-lammps: a rolling model is exported with pair granular's hooke only");
-    return fmt::format("pair_style granular\npair_coeff * * hooke {} {} tangential linear_history {} {} {} "
-                       "damping mass_velocity rolling sds {} {} {}\n",
-                       c.k_n, gamma_n, tan.k_t, tan.gamma_t / gamma_n, tan.mu, c.roll.k_r, c.roll.gamma_r, c.roll.mu_r);
+    const std::string law = fmt::format("hooke {} {} tangential linear_history {} {} {} damping mass_velocity rolling sds "
+                                        "{} {} {}", c.k_n, gamma_n, tan.k_t, tan.gamma_t / gamma_n, tan.mu, c.roll.k_r,
+                                        c.roll.gamma_r, c.roll.mu_r);
+    return {"pair_style granular\npair_coeff * * " + law + "\n", "granular " + law};
   }
   if (c.normal == contact::Normal::hertz) {
     const double f = 2.0 / c.d;
-    return fmt::format("pair_style gran/hertz/history {} {} {} {} {} 1\npair_coeff * *\n", f * c.k_n, f * tan.k_t,
-                       f * gamma_n, f * tan.gamma_t, tan.mu);
+    const std::string law = fmt::format("{} {} {} {} {} 1", f * c.k_n, f * tan.k_t, f * gamma_n, f * tan.gamma_t, tan.mu);
+    return {"pair_style gran/hertz/history " + law + "\npair_coeff * *\n", "hertz/history " + law};
   }
-  if (c.friction())  // Silbert's law: shear history, k_t, gamma_t per unit m_eff, Coulomb mu (dampflag 1)
-    return fmt::format("pair_style gran/hooke/history {} {} {} {} {} 1\npair_coeff * *\n", c.k_n, tan.k_t, gamma_n,
-                       tan.gamma_t, tan.mu);
-  return fmt::format("pair_style gran/hooke {} 0.0 {} 0.0 0.0 0\npair_coeff * *\n", c.k_n, gamma_n);
+  if (c.friction()) {  // Silbert's law: shear history, k_t, gamma_t per unit m_eff, Coulomb mu (dampflag 1)
+    const std::string law = fmt::format("{} {} {} {} {} 1", c.k_n, tan.k_t, gamma_n, tan.gamma_t, tan.mu);
+    return {"pair_style gran/hooke/history " + law + "\npair_coeff * *\n", "hooke/history " + law};
+  }
+  const std::string law = fmt::format("{} 0.0 {} 0.0 0.0 0", c.k_n, gamma_n);
+  return {"pair_style gran/hooke " + law + "\npair_coeff * *\n", "hooke " + law};
 }
 
 }  // namespace
 
 LammpsExport export_lammps(const System& s, const Params& P, const std::string& dir, long long steps,
                            long long dump_every, long long series_every) {
-  const double gamma_n = s.contact.eta_grain_grain() / s.contact.m_eff_grain_grain();
+  if (s.contact.normal == contact::Normal::hertz_material && (s.bottom_end > s.bottom_begin || s.top.present))
+    throw LawNotExported("export-lammps: hertz_material is exported for grains and walls only (its atom types are "
+                         "its materials): this state has fixed spheres or a top plate");
+  // the grain-grain gamma_n of the tables; with own sizes the one mass_velocity gamma_n
+  const double gamma_n = own_sizes(s) ? s.contact.gamma_n : s.contact.eta_grain_grain() / s.contact.m_eff_grain_grain();
   std::string deck;
   deck += fmt::format("# granref {}: a granref state, for LAMMPS (docs/validation-of-other-codes.md)\n", GRANREF_VERSION);
   deck += "units lj\natom_style sphere\ndimension 3\n" + boundary(s) + "newton on\ncomm_modify vel yes\n";
-  deck += read_and_group;
-  deck += pair_style(s.contact, gamma_n);
-  deck += deck_tail(s, P, steps, dump_every, series_every, false);
+  deck += read_and_group_of(s);
+  const PairStyle style = pair_style(s.contact, gamma_n);
+  deck += style.lines;
+  deck += deck_tail(s, P, steps, dump_every, series_every, false, walls_and_gravity(s, style.wall));
   LammpsExport out = write_scene(s, dir, deck);
   out.gamma_n = gamma_n;
   return out;
@@ -164,6 +276,9 @@ LammpsExport export_lammps(const System& s, const Params& P, const std::string& 
 LammpsExport export_liggghts(const System& s, const Params& P, const std::string& dir, long long steps,
                              long long dump_every, long long series_every) {
   const auto& t = s.contact;
+  if (own_sizes(s) || !s.walls.empty() || gravity_on(s))
+    throw LawNotExported("export-liggghts: grains of their own sizes, walls and gravity are exported to LAMMPS only "
+                         "(LIGGGHTS' absolute damping is one eta per pair of atom types)");
   // Per pair of atom types (1 grain, 2 fixed, 3 top plate) as granref's table has them.
   auto matrix = [&](const char* name, auto value) {
     std::string m = fmt::format("fix {0} all property/global {0} peratomtypepair {1}", name, n_body_kinds);

@@ -49,6 +49,10 @@ Ledger ledger(const System& s) {
     l.U_r = s.last.U_rolling;
     l.E_total += l.U_r;
   }
+  if (gravity_on(s)) {  // likewise with gravity
+    l.U_gravity = gravity_potential(s);
+    l.E_total += l.U_gravity;
+  }
   l.residual = l.E_total - s.E0;
   return l;
 }

@@ -1,5 +1,6 @@
 #include "granref/scene/scene.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -34,6 +35,10 @@ void check_scene_state(const System& s, SceneKind kind) {
   const bool own = s.contact.sizes == contact::Sizes::per_particle;
   if (own != !p.radius.empty() || (own && (p.radius.size() != n || p.mass.size() != n)) || (!own && !p.mass.empty()))
     fail("per-particle sizes need a radius and a mass for every particle, and the contact table's sizes per_particle");
+  if (s.contact.n_materials > 1 && p.material.size() != n)
+    fail("a contact table of several materials needs every particle's material");
+  for (std::uint8_t m : p.material)
+    if (int(m) >= std::max(1, s.contact.n_materials)) fail(fmt::format("a particle's material {} is not one of the table's", int(m)));
   if (own)
     for (std::size_t i = 0; i < n; ++i)
       if (!(p.radius[i] > 0.0 && p.mass[i] > 0.0 && 2.0 * p.radius[i] <= s.contact.reach))

@@ -1,4 +1,5 @@
 #include "granref/contact/dispatch.hpp"
+#include "granref/contact/hertz_material.hpp"
 #include "granref/scene/stick_slip.hpp"
 
 #include <algorithm>
@@ -7,17 +8,42 @@
 #include <stdexcept>
 #include <string>
 
+#include <fmt/format.h>
+
+#include "granref/core/errors.hpp"
 #include "granref/core/random.hpp"
 #include "granref/scene/plate.hpp"
 
 namespace granref {
 
-contact::ContactModel contact_model_for(const SceneParams& sc, const ContactParams& c) {
+contact::ContactModel contact_model_for(const SceneParams& sc, const ContactParams& c,
+                                        const std::vector<MaterialParams>& materials) {
+  // gran/hertz/history's coefficients given: granref's are these times d/2 (contact/hertz.hpp)
+  const double f = c.lammps_coefficients ? 0.5 * sc.d : 1.0;
   // inverse masses by body kind: grain 1/m, bottom plate 0 (fixed), top plate 1/M
-  contact::ContactModel m = contact::make_model(sc.d, c.k_n, c.e, c.clamp, {1.0 / sc.m, 0.0, 1.0 / sc.top_plate_mass},
-                                                contact::parse_damping(c.damping), c.gamma_n);
+  contact::ContactModel m = contact::make_model(sc.d, f * c.k_n, c.e, c.clamp, {1.0 / sc.m, 0.0, 1.0 / sc.top_plate_mass},
+                                                contact::parse_damping(c.damping), f * c.gamma_n);
   m.normal = contact::parse_normal(c.normal);
-  m.with_friction(c.mu, c.kt_over_kn, c.gamma_t);
+  m.with_friction(c.mu, c.kt_over_kn, f * c.gamma_t);
+  if (m.normal == contact::Normal::hertz_material) {
+    // pairs of materials (hertz_material.hpp); the particles' own sizes
+    // replace the reach (a state of equal spheres: each of diameter d)
+    m.sizes = contact::Sizes::per_particle;
+    m.reach = sc.d;
+    m.n_materials = int(materials.size());
+    for (std::size_t a = 0; a < materials.size() && a < std::size_t(contact::kMaxMaterials); ++a) {
+      m.materials[a] = {materials[a].E, materials[a].nu};
+      for (std::size_t b = 0; b < materials.size() && b < std::size_t(contact::kMaxMaterials); ++b) {
+        const auto &A = materials[a], &B = materials[b];
+        m.material_pairs[a][b] = {4.0 / 3.0 * contact::effective_modulus(A.E, A.nu, B.E, B.nu),
+                                  8.0 * contact::effective_shear_modulus(A.E, A.nu, B.E, B.nu)};
+      }
+    }
+    m.tsuji_e = c.e;
+    m.tsuji_alpha = contact::tsuji_alpha(c.e);
+    m.gamma_t_ratio = c.gamma_t_ratio;
+    m.mindlin = c.tangential == "mindlin";
+  }
   if (contact::parse_rolling(c.rolling) == contact::Rolling::sds) m.with_rolling(c.mu_r, c.k_r, c.gamma_r);
   m.check();
   return m;
@@ -25,7 +51,20 @@ contact::ContactModel contact_model_for(const SceneParams& sc, const ContactPara
 
 Box box_for(const SceneParams& sc) { return Box{sc.Lx, sc.Ly}; }
 
-StickSlipSpec stick_slip_spec(const Params& P) { return StickSlipSpec{P.scene, P.contact, P.prepare.spacing}; }
+StickSlipSpec stick_slip_spec(const Params& P) {
+  if (!P.walls.empty() || P.gravity.x != 0.0 || P.gravity.y != 0.0 || P.gravity.z != 0.0)
+    throw InputError("[gravity] and [[wall]]: the stick-slip scene has neither (its plates are its walls, the pressure "
+                     "its load); they are for imported states (granref import-lammps)");
+  // (a state of the stick-slip scene only: an imported one has no plates to cross)
+  if (P.integrate.max_overlap > P.scene.plate_block_overlap)
+    throw InputError(fmt::format("integrate.max_overlap = {} must not exceed scene.plate_block_overlap = {}: in the "
+                                 "stick-slip scene the guard is what keeps grains from crossing a plate",
+                                 P.integrate.max_overlap, P.scene.plate_block_overlap));
+  if (P.contact.normal == "hertz_material")
+    throw InputError("contact.normal = \"hertz_material\": the stick-slip scene is of the paper's spheres, one size and "
+                     "k_n; material constants are for imported states (granref import-lammps) and validate's cases");
+  return StickSlipSpec{P.scene, P.contact, P.prepare.spacing};
+}
 
 System build(const StickSlipSpec& ss) {
   const SceneParams& sc = ss.scene;

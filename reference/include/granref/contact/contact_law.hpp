@@ -37,10 +37,12 @@
 #include <type_traits>
 
 #include "granref/contact/hertz.hpp"
+#include "granref/contact/hertz_material.hpp"
 #include "granref/contact/power_dashpot.hpp"
 #include "granref/contact/rolling_sds.hpp"
 #include "granref/contact/spring_dashpot.hpp"
 #include "granref/contact/tangential_history.hpp"
+#include "granref/contact/tangential_mindlin.hpp"
 #include "granref/core/contact_history.hpp"
 #include "granref/core/system.hpp"
 
@@ -62,7 +64,11 @@ struct Nothing {};
 // Per-pair inputs, by slot.
 struct NormalInputs { double eta; };          // the normal dashpot's coefficient
 struct TangentialInputs { double m_eff; };    // reduced mass, for the tangential dashpot
-struct SizeInputs { double R_i, R_j, R_eff; }; // per-particle sizes: the lever arms and R_i R_j / (R_i + R_j)
+struct SizeInputs { double R_i, R_j, R_eff; }; // per-particle sizes: the radii and R_i R_j / (R_i + R_j)
+struct MaterialInputs {                      // hertz_material: the pair of materials' (4/3) E* and 8 G*, and
+  double k_hertz, k_mindlin;                 // how the tangential force's lever arms shorten with delta:
+  double lever_shift;                        // R - lever_shift delta (pair granular: 1/2 between spheres,
+};                                           // 0 at a wall, as fix wall/gran granular)
 
 // Per-pair outputs, by slot. Without friction only the normal part exists
 // (zeroing ~20 unused doubles per contact cost the frictionless loop 80%).
@@ -103,20 +109,29 @@ struct OwnRadii {
   double distance(std::size_t i, std::size_t j) const { return radius[i] + radius[j]; }
 };
 
-template <Sizes kSizes, Normal kNormal, bool kPowerDashpot, bool kFriction, bool kRolling>
+template <Sizes kSizes, Normal kNormal, bool kPowerDashpot, Tangential kTangential, bool kRolling>
 struct Law {
   static constexpr Sizes sizes = kSizes;
   static constexpr Normal normal = kNormal;
   static constexpr bool power_dashpot = kPowerDashpot;
-  static constexpr bool friction = kFriction;
+  static constexpr Tangential tangential = kTangential;
+  static constexpr bool friction = kTangential != Tangential::none;
   static constexpr bool rolling = kRolling;
   static constexpr bool own_radii = kSizes == Sizes::per_particle;
-  static constexpr int history_width = (kFriction ? 3 : 0) + (kRolling ? 3 : 0);
-  static_assert(!kRolling || kFriction, "the rolling law needs the tangential history (spins)");
+  static constexpr bool material = kNormal == Normal::hertz_material;
+  static constexpr int history_width = (friction ? 3 : 0) + (kRolling ? 3 : 0);
+  static_assert(!kRolling || friction, "the rolling law needs the tangential history (spins)");
+  static_assert(!material || own_radii, "hertz_material needs the particles' own radii (R* per pair)");
+  static_assert((kTangential == Tangential::mindlin) <= material, "mindlin composes with hertz_material");
 
+ private:
+  static constexpr bool kFriction = friction;
+
+ public:
   struct Inputs : NormalInputs,
-                  std::conditional_t<kFriction, TangentialInputs, Nothing<1>>,
-                  std::conditional_t<own_radii, SizeInputs, Nothing<2>> {};
+                  std::conditional_t<kFriction || material, TangentialInputs, Nothing<1>>,
+                  std::conditional_t<own_radii, SizeInputs, Nothing<2>>,
+                  std::conditional_t<material, MaterialInputs, Nothing<6>> {};
   struct Result : NormalResult,
                   std::conditional_t<kFriction, TangentialResult_, Nothing<3>>,
                   std::conditional_t<kFriction && own_radii, TorqueOnJ, Nothing<4>>,
@@ -129,16 +144,48 @@ struct Law {
   }
   // The pair's inputs: its constants (ContactModel::pair_constants, cached
   // per candidate by the cell list) and, with per-particle sizes, its radii.
-  static Inputs inputs(const PairConstants& c, const Particles& p, std::size_t i, std::size_t j) {
+  static Inputs inputs(const ContactModel& m, const PairConstants& c, const Particles& p, std::size_t i,
+                       std::size_t j) {
     Inputs in;
     in.eta = c.eta;
-    if constexpr (kFriction) in.m_eff = c.m_eff;
+    if constexpr (kFriction || material) in.m_eff = c.m_eff;
     if constexpr (own_radii) {
       in.R_i = p.radius[i];
       in.R_j = p.radius[j];
       in.R_eff = in.R_i * in.R_j / (in.R_i + in.R_j);
     } else {
       (void)p; (void)i; (void)j;
+    }
+    if constexpr (material) {
+      const MaterialPair& mp = m.material_pair(p, i, j);
+      in.k_hertz = mp.k_hertz;
+      in.k_mindlin = mp.k_mindlin;
+      in.lever_shift = 0.5;
+    } else {
+      (void)m;
+    }
+    return in;
+  }
+
+  // A grain of radius R_i against a flat wall (engine/walls.hpp): the wall's
+  // radius and mass infinite, so m_eff is the grain's (c.m_eff), R_eff = R_i,
+  // and the wall's side of the contact neither moves nor spins (R_j = 0 in
+  // the surfaces' relative velocity). A law of equal spheres has no radii:
+  // its states get their own sizes before they get walls (walls.hpp).
+  static Inputs wall_inputs(const ContactModel& m, const PairConstants& c, double R_i, int material_i,
+                            int material_wall) {
+    Inputs in;
+    in.eta = c.eta;
+    if constexpr (kFriction || material) in.m_eff = c.m_eff;
+    if constexpr (own_radii) { in.R_i = R_i; in.R_j = 0.0; in.R_eff = R_i; }
+    else (void)R_i;
+    if constexpr (material) {
+      const MaterialPair& mp = m.material_pairs[std::size_t(material_i)][std::size_t(material_wall)];
+      in.k_hertz = mp.k_hertz;
+      in.k_mindlin = mp.k_mindlin;
+      in.lever_shift = 0.0;
+    } else {
+      (void)m; (void)material_i; (void)material_wall;
     }
     return in;
   }
@@ -147,9 +194,15 @@ struct Law {
   // new contact); dt: the time over which they advance (0: observe only).
   static inline Result evaluate(const ContactModel& law, const PairKinematics& k, const Inputs& in, const double* w_i,
                                 const double* w_j, const double* xi_old, const double* roll_old, double dt) {
-    double s_hertz = 1.0;
+    double s_hertz = 1.0, a_contact = 0.0, eta_at = 0.0;
     Evaluation e;
-    if constexpr (kNormal == Normal::hertz) {
+    if constexpr (material) {
+      const HertzMaterialEvaluation h =
+          hertz_material_tsuji(k.delta, k.v_n, in.k_hertz, in.R_eff, in.m_eff, law.tsuji_alpha, law.clamp);
+      e = h.e;
+      a_contact = h.a;
+      eta_at = h.eta;
+    } else if constexpr (kNormal == Normal::hertz) {
       // sqrt(delta/d) for equal spheres of diameter d; with their own radii
       // 2 sqrt(delta R_eff)/d, LAMMPS' sqrt(delta R_eff) in granref's unit
       // (hertz.hpp), i.e. sqrt(delta / (d^2 / (4 R_eff)))
@@ -167,7 +220,7 @@ struct Law {
     out.P_n = e.P;
     if constexpr (!kFriction) {
       out.f[0] = e.f_n * k.n[0]; out.f[1] = e.f_n * k.n[1]; out.f[2] = e.f_n * k.n[2];
-      (void)w_i; (void)w_j; (void)xi_old; (void)roll_old; (void)dt; (void)s_hertz;
+      (void)w_i; (void)w_j; (void)xi_old; (void)roll_old; (void)dt; (void)s_hertz; (void)a_contact; (void)eta_at;
     } else {
       // R_i w_i + R_j w_j: for equal spheres R (w_i + w_j), R = d/2
       double wsum[3];
@@ -177,23 +230,42 @@ struct Law {
         const double R = 0.5 * law.d;
         for (int q = 0; q < 3; ++q) wsum[q] = R * (w_i[q] + w_j[q]);
       }
-      TangentialParams tp = law.tangential;
-      if constexpr (kNormal == Normal::hertz) {  // Silbert's model H: k_t and gamma_t scale as the normal law
-        tp.k_t *= s_hertz;
-        tp.gamma_t *= s_hertz;
+      TangentialResult t;
+      if constexpr (kTangential == Tangential::mindlin) {  // k_t = 8 G* a, its dashpot a multiple of the normal one's
+        const MindlinInputs mi{in.k_mindlin * a_contact, law.gamma_t_ratio * eta_at, law.tangential.mu};
+        t = tangential_mindlin(mi, k.n, k.dv, k.v_n, wsum, e.f_n, xi_old, dt);
+      } else {
+        TangentialParams tp = law.tangential;
+        if constexpr (kNormal == Normal::hertz) {  // Silbert's model H: k_t and gamma_t scale as the normal law
+          tp.k_t *= s_hertz;
+          tp.gamma_t *= s_hertz;
+        }
+        t = tangential_history(tp, k.n, k.dv, k.v_n, wsum, e.f_n, in.m_eff, xi_old, dt);
+        (void)a_contact; (void)eta_at;
       }
-      const TangentialResult t = tangential_history(tp, k.n, k.dv, k.v_n, wsum, e.f_n, in.m_eff, xi_old, dt);
       out.f[0] = e.f_n * k.n[0] + t.Fx; out.f[1] = e.f_n * k.n[1] + t.Fy; out.f[2] = e.f_n * k.n[2] + t.Fz;
-      // -R n x F_t on each sphere, R its own radius
+      // -R n x F_t on each sphere, R its lever arm: its own radius (gran/*),
+      // or with hertz_material pair granular's R - delta/2 (R at a wall)
       const double cx = k.n[1] * t.Fz - k.n[2] * t.Fy, cy = k.n[2] * t.Fx - k.n[0] * t.Fz, cz = k.n[0] * t.Fy - k.n[1] * t.Fx;
-      const double R_i = own_radii ? radius_i(in) : 0.5 * law.d;
-      out.torque[0] = -R_i * cx;
-      out.torque[1] = -R_i * cy;
-      out.torque[2] = -R_i * cz;
+      double lever_i, lever_j = 0.0;
+      if constexpr (material) {
+        lever_i = in.R_i - in.lever_shift * k.delta;
+        lever_j = in.R_j - in.lever_shift * k.delta;
+      } else if constexpr (own_radii) {
+        lever_i = in.R_i;
+        lever_j = in.R_j;
+      } else {
+        lever_i = 0.5 * law.d;
+      }
+      out.torque[0] = -lever_i * cx;
+      out.torque[1] = -lever_i * cy;
+      out.torque[2] = -lever_i * cz;
       if constexpr (own_radii) {
-        out.torque_j[0] = -in.R_j * cx;
-        out.torque_j[1] = -in.R_j * cy;
-        out.torque_j[2] = -in.R_j * cz;
+        out.torque_j[0] = -lever_j * cx;
+        out.torque_j[1] = -lever_j * cy;
+        out.torque_j[2] = -lever_j * cz;
+      } else {
+        (void)lever_j;
       }
       out.U_t = t.U_t; out.P_t = t.P_t; out.E_slide = t.E_slide;
       out.xi[0] = t.xi[0]; out.xi[1] = t.xi[1]; out.xi[2] = t.xi[2];
@@ -275,10 +347,6 @@ struct Law {
   }
 
  private:
-  static double radius_i(const Inputs& in) {
-    if constexpr (own_radii) return in.R_i;
-    else { (void)in; return 0.0; }
-  }
   static const double* torque_on_j(const Result& r) {
     if constexpr (kFriction && own_radii) return r.torque_j;
     else if constexpr (kFriction) return r.torque;

@@ -21,27 +21,33 @@ namespace granref::contact {
 template <class F>
 decltype(auto) dispatch(const ContactModel& m, F&& f) {
   m.check();
+  constexpr Tangential none = Tangential::none, history = Tangential::history, mindlin = Tangential::mindlin;
   const bool power = m.damping == Damping::power;
   if (m.sizes == Sizes::per_particle) {  // the power dashpot is the toy model's, of equal spheres (check())
     constexpr Sizes S = Sizes::per_particle;
-    if (m.normal == Normal::hertz) {
-      if (!m.friction()) return f(Law<S, Normal::hertz, false, false, false>{});
-      if (!m.rolling_on()) return f(Law<S, Normal::hertz, false, true, false>{});
-      return f(Law<S, Normal::hertz, false, true, true>{});
+    if (m.normal == Normal::hertz_material) {
+      if (!m.friction()) return f(Law<S, Normal::hertz_material, false, none, false>{});
+      if (!m.rolling_on()) return f(Law<S, Normal::hertz_material, false, mindlin, false>{});
+      return f(Law<S, Normal::hertz_material, false, mindlin, true>{});
     }
-    if (!m.friction()) return f(Law<S, Normal::hooke, false, false, false>{});
-    if (!m.rolling_on()) return f(Law<S, Normal::hooke, false, true, false>{});
-    return f(Law<S, Normal::hooke, false, true, true>{});
+    if (m.normal == Normal::hertz) {
+      if (!m.friction()) return f(Law<S, Normal::hertz, false, none, false>{});
+      if (!m.rolling_on()) return f(Law<S, Normal::hertz, false, history, false>{});
+      return f(Law<S, Normal::hertz, false, history, true>{});
+    }
+    if (!m.friction()) return f(Law<S, Normal::hooke, false, none, false>{});
+    if (!m.rolling_on()) return f(Law<S, Normal::hooke, false, history, false>{});
+    return f(Law<S, Normal::hooke, false, history, true>{});
   }
   constexpr Sizes U = Sizes::uniform;
   if (m.normal == Normal::hertz) {
-    if (!m.friction()) return f(Law<U, Normal::hertz, false, false, false>{});
-    if (!m.rolling_on()) return f(Law<U, Normal::hertz, false, true, false>{});
-    return f(Law<U, Normal::hertz, false, true, true>{});
+    if (!m.friction()) return f(Law<U, Normal::hertz, false, none, false>{});
+    if (!m.rolling_on()) return f(Law<U, Normal::hertz, false, history, false>{});
+    return f(Law<U, Normal::hertz, false, history, true>{});
   }
-  if (!m.friction()) return power ? f(Law<U, Normal::hooke, true, false, false>{}) : f(Law<U, Normal::hooke, false, false, false>{});
-  if (!m.rolling_on()) return power ? f(Law<U, Normal::hooke, true, true, false>{}) : f(Law<U, Normal::hooke, false, true, false>{});
-  return power ? f(Law<U, Normal::hooke, true, true, true>{}) : f(Law<U, Normal::hooke, false, true, true>{});
+  if (!m.friction()) return power ? f(Law<U, Normal::hooke, true, none, false>{}) : f(Law<U, Normal::hooke, false, none, false>{});
+  if (!m.rolling_on()) return power ? f(Law<U, Normal::hooke, true, history, false>{}) : f(Law<U, Normal::hooke, false, history, false>{});
+  return power ? f(Law<U, Normal::hooke, true, history, true>{}) : f(Law<U, Normal::hooke, false, history, true>{});
 }
 
 

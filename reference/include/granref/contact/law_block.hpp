@@ -45,8 +45,13 @@ struct NormalLanes {
   double eta[kBlock];
   double f[3][kBlock], delta[kBlock], U_n[kBlock], P_n[kBlock];
 };
-struct TangentialLanes {
+struct MassLanes {
   double m_eff[kBlock];
+};
+struct MaterialLanes {
+  double k_hertz[kBlock], k_mindlin[kBlock], lever_shift[kBlock];
+};
+struct TangentialLanes {
   double w_i[3][kBlock], w_j[3][kBlock], xi0[3][kBlock];
   double torque[3][kBlock], xi[3][kBlock];
   double U_t[kBlock], P_t[kBlock], E_slide[kBlock], sliding[kBlock], near_limit[kBlock];
@@ -64,6 +69,8 @@ struct RollingLanes {
 
 template <class L>
 struct LawBlock : NormalLanes,
+                  std::conditional_t<L::friction || L::material, MassLanes, Nothing<14>>,
+                  std::conditional_t<L::material, MaterialLanes, Nothing<15>>,
                   std::conditional_t<L::friction, TangentialLanes, Nothing<10>>,
                   std::conditional_t<L::own_radii, SizeLanes, Nothing<11>>,
                   std::conditional_t<L::friction && L::own_radii, TorqueOnJLanes, Nothing<12>>,
@@ -85,8 +92,11 @@ struct LawBlock : NormalLanes,
     dx[m] = sx; dy[m] = sy; dz[m] = sz; r2[m] = sr2;
     for (int q = 0; q < 3; ++q) dv[q][m] = dv_[q];
     this->eta[m] = in.eta;
+    if constexpr (L::friction || L::material) this->m_eff[m] = in.m_eff;
+    if constexpr (L::material) {
+      this->k_hertz[m] = in.k_hertz; this->k_mindlin[m] = in.k_mindlin; this->lever_shift[m] = in.lever_shift;
+    }
     if constexpr (L::friction) {
-      this->m_eff[m] = in.m_eff;
       for (int q = 0; q < 3; ++q) {
         this->w_i[q][m] = w_i_[q];
         this->w_j[q][m] = w_j_[q];
@@ -120,8 +130,11 @@ struct LawBlock : NormalLanes,
       in.eta = this->eta[q];
       const double *w_i_ = nullptr, *w_j_ = nullptr, *xi0_ = nullptr, *roll0_ = nullptr;
       double wi[3], wj[3], x0[3], p0[3];
+      if constexpr (L::friction || L::material) in.m_eff = this->m_eff[q];
+      if constexpr (L::material) {
+        in.k_hertz = this->k_hertz[q]; in.k_mindlin = this->k_mindlin[q]; in.lever_shift = this->lever_shift[q];
+      }
       if constexpr (L::friction) {
-        in.m_eff = this->m_eff[q];
         for (int d = 0; d < 3; ++d) { wi[d] = this->w_i[d][q]; wj[d] = this->w_j[d][q]; x0[d] = this->xi0[d][q]; }
         w_i_ = wi; w_j_ = wj; xi0_ = x0;
       }

@@ -32,30 +32,51 @@ namespace granref::contact {
 // The spheres' sizes: one diameter d for all (the paper's scenes), or each
 // particle's own radius and (grains) mass (Particles::radius, ::mass).
 enum class Sizes { uniform, per_particle };
-enum class Normal { hooke, hertz };
-enum class Damping { restitution, mass_velocity, power };
-enum class Tangential { none, history };
+enum class Normal { hooke, hertz, hertz_material };
+enum class Damping { restitution, mass_velocity, power, tsuji };
+enum class Tangential { none, history, mindlin };
 enum class Rolling { none, sds };
 
 // Names as in case files and checkpoints.
-inline const char* name_of(Normal n) { return n == Normal::hooke ? "hooke" : "hertz"; }
-inline const char* name_of(Damping d) {
-  return d == Damping::restitution ? "restitution" : d == Damping::mass_velocity ? "mass_velocity" : "power";
+inline const char* name_of(Normal n) {
+  return n == Normal::hooke ? "hooke" : n == Normal::hertz ? "hertz" : "hertz_material";
 }
-inline const char* name_of(Tangential t) { return t == Tangential::none ? "none" : "history"; }
+inline const char* name_of(Damping d) {
+  return d == Damping::restitution ? "restitution" : d == Damping::mass_velocity ? "mass_velocity"
+                                                   : d == Damping::power         ? "power"
+                                                                                 : "tsuji";
+}
+inline const char* name_of(Tangential t) {
+  return t == Tangential::none ? "none" : t == Tangential::history ? "history" : "mindlin";
+}
 inline const char* name_of(Rolling r) { return r == Rolling::none ? "none" : "sds"; }
 inline Normal parse_normal(const std::string& s) {
   if (s == "hooke") return Normal::hooke;
   if (s == "hertz") return Normal::hertz;
-  throw std::invalid_argument("unknown normal model '" + s + "' (accepted: hooke, hertz)");
+  if (s == "hertz_material") return Normal::hertz_material;
+  throw std::invalid_argument("unknown normal model '" + s + "' (accepted: hooke, hertz, hertz_material)");
 }
 // The damping a case file may choose (power is set by the toy model's scene).
 inline Damping parse_damping(const std::string& s) {
   if (s == "restitution") return Damping::restitution;
   if (s == "mass_velocity") return Damping::mass_velocity;
   if (s == "power") return Damping::power;
-  throw std::invalid_argument("unknown damping '" + s + "' (accepted: restitution, mass_velocity)");
+  if (s == "tsuji") return Damping::tsuji;
+  throw std::invalid_argument("unknown damping '" + s + "' (accepted: restitution, mass_velocity, tsuji)");
 }
+
+// Materials (hertz_material, tangential mindlin): each its Young's modulus E
+// and Poisson's ratio nu; a particle's material is Particles::material (0
+// when empty), a wall's its own. Per pair of materials the constants the
+// laws take: (4/3) E* and 8 G* (contact/hertz_material.hpp).
+inline constexpr int kMaxMaterials = 4;
+struct Material {
+  double E = 0.0, nu = 0.0;
+};
+struct MaterialPair {
+  double k_hertz = 0.0;    // (4/3) E*
+  double k_mindlin = 0.0;  // 8 G*
+};
 inline Rolling parse_rolling(const std::string& s) {
   if (s == "none") return Rolling::none;
   if (s == "sds") return Rolling::sds;
@@ -84,6 +105,7 @@ struct PairConstants {
 
 struct ContactModel {
   Sizes sizes = Sizes::uniform;
+  bool mindlin = false;  // with mu > 0, the tangential slot is mindlin (hertz_material) instead of history
   Normal normal = Normal::hooke;
   Damping damping = Damping::restitution;
   Rolling rolling = Rolling::none;
@@ -106,6 +128,14 @@ struct ContactModel {
   std::array<double, n_body_kinds> inv_mass_kind{};
   double zeta = 0.0;
   double gamma_n = 0.0;
+  // hertz_material: the materials, their pairs' constants, Tsuji's alpha of
+  // contact.e and the tangential dashpot as a multiple of the normal one's eta.
+  int n_materials = 0;
+  std::array<Material, kMaxMaterials> materials{};
+  std::array<std::array<MaterialPair, kMaxMaterials>, kMaxMaterials> material_pairs{};
+  double tsuji_e = 0.0;      // the restitution tsuji_alpha is Tsuji's fit of (for LAMMPS, which takes e)
+  double tsuji_alpha = 0.0;
+  double gamma_t_ratio = 0.0;
 
   // The largest contact distance: the cell list's list radius less its skin.
   double max_contact_distance() const { return sizes == Sizes::per_particle ? reach : d; }
@@ -117,12 +147,35 @@ struct ContactModel {
     const double inv_a = a == Body::grain ? 1.0 / p.mass[i] : inv_mass_kind[int(a)];
     const double inv_b = b == Body::grain ? 1.0 / p.mass[j] : inv_mass_kind[int(b)];
     const double m = 1.0 / (inv_a + inv_b);
-    return {damping == Damping::mass_velocity ? m * gamma_n : 2.0 * zeta * std::sqrt(m * k_n), m};
+    return {eta_of_mass(m), m};
   }
+  // eta for a pair of reduced mass m (per-particle sizes): restitution, mass
+  // velocity; tsuji's depends on the overlap (the law computes it: 0 here).
+  double eta_of_mass(double m) const {
+    return damping == Damping::mass_velocity ? m * gamma_n
+           : damping == Damping::tsuji       ? 0.0
+                                             : 2.0 * zeta * std::sqrt(m * k_n);
+  }
+  // Grain i against a wall of infinite mass (engine/walls.hpp): the
+  // constants of a pair whose other sphere is immovable, m_eff = m_i.
+  PairConstants wall_constants(const Particles& p, std::size_t i) const {
+    if (sizes == Sizes::uniform) return {eta_of(Body::grain, Body::fixed), m_eff_of(Body::grain, Body::fixed)};
+    const double m = 1.0 / (1.0 / p.mass[i] + 0.0);
+    return {eta_of_mass(m), m};
+  }
+  // Particle i's radius: its own, or d/2.
+  double radius_of(const Particles& p, std::size_t i) const { return sizes == Sizes::per_particle ? p.radius[i] : 0.5 * d; }
   double eta_of(Body a, Body b) const { return eta[int(a)][int(b)]; }
   double m_eff_of(Body a, Body b) const { return m_eff[int(a)][int(b)]; }
   bool interacts_of(Body a, Body b) const { return interacts[int(a)][int(b)]; }
-  Tangential tangential_slot() const { return tangential.mu > 0.0 ? Tangential::history : Tangential::none; }
+  Tangential tangential_slot() const {
+    return tangential.mu > 0.0 ? (mindlin ? Tangential::mindlin : Tangential::history) : Tangential::none;
+  }
+  // The materials' pair constants of particles i and j (hertz_material).
+  const MaterialPair& material_pair(const Particles& p, std::size_t i, std::size_t j) const {
+    const int a = p.material.empty() ? 0 : p.material[i], b = p.material.empty() ? 0 : p.material[j];
+    return material_pairs[std::size_t(a)][std::size_t(b)];
+  }
   // Spins, torques and histories exist: the tangential history is on.
   bool friction() const { return tangential.mu > 0.0; }
   bool rolling_on() const { return rolling == Rolling::sds; }
@@ -167,6 +220,16 @@ struct ContactModel {
       throw std::invalid_argument("contact model: the power dashpot is the toy model's, of equal spheres only");
     if (sizes == Sizes::per_particle && !(reach > 0.0))
       throw std::invalid_argument("contact model: per-particle sizes need their largest contact distance (reach > 0)");
+    if ((normal == Normal::hertz_material) != (damping == Damping::tsuji))
+      throw std::invalid_argument("contact model: the hertz_material normal model takes the tsuji damping, and only it");
+    if (normal == Normal::hertz_material && sizes != Sizes::per_particle)
+      throw std::invalid_argument("contact model: hertz_material needs the particles' own sizes (R* per pair)");
+    if (normal == Normal::hertz_material && !(n_materials >= 1 && n_materials <= kMaxMaterials))
+      throw std::invalid_argument("contact model: hertz_material needs 1 to 4 materials");
+    if (mindlin && normal != Normal::hertz_material)
+      throw std::invalid_argument("contact model: the tangential mindlin composes with hertz_material only");
+    if (normal == Normal::hertz_material && friction() && !mindlin)
+      throw std::invalid_argument("contact model: hertz_material with friction takes the tangential mindlin");
   }
 };
 

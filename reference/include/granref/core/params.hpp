@@ -46,6 +46,19 @@ struct ContactParams {
   double mu_r = 0.0;               // rolling slider: the rolling torque is at most mu_r (d/4) |f_n|
   double k_r = 0.0;                // rolling stiffness (0: k_t)
   double gamma_r = 0.0;            // rolling damping (absolute, as LAMMPS' gamma_roll)
+  std::string tangential = "history";  // with mu > 0: "history" (Silbert's, k_t = kt_over_kn k_n) or "mindlin"
+                                   // (k_t = 8 G* a, with hertz_material)
+  double gamma_t_ratio = 0.0;      // mindlin: the tangential dashpot as a multiple of the normal one's eta
+                                   // (LAMMPS pair granular's x_gamma_t)
+  bool lammps_coefficients = false;  // hertz: k_n, gamma_n and gamma_t are gran/hertz/history's (granref's are
+                                   // these times d/2: its factor sqrt(delta/d) against LAMMPS' sqrt(delta d/4))
+};
+
+// A material (hertz_material, [[material]] tables): Young's modulus and
+// Poisson's ratio. Material k (1-based, in the order given) is that of a
+// LAMMPS atom type k, or of every particle when only one is given.
+struct MaterialParams {
+  double E = 0.0, nu = 0.0;
 };
 
 struct DriveParams {
@@ -155,6 +168,21 @@ struct OutputParams {
   std::string prefix = "run";      // file stem
 };
 
+// Gravity, the grains' acceleration (0: none). For imported states and the
+// field's benchmarks; the paper's scene has none.
+struct GravityParams {
+  double x = 0.0, y = 0.0, z = 0.0;
+};
+
+// A flat wall normal to z ([[wall]] tables): at height z, a "floor" (grains
+// above it) or a "ceiling" (grains below). For imported states and the
+// field's benchmarks; the paper's plates are its walls.
+struct WallParams {
+  double z = 0.0;
+  std::string side = "floor";
+  int material = 1;  // hertz_material: the wall's material, 1-based
+};
+
 struct Params;
 int rattler_min_contacts(const Params& P);
 
@@ -169,6 +197,9 @@ struct Params {
   ReplicaParams replica;
   CampaignParams campaign;
   OutputParams output;
+  GravityParams gravity;
+  std::vector<WallParams> walls;
+  std::vector<MaterialParams> materials;
 };
 
 // The rattler threshold z_min in use: rattler.min_contacts, or when it is 0

@@ -38,6 +38,8 @@ struct Particles {
   // a grain, its mass (others': by body kind); empty when every sphere has
   // the scene's diameter d and every grain its mass m.
   std::vector<double> radius, mass;
+  // Each particle's material (hertz_material: ContactModel::materials); empty: all 0.
+  std::vector<std::uint8_t> material;
 
   std::size_t size() const { return x.size(); }
   void add(double x0, double y0, double z0, Body b) {

@@ -40,6 +40,15 @@ struct ForceSummary {
   double U_rolling = 0.0;
   double P_rolling = 0.0;
   double E_slide_rolling = 0.0;
+  // The totals of another evaluation's contacts added (the walls' to the pairs').
+  void add(const ForceSummary& o) {
+    U_elastic += o.U_elastic; P_dissipation += o.P_dissipation;
+    max_overlap = max_overlap > o.max_overlap ? max_overlap : o.max_overlap;
+    n_contacts += o.n_contacts;
+    U_tangential += o.U_tangential; P_tangential += o.P_tangential; E_slide += o.E_slide;
+    n_sliding += o.n_sliding; n_near_limit += o.n_near_limit;
+    U_rolling += o.U_rolling; P_rolling += o.P_rolling; E_slide_rolling += o.E_slide_rolling;
+  }
 };
 
 // The top plate: a rigid body translating in x and z (y held). Its member
@@ -52,6 +61,17 @@ struct TopPlate {
   double FX_contact = 0.0, FZ_contact = 0.0;  // the contacts' part of it
   std::size_t begin = 0, end = 0;  // member particle range
   std::vector<double> ox, oy, oz;
+};
+
+// A rigid flat wall normal to z (the box is periodic in x and y): the grains
+// stay on its side, above it for a floor (side +1, normal +z), below it for a
+// ceiling (side -1, normal -z). A grain touches it when its centre is closer
+// than its radius; the contact is the law's own with the wall's radius and
+// mass infinite (engine/walls.hpp, docs/model.md "Walls and gravity").
+struct Wall {
+  double z = 0.0;
+  int side = +1;      // +1: a floor (grains above), -1: a ceiling (grains below)
+  int material = 0;   // hertz_material: the wall's material
 };
 
 struct System {
@@ -91,7 +111,15 @@ struct System {
   // engine's, before the top plate's total): the toy model's tethers. Not part
   // of a checkpoint; the paper's scene has none.
   std::function<void(System&)> external_forces;
+  // Flat walls and their contacts' histories (keys pair_key(grain, wall
+  // index), ascending), and gravity, the grains' acceleration (0: none). The
+  // paper's scene has neither.
+  std::vector<Wall> walls;
+  ContactHistory wall_history;
+  double gravity[3] = {0.0, 0.0, 0.0};
 };
+
+
 
 // Per-particle sizes or the scene's one: particle i's radius, grain i's mass
 // and moment of inertia (a solid sphere's, (2/5) m R^2).
@@ -100,6 +128,16 @@ inline double radius_of(const System& s, std::size_t i) { return own_sizes(s) ? 
 inline double mass_of(const System& s, std::size_t i) { return own_sizes(s) ? s.p.mass[i] : s.m; }
 inline double inertia_of(const System& s, std::size_t i) {
   return own_sizes(s) ? sphere_inertia(s.p.mass[i], 2.0 * s.p.radius[i]) : sphere_inertia(s.m, s.contact.d);
+}
+
+inline bool gravity_on(const System& s) { return s.gravity[0] != 0.0 || s.gravity[1] != 0.0 || s.gravity[2] != 0.0; }
+// Gravity's potential energy, -sum over grains m g . x (0 without gravity).
+inline double gravity_potential(const System& s) {
+  if (!gravity_on(s)) return 0.0;
+  double U = 0.0;
+  for (std::size_t i = 0; i < s.n_grains; ++i)
+    U -= mass_of(s, i) * (s.gravity[0] * s.p.x[i] + s.gravity[1] * s.p.y[i] + s.gravity[2] * s.p.z[i]);
+  return U;
 }
 
 // Gives every particle its own radius and (grains) mass: the contact model's

@@ -39,6 +39,8 @@ struct StepConfig {
 // Evaluates the forces of the current state and the plate's total force.
 // dt_history > 0: the contact histories advance by it and become the state's
 // (once per accepted step); 0: an observation, the history is not advanced.
+// With walls (engine/walls.hpp) their contacts' forces are added after the
+// engine's, their totals to s.last; with gravity m g on every grain.
 void evaluate_forces(System& s, Engine& engine, double dt_history = 0.0);
 // D_normal += dt P_n, D_tangential += dt P_t, D_slide += E_slide (s.last).
 void accumulate_dissipation_rates(System& s, double dt);

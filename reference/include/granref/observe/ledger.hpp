@@ -19,9 +19,14 @@
 namespace granref {
 
 // With a rolling model U_r (its springs' k_r |psi|^2 / 2) joins U_t in
-// E_total, and D_r (its dashpot and slider) is a fourth part of D.
+// E_total, and D_r (its dashpot and slider) is a fourth part of D. With
+// gravity U_gravity = -sum m g . x joins it too, and with walls their
+// contacts' energies and dissipation are the contacts' (U_elastic, D, ...).
+// The residual is then the telescoping dt^2 sum |F|^2/(8m) of the whole
+// force, gravity included.
 struct Ledger {
   double K_grains = 0, K_rot = 0, K_plate = 0, U_elastic = 0, U_t = 0, U_r = 0, U_spring = 0, U_pressure = 0;
+  double U_gravity = 0;  // -sum m g . x over the grains (with gravity)
   double D = 0, D_n = 0, D_t = 0, D_slide = 0, D_r = 0, W_drive = 0, E_total = 0, residual = 0;
 };
 

@@ -28,9 +28,12 @@ StickSlipSpec stick_slip_spec(const Params& P);
 // The box and the contact model of the scene: the one derivation of each
 // (build() puts them in the System; checkpoints of older versions re-derive them).
 Box box_for(const SceneParams& scene);
-contact::ContactModel contact_model_for(const SceneParams& scene, const ContactParams& contact);
+contact::ContactModel contact_model_for(const SceneParams& scene, const ContactParams& contact,
+                                        const std::vector<MaterialParams>& materials = {});
 inline Box box_for(const Params& P) { return box_for(P.scene); }
-inline contact::ContactModel contact_model_for(const Params& P) { return contact_model_for(P.scene, P.contact); }
+inline contact::ContactModel contact_model_for(const Params& P) {
+  return contact_model_for(P.scene, P.contact, P.materials);
+}
 
 // Grains placed without overlap between the two plates; nothing moves yet,
 // drive spring detached (k_m = 0), ledger not started.
