@@ -211,12 +211,24 @@ TEST_CASE("cell list matches reference on random polydisperse configurations", "
     Config c;
     c.box = s.box;
     c.skin = *in(0.01, 0.999) * (0.5 * s.box.Lx - s.contact.reach);
-    c.p = s.p;
     const double mu = *rc::gen::element(0.0, 0.3, 0.5, 1.0);
     const bool rolling = mu > 0 && *rc::gen::arbitrary<bool>();
     contact::ContactModel table = random_model(mu, rolling, false);
+    if (*rc::gen::inRange(0, 4) == 0) {  // Hertz-Mindlin from material constants, two materials
+      Params P;
+      P.contact.normal = "hertz_material";
+      P.contact.damping = "tsuji";
+      P.contact.mu = mu;
+      P.contact.tangential = "mindlin";
+      P.contact.gamma_t_ratio = *rc::gen::element(0.0, 0.5);
+      if (rolling) { P.contact.rolling = "sds"; P.contact.mu_r = 0.1; P.contact.k_r = 100.0; }
+      P.materials = {MaterialParams{1e4, 0.3}, MaterialParams{5e3, 0.25}};
+      table = contact_model_for(P);
+      for (std::size_t i = 0; i < s.p.size(); ++i) s.p.material.push_back(std::uint8_t(*rc::gen::inRange(0, 2)));
+    }
     table.sizes = contact::Sizes::per_particle;
     table.reach = s.contact.reach;
+    c.p = s.p;
     compare_engines(c, table, mu, rolling, random_history(c.p.size(), rolling), *rc::gen::element(0.0, 5e-3));
   });
 }

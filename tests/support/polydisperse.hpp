@@ -15,6 +15,7 @@
 #include "granref/contact/dispatch.hpp"
 #include "granref/core/random.hpp"
 #include "granref/core/system.hpp"
+#include "granref/scene/stick_slip.hpp"
 
 namespace granref::test {
 
@@ -26,6 +27,9 @@ struct PolydisperseSpec {
   double v_rms = 0.3, w_rms = 0.0;
   double k_n = 1000.0, e = 0.88, mu = 0.0;
   bool hertz = false, rolling = false;
+  // Hertz-Mindlin from material constants instead (two materials, grains alternating, mindlin with mu):
+  // E = 1e4 and 5e3 (contact time ~20 steps of 5e-3 at these speeds), nu 0.3 and 0.25, tsuji of e
+  bool material = false;
   double mu_r = 0.1;
   std::uint64_t seed = 1;
 };
@@ -72,6 +76,21 @@ inline System polydisperse_gas(const PolydisperseSpec& sp) {
   }
   s.n_grains = s.bottom_begin = s.bottom_end = s.p.size();
   give_own_sizes(s, radius, mass);
+  if (sp.material) {
+    Params P;
+    P.scene.d = 1.0;
+    P.contact.normal = "hertz_material";
+    P.contact.damping = "tsuji";
+    P.contact.e = sp.e;
+    P.contact.mu = sp.mu;
+    P.contact.tangential = "mindlin";
+    P.contact.gamma_t_ratio = 0.5;
+    if (sp.rolling) { P.contact.rolling = "sds"; P.contact.mu_r = sp.mu_r; P.contact.k_r = 100.0; }
+    P.materials = {MaterialParams{1e4, 0.3}, MaterialParams{5e3, 0.25}};
+    s.contact = contact_model_for(P);
+    give_own_sizes(s, s.p.radius, s.p.mass);
+    for (std::size_t i = 0; i < s.p.size(); ++i) s.p.material.push_back(std::uint8_t(i % 2));
+  }
   return s;
 }
 

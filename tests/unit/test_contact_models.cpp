@@ -40,7 +40,7 @@ BinaryCollisionSpec hertz_on_plate(double e, double v) {
 
 }  // namespace
 
-TEST_CASE("hertz: the undamped contact lasts its closed-form time, which scales as v^(-1/5)", "[contact]") {
+TEMPLATE_LIST_TEST_CASE("hertz: the undamped contact lasts its closed-form time, which scales as v^(-1/5)", "[contact]", test::EngineTypes) {
   for (double v : {0.01, 0.1, 1.0}) {
     INFO("impact speed " << v);
     BinaryCollisionSpec spec = hertz_on_plate(1.0, v);  // e = 1: eta = 0
@@ -48,7 +48,7 @@ TEST_CASE("hertz: the undamped contact lasts its closed-form time, which scales 
     const double dt = t_c / 2000;
     spec.gap = 0.25 * v * dt;
     System s = binary_collision(spec);
-    ReferenceEngine engine(EngineConfig{s.box, s.contact});
+    TestType engine(EngineConfig{s.box, s.contact});
     const StepConfig cfg{dt, 0.5};
     evaluate_forces(s, engine);
     long long in_contact = 0;
@@ -70,8 +70,8 @@ TEST_CASE("hertz: the undamped contact lasts its closed-form time, which scales 
         Approx(std::pow(100.0, 0.2)).epsilon(1e-12));
 }
 
-TEST_CASE("hertz: restitution against impact speed follows the continuous law, its jitter shrinking with dt",
-          "[contact]") {
+TEMPLATE_LIST_TEST_CASE("hertz: restitution against impact speed follows the continuous law, its jitter shrinking with dt",
+          "[contact]", test::EngineTypes) {
   // One discrete collision's restitution depends on where the contact begins
   // within a step (docs/design.md "Integrator"); over 32 starts spread
   // uniformly across a step the continuous law's value lies inside the range
@@ -87,7 +87,7 @@ TEST_CASE("hertz: restitution against impact speed follows the continuous law, i
     const double t_c = contact::hertz_contact_time(spec.k_n, spec.d, 1.0, v);
     double previous_jitter = INFINITY;
     for (int n : {20, 40, 80}) {
-      const PhaseAveragedRestitution r = phase_averaged_restitution(spec, t_c / n, 32, "reference");
+      const PhaseAveragedRestitution r = phase_averaged_restitution(spec, t_c / n, 32, TestType::kind);
       INFO("dt = t_c/" << n << ": continuous " << e_ref << ", discrete " << r.min << " .. " << r.max << ", mean " << r.mean);
       CHECK(r.min <= e_ref);
       CHECK(e_ref <= r.max);
@@ -156,10 +156,10 @@ PressedSphere pressed_sphere(double w0, double mu_r, double gamma_r, double F0 =
 }
 }  // namespace
 
-TEST_CASE("rolling sds: a spinning sphere slows at the slider's torque mu_r R_eff f_n / I", "[contact][rolling]") {
+TEMPLATE_LIST_TEST_CASE("rolling sds: a spinning sphere slows at the slider's torque mu_r R_eff f_n / I", "[contact][rolling]", test::EngineTypes) {
   const double mu_r = 0.1, w0 = 10.0, dt = 5e-3;
   PressedSphere p = pressed_sphere(w0, mu_r, 0.0);
-  ReferenceEngine engine(EngineConfig{p.s.box, p.s.contact});
+  TestType engine(EngineConfig{p.s.box, p.s.contact});
   const StepConfig cfg{dt, 0.5};
   evaluate_forces(p.s, engine);
   const double alpha = mu_r * p.R_eff * p.F0 / p.I;  // 0.25 per unit time at these values
@@ -176,7 +176,7 @@ TEST_CASE("rolling sds: a spinning sphere slows at the slider's torque mu_r R_ef
   CHECK(p.s.history.roll.size() == 3);
 }
 
-TEST_CASE("rolling sds: below the slider the rolling spring oscillates and holds a static torque", "[contact][rolling]") {
+TEMPLATE_LIST_TEST_CASE("rolling sds: below the slider the rolling spring oscillates and holds a static torque", "[contact][rolling]", test::EngineTypes) {
   const double dt = 5e-3;
   SECTION("the period is 2 pi / (R_eff sqrt(k_r / I)), velocity Verlet's discrete one") {
     PressedSphere p = pressed_sphere(0.005, 0.1, 0.0);  // k_r R_eff theta_max = 0.027 < mu_r F0 = 0.1
@@ -184,7 +184,7 @@ TEST_CASE("rolling sds: below the slider the rolling spring oscillates and holds
     const double omega = p.R_eff * std::sqrt(k_r / p.I);
     // velocity Verlet's harmonic oscillator: sin(omega_d dt / 2) = omega dt / 2
     const double period = 2 * M_PI / (2.0 / dt * std::asin(0.5 * omega * dt));
-    ReferenceEngine engine(EngineConfig{p.s.box, p.s.contact});
+    TestType engine(EngineConfig{p.s.box, p.s.contact});
     const StepConfig cfg{dt, 0.5};
     evaluate_forces(p.s, engine);
     std::vector<double> down_crossings;  // w from + to -
@@ -206,7 +206,7 @@ TEST_CASE("rolling sds: below the slider the rolling spring oscillates and holds
     PressedSphere p = pressed_sphere(0.0, 0.1, 2.0);
     const double tau = 0.5 * 0.1 * p.R_eff * p.F0;  // half the slider's limit
     p.s.external_forces = pressing(p.F0, p.s.p.x[0], p.s.p.y[0], tau);
-    ReferenceEngine engine(EngineConfig{p.s.box, p.s.contact});
+    TestType engine(EngineConfig{p.s.box, p.s.contact});
     const StepConfig cfg{dt, 0.5};
     evaluate_forces(p.s, engine);
     // gamma_r R_eff^2 / I = 1.25 per unit time against omega = 13.4: underdamped,

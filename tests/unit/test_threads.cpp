@@ -19,7 +19,8 @@ namespace {
 // The laws every bitwise test runs over, each as a state to start from: the
 // paper's frictionless and frictional cells (3000 steps), and with fewer
 // steps (600) rolling resistance, Hertzian contacts with friction, and a
-// gas of grains of their own sizes (ratio 1:2) with friction and rolling.
+// gas of grains of their own sizes (ratio 1:2) with friction and rolling, and
+// with Hertz-Mindlin from material constants (two materials).
 struct LawCase {
   const char* name;
   Params P;        // the cell's parameters (the gas: its contact constants are the state's)
@@ -41,9 +42,10 @@ std::vector<LawCase> law_cases() {
   H.contact.normal = "hertz";
   cases.push_back({"hertz, friction", H, false, 600});
   cases.push_back({"own sizes 1:2, friction, rolling sds", P, true, 600});
+  cases.push_back({"own sizes 1:2, hertz_material, mindlin", P, true, 600});
   return cases;
 }
-System gas_state() {
+System gas_state(bool material) {
   test::PolydisperseSpec sp;
   sp.N = 300;
   sp.ratio = 2.0;
@@ -52,6 +54,8 @@ System gas_state() {
   sp.rolling = true;
   sp.w_rms = 1.0;
   sp.overlap = 0.05;  // contacts from the start
+  sp.material = material;
+  sp.rolling = !material;
   return test::polydisperse_gas(sp);
 }
 
@@ -68,7 +72,7 @@ void heat(System& s, std::vector<double>& v2) {
 // so that contacts open and close and the dashpot works) and heated, so that
 // the lists are rebuilt along the way; the gas as it is built (it moves).
 System start_of(const LawCase& c, int shear) {
-  if (c.gas) return gas_state();
+  if (c.gas) return gas_state(std::string(c.name).find("mindlin") != std::string::npos);
   System s = test::prepared<CellListEngine>(c.P);
   if (shear > 0) {
     CellListEngine e(engine_config_for(c.P));
@@ -81,7 +85,7 @@ System start_of(const LawCase& c, int shear) {
 }  // namespace
 
 TEST_CASE("threaded cell-list forces are bitwise those of one thread", "[engine][threads]") {
-  const LawCase lc = law_cases()[std::size_t(GENERATE(range(0, 5)))];  // every law: torques and histories too
+  const LawCase lc = law_cases()[std::size_t(GENERATE(range(0, 6)))];  // every law: torques and histories too
   const Params& P = lc.P;
   const System base = start_of(lc, 2000);
   const bool friction = base.contact.friction();
@@ -137,7 +141,7 @@ TEST_CASE("the cell-list engine refuses fewer than one thread", "[engine][thread
 // any skin, which is why the skin could be tuned for speed
 // (docs/performance.md) without a campaign's identity or any result changing.
 TEST_CASE("cell-list trajectories are bitwise independent of the skin", "[engine][skin]") {
-  const LawCase lc = law_cases()[std::size_t(GENERATE(range(0, 5)))];
+  const LawCase lc = law_cases()[std::size_t(GENERATE(range(0, 6)))];
   const Params& P = lc.P;
   const System base = start_of(lc, 0);  // heated: the lists are rebuilt along the way
   const StepConfig cfg{P.integrate.dt, P.integrate.max_overlap};
@@ -171,7 +175,7 @@ TEST_CASE("the serial law loops give the same bits in AVX2 and in baseline x86-6
     CHECK_THROWS_WITH(set_law_loop_avx2(true), Catch::Contains("no AVX2"));
     return;
   }
-  const LawCase lc = law_cases()[std::size_t(GENERATE(range(0, 5)))];
+  const LawCase lc = law_cases()[std::size_t(GENERATE(range(0, 6)))];
   const Params& P = lc.P;
   const System base = start_of(lc, 0);  // contacts open, close and (with friction) slide; the lists are rebuilt
   const StepConfig cfg{P.integrate.dt, P.integrate.max_overlap};

@@ -384,7 +384,8 @@ void unpack_sums(Particles& p, double* F, double* T) {
 // law without (next then emptied).
 template <class L>
 struct HistoryOut {
-  HistoryOut(ContactHistory& next, std::size_t capacity) : writer(next, L::history_width > 0 ? capacity : 0, L::rolling) {}
+  HistoryOut(ContactHistory& next, std::size_t capacity)
+      : writer(next, L::history_width > 0 ? capacity : 0, L::history_width > 3) {}  // 6: xi and the rolling psi
   HistoryWriter writer;
 };
 

@@ -55,7 +55,7 @@ ForceSummary all_pairs(Particles& p, const Box& box, const contact::ContactModel
       k.v_n = k.dv[0] * k.n[0] + k.dv[1] * k.n[1] + k.dv[2] * k.n[2];
       const std::uint64_t key = pair_key(std::uint32_t(i), std::uint32_t(j));
       const double w_i[3] = {p.wx[i], p.wy[i], p.wz[i]}, w_j[3] = {p.wx[j], p.wy[j], p.wz[j]};
-      const HistoryEntry old = L::friction ? cursor.find_entry(key) : HistoryEntry{};
+      const HistoryEntry old = L::history_width > 0 ? cursor.find_entry(key) : HistoryEntry{};
       const auto c = L::evaluate(law, k, L::inputs(law, law.pair_constants(p, i, j), p, i, j), w_i, w_j, old.xi, old.roll,
                                  dt_history);
       L::on_pair(c, force_of(p, i), force_of(p, j), torque_of(p, i), torque_of(p, j));
