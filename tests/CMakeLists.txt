@@ -14,6 +14,7 @@ add_executable(granref_tests
   unit/test_plates.cpp
   unit/test_polydisperse.cpp
   unit/test_walls.cpp
+  unit/test_lammps_deck.cpp
   unit/test_case_file.cpp
   unit/test_slip_detector.cpp
   unit/test_drive.cpp
@@ -333,6 +334,24 @@ add_test(NAME cli_pour_recipe
           -DCOMPARE=${PROJECT_SOURCE_DIR}/validation/lammps/compare_forces.py -DDIR=${CMAKE_CURRENT_BINARY_DIR}/cli-pour
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/pour_recipe.cmake)
 set_tests_properties(cli_pour_recipe PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "agree on 3 frames of 972 atoms")
+# The user's own deck replayed (granref replay-deck), the law read from it
+# (import-lammps --deck): they agree; with a mistyped law from a case file
+# instead, the replay of the user's deck must disagree.
+foreach(mode deck wrong_law)
+  set(extra "")
+  if(mode STREQUAL "wrong_law")
+    set(extra -DCASE=pour-poly-wrong.toml)
+  endif()
+  add_test(NAME crosscode_lammps_user_deck_${mode}
+    COMMAND ${CMAKE_COMMAND} -DGRANREF=$<TARGET_FILE:granref> -DDATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/lammps
+            -DDECK=pour-poly.in -DDATA=pour-poly.data ${extra}
+            -DCOMPARE=${PROJECT_SOURCE_DIR}/validation/lammps/compare_forces.py
+            -DDIR=${CMAKE_CURRENT_BINARY_DIR}/crosscode-user-deck-${mode} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/pour_user_deck.cmake)
+endforeach()
+set_tests_properties(crosscode_lammps_user_deck_deck PROPERTIES LABELS "crosscode"
+  PASS_REGULAR_EXPRESSION "agree on 3 frames of 441 atoms")
+set_tests_properties(crosscode_lammps_user_deck_wrong_law PROPERTIES LABELS "crosscode"
+  PASS_REGULAR_EXPRESSION "granref and the user's deck disagree")
 # Grains of many sizes (0.8-1.2) poured on a floor under gravity, replayed in
 # granref and LAMMPS with the state's law, floor and gravity: hooke
 # (gran/hooke/history), Silbert's model H (gran/hertz/history, its

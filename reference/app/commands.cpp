@@ -14,6 +14,7 @@
 #include "granref/protocol/drive.hpp"
 #include "granref/protocol/replica.hpp"
 #include "granref/protocol/state.hpp"
+#include "granref/io/lammps_deck.hpp"
 #include "granref/validate/forces.hpp"
 #include "granref/validate/tools.hpp"
 #include "granref/validate/validate.hpp"
@@ -216,18 +217,43 @@ int cmd_tile(const std::string& from, const std::string& out, int nx, int ny) {
 }
 
 int cmd_import_lammps(const ImportFlags& f) {
-  if (f.case_path.empty() && !f.defaults)
+  if (f.case_path.empty() && !f.defaults && f.deck.empty())
     throw std::invalid_argument(
-        "import-lammps: a data file holds no contact law. Give a case file with it (the keys to set, in [contact]: "
-        "normal, k_n, damping with e or gamma_n, mu, kt_over_kn, gamma_t; in [scene]: pressure and top_plate_mass "
-        "for a top plate; in [drive]: k_m, V_d; `granref defaults` lists them), or --defaults for granref's own");
+        "import-lammps: a data file holds no contact law. Give the deck that wrote it (--deck IN: its pair style, "
+        "walls and gravity), or a case file with it (the keys to set, in [contact]: normal, k_n, damping with e or "
+        "gamma_n, mu, kt_over_kn, gamma_t; in [scene]: pressure and top_plate_mass for a top plate; in [drive]: k_m, "
+        "V_d; `granref defaults` lists them), or --defaults for granref's own");
   if (!f.case_path.empty() && f.defaults) throw std::invalid_argument("import-lammps: a case file or --defaults, not both");
-  const Params P = load_case_or_defaults(f.case_path);
-  const std::string source = f.defaults ? std::string("granref's defaults (--defaults)") : f.case_path;
-  const ImportedState st = import_lammps_checkpoint(f.data, P, f.roles, source, f.out);
+  Params P = load_case_or_defaults(f.case_path);
+  std::string source = f.defaults ? std::string("granref's defaults (--defaults)") : f.case_path;
+  ImportRoles roles = f.roles;
+  std::vector<std::string> deck_lines;
+  if (!f.deck.empty()) {  // the law from the user's deck; the case (or the defaults) for the rest
+    const LammpsDeck deck = read_lammps_deck(f.deck, P);
+    P = deck.params;
+    roles.periodic_z = roles.periodic_z || deck.periodic_z;
+    source = "the deck " + f.deck;
+    deck_lines = deck.read;
+  }
+  const ImportedState st = import_lammps_checkpoint(f.data, P, roles, source, f.out);
+  for (const auto& line : deck_lines) std::cout << "read " << line << "\n";
   for (const auto& line : st.summary) std::cout << line << "\n";
   std::cout << "wrote " << f.out << "\nto compare force for force with LAMMPS replaying this data file:\n";
-  for (const auto& c : replay_commands(f.out)) std::cout << "  " << c << "\n";
+  if (!f.deck.empty()) {
+    for (const auto& c : replay_commands_of_deck(f.out, f.deck, f.data)) std::cout << "  " << c << "\n";
+  } else {
+    for (const auto& c : replay_commands(f.out)) std::cout << "  " << c << "\n";
+  }
+  return kDone;
+}
+
+int cmd_replay_deck(const std::string& deck, const std::string& data, const std::string& out, long long steps,
+                    long long dump_every) {
+  const LammpsDeck d = read_lammps_deck(deck, Params{});
+  write_replay_deck(d, data, out, steps, dump_every);
+  std::cout << "wrote " << out << "/in.replay (" << deck << "'s law and fixes, read_data scene.data, a dump every "
+            << dump_every << " steps, " << steps << " steps) and " << out << "/scene.data; run: cd " << out
+            << " && lmp -in in.replay\n";
   return kDone;
 }
 

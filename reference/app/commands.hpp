@@ -29,11 +29,14 @@ int cmd_bench(const std::vector<std::string>& checkpoints, const std::string& en
               double skin, int rounds);
 int cmd_tile(const std::string& from, const std::string& out, int nx, int ny);
 struct ImportFlags {
-  std::string data, case_path, out = "imported.ckpt";
+  std::string data, case_path, deck, out = "imported.ckpt";
   bool defaults = false;
   ImportRoles roles;
 };
 int cmd_import_lammps(const ImportFlags& f);
+// granref replay-deck IN DATA -o DIR: the user's deck made a replay of DATA (io/lammps_deck.hpp).
+int cmd_replay_deck(const std::string& deck, const std::string& data, const std::string& out, long long steps,
+                    long long dump_every);
 int cmd_validate(const std::string& code, const std::string& bin, const std::vector<std::string>& only,
                  const std::string& out, bool list, const std::string& state);
 int cmd_defaults();

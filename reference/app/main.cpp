@@ -169,6 +169,18 @@ int main(int argc, char** argv) {
   importer->add_option("--plate-types", imp.roles.plate_types, "atom types that make the rigid top plate");
   importer->add_flag("--periodic-z", imp.roles.periodic_z, "the deck's boundary is periodic in z (boundary p p p)");
   importer->add_option("-o,--out", imp.out, "checkpoint to write");
+  importer->add_option("--deck", imp.deck, "the LAMMPS input that wrote the data file: its pair style, timestep, fix "
+                                           "wall/gran and fix gravity give the law (the case file, if any, the rest)")
+      ->check(CLI::ExistingFile);
+  std::string rd_deck, rd_data, rd_out = "replay";
+  long long rd_steps = 40, rd_every = 20;
+  auto* replay = app.add_subcommand("replay-deck", "a user's LAMMPS deck made a replay of a data file: its own law and "
+                                                   "fixes, read_data, a dump (docs/validation-of-other-codes.md)");
+  replay->add_option("deck", rd_deck, "the user's LAMMPS input")->required()->check(CLI::ExistingFile);
+  replay->add_option("data", rd_data, "the data file to replay")->required()->check(CLI::ExistingFile);
+  replay->add_option("-o,--out", rd_out, "folder for in.replay and scene.data");
+  replay->add_option("--steps", rd_steps, "steps to run")->check(CLI::Range(0LL, 1000000000LL));
+  replay->add_option("--dump-every", rd_every, "a dump frame every so many steps")->check(CLI::Range(1LL, 1000000000LL));
   auto* defaults = app.add_subcommand("defaults", "print every case-file key with its default and accepted range");
   try {
     app.parse(argc, argv);
@@ -202,6 +214,7 @@ int main(int argc, char** argv) {
     if (*bench) return cmd_bench(bench_ckpts, bench_engine, bench_steps, bench_threads, bench_skin, bench_rounds);
     if (*tile) return cmd_tile(tile_from, tile_out, tile_nx, tile_ny);
     if (*importer) return cmd_import_lammps(imp);
+    if (*replay) return cmd_replay_deck(rd_deck, rd_data, rd_out, rd_steps, rd_every);
     if (*validate) return cmd_validate(validate_code, validate_bin, validate_only, validate_out, validate_list, validate_state);
     if (*defaults) return cmd_defaults();
     return int(kBadInput);

@@ -6,7 +6,7 @@
 #    fixed budget over its corpus);
 #  - otherwise: replay_<target>, the same target with a main that replays its
 #    committed corpus (corpus/<target>/), ctest fuzz_<target> (label fuzz).
-set(granref_fuzz_targets case_file checkpoint lammps_data lammps_dump plate_series tsv summaries)
+set(granref_fuzz_targets case_file checkpoint lammps_data lammps_dump plate_series tsv summaries lammps_deck)
 foreach(t IN LISTS granref_fuzz_targets)
   if(GRANREF_FUZZ)
     add_executable(fuzz_${t} fuzz_${t}.cpp)

@@ -4,9 +4,11 @@
     compare_forces.py DIR
 
 DIR is what `granref export-lammps CASE -o DIR --dump-every K --agitate V`
-wrote and then held both codes' frames of the same trajectory:
-DIR/dump.forces (lmp -in in.granref) and DIR/granref.forces (`granref forces
-DIR/start.ckpt -o DIR/granref.forces --steps N --every K`). For every step both
+(its deck in.granref) or `granref replay-deck IN DATA -o DIR` (the user's
+own deck made a replay, in.replay) wrote, and then held both codes' frames
+of the same trajectory: DIR/dump.forces (lmp on the deck) and
+DIR/granref.forces (`granref forces STATE -o DIR/granref.forces --steps N
+--every K`). For every step both
 hold, every grain's position (modulo the periodic box), velocity, angular
 velocity, force and torque must agree within a tolerance derived from
 round-off and its growth, relative to each quantity's largest magnitude:
@@ -44,6 +46,7 @@ sign when i and j swap, so after such a rebuild LAMMPS' rolling torque of that
 pair has the wrong sign.
 """
 import math
+import os
 import re
 import sys
 
@@ -172,10 +175,13 @@ def largest_overlap(frame, radius, Lx, Ly, walls):
 
 
 def main(d):
-    deck = open(f"{d}/in.granref").read()
+    # the user's own deck made a replay (granref replay-deck) or granref's (export-lammps)
+    deck_path = f"{d}/in.replay" if os.path.exists(f"{d}/in.replay") else f"{d}/in.granref"
+    deck = open(deck_path).read()
     laws = deck_law(deck)
     dt = float(re.search(r"^\s*timestep\s+(\S+)", deck, re.M).group(1))
-    data = open(f"{d}/scene.data").read()
+    data_name = re.search(r"^\s*read_data\s+(\S+)", deck, re.M)
+    data = open(os.path.join(d, data_name.group(1) if data_name else "scene.data")).read()
     box = {ax: [float(v) for v in re.search(rf"^\s*(\S+)\s+(\S+)\s+{ax}lo\s+{ax}hi", data, re.M).groups()] for ax in "xy"}
     Lx, Ly = box["x"][1] - box["x"][0], box["y"][1] - box["y"][0]
     atoms = atoms_of(data)

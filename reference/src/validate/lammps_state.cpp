@@ -193,12 +193,19 @@ ImportedState state_from_lammps(const LammpsData& data, const Params& P0, const 
   if (!s.walls.empty() || gravity_on(s)) {
     std::string w;
     for (const Wall& wall : s.walls) w += fmt::format("{}{} at z = {}", w.empty() ? "" : ", ", wall.side > 0 ? "floor" : "ceiling", wall.z);
-    sum.push_back(fmt::format("from the case: {}{}{}", w.empty() ? "no walls" : "walls: " + w, ", gravity ",
+    sum.push_back(fmt::format("from {}: {}{}{}", law_source, w.empty() ? "no walls" : "walls: " + w, ", gravity ",
                               gravity_on(s) ? fmt::format("({}, {}, {})", s.gravity[0], s.gravity[1], s.gravity[2]) : "none"));
   }
-  sum.push_back("a data file carries no gravity, walls or fixes (the case's [gravity] and [[wall]] give them): compare "
-                "with LAMMPS replaying this data file, not with the live run that wrote it");
+  sum.push_back("a data file carries no gravity, walls or fixes (the deck's fixes, or the case's [gravity] and [[wall]], "
+                "give them): compare with LAMMPS replaying this data file, not with the live run that wrote it");
   return out;
+}
+
+std::vector<std::string> replay_commands_of_deck(const std::string& ckpt, const std::string& deck, const std::string& data) {
+  return {fmt::format("granref replay-deck {} {} -o replay --steps 40 --dump-every 20", deck, data),
+          "(cd replay && lmp -in in.replay -screen none)",
+          fmt::format("granref forces {} -o replay/granref.forces --steps 40 --every 20", ckpt),
+          "/usr/bin/python3 validation/lammps/compare_forces.py replay"};
 }
 
 std::vector<std::string> replay_commands(const std::string& ckpt) {

@@ -47,7 +47,11 @@ struct ImportedState {
 ImportedState state_from_lammps(const LammpsData& data, const Params& P, const ImportRoles& roles,
                                 const std::string& law_source);
 
-// The commands of a LAMMPS replay of an imported checkpoint, force for force.
+// The commands of a LAMMPS replay of an imported checkpoint, force for force:
+// granref's deck for it (export-lammps --from), or the user's own deck made a
+// replay of the data file (replay-deck, the import's law read from that deck).
 std::vector<std::string> replay_commands(const std::string& checkpoint);
+std::vector<std::string> replay_commands_of_deck(const std::string& checkpoint, const std::string& deck,
+                                                 const std::string& data);
 
 }  // namespace granref
