@@ -325,6 +325,28 @@ add_test(NAME cli_exit_codes
           -DINTERRUPT=${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt_when.sh -DREADME=${PROJECT_SOURCE_DIR}/README.md
           -DDIR=${CMAKE_CURRENT_BINARY_DIR}/cli-exit-codes -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/exit_codes.cmake)
 set_tests_properties(cli_exit_codes PROPERTIES LABELS "cli")
+# validate --junit: the file's structure against validate.json, on a passing
+# run (granref) and on a failing one (a fake lmp that writes garbage).
+add_test(NAME cli_validate_junit
+  COMMAND sh -c "rm -rf '${CMAKE_CURRENT_BINARY_DIR}/cli-junit' && \
+    $<TARGET_FILE:granref> validate --code granref --only normal_impact_grain_grain oblique_impact_sliding \
+      -o '${CMAKE_CURRENT_BINARY_DIR}/cli-junit/pass' --junit '${CMAKE_CURRENT_BINARY_DIR}/cli-junit/pass.xml' && \
+    /usr/bin/python3 '${CMAKE_CURRENT_SOURCE_DIR}/cli/check_junit.py' '${CMAKE_CURRENT_BINARY_DIR}/cli-junit/pass.xml' \
+      '${CMAKE_CURRENT_BINARY_DIR}/cli-junit/pass/validate.json' && \
+    { $<TARGET_FILE:granref> validate --code lammps --bin '${CMAKE_CURRENT_SOURCE_DIR}/data/fake-lmp/garbage.sh' \
+      --only normal_impact_grain_grain -o '${CMAKE_CURRENT_BINARY_DIR}/cli-junit/error' \
+      --junit '${CMAKE_CURRENT_BINARY_DIR}/cli-junit/error.xml'; test $? -eq 1; } && \
+    /usr/bin/python3 '${CMAKE_CURRENT_SOURCE_DIR}/cli/check_junit.py' '${CMAKE_CURRENT_BINARY_DIR}/cli-junit/error.xml' \
+      '${CMAKE_CURRENT_BINARY_DIR}/cli-junit/error/validate.json' && \
+    { $<TARGET_FILE:granref> validate --code liggghts --only packing_trajectory hertz_normal_impact \
+      -o '${CMAKE_CURRENT_BINARY_DIR}/cli-junit/fail' --junit '${CMAKE_CURRENT_BINARY_DIR}/cli-junit/fail.xml'; test $? -eq 1; } && \
+    /usr/bin/python3 '${CMAKE_CURRENT_SOURCE_DIR}/cli/check_junit.py' '${CMAKE_CURRENT_BINARY_DIR}/cli-junit/fail.xml' \
+      '${CMAKE_CURRENT_BINARY_DIR}/cli-junit/fail/validate.json'")
+# (the failing run: LIGGGHTS' documented packing differences, failures with
+# their values; its hertz case NOT RUN, a skipped testcase; the fake lmp's
+# garbage, a case that could not run, an error)
+set_tests_properties(cli_validate_junit PROPERTIES LABELS "crosscode"
+  PASS_REGULAR_EXPRESSION "fail.xml: [0-9]+ testcases \\([1-9][0-9]* failed, 1 skipped\\)")
 
 # The DEM developer's path (docs/validation-of-other-codes.md "The DEM
 # developer's path"): a pour-like LAMMPS deck's data file imported, and the

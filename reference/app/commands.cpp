@@ -55,7 +55,7 @@ int report_drive(const DriveReport& rep, const Params& P, const ProgressPrinter&
     std::cerr << "granref: " << rep.error << "\n";
     return kUnstable;
   }
-  return rep.stop_reason == "signal" ? kFailed : kDone;
+  return rep.stop_reason == "signal" ? kInterrupted : kDone;
 }
 
 }  // namespace
@@ -87,7 +87,7 @@ int cmd_replica(const std::string& checkpoint, const std::string& case_path, con
   if (rep.interrupted) {
     std::cout << fmt::format("interrupted by a signal at tau = {:.4g}; resume with: granref replica {} -o {} --prefix {}\n",
                              rep.tau_end, rep.files.front(), P.output.dir, P.output.prefix);
-    return kFailed;
+    return kInterrupted;
   }
   std::cout << fmt::format("replica of slip {} (t_s = {:.3f}): t_c = t_s + {}, Q = {}; {} rattlers at t_c ({:.1f}%); "
                            "tau_end = {:.4g}, K = {:.4g} -> {:.4g}; {:.3g} s wall ({:.3g} s per decade of tau)\n",
@@ -258,15 +258,33 @@ int cmd_replay_deck(const std::string& deck, const std::string& data, const std:
 }
 
 int cmd_validate(const std::string& code, const std::string& bin, const std::vector<std::string>& only,
-                 const std::string& out, bool list, const std::string& state) {
+                 const std::string& out, bool list, const std::string& state, const std::string& junit) {
   if (list) {
     for (const auto& c : validation::cases()) std::cout << fmt::format("{:<26} {}\n", c.name, c.what);
     for (const auto& c : validation::state_cases()) std::cout << fmt::format("{:<26} {}\n", c.name, c.what);
     return kDone;
   }
+  if (!junit.empty()) {  // written at the end; its folder must be writable before any case runs
+    try {
+      const auto parent = std::filesystem::path(junit).parent_path();
+      if (!parent.empty()) std::filesystem::create_directories(parent);
+      write_file_atomic(junit, "");
+    } catch (const std::exception& e) {
+      throw IoError(fmt::format("validate --junit {}: cannot be written ({}); no case was run", junit, e.what()));
+    }
+  }
   const auto rep = validation::run_validation(
       code, bin, only, out, [](const std::string& line) { std::cerr << line << "\n"; }, state);
   std::cout << validation::table(rep.results) << "wrote " << rep.json_path << "\n";
+  if (!junit.empty()) {
+    write_file_atomic(junit, validation::to_junit(rep.results, code));
+    std::cout << "wrote " << junit << "\n";
+  }
+  if (rep.checks == 0) {
+    std::cerr << "granref: validate checked nothing (every case named was not run on " << code
+              << "): that is no pass (exit " << int(kNothingChecked) << ")\n";
+    return kNothingChecked;
+  }
   return rep.pass ? kDone : kFailed;
 }
 

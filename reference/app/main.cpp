@@ -158,6 +158,8 @@ int main(int argc, char** argv) {
   std::string validate_state;
   validate->add_option("--state", validate_state, "a checkpoint (granref's, or from import-lammps): run the state_* "
                                                   "cases on it too")->check(CLI::ExistingFile);
+  std::string validate_junit;
+  validate->add_option("--junit", validate_junit, "also write the checks as JUnit XML to this file (CI dashboards)");
   ImportFlags imp;
   auto* importer = app.add_subcommand("import-lammps", "read a LAMMPS data file (atom_style sphere or granular) as a "
                                                        "granref state: a checkpoint; says what it assumed");
@@ -215,7 +217,7 @@ int main(int argc, char** argv) {
     if (*tile) return cmd_tile(tile_from, tile_out, tile_nx, tile_ny);
     if (*importer) return cmd_import_lammps(imp);
     if (*replay) return cmd_replay_deck(rd_deck, rd_data, rd_out, rd_steps, rd_every);
-    if (*validate) return cmd_validate(validate_code, validate_bin, validate_only, validate_out, validate_list, validate_state);
+    if (*validate) return cmd_validate(validate_code, validate_bin, validate_only, validate_out, validate_list, validate_state, validate_junit);
     if (*defaults) return cmd_defaults();
     return int(kBadInput);
   });

@@ -1,5 +1,6 @@
 #include "mpi_campaign.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <exception>
@@ -98,14 +99,30 @@ int campaign_over_ranks(const Params& P) {
     return rc;
   }
 
-  // 2. Every rank: its share of the tasks, then what is left.
+  // 2. Every rank: its share of the tasks, then what is left, on its share
+  // of its node's cores: campaign.workers = 0 means the node's cores over the
+  // ranks on it (not every core in every rank), and more ranks (or ranks
+  // times workers) than cores is said, since they then compete for them.
+  MPI_Comm node;
+  MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank, MPI_INFO_NULL, &node);
+  int on_node = 1, node_rank = 0;
+  MPI_Comm_size(node, &on_node);
+  MPI_Comm_rank(node, &node_rank);
+  MPI_Comm_free(&node);
+  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+  Params R = P;
+  if (R.campaign.workers == 0) R.campaign.workers = std::max(1, cores / on_node);
+  if (node_rank == 0 && on_node * R.campaign.workers > cores)
+    std::cerr << prefix << fmt::format("warning: {} ranks on this node of {} cores, {} worker(s) each: {} threads "
+                                       "oversubscribe its cores (fewer ranks, or campaign.workers, fix it)\n",
+                                       on_node, cores, R.campaign.workers, on_node * R.campaign.workers);
   CampaignReport mine;
   rc = guarded([&] {
     CampaignMode share;
     share.share_rank = rank;
     share.share_size = size;
     share.log_prefix = prefix;
-    mine = run_campaign(P, &std::cout, share);
+    mine = run_campaign(R, &std::cout, share);
     return int(kDone);
   });
   if (rc != kDone) {

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # A stop request (SIGINT) during replicas (docs/protocol.md "Campaigns"):
-#   1. `granref campaign` interrupted while its first replica runs: exit 1
+#   1. `granref campaign` interrupted while its first replica runs: exit 5
 #      naming the resume, the replica stopped at a rolling checkpoint with its
 #      outputs still .partial and no summary, no other replica started; the
 #      same command again resumes it, and every replica's files are byte for
 #      byte those of an uninterrupted campaign;
-#   2. `granref replica` interrupted: exit 1 with the resume command, which
+#   2. `granref replica` interrupted: exit 5 with the resume command, which
 #      then writes the uninterrupted replica's bins and classifications.
 #   bash campaign_interrupt.sh GRANREF DIR
 set -euo pipefail
@@ -24,7 +24,7 @@ set +e
 sh "$I" "$R/replicas/s0000-d1-q1.latest.ckpt" "$G" campaign "$D/long.toml" -o "$R" > "$D/stopped.log" 2> "$D/stopped.err"
 rc=$?
 set -e
-[ $rc = 1 ] || fail "an interrupted campaign exited $rc, expected 1: $(cat "$D/stopped.log" "$D/stopped.err")"
+[ $rc = 5 ] || fail "an interrupted campaign exited $rc, expected 5: $(cat "$D/stopped.log" "$D/stopped.err")"
 grep -q "interrupted by a signal: 1 replica(s) stopped at their rolling checkpoints; run the same command again to resume" \
   "$D/stopped.err" || fail "the interrupted campaign did not say how to resume: $(cat "$D/stopped.err")"
 [ -e "$R/replicas/s0000-d1-q1.rattlers.tsv.partial" ] && [ -e "$R/replicas/s0000-d1-q1.latest.ckpt" ] ||
@@ -44,7 +44,7 @@ sh "$I" "$X/r.latest.ckpt" "$G" replica "$D/one/driven/run.slip-0000.ckpt" "$D/l
   > "$D/replica.log" 2>&1
 rc=$?
 set -e
-[ $rc = 1 ] || fail "an interrupted replica exited $rc, expected 1: $(cat "$D/replica.log")"
+[ $rc = 5 ] || fail "an interrupted replica exited $rc, expected 5: $(cat "$D/replica.log")"
 resume=$(grep -o "resume with: .*" "$D/replica.log" | sed 's/^resume with: granref //')
 [ -n "$resume" ] || fail "the interrupted replica did not say how to resume: $(cat "$D/replica.log")"
 # shellcheck disable=SC2086  # the printed command's words
@@ -53,4 +53,4 @@ for f in bins.tsv rattlers.tsv; do  # (below the first line, which names the fil
   cmp -s <(tail -n +2 "$D/one/replicas/s0000-d4-q1.$f") <(tail -n +2 "$X/r.$f") ||
     fail "the resumed replica's $f differs from the campaign's"
 done
-echo "interrupted campaign and replica: exit 1, stopped at a rolling checkpoint, resumed to the same bytes"
+echo "interrupted campaign and replica: exit 5, stopped at a rolling checkpoint, resumed to the same bytes"

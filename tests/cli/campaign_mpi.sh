@@ -20,7 +20,14 @@ mpi=(mpirun --oversubscribe -np 3)
 R="$D/run"
 "$G" campaign "$D/case.toml" -o "$R" > "$D/one.log"
 mv "$R" "$D/one"
-"${mpi[@]}" "$G" campaign "$D/case.toml" -o "$R" > "$D/mpi.log"
+"${mpi[@]}" "$G" campaign "$D/case.toml" -o "$R" > "$D/mpi.log" 2> "$D/mpi.err"
+# 3 ranks of 1 worker: more threads than cores is said, and only then.
+if [ "$(nproc)" -lt 3 ]; then
+  grep -q "warning: 3 ranks on this node of $(nproc) cores, 1 worker(s) each" "$D/mpi.err" ||
+    fail "3 ranks on $(nproc) cores: no oversubscription warning: $(cat "$D/mpi.err")"
+elif grep -q "oversubscribe" "$D/mpi.err"; then
+  fail "3 ranks on $(nproc) cores warned of oversubscription: $(cat "$D/mpi.err")"
+fi
 grep -q "campaign over 3 ranks: 1 slips, 3 replicas (3 run now on the ranks, 0 by the gather, 0 failed)" "$D/mpi.log" ||
   fail "mpirun -np 3: not 3 replicas run by the ranks: $(cat "$D/mpi.log")"
 [ "$(grep -c '^rank [0-2]: replica s0000-d[124]-q1 done in' "$D/mpi.log")" = 3 ] ||

@@ -1,6 +1,6 @@
 # The exit-code policy (README "Exit codes"): every command's outcomes give
-# 0 done, 1 a check failed or an I/O error, 2 bad input, 3 unstable, never a
-# parser's private code. Each row below runs one command and names the code
+# 0 done, 1 a check failed, 2 bad input, 3 unstable, 4 an I/O error, 5
+# interrupted (resumable), 6 nothing checked, never a parser's private code. Each row below runs one command and names the code
 # it must exit with; the README's table must list each of those codes.
 # cmake -DGRANREF=... -DCASES=... -DFAKE=... -DINTERRUPT=... -DREADME=... -DDIR=... -P exit_codes.cmake
 file(REMOVE_RECURSE ${DIR})
@@ -23,7 +23,7 @@ set(cases
   "2|${G}^run^${DIR}/bad.toml"
   "3|${G}^run^${CASES}/unstable.toml^-o^${DIR}/unstable"
   "0|${G}^run^${DIR}/run.toml^-o^${DIR}/run"
-  "1|sh^${INTERRUPT}^${DIR}/long/run.latest.ckpt^${G}^run^${DIR}/long.toml^-o^${DIR}/long"
+  "5|sh^${INTERRUPT}^${DIR}/long/run.latest.ckpt^${G}^run^${DIR}/long.toml^-o^${DIR}/long"
   "0|${G}^resume^${DIR}/long/run.latest.ckpt^-o^${DIR}/long"
   "2|${G}^resume^${DIR}/not-a-checkpoint.ckpt"
   "2|${G}^replica^${DIR}/not-a-checkpoint.ckpt"
@@ -54,6 +54,11 @@ set(cases
   "2|${G}^validate^--only^no_such_case"
   "2|${G}^validate^--code^lammps^--bin^${DIR}/no-such-program"
   "2|${G}^validate^--state^${DIR}/not-a-checkpoint.ckpt"
+  # a folder that cannot be written (beneath a file): stopped before any case, exit 4
+  "4|${G}^validate^--code^granref^--only^normal_impact_grain_grain^-o^${DIR}/not-a-checkpoint.ckpt/validate"
+  "4|${G}^run^${DIR}/run.toml^-o^${DIR}/not-a-checkpoint.ckpt/run"
+  # a case not exported to the code is not run: a run of such cases only checked nothing, exit 6
+  "6|${G}^validate^--code^liggghts^--only^hertz_normal_impact^-o^${DIR}/validate-nothing"
 )
 set(bad 0)
 set(seen "")

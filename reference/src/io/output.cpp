@@ -1,4 +1,8 @@
 #include "granref/io/output.hpp"
+#include "granref/core/errors.hpp"
+
+#include <cerrno>
+#include <cstring>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -15,7 +19,7 @@ namespace granref {
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), partial_(path_ + ".partial") {
   out_.open(partial_, std::ios::out | std::ios::trunc);
-  if (!out_) throw std::runtime_error("cannot write " + partial_);
+  if (!out_) throw IoError("cannot write " + partial_ + ": " + std::strerror(errno));
   out_.precision(17);
 }
 
@@ -24,13 +28,13 @@ AtomicFile::AtomicFile(std::string path, std::uint64_t keep_bytes)
   namespace fs = std::filesystem;
   std::error_code ec;
   const auto size = fs::file_size(partial_, ec);
-  if (ec) throw std::runtime_error("cannot resume " + path_ + ": " + partial_ + " is missing (" + ec.message() + ")");
+  if (ec) throw IoError("cannot resume " + path_ + ": " + partial_ + " is missing (" + ec.message() + ")");
   if (size < keep_bytes)
-    throw std::runtime_error(fmt::format("cannot resume {}: {} holds {} bytes, the checkpoint recorded {}", path_,
+    throw IoError(fmt::format("cannot resume {}: {} holds {} bytes, the checkpoint recorded {}", path_,
                                          partial_, size, keep_bytes));
   fs::resize_file(partial_, keep_bytes);
   out_.open(partial_, std::ios::out | std::ios::app);
-  if (!out_) throw std::runtime_error("cannot append to " + partial_);
+  if (!out_) throw IoError("cannot append to " + partial_ + ": " + std::strerror(errno));
   out_.precision(17);
 }
 
@@ -48,11 +52,11 @@ void AtomicFile::commit() {
   out_.flush();
   const bool ok = bool(out_);
   out_.close();
-  if (!ok) throw std::runtime_error("error while writing " + partial_);
+  if (!ok) throw IoError("error while writing " + partial_);
   const int fd = ::open(partial_.c_str(), O_RDONLY);
   if (fd >= 0) { ::fsync(fd); ::close(fd); }
   if (std::rename(partial_.c_str(), path_.c_str()) != 0)
-    throw std::runtime_error("cannot rename " + partial_ + " to " + path_);
+    throw IoError("cannot rename " + partial_ + " to " + path_);
   committed_ = true;
 }
 

@@ -228,8 +228,8 @@ struct Tally {
 };
 
 [[noreturn]] void throw_interrupted(int replicas) {
-  throw std::runtime_error(fmt::format("interrupted by a signal: {} replica(s) stopped at their rolling checkpoints; run "
-                                       "the same command again to resume", replicas));
+  throw Interrupted(fmt::format("interrupted by a signal: {} replica(s) stopped at their rolling checkpoints; run "
+                                "the same command again to resume", replicas));
 }
 
 // campaign.workers threads (0: every core), no more than there are jobs.
@@ -405,7 +405,7 @@ std::vector<Slip> driven_phase(const Params& P0, Gatherer& g, CampaignReport& re
                             {"slips_requested", P0.campaign.n_slips}};
     g.save();
     if (!dr.error.empty()) throw std::runtime_error("driven run failed: " + dr.error);
-    if (interrupted) throw std::runtime_error("interrupted during the driven run: run the same command again to resume");
+    if (interrupted) throw Interrupted("interrupted during the driven run: run the same command again to resume");
     g.say(fmt::format("driven run: {} slips by t = {:.1f} ({:.1f} s)", dr.slips.size(), dr.t_end, dr.wall_seconds));
   } else {
     g.say("driven run: already done");

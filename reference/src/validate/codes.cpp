@@ -29,6 +29,7 @@
 #include "granref/protocol/prepare.hpp"
 #include "granref/io/lammps_dump.hpp"
 #include "granref/validate/validate.hpp"
+#include "granref/core/errors.hpp"
 
 namespace granref::validation {
 
@@ -269,7 +270,14 @@ Report run_validation(const std::string& code_name, const std::string& bin, cons
     }
   }
   auto code = make_code(code_name, bin);
-  fs::create_directories(out_dir);
+  // The folder first: one that cannot be made or written stops here, before the cases run.
+  try {
+    fs::create_directories(out_dir);
+    write_file_atomic((fs::path(out_dir) / ".writable").string(), "");
+    fs::remove(fs::path(out_dir) / ".writable");
+  } catch (const std::exception& e) {
+    throw IoError(fmt::format("validate: the output folder {} cannot be written ({}); no case was run", out_dir, e.what()));
+  }
   Report rep;
   const std::string work = (fs::path(out_dir) / "work").string();
   for (std::size_t k = 0; k < names.size(); ++k) {
@@ -283,7 +291,62 @@ Report run_validation(const std::string& code_name, const std::string& bin, cons
   write_file_atomic(rep.json_path,
                     to_json(rep.results, code->name()).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   rep.pass = std::none_of(rep.results.begin(), rep.results.end(), [](const CaseResult& r) { return r.fails(); });
+  for (const auto& r : rep.results) rep.checks += r.not_run.empty() ? int(r.checks.size()) + (r.error.empty() ? 0 : 1) : 0;
   return rep;
+}
+
+namespace {
+std::string xml_escaped(const std::string& in) {
+  std::string out;
+  for (const unsigned char ch : in) {
+    switch (ch) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default:
+        if (ch < 0x20 && ch != '\n' && ch != '\t') out += fmt::format("&#{};", int(ch));  // XML 1.0 takes no other controls
+        else out += char(ch);
+    }
+  }
+  return out;
+}
+}  // namespace
+
+std::string to_junit(const std::vector<CaseResult>& results, const std::string& code) {
+  int tests = 0, failures = 0, errors = 0, skipped = 0;
+  std::string cases;
+  for (const auto& r : results) {
+    const std::string cls = xml_escaped(r.name);
+    if (!r.not_run.empty()) {
+      ++tests, ++skipped;
+      cases += fmt::format("    <testcase classname=\"{}\" name=\"(not run)\"><skipped message=\"{}\"/></testcase>\n", cls,
+                           xml_escaped(r.not_run));
+      continue;
+    }
+    if (!r.error.empty()) {
+      ++tests, ++errors;
+      cases += fmt::format("    <testcase classname=\"{}\" name=\"(did not run)\"><error message=\"{}\"/></testcase>\n",
+                           cls, xml_escaped(r.error));
+    }
+    for (const auto& c : r.checks) {
+      ++tests;
+      cases += fmt::format("    <testcase classname=\"{}\" name=\"{}\">", cls, xml_escaped(c.quantity));
+      if (!c.pass()) {
+        ++failures;
+        const std::string what = fmt::format("expected {:.17g}, measured {:.17g}, deviation {:.6g}, tolerance {:.6g}",
+                                             c.expected, c.measured, c.deviation(), c.tolerance);
+        cases += fmt::format("<failure message=\"{}\">{}&#10;basis: {}{}</failure>", xml_escaped(what), xml_escaped(what),
+                             xml_escaped(c.basis),
+                             c.known_difference.empty() ? "" : "&#10;documented: " + xml_escaped(c.known_difference));
+      }
+      cases += "</testcase>\n";
+    }
+  }
+  return fmt::format("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites>\n  <testsuite name=\"granref validate "
+                     "--code {}\" tests=\"{}\" failures=\"{}\" errors=\"{}\" skipped=\"{}\">\n{}  </testsuite>\n</testsuites>\n",
+                     xml_escaped(code), tests, failures, errors, skipped, cases);
 }
 
 std::string table(const std::vector<CaseResult>& results) {

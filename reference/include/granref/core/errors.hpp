@@ -2,10 +2,10 @@
 // The errors of bad input: a case file, a checkpoint, a data file, a table
 // that granref reads and refuses. Each names the file, the field (key, line,
 // column) and what is accepted; the program exits with code 2 on any of them
-// (docs/protocol.md "Exit codes"). A run that goes unstable is an
-// InstabilityError (thrown by the integrator's guard, integrate/velocity_verlet.hpp;
-// code 3); everything else that stops a command is an I/O error or a failed
-// check (code 1).
+// (README "Exit codes"). A run that goes unstable is an InstabilityError
+// (thrown by the integrator's guard, integrate/velocity_verlet.hpp; code 3);
+// a file that cannot be written an IoError (4); a run stopped by a signal
+// Interrupted (5); anything else that stops a command a failure (1).
 #include <stdexcept>
 #include <string>
 
@@ -28,6 +28,20 @@ class UsageError : public InputError {
 class DataFileError : public InputError {
  public:
   using InputError::InputError;
+};
+
+// A file or folder granref could not write (or read back whole, resuming):
+// the path and the system's reason. Exit code 4.
+class IoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A run stopped by a signal (SIGINT, SIGTERM) at a resumable point: the
+// command that resumes it. Exit code 5.
+class Interrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 // A run that went unstable (a non-finite state, an overlap beyond the bound):

@@ -113,10 +113,13 @@ CaseResult run_state_case(const std::string& name, const System& s, const Params
 // may be named in only); empty: none. Throws std::invalid_argument for an
 // unknown code, case, a --bin that is no program or a state that does not
 // load (before any case runs).
+// The folder is made and written to before any case runs: one that cannot be
+// written stops the command there (IoError, naming it), not after the cases.
 struct Report {
   std::vector<CaseResult> results;
   std::string json_path;
   bool pass = false;
+  int checks = 0;  // checks made by the cases that ran: 0 is no pass, whatever pass says (exit 6)
 };
 Report run_validation(const std::string& code, const std::string& bin, const std::vector<std::string>& only,
                       const std::string& out_dir, const std::function<void(const std::string&)>& progress = {},
@@ -124,5 +127,10 @@ Report run_validation(const std::string& code, const std::string& bin, const std
 
 std::string table(const std::vector<CaseResult>& results);
 nlohmann::json to_json(const std::vector<CaseResult>& results, const std::string& code);
+// JUnit XML for CI dashboards: one testsuite (the code), one testcase per
+// check (classname the case, name the quantity), a failure with expected,
+// measured, deviation, tolerance and basis; a case that did not run is one
+// testcase with an error, one not run (its law not exported) one skipped.
+std::string to_junit(const std::vector<CaseResult>& results, const std::string& code);
 
 }  // namespace granref::validation
