@@ -81,6 +81,7 @@ granref_cli_failure(unknown_key "unknown key .contact\\.restitution.")
 granref_cli_failure(wrong_type "scene\\.N. must be an integer")
 granref_cli_failure(bad_method "integrate\\.method. = \"leapfrog\" is not accepted: one of \"velocity_verlet\"")
 granref_cli_failure(unstable "unstable at step [0-9]+.*too large for k_n")
+granref_cli_failure(coarse_dt "integrate\\.dt = 0\\.5 resolves the grain-grain contact .* in 0\\.141 steps: accepted dt <= t_c / 10")
 add_test(NAME cli_tiny_run
   COMMAND ${CMAKE_COMMAND} -DGRANREF=$<TARGET_FILE:granref> -DCASE=${CASES}/tiny.toml
           -DDIR=${CMAKE_CURRENT_BINARY_DIR}/cli-tiny -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/tiny_run.cmake)
@@ -239,6 +240,18 @@ foreach(code lammps liggghts)
   set_tests_properties(crosscode_validate_${code}_findings PROPERTIES FIXTURES_REQUIRED "validate_${code};validate_granref"
     LABELS "crosscode")
 endforeach()
+# LIGGGHTS' packing difference isolated: on two grains at a new contact the
+# dashpot above mu |f_n| is zeroed by granref and LAMMPS and kept whole by
+# LIGGGHTS (deviations as predicted, to 1e-9); a plain model of LIGGGHTS' rule
+# reproduces its packing forces to 1e-10, granref's rule gives the 7% and 47%.
+add_test(NAME crosscode_liggghts_coulomb
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/crosscode/liggghts_coulomb.py $<TARGET_FILE:granref>
+          ${CMAKE_CURRENT_BINARY_DIR}/liggghts-coulomb)
+add_test(NAME crosscode_validate_liggghts_packing_model
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/crosscode/liggghts_packing_model.py
+          ${CMAKE_CURRENT_BINARY_DIR}/validate-liggghts/work/packing_forces)
+set_tests_properties(crosscode_validate_liggghts_packing_model PROPERTIES FIXTURES_REQUIRED validate_liggghts)
+set_tests_properties(crosscode_liggghts_coulomb crosscode_validate_liggghts_packing_model PROPERTIES LABELS "crosscode")
 # A failing `granref validate --code lammps ARGN...`: non-zero exit and `stream`
 # (stderr or stdout) matching `expect`.
 function(granref_validate_failure name stream expect)

@@ -22,6 +22,7 @@ set(cases
   "2|${G}^run^${DIR}/missing.toml"
   "2|${G}^run^${DIR}/bad.toml"
   "3|${G}^run^${CASES}/unstable.toml^-o^${DIR}/unstable"
+  "2|${G}^run^${CASES}/coarse_dt.toml^-o^${DIR}/coarse"
   "0|${G}^run^${DIR}/run.toml^-o^${DIR}/run"
   "5|sh^${INTERRUPT}^${DIR}/long/run.latest.ckpt^${G}^run^${DIR}/long.toml^-o^${DIR}/long"
   "0|${G}^resume^${DIR}/long/run.latest.ckpt^-o^${DIR}/long"

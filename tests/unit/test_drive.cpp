@@ -13,7 +13,10 @@
 #include "granref/protocol/state.hpp"
 #include "granref/io/case_file.hpp"
 #include "granref/io/checkpoint.hpp"
+#include "granref/contact/spring_dashpot.hpp"
+#include "granref/core/errors.hpp"
 #include "granref/protocol/drive.hpp"
+#include "granref/scene/stick_slip.hpp"
 #include "support/files.hpp"
 #include "support/scenes.hpp"
 
@@ -58,12 +61,40 @@ TEST_CASE("a short driven run writes its series, catalogue, dump and parameters"
   CHECK(vtu.rfind("</VTKFile>") != std::string::npos);
 }
 
-TEST_CASE("a preparation with dt too large for k_n stops with a message naming dt and k_n", "[drive]") {
+TEST_CASE("a dt too large for k_n is refused before the run naming dt and t_c - allowed it stops unstable",
+          "[drive]") {
   Params P = test::small_cell(60);
   P.integrate.dt = 0.2;  // ~0.35 steps per contact: the grains pass through each other while settling
   P.output.dir = test::scratch_dir("unstable-prepare").string();
   fs::remove_all(P.output.dir);
+  // t_c = pi / sqrt(2 k_n - (eta/(2 m_eff))^2) = 0.0703 at k_n = 1000, e = 0.88
+  CHECK_THROWS_AS(run_driven(P), InputError);
+  CHECK_THROWS_WITH(run_driven(P), Catch::Contains("integrate.dt = 0.2 resolves the grain-grain contact (t_c = 0.0703063") &&
+                                       Catch::Contains("accepted dt <= t_c / 10 = 0.00703063"));
+  CHECK((!fs::exists(P.output.dir) || fs::is_empty(P.output.dir)));  // refused before any output
+  // 9.5 steps per contact: refused; 10.5: runs (the bound is t_c / 10)
+  const double t_c = shortest_contact_time(P);
+  P.integrate.dt = t_c / 9.5;
+  CHECK_THROWS_AS(check_steps_per_contact(P), InputError);
+  P.integrate.dt = t_c / 10.5;
+  CHECK_NOTHROW(check_steps_per_contact(P));
+  P.replica.dt = t_c / 9.5;  // a replica's own step too
+  CHECK_THROWS_WITH(check_steps_per_contact(P), Catch::StartsWith("replica.dt = "));
+  P.replica.dt = 0.0;
+  // The key that allows it: the run starts, and the guard stops it.
+  P.integrate.dt = 0.2;
+  P.integrate.allow_coarse_step = true;
   CHECK_THROWS_WITH(run_driven(P), Catch::Contains("dt = 0.2 is too large for k_n"));
+}
+
+TEST_CASE("model H's shortest contact is that of its stiffness at the overlap bound", "[drive]") {
+  Params P = test::small_cell(60);
+  P.contact.normal = "hertz";
+  P.integrate.max_overlap = 0.04;
+  // 3/2 k_n sqrt(0.04) = 0.3 k_n, its eta sqrt(0.04) = 0.2 eta: hooke's half-period at those
+  const double eta = contact::eta_for(P.contact.e, 0.5 * P.scene.m, P.contact.k_n);
+  const double expected = contact::contact_time(0.3 * P.contact.k_n, 0.2 * eta, 0.5 * P.scene.m);
+  CHECK(shortest_contact_time(P) == Approx(expected).epsilon(1e-14));  // the same formula: round-off only
 }
 
 TEST_CASE("a drive that goes unstable stops with a clear message and keeps its outputs and last good checkpoint",

@@ -82,6 +82,8 @@ TEST_CASE("a deck granref cannot express is refused, naming the file and the lin
           "normal to z");
   refused("velocity.in", head + "pair_style granular\npair_coeff * * hooke 1000 10 damping velocity tangential "
                                  "linear_history 285 0.5 0.5\n", "damping velocity");
+  refused("dampflag.in", head + "pair_style gran/hooke/history 1000 NULL 10 NULL 0.5 1.7e13\npair_coeff * *\n",
+          "dampflag '1.7e13': accepted 0 (no tangential damping) or 1");
   refused("none.in", head, "no pair_style");
   refused("2d.in", "dimension 2\n" + head + law, "three-dimensional");
   refused("nonve.in", "units lj\n" + law, "no fix nve/sphere");

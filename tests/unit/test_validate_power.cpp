@@ -16,11 +16,22 @@
 //    k_n 1% high: the Hertz packing's forces and its trajectory;
 //  - no friction at all in the driven cell (the onset friction a third
 //    lower): the stick-slip case's friction check.
+// And every check whose tolerance is round-off against a fault at its own
+// scale, which every analytic check of the same case passes (so that only
+// the round-off check shows that its precision is needed):
+//  - the dashpot on the full-step velocity (velocity Verlet with the
+//    predicted v(t + dt), not the half-step v(t + dt/2)): a change of e by
+//    O(dt^2), inside the impacts' analytic tolerances, beyond 1e-9;
+//  - mu relatively 1e-6 high (sliding), k_t relatively 1e-6 high (sticking),
+//    k_n and gamma_t relatively 1e-9 high (the packings' forces at the
+//    state, 1e-11; the trajectories' bound grows with (1 + omega dt)^(2K)
+//    to 1e-4 at K = 40 and is no longer round-off).
 #include <catch2/catch.hpp>
 
 #include <functional>
 #include <set>
 
+#include "granref/integrate/integrator.hpp"
 #include "granref/integrate/velocity_verlet.hpp"
 #include "granref/protocol/prepare.hpp"
 #include "granref/validate/validate.hpp"
@@ -74,6 +85,27 @@ class FaultyCode : public Code {
   };
   std::function<void(System&, Params&)> fault_;
   bool flip_;
+};
+
+// granref's cell-list engine under another integrator: velocity Verlet with
+// the dashpot on the predicted full-step velocity is a fault of O(dt^2).
+class MethodCode : public Code {
+ public:
+  explicit MethodCode(Method m) : method_(m) {}
+  std::string name() const override { return "method"; }
+  System advance(const System& s0, const Params& P, long long steps, const std::string&) override {
+    System s = s0;
+    auto engine = make_engine("cell_list", engine_config_for(s, P.integrate));
+    auto integ = make_integrator(method_, StepConfig{P.integrate.dt, P.integrate.max_overlap});
+    for (long long k = 0; k < steps; ++k) integ->step(s, *engine);
+    return s;
+  }
+  std::vector<PlateSample> drive(const System&, const Params&, long long, long long, const std::string&) override {
+    throw std::logic_error("MethodCode runs no driven case");
+  }
+
+ private:
+  Method method_;
 };
 
 // The quantities of `c`'s checks that fail (every check must have run).
@@ -170,4 +202,42 @@ TEST_CASE("validate's stick-slip case fails a frictionless code", "[validate][po
   bool friction = false;
   for (const auto& q : bad) friction |= q.rfind("F_before / (p Lx Ly)", 0) == 0;
   CHECK(friction);
+}
+
+TEST_CASE("validate's round-off checks fail a fault at their own scale that the analytic checks pass",
+          "[validate][power]") {
+  auto vs_verlet = [](const std::set<std::string>& bad) {
+    std::size_t n = 0;
+    for (const auto& q : bad) n += q.find("vs velocity Verlet") != std::string::npos;
+    return n;
+  };
+  SECTION("the dashpot on the full-step velocity: e vs velocity Verlet fails, e passes") {
+    MethodCode code(Method::velocity_verlet_predicted);
+    for (const char* name : {"normal_impact_grain_grain", "normal_impact_grain_wall", "hertz_normal_impact"}) {
+      const auto bad = failing(run_case(name, code, dir(std::string("predicted-") + name)));
+      INFO(name);
+      CHECK(bad.size() == 3);       // only ...
+      CHECK(vs_verlet(bad) == 3);   // ... the three speeds' "e at v_n = ..., vs velocity Verlet"
+    }
+  }
+  SECTION("mu relatively 1e-6 high: the sliding impact's round-off check fails, its ratios pass") {
+    FaultyCode code([](System& s, Params&) { s.contact.tangential.mu *= 1.0 + 1e-6; });
+    const auto bad = failing(run_case("oblique_impact_sliding", code, dir("mu-1e-6")));
+    CHECK(bad.size() == 2);
+    CHECK(vs_verlet(bad) == 2);
+  }
+  SECTION("k_t relatively 1e-6 high: the sticking impact's round-off check fails, beta passes") {
+    FaultyCode code([](System& s, Params&) { s.contact.tangential.k_t *= 1.0 + 1e-6; });
+    const auto bad = failing(run_case("oblique_impact_sticking", code, dir("kt-1e-6")));
+    CHECK(bad.size() == 2);
+    CHECK(vs_verlet(bad) == 2);
+  }
+  SECTION("k_n or gamma_t relatively 1e-9 high: the packings' forces at the state (1e-11) fail") {
+    FaultyCode kn([](System& s, Params&) { s.contact.k_n *= 1.0 + 1e-9; });
+    CHECK(failing(run_case("packing_forces", kn, dir("kn-1e-9"))).count("force, max deviation / max |value|"));
+    FaultyCode gt([](System& s, Params&) { s.contact.tangential.gamma_t *= 1.0 + 1e-9; });
+    CHECK(failing(run_case("packing_forces", gt, dir("gt-1e-9"))).count("torque, max deviation / max |value|"));
+    FaultyCode hkn([](System& s, Params&) { s.contact.k_n *= 1.0 + 1e-9; });
+    CHECK(failing(run_case("hertz_packing_forces", hkn, dir("hertz-kn-1e-9"))).count("force, max deviation / max |value|"));
+  }
 }

@@ -88,6 +88,7 @@ std::vector<Field> schema(Params& P) {
       {"integrate", "skin", &in.skin, 0, inf, true, true},
       {"integrate", "threads", &in.threads, 1, 1024},
       {"integrate", "max_overlap", &in.max_overlap, 0, 1, true, false},
+      {"integrate", "allow_coarse_step", &in.allow_coarse_step},
       {"prepare", "spacing", &pr.spacing, 0, inf, true, true},
       {"prepare", "drag", &pr.drag, 0, inf, true, true},
       {"prepare", "t_max", &pr.t_max, 0, inf, true, true},

@@ -83,7 +83,11 @@ GranLaw gran_law(const std::string& path, const Line& l, std::size_t at) {
   g.gamma_n = number(path, l, l.words[at + 2]);
   g.gamma_t = l.words[at + 3] == "NULL" ? 0.5 * g.gamma_n : number(path, l, l.words[at + 3]);
   g.xmu = number(path, l, l.words[at + 4]);
-  g.dampflag = int(number(path, l, l.words[at + 5]));
+  // LAMMPS reads dampflag as an integer and uses it as a switch: only 0 and 1 have a meaning.
+  const double dampflag = number(path, l, l.words[at + 5]);
+  if (dampflag != 0.0 && dampflag != 1.0)
+    refuse(path, l, "dampflag '" + l.words[at + 5] + "': accepted 0 (no tangential damping) or 1");
+  g.dampflag = int(dampflag);
   for (std::size_t k = at + 6; k < l.words.size(); ++k) {
     if (l.words[k] == "limit_damping") g.limit = true;
     else if (l.words[k] == "zplane" || l.words[k] == "xplane" || l.words[k] == "yplane" || l.words[k] == "zcylinder" ||

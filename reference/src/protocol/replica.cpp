@@ -22,6 +22,7 @@
 #include "granref/protocol/prepare.hpp"
 #include "granref/protocol/resumable_run.hpp"
 #include "granref/protocol/stop.hpp"
+#include "granref/scene/stick_slip.hpp"
 
 namespace granref {
 namespace {
@@ -369,6 +370,7 @@ ReplicaReport run_replica(const std::string& path, const Params& settings,
   }
   P.output = settings.output;
   validate_replica(P, "replica settings");
+  check_steps_per_contact(P);
   System& s = c.system;
   auto engine = make_engine(P.integrate.engine, engine_config_for(s, P.integrate));
   const StepConfig cfg{P.integrate.dt, P.integrate.max_overlap};

@@ -1,5 +1,6 @@
 #include "granref/contact/dispatch.hpp"
 #include "granref/contact/hertz_material.hpp"
+#include "granref/contact/spring_dashpot.hpp"
 #include "granref/scene/stick_slip.hpp"
 
 #include <algorithm>
@@ -51,6 +52,29 @@ contact::ContactModel contact_model_for(const SceneParams& sc, const ContactPara
 
 Box box_for(const SceneParams& sc) { return Box{sc.Lx, sc.Ly}; }
 
+double shortest_contact_time(const Params& P) {
+  Params equal = P;  // the scene's law (its eta, m_eff and k_n as the engines get them)
+  equal.contact.normal = "hooke";
+  const contact::ContactModel m = contact_model_for(equal);
+  const double eta = m.eta_grain_grain(), m_eff = m.m_eff_grain_grain();
+  if (P.contact.normal == "hooke") return contact::contact_time(m.k_n, eta, m_eff);
+  const double s = std::sqrt(P.integrate.max_overlap);
+  return contact::contact_time(1.5 * m.k_n * s, eta * s, m_eff);
+}
+
+void check_steps_per_contact(const Params& P) {
+  // (material constants: no stick-slip scene, refused by stick_slip_spec)
+  if (P.integrate.allow_coarse_step || P.contact.normal == "hertz_material") return;
+  const double t_c = shortest_contact_time(P);
+  const std::pair<const char*, double> steps[2] = {{"integrate.dt", P.integrate.dt}, {"replica.dt", P.replica.dt}};
+  for (const auto& [key, dt] : steps)
+    if (dt > 0 && t_c / dt < kMinStepsPerContact)
+      throw InputError(fmt::format(
+          "{} = {} resolves the grain-grain contact (t_c = {:.6g} at contact.k_n = {}) in {:.3g} steps: accepted "
+          "dt <= t_c / {} = {:.6g}; integrate.allow_coarse_step = true runs it anyway (a stability chart)",
+          key, dt, t_c, P.contact.k_n, t_c / dt, kMinStepsPerContact, t_c / kMinStepsPerContact));
+}
+
 StickSlipSpec stick_slip_spec(const Params& P) {
   if (!P.walls.empty() || P.gravity.x != 0.0 || P.gravity.y != 0.0 || P.gravity.z != 0.0)
     throw InputError("[gravity] and [[wall]]: the stick-slip scene has neither (its plates are its walls, the pressure "
@@ -63,6 +87,7 @@ StickSlipSpec stick_slip_spec(const Params& P) {
   if (P.contact.normal == "hertz_material")
     throw InputError("contact.normal = \"hertz_material\": the stick-slip scene is of the paper's spheres, one size and "
                      "k_n; material constants are for imported states (granref import-lammps) and validate's cases");
+  check_steps_per_contact(P);
   return StickSlipSpec{P.scene, P.contact, P.prepare.spacing};
 }
 

@@ -189,8 +189,12 @@ void annotate_known_differences(const std::string& code, std::vector<CaseResult>
       const bool impact = (r.name == "oblique_impact_sliding" || r.name == "oblique_impact_sticking") &&
                           c.quantity.find("vs velocity Verlet") != std::string::npos;
       if (impact) c.known_difference = arm;
+      // validation/crosscode/liggghts_packing_model.py reproduces LIGGGHTS'
+      // packing forces to 4e-14 with this rule (tangential_model_history.h).
       if (r.name == "packing_forces" || r.name == "packing_trajectory")
-        c.known_difference = arm + ", which moves contacts at the Coulomb limit";
+        c.known_difference = "LIGGGHTS bounds only the tangential spring by mu |f_n| and adds the dashpot unbounded "
+                             "(granref and gran/hooke/history bound spring and dashpot together, and zero a new "
+                             "contact's dashpot above the limit); and " + arm;
     }
 }
 

@@ -118,7 +118,9 @@ struct LawBlock : NormalLanes,
   // (2) The law of contacts [0, m): each independent of the others.
   inline __attribute__((always_inline)) void evaluate(const ContactModel& law_in, std::size_t m, double dt) {
     const ContactModel law = law_in;  // a local copy: the stores into the block cannot alias it
+#if defined(__GNUC__) && !defined(__clang__)  // clang (the fuzz build) has no ivdep and warns
 #pragma GCC ivdep
+#endif
     for (std::size_t q = 0; q < m; ++q) {
       const double r = std::sqrt(r2[q]);
       const double dv_q[3] = {dv[0][q], dv[1][q], dv[2][q]};

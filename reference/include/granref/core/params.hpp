@@ -83,6 +83,8 @@ struct IntegrateParams {
   double skin = default_skin;      // Verlet skin of the cell-list engine
   int threads = 1;                 // OpenMP threads of the cell-list force loop (results identical for any count)
   double max_overlap = 0.1;        // instability guard: any overlap above this (in d) stops the run
+  bool allow_coarse_step = false;  // run a dt of fewer than kMinStepsPerContact steps per grain-grain
+                                   // contact (stability charts); refused otherwise (io/case_file.hpp)
 };
 
 struct PrepareParams {

@@ -23,7 +23,26 @@ struct StickSlipSpec {
   ContactParams contact;
   double spacing = 1.1;
 };
+// Refuses (InputError) what the scene cannot run, before anything runs: its
+// plates with walls or gravity, a guard looser than the plates' block,
+// material constants, and a step too coarse for the contact (below).
 StickSlipSpec stick_slip_spec(const Params& P);
+
+// The fewest steps per grain-grain contact a case runs without
+// integrate.allow_coarse_step: velocity Verlet's energy drift and ledger
+// residual on the paper's scene reach the percent there (docs/accuracy.md),
+// while its stability limit on a dense packing lies near 2.2 steps.
+constexpr double kMinStepsPerContact = 10.0;
+// The shortest grain-grain contact the case's law can make: hooke's damped
+// half-period pi / sqrt(k_n/m_eff - (eta/2m_eff)^2); for hertz (model H) that
+// of its local stiffness at the overlap bound, 3/2 k_n sqrt(delta/d) with its
+// dashpot eta sqrt(delta/d) at delta = integrate.max_overlap d, the stiffest
+// it gets before the guard stops the run.
+double shortest_contact_time(const Params& P);
+// Throws InputError naming integrate.dt (and replica.dt when set), t_c and
+// the accepted dt when a step resolves that contact in fewer than
+// kMinStepsPerContact steps and integrate.allow_coarse_step is false.
+void check_steps_per_contact(const Params& P);
 
 // The box and the contact model of the scene: the one derivation of each
 // (build() puts them in the System; checkpoints of older versions re-derive them).
