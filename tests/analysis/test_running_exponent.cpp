@@ -105,6 +105,40 @@ TEST_CASE("the crossover time of exact Eq. 1 is where psi crosses midway", "[ana
   CHECK(std::isnan(crossover_of_curve(flat.tau, flat.K, w).tau_x));  // psi_early == psi_late
 }
 
+TEST_CASE("the backbone's crossover, faster to slower decay, is found as the reverse is, in the backbone windows",
+          "[analysis]") {
+  // The backbone windows of granref analyze (campaign_analysis.hpp): the
+  // faster regime on [1e3, 3e3], the slower on [1e4, 3e4]. Eq. 1 from psi
+  // 3.0 to 1.2 (the paper's backbone: faster, then slower, at tau_c = 7000)
+  // and the reverse; the tolerance as in the test above, with |psi2 - psi1|.
+  const CrossoverWindows w{1000, 3000, 1e4, 3e4};
+  for (const Eq1Params p : {Eq1Params{1.0, 3.0, 1.2, 7000}, Eq1Params{1.0, 1.2, 3.0, 7000}}) {
+    INFO("psi " << p.psi1 << " to " << p.psi2);
+    const CurvePoints c = eq1_points(p, 10, 3e4);
+    const Crossover x = crossover_of_curve(c.tau, c.K, w);
+    REQUIRE(x.why_not.empty());
+    const double mid = 0.5 * (x.psi_early + x.psi_late);
+    const double s = (mid - p.psi1) / (p.psi2 - mid);
+    const double h = 0.1 * std::log(10.0), dpsi = std::abs(p.psi2 - p.psi1);
+    const double b = dpsi * 0.0962 * 3.4 * h * h / 6.0;
+    const double tol_ln = (b + h * h / 8 * 0.0962 * dpsi) / (dpsi * s / ((1 + s) * (1 + s)));
+    CHECK(std::abs(std::log(x.tau_x / (s * p.tau_c))) <= tol_ln);
+    CHECK((x.psi_early > x.psi_late) == (p.psi1 > p.psi2));  // the direction is the curve's
+  }
+  // Over replicas with noise (sigma = 0.05 in ln K per bin, 8 replicas) the
+  // faster-to-slower crossover has an error, and the truth within 3 of it.
+  const Eq1Params p{1.0, 3.0, 1.2, 7000};
+  std::vector<CurvePoints> reps;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) reps.push_back(eq1_points(p, 10, 3e4, 10, 0.05, seed));
+  const Crossover m = crossover_over_replicas(reps, w);
+  REQUIRE(m.why_not.empty());
+  REQUIRE(std::isfinite(m.se_ln_tau_x));
+  const double mid = 0.5 * (m.psi_early + m.psi_late);
+  const double truth = (mid - p.psi1) / (p.psi2 - mid) * p.tau_c;
+  // + 0.05: above the noise-free bias bound of the loop above (0.014 at s = 1)
+  CHECK(std::abs(std::log(m.tau_x / truth)) <= 3.0 * m.se_ln_tau_x + 0.05);
+}
+
 TEST_CASE("the running exponent's error over replicas covers the truth at its nominal rate", "[analysis]") {
   // n replicas of Eq. 1 with independent noise sigma in ln K per bin. The
   // mean of their slopes is unbiased (the estimator is linear in ln K), so

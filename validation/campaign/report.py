@@ -88,6 +88,18 @@ def rows(folder):
     out.append(("tau_c per slip (own fits)", PAPER["tau_c"],
                 ", ".join(f"{r['slip']}: {r['eq1']['tau_c']:.3g} +- {r['eq1']['se_tau_c']:.2g}" for r in fitted)
                 + f"; range {min(tcs):.3g} - {max(tcs):.3g}" if tcs else "-"))
+    for key, label, paper in [("backbone_crossover", "backbone's crossover tau_b, faster to slower decay (mean psi over Q = 1 replicas)", "at tau_c ~ 7000"),
+                              ("sigma_U_crossover", "sigma_U's crossover (the same estimator)", "at tau_c (Fig. 6)")]:
+        b = A.get(key)
+        if not b:
+            out.append((label, paper, "-"))
+            continue
+        w = b["windows"]
+        fmt = lambda x, se: "-" if x is None else f"{x:.2f} +- {se:.2f}" if se is not None else f"{x:.2f}"
+        at = (f"{b['tau_x']:.3g} (ln +- {b['se_ln_tau_x']:.2g})" if b["se_ln_tau_x"] is not None else f"{b['tau_x']:.3g}") \
+            if b["tau_x"] is not None else f"none ({b['why_not']})"
+        out.append((label, paper, f"{at}; psi on [{w['early'][0]:g}, {w['early'][1]:g}] = {fmt(b['psi_early'], b['se_psi_early'])}, "
+                                  f"on [{w['late'][0]:g}, {w['late'][1]:g}] = {fmt(b['psi_late'], b['se_psi_late'])}"))
     c = A.get("collapse", {}).get("across_slips")
     out.append(("alpha fitted / derived (psi1 + psi1/(1+psi1))", "-",
                 f"{c['alpha_fitted']:.3f} / {c['alpha_derived']:.3f}" if c and "alpha_fitted" in c else "-"))

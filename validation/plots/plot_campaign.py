@@ -190,6 +190,33 @@ def main(root):
     else:
         print("figs. 6-7 skipped: no replicas of one slip and delta at two or more Q")
 
+    # The running exponents psi = -d ln X / d ln tau over the Q = 1 replicas
+    # (analysis.json): the total K, the rattlers' and the backbone's K, and
+    # sigma_U; the backbone's and sigma_U's crossovers marked.
+    curves = [("running_exponent", "K (total)", "k"), ("rattlers_running_exponent", "K rattlers", "tab:blue"),
+              ("backbone_crossover", "K backbone", "tab:red"), ("sigma_U_crossover", "sigma_U", "tab:green")]
+    have = [(summary[k], lab, c) for k, lab, c in curves if k in summary and summary[k]["running_exponent"]["tau"]]
+    if have:
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for entry, lab, c in have:
+            r = entry["running_exponent"]
+            tau, psi, se = (np.array(r[k], dtype=float) for k in ("tau", "psi", "se"))
+            ax.plot(tau, psi, "-o", ms=3, color=c, label=lab)
+            ax.fill_between(tau, psi - se, psi + se, color=c, alpha=0.15)
+            if lab in ("K backbone", "sigma_U") and entry["tau_x"] is not None:
+                ax.axvline(entry["tau_x"], color=c, ls=":", lw=1)
+        ax.axhline(1.3, color="gray", ls="--", lw=0.8)
+        ax.axhline(1.8, color="gray", ls="--", lw=0.8)
+        ax.axvline(7000, color="gray", ls="-.", lw=0.8, label="paper's tau_c ~ 7000")
+        ax.set_xscale("log"); ax.set_xlabel("tau"); ax.set_ylabel("psi = -d ln X / d ln tau (half a decade)")
+        ax.set_title("running exponents over %d Q = 1 replicas (delta %g); dotted: tau_b, tau_sigma"
+                     % (len(summary["running_exponent"].get("replicas", [])), summary["running_exponent"].get("delta", 0)),
+                     fontsize=8)
+        ax.set_ylim(-1, 5); ax.legend(fontsize=7)
+        save(fig, "fig3b_running_exponents.png")
+    else:
+        print("running exponents skipped: no Q = 1 replicas covering the windows")
+
     for p in written:
         print("wrote", p)
 

@@ -7,6 +7,8 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -29,6 +31,7 @@ struct Replica {
   double tau_last_slip = 0;             // end of the last slip during the replica, in tau (0: none)
   double tau_fit_from = 0;
   Curve curve;                          // (tau_mean, K) from tau_min on
+  CurvePoints rattlers, backbone, sigma_U;  // K_rattlers, K_backbone, sigma_U on the same bins (where positive)
   std::vector<double> tau_dk, dK, K_dk, n_coll;  // per-interval loss
   Eq1Fit fit;
   bool fitted = false;
@@ -187,6 +190,16 @@ static std::string against_the_paper(const std::vector<Replica>& reps, const nlo
   }
   o << fmt::format("  median cage free volume of a rattler, d^3      {:<27} ~1e-3 (cage ~ (1 + 1e-3) d^3)\n",
                    range(cages, "{:.2g}"));
+  for (const auto& [key, label, paper] : {std::tuple{"backbone_crossover", "backbone crossover tau_b (mean psi)  ", "at tau_c ~ 7000"},
+                                          std::tuple{"sigma_U_crossover", "sigma_U crossover (mean psi)         ", "at tau_c (Fig. 6)"}}) {
+    std::string at = "-";
+    if (out.contains(key)) {
+      const auto& c = out[key];
+      at = c["tau_x"].is_number() ? fmt::format("{:.3g}", c["tau_x"].get<double>()) : std::string("none");
+      if (c["se_ln_tau_x"].is_number()) at += fmt::format(" (ln +- {:.2g})", c["se_ln_tau_x"].get<double>());
+    }
+    o << fmt::format("  {}          {:<27} {}\n", label, at, paper);
+  }
   return o.str();
 }
 
@@ -245,6 +258,20 @@ std::vector<Replica> load_replicas(const fs::path& root, const nlohmann::json& m
         r.curve.tau.push_back(opt.from_last_slip ? tau[i] - r.tau_last_slip : tau[i]);
         r.curve.K.push_back(K[i]);
       }
+    // The rattlers' and the backbone's K, and sigma_U (over windows of t_ave:
+    // a bin with none has n_sigma = 0), on the bins the total K uses.
+    auto part = [&](const char* column, const char* count, CurvePoints& to) {
+      if (!t.data.count(column)) return;
+      const auto &v = t.col(column), &c = t.col(count);
+      for (std::size_t i = 0; i < t.rows(); ++i)
+        if (tau[i] >= lo && v[i] > 0 && c[i] >= (std::string(count) == "n" ? 2 : 1)) {
+          to.tau.push_back(opt.from_last_slip ? tau[i] - r.tau_last_slip : tau[i]);
+          to.K.push_back(v[i]);
+        }
+    };
+    part("K_rattlers", "n", r.rattlers);
+    part("K_backbone", "n", r.backbone);
+    part("sigma_U", "n_sigma", r.sigma_U);
     const std::vector<double> no_counts(t.rows(), NAN);  // bins written without collision counting
     const auto &dK = t.col("dK"), &KdK = t.col("K_dK"), &lo_edge = t.col("tau_lo");
     const auto& nc = t.data.count("n_coll") ? t.col("n_coll") : no_counts;
@@ -288,6 +315,12 @@ std::vector<const Replica*> replica_records(const std::vector<Replica>& reps, co
     if (r.usable) {
       j["crossover"] = crossover_json(r.crossover);
       j["early_regime"] = verdict_json(early_regime(r.crossover, opt.criterion));
+      // tau_b and tau_sigma of this replica alone (no running-exponent curve: analysis.json's mean has it)
+      for (const auto& [key, pts] : {std::pair{"backbone_crossover", &r.backbone}, std::pair{"sigma_U_crossover", &r.sigma_U}}) {
+        nlohmann::json one = crossover_json(crossover_of_curve(pts->tau, pts->K, opt.backbone_windows));
+        one.erase("running_exponent");
+        j[key] = one;
+      }
     }
     if (r.fitted) {
       j["eq1"] = fit_json(r.fit);
@@ -342,6 +375,28 @@ void running_exponent_record(const std::vector<const Replica*>& q1, const Analyz
                          opt.windows.late_lo, opt.windows.late_hi, c.psi_late, c.se_psi_late,
                          std::isfinite(c.tau_x) ? fmt::format("{:.4g} (ln tau_x +- {:.2g})", c.tau_x, c.se_ln_tau_x)
                                                 : "none (" + c.why_not + ")");
+      // The same replicas' rattlers (the total's windows), backbone and
+      // sigma_U (the backbone windows): tau_b and tau_sigma.
+      const auto& bw = opt.backbone_windows;
+      const struct { const char* key; const char* label; CurvePoints Replica::*part; const CrossoverWindows* w; } parts[] = {
+          {"rattlers_running_exponent", "rattlers' K", &Replica::rattlers, &opt.windows},
+          {"backbone_crossover", "backbone's K", &Replica::backbone, &bw},
+          {"sigma_U_crossover", "sigma_U", &Replica::sigma_U, &bw}};
+      for (const auto& part : parts) {
+        std::vector<CurvePoints> of;
+        for (const auto* r : q1)
+          if (r->crossover.covers_windows && r->delta == delta) of.push_back(r->*(part.part));
+        const Crossover pc = crossover_over_replicas(of, *part.w);
+        out[part.key] = crossover_json(pc);
+        out[part.key]["windows"] = {{"early", {part.w->early_lo, part.w->early_hi}},
+                                    {"late", {part.w->late_lo, part.w->late_hi}},
+                                    {"width_decades", part.w->width_decades}};
+        tab << fmt::format("  {}: psi on [{:g}, {:g}] = {:.3f} +- {:.3f}, on [{:g}, {:g}] = {:.3f} +- {:.3f}; crossover {}\n",
+                           part.label, part.w->early_lo, part.w->early_hi, pc.psi_early, pc.se_psi_early, part.w->late_lo,
+                           part.w->late_hi, pc.psi_late, pc.se_psi_late,
+                           std::isfinite(pc.tau_x) ? fmt::format("{:.4g} (ln +- {:.2g})", pc.tau_x, pc.se_ln_tau_x)
+                                                   : "none (" + pc.why_not + ")");
+      }
     }
   }
 

@@ -39,6 +39,13 @@ struct AnalyzeOptions {
   bool from_last_slip = false;    // fit K against tau' = tau - tau_last (the last slip during the replica as the origin)
   bool with_rotation = false;     // K is the translational plus the rotational kinetic energy (K + K_rot)
   CrossoverWindows windows;       // the running exponent psi(tau) and tau_x (running_exponent.hpp)
+  // The backbone's K and the elastic energy's fluctuation sigma_U: the paper
+  // (Figs. 3, 6) has them cross from a faster to a slower decay at tau_c ~
+  // 7000, so their windows straddle that: the faster regime on [1e3, 3e3],
+  // the slower on [1e4, 3e4] (a replica run to 3e4; half a decade each, the
+  // estimator's own width). tau_b and tau_sigma are read from them by the
+  // same fit-free estimator as tau_x.
+  CrossoverWindows backbone_windows{1000, 3000, 1e4, 3e4};
   EarlyRegimeCriterion criterion; // the paper's early regime, judged on each replica's psi(tau)
 };
 
