@@ -168,6 +168,41 @@ TEST_CASE("the noise floor of a collapse is the curves' noise and the verdict fo
   CHECK_THROWS(noise_floor(curves, models, 40.0, tau_c, alpha));  // no more points than parameters
 }
 
+TEST_CASE("the fit-free collapse passes Eq. 2 curves at their own times and its control fails shuffled ones",
+          "[analysis]") {
+  // Eq. 2 curves (A = tau_c^(psi1 - alpha)) with noise 0.1 in ln K, the true
+  // curves as the noise models (p = 0), as in the test above. Rescaled by the
+  // true tau_c they collapse; the control finds no shuffled assignment as good
+  // (tau_c spread over a factor 20, so a wrong one is far off).
+  const double psi1 = 1.3, psi2 = 1.8, alpha = alpha_of_psi1(psi1), sigma = 0.1;
+  const std::vector<double> tau_c = {1500.0, 3000.0, 6000.0, 12000.0, 30000.0};
+  std::vector<Curve> curves;
+  std::vector<Eq1Params> models;
+  for (std::size_t k = 0; k < tau_c.size(); ++k) {
+    const Eq1Params p{std::pow(tau_c[k], psi1 - alpha), psi1, psi2, tau_c[k]};
+    curves.push_back(synthetic(p, sigma, 500 + k, 40));
+    models.push_back(p);
+  }
+  const FitFreeCollapse f = fit_free_collapse(curves, tau_c, alpha, models, 0.0);
+  CHECK(f.verdict == "collapse");
+  CHECK(f.n_shuffled == 119);  // 5! - 1: every permutation but the identity
+  CHECK(f.p_shuffled < 0.05);
+  CHECK(f.verdict_with_control == "collapse");
+  // The power of the control: curves that differ by noise alone, given times
+  // unrelated to them (the same factor 20), are rescaled no better by the true
+  // assignment than by the shuffled ones: never "collapse" with the control.
+  std::vector<Curve> alike;
+  std::vector<Eq1Params> alike_models;
+  for (std::size_t k = 0; k < tau_c.size(); ++k) {
+    const Eq1Params p{std::pow(4000.0, psi1 - alpha), psi1, psi2, 4000.0};
+    alike.push_back(synthetic(p, sigma, 600 + k, 40));
+    alike_models.push_back(p);
+  }
+  const FitFreeCollapse g = fit_free_collapse(alike, tau_c, alpha, alike_models, 0.0);
+  CHECK(g.verdict_with_control != "collapse");
+  CHECK_THROWS(fit_free_collapse(curves, {1.0, NAN, 1.0, 1.0, 1.0}, alpha, models, 0.0));  // a time missing
+}
+
 TEST_CASE("the shared power law is exact on exact curves and its error bar covers the truth", "[analysis]") {
   // Exact curves B_k tau^-1.8 with B_k over two decades: psi and every B_k to round-off.
   std::vector<Curve> exact;

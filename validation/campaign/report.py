@@ -100,6 +100,21 @@ def rows(folder):
             if b["tau_x"] is not None else f"none ({b['why_not']})"
         out.append((label, paper, f"{at}; psi on [{w['early'][0]:g}, {w['early'][1]:g}] = {fmt(b['psi_early'], b['se_psi_early'])}, "
                                   f"on [{w['late'][0]:g}, {w['late'][1]:g}] = {fmt(b['psi_late'], b['se_psi_late'])}"))
+    for key, label in [("across_slips", "Eq. 2 without fits across slips (Delta = 10): tau_x // tau_b"),
+                       ("across_Q", "Eq. 2 without fits across Q: tau_x // tau_b")]:
+        texts = []
+        for e in A.get("collapse_fit_free", {}).get(key, []):
+            if key == "across_slips" and e["delta"] != 10.0:
+                continue
+            where = f"slip {e['slip']}: " if "slip" in e else ""
+            parts = []
+            for t in ("tau_x", "tau_b"):
+                x = e[t]
+                parts.append(x["error"] if "error" in x else
+                             f"{t}: spread {x['raw_spread']:.3g} -> {x['rescaled_spread']:.3g}, noise bound "
+                             f"{x['noise_bound']:.3g}, shuffled as good p = {x['p_shuffled']:.2g}: {x['verdict_with_control']}")
+            texts.append(where + " // ".join(parts))
+        out.append((label, "collapse", " // ".join(texts) if texts else "-"))
     c = A.get("collapse", {}).get("across_slips")
     out.append(("alpha fitted / derived (psi1 + psi1/(1+psi1))", "-",
                 f"{c['alpha_fitted']:.3f} / {c['alpha_derived']:.3f}" if c and "alpha_fitted" in c else "-"))

@@ -38,6 +38,7 @@ struct Replica {
   bool usable = false;                  // enough bins and not excluded: joins the joint fit and the collapses
   PowerLawFit power;                    // one power law over the same bins (always; the fallback)
   Crossover crossover;                  // psi(tau), psi early and late, tau_x
+  Crossover backbone_x, sigma_U_x;      // tau_b and tau_sigma (the backbone windows)
   std::string why_not;
 };
 
@@ -285,6 +286,8 @@ std::vector<Replica> load_replicas(const fs::path& root, const nlohmann::json& m
     else {
       r.usable = true;
       r.crossover = crossover_of_curve(r.curve.tau, r.curve.K, opt.windows);
+      r.backbone_x = crossover_of_curve(r.backbone.tau, r.backbone.K, opt.backbone_windows);
+      r.sigma_U_x = crossover_of_curve(r.sigma_U.tau, r.sigma_U.K, opt.backbone_windows);
       r.power = fit_power_law(r.curve.tau, r.curve.K, 0.0, INFINITY);
       r.fit = fit_eq1(r.curve.tau, r.curve.K);
       r.fitted = r.fit.converged;
@@ -316,8 +319,8 @@ std::vector<const Replica*> replica_records(const std::vector<Replica>& reps, co
       j["crossover"] = crossover_json(r.crossover);
       j["early_regime"] = verdict_json(early_regime(r.crossover, opt.criterion));
       // tau_b and tau_sigma of this replica alone (no running-exponent curve: analysis.json's mean has it)
-      for (const auto& [key, pts] : {std::pair{"backbone_crossover", &r.backbone}, std::pair{"sigma_U_crossover", &r.sigma_U}}) {
-        nlohmann::json one = crossover_json(crossover_of_curve(pts->tau, pts->K, opt.backbone_windows));
+      for (const auto& [key, x] : {std::pair{"backbone_crossover", &r.backbone_x}, std::pair{"sigma_U_crossover", &r.sigma_U_x}}) {
+        nlohmann::json one = crossover_json(*x);
         one.erase("running_exponent");
         j[key] = one;
       }
@@ -587,6 +590,74 @@ void collapses_across_q_and_delta(const std::vector<Replica>& reps, nlohmann::js
     }
 }
 
+// Eq. 2 without fits (collapse.hpp fit_free_collapse) over one group of
+// replicas: rescaled by tau_x and, separately, by tau_b; alpha from the
+// group's mean early exponent (psi on the early window); each curve's own
+// power law as its noise model (p = 2).
+nlohmann::json fit_free_json(const std::vector<const Replica*>& g) {
+  nlohmann::json j;
+  std::vector<std::string> ids;
+  for (const auto* r : g) ids.push_back(r->id);
+  j["replicas"] = ids;
+  // alpha from the mean early exponent of the replicas that cover the early window
+  double psi1 = 0;
+  int n_early = 0;
+  for (const auto* r : g)
+    if (std::isfinite(r->crossover.psi_early_window)) { psi1 += r->crossover.psi_early_window; ++n_early; }
+  psi1 = n_early > 0 ? psi1 / n_early : NAN;
+  j["psi_early_mean"] = std::isfinite(psi1) ? nlohmann::json(psi1) : nlohmann::json(nullptr);
+  j["n_psi_early"] = n_early;
+  std::vector<Curve> curves;
+  std::vector<Eq1Params> models;
+  for (const auto* r : g) {
+    curves.push_back(r->curve);
+    models.push_back({r->power.B, r->power.psi, r->power.psi, INFINITY});
+  }
+  for (const auto& [key, member] : {std::pair{"tau_x", &Replica::crossover}, std::pair{"tau_b", &Replica::backbone_x}}) {
+    std::vector<double> scale;
+    for (const auto* r : g) scale.push_back((r->*member).tau_x);
+    nlohmann::json e;
+    e["scale"] = nlohmann::json::array();
+    for (double t : scale) e["scale"].push_back(std::isfinite(t) ? nlohmann::json(t) : nlohmann::json(nullptr));
+    try {
+      if (!std::isfinite(psi1)) throw std::invalid_argument("no replica covers the early window");
+      const double alpha = alpha_of_psi1(psi1);
+      const FitFreeCollapse f = fit_free_collapse(curves, scale, alpha, models, 2.0);
+      e.update({{"alpha", alpha}, {"raw_spread", f.collapse.raw_spread}, {"rescaled_spread", f.collapse.rescaled_spread},
+                {"quality", f.collapse.quality}, {"noise_bound", f.noise.bound}, {"noise_points", f.noise.n_points},
+                {"verdict", f.verdict}, {"p_shuffled", f.p_shuffled}, {"shuffled_pass_share", f.shuffled_pass_share},
+                {"n_shuffled", f.n_shuffled}, {"verdict_with_control", f.verdict_with_control}});
+    } catch (const std::exception& ex) {
+      e["error"] = std::string("not computed: ") + ex.what();
+    }
+    j[key] = e;
+  }
+  return j;
+}
+
+void fit_free_collapses(const std::vector<Replica>& reps, nlohmann::json& out) {
+  std::map<std::pair<int, double>, std::vector<const Replica*>> by_slip_delta;
+  std::map<double, std::vector<const Replica*>> q1_by_delta;
+  for (const auto& r : reps) {
+    if (!r.usable) continue;
+    by_slip_delta[{r.slip, r.delta}].push_back(&r);
+    if (r.Q == 1.0) q1_by_delta[r.delta].push_back(&r);
+  }
+  for (const auto& [delta, g] : q1_by_delta)
+    if (g.size() >= 2) {
+      nlohmann::json j = fit_free_json(g);
+      j["delta"] = delta;
+      out["collapse_fit_free"]["across_slips"].push_back(j);
+    }
+  for (const auto& [key, g] : by_slip_delta)
+    if (g.size() >= 2 && std::any_of(g.begin(), g.end(), [](const Replica* r) { return r->Q != 1.0; })) {
+      nlohmann::json j = fit_free_json(g);
+      j["slip"] = key.first;
+      j["delta"] = key.second;
+      out["collapse_fit_free"]["across_Q"].push_back(j);
+    }
+}
+
 nlohmann::json analyze(const std::string& dir, const AnalyzeOptions& opt, std::string* table) {
   const fs::path root(dir);
   std::ifstream in(root / "manifest.json");
@@ -606,6 +677,7 @@ nlohmann::json analyze(const std::string& dir, const AnalyzeOptions& opt, std::s
   joint_fit_and_slip_collapse(q1, out, tab);
   loss_scaling_table(out, tab);
   collapses_across_q_and_delta(reps, out);
+  fit_free_collapses(reps, out);
   tab << against_the_paper(reps, out);
   if (table) *table = tab.str();
   return out;

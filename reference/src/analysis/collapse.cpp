@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_min.h>
+
+#include "granref/core/random.hpp"
 
 namespace granref::analysis {
 
@@ -118,6 +121,49 @@ std::string collapse_verdict(const Collapse& c, const NoiseFloor& n) {
   if (c.rescaled_spread > n.bound) return "no collapse";
   if (c.raw_spread <= n.bound) return "raw curves agree within noise";
   return "collapse";
+}
+
+FitFreeCollapse fit_free_collapse(const std::vector<Curve>& curves, const std::vector<double>& tau_scale, double alpha,
+                                  const std::vector<Eq1Params>& models, double params_per_curve) {
+  if (curves.size() < 2 || tau_scale.size() != curves.size())
+    throw std::invalid_argument("fit-free collapse: two or more curves, one time scale each");
+  for (double t : tau_scale)
+    if (!(std::isfinite(t) && t > 0)) throw std::invalid_argument("fit-free collapse: a curve without its time scale");
+  FitFreeCollapse f;
+  f.collapse = collapse_quality(curves, tau_scale, alpha);
+  f.noise = noise_floor(curves, models, params_per_curve, tau_scale, alpha);
+  f.verdict = collapse_verdict(f.collapse, f.noise);
+  const std::size_t m = curves.size();
+  std::vector<std::size_t> perm(m);
+  std::iota(perm.begin(), perm.end(), 0);
+  int at_least_as_good = 0, within = 0;
+  auto score = [&](const std::vector<std::size_t>& p) {
+    std::vector<double> t(m);
+    bool identity = true;
+    for (std::size_t k = 0; k < m; ++k) { t[k] = tau_scale[p[k]]; identity &= t[k] == tau_scale[k]; }
+    if (identity) return;  // the true assignment (or one equal to it) is no control
+    const double s = collapse_quality(curves, t, alpha).rescaled_spread;
+    ++f.n_shuffled;
+    at_least_as_good += s <= f.collapse.rescaled_spread;
+    within += s <= f.noise.bound;
+  };
+  if (m <= 7) {
+    while (std::next_permutation(perm.begin(), perm.end())) score(perm);
+  } else {
+    Rng rng(20261224, 37);
+    for (int draw = 0; draw < 5000; ++draw) {
+      for (std::size_t k = m - 1; k > 0; --k) std::swap(perm[k], perm[std::size_t(rng.uniform() * double(k + 1))]);
+      score(perm);
+    }
+  }
+  if (f.n_shuffled > 0) {
+    f.p_shuffled = double(at_least_as_good) / f.n_shuffled;
+    f.shuffled_pass_share = double(within) / f.n_shuffled;
+  }
+  f.verdict_with_control = f.verdict;
+  if (f.verdict == "collapse" && !(f.p_shuffled < 0.05))
+    f.verdict_with_control = "no verdict: the shuffled times collapse the curves as well";
+  return f;
 }
 
 std::string why_tau_c_undetermined(bool converged, const std::vector<double>& tau_c,

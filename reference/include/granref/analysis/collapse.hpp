@@ -71,6 +71,27 @@ std::string why_tau_c_undetermined(bool converged, const std::vector<double>& ta
 //   "tau_c not determined: raw curves agree within noise" | "... differ beyond noise"
 std::string raw_verdict(double raw_spread, const NoiseFloor& n);
 
+// Eq. 2 without fits: each curve rescaled by a time it gives fit-free (tau_x
+// or tau_b, running_exponent.hpp) and alpha from the measured early exponent,
+// judged against the noise bound of `models` (each curve's own power law:
+// no crossover assumed) and against a control: the same rescaling with the
+// times shuffled among the curves (every permutation but the identity for up
+// to 7 curves, else 5000 drawn with a fixed seed). p_shuffled is the share of
+// shuffled assignments whose rescaled spread is at most the true one; a
+// collapse that the shuffled times give as well (p_shuffled >= 0.05) is no
+// verdict on Eq. 2.
+struct FitFreeCollapse {
+  Collapse collapse;
+  NoiseFloor noise;
+  std::string verdict;            // collapse_verdict's
+  double p_shuffled = 1.0;        // share of shuffled assignments at least as good
+  double shuffled_pass_share = 0; // share of shuffled assignments within the noise bound
+  int n_shuffled = 0;
+  std::string verdict_with_control;  // verdict, or "no verdict: ..." when the control passes as well
+};
+FitFreeCollapse fit_free_collapse(const std::vector<Curve>& curves, const std::vector<double>& tau_scale, double alpha,
+                                  const std::vector<Eq1Params>& models, double params_per_curve);
+
 // alpha minimising the rescaled spread (GSL Brent minimiser on [lo, hi]).
 double fit_alpha(const std::vector<Curve>& curves, const std::vector<double>& tau_c, double lo = 0.0,
                  double hi = 5.0);
