@@ -240,6 +240,30 @@ foreach(code lammps liggghts)
   set_tests_properties(crosscode_validate_${code}_findings PROPERTIES FIXTURES_REQUIRED "validate_${code};validate_granref"
     LABELS "crosscode")
 endforeach()
+# The adapter protocol (docs/validation-of-other-codes.md "Bringing your own
+# code"): LAMMPS behind validation/adapters/lammps.py, its deck built from
+# case.json alone, gives the built-in runner's table to the last digit; a case
+# the adapter cannot express is NOT RUN with its reason; a failing adapter is
+# a failure naming it.
+set(ADAPTER_LAMMPS "/usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/adapters/lammps.py {case_dir}")
+add_test(NAME crosscode_adapter_lammps_run
+  COMMAND granref validate --code cmd --damping-convention mass_velocity --run ${ADAPTER_LAMMPS}
+          -o ${CMAKE_CURRENT_BINARY_DIR}/validate-adapter-lammps)
+set_tests_properties(crosscode_adapter_lammps_run PROPERTIES FIXTURES_SETUP validate_adapter_lammps)
+add_test(NAME crosscode_adapter_lammps_table
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/adapters/same_table.py
+          ${CMAKE_CURRENT_BINARY_DIR}/validate-adapter-lammps/validate.json ${CMAKE_CURRENT_BINARY_DIR}/validate-lammps/validate.json)
+set_tests_properties(crosscode_adapter_lammps_table PROPERTIES FIXTURES_REQUIRED "validate_adapter_lammps;validate_lammps")
+add_test(NAME crosscode_adapter_not_run
+  COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:granref>;validate;--code;cmd;--run;${ADAPTER_LAMMPS};--only;normal_impact_grain_wall;normal_impact_grain_grain;-o;${CMAKE_CURRENT_BINARY_DIR}/validate-adapter-not-run"
+          "-DEXPECT=normal_impact_grain_wall +\\(not run\\) +NOT RUN: adapter: every pair has its own eta.*6 of 6 checks pass"
+          -DSTREAM=stdout -DRC=0 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.cmake)
+add_test(NAME crosscode_adapter_failing
+  COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:granref>;validate;--code;cmd;--run;false {case_dir};--only;packing_forces;-o;${CMAKE_CURRENT_BINARY_DIR}/validate-adapter-failing"
+          "-DEXPECT=packing_forces +\\(did not run\\) +FAIL: cmd: the adapter 'false {case_dir}' failed \\(exit status 1\\)"
+          -DSTREAM=stdout -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.cmake)
+set_tests_properties(crosscode_adapter_lammps_run crosscode_adapter_lammps_table crosscode_adapter_not_run
+  crosscode_adapter_failing PROPERTIES LABELS "crosscode")
 # LIGGGHTS' packing difference isolated: on two grains at a new contact the
 # dashpot above mu |f_n| is zeroed by granref and LAMMPS and kept whole by
 # LIGGGHTS (deviations as predicted, to 1e-9); a plain model of LIGGGHTS' rule

@@ -258,7 +258,8 @@ int cmd_replay_deck(const std::string& deck, const std::string& data, const std:
 }
 
 int cmd_validate(const std::string& code, const std::string& bin, const std::vector<std::string>& only,
-                 const std::string& out, bool list, const std::string& state, const std::string& junit) {
+                 const std::string& out, bool list, const std::string& state, const std::string& junit,
+                 contact::Damping convention) {
   if (list) {
     for (const auto& c : validation::cases()) std::cout << fmt::format("{:<26} {}\n", c.name, c.what);
     for (const auto& c : validation::state_cases()) std::cout << fmt::format("{:<26} {}\n", c.name, c.what);
@@ -274,7 +275,7 @@ int cmd_validate(const std::string& code, const std::string& bin, const std::vec
     }
   }
   const auto rep = validation::run_validation(
-      code, bin, only, out, [](const std::string& line) { std::cerr << line << "\n"; }, state);
+      code, bin, only, out, [](const std::string& line) { std::cerr << line << "\n"; }, state, convention);
   std::cout << validation::table(rep.results) << "wrote " << rep.json_path << "\n";
   if (!junit.empty()) {
     write_file_atomic(junit, validation::to_junit(rep.results, code));

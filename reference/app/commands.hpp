@@ -38,7 +38,8 @@ int cmd_import_lammps(const ImportFlags& f);
 int cmd_replay_deck(const std::string& deck, const std::string& data, const std::string& out, long long steps,
                     long long dump_every);
 int cmd_validate(const std::string& code, const std::string& bin, const std::vector<std::string>& only,
-                 const std::string& out, bool list, const std::string& state, const std::string& junit);
+                 const std::string& out, bool list, const std::string& state, const std::string& junit,
+                 contact::Damping convention);
 int cmd_defaults();
 
 }  // namespace granref::app

@@ -1,10 +1,12 @@
 #include "granref/io/lammps_export.hpp"
 
 #include <cmath>
+#include <array>
 #include <filesystem>
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "granref/io/output.hpp"
 
@@ -271,6 +273,96 @@ LammpsExport export_lammps(const System& s, const Params& P, const std::string& 
   LammpsExport out = write_scene(s, dir, deck);
   out.gamma_n = gamma_n;
   return out;
+}
+
+void export_adapter_input(const System& s, const Params& P, const std::string& dir, long long steps,
+                          long long dump_every, long long series_every) {
+  namespace fs = std::filesystem;
+  const auto& c = s.contact;
+  using nlohmann::json;
+  auto table = [&](auto value) {
+    json t = json::array();
+    for (int a = 0; a < n_body_kinds; ++a) {
+      json row = json::array();
+      for (int b = 0; b < n_body_kinds; ++b) row.push_back(value(a, b));
+      t.push_back(row);
+    }
+    return t;
+  };
+  const bool materials = c.normal == contact::Normal::hertz_material;
+  json law = {{"normal", contact::name_of(c.normal)},
+              {"damping", contact::name_of(c.damping)},
+              {"own_sizes", own_sizes(s)},
+              {"d", c.d},
+              {"k_n", c.k_n},
+              // the mass_velocity convention's one gamma_n (eta = m_eff gamma_n), as export_lammps writes it
+              {"gamma_n", own_sizes(s) ? c.gamma_n : c.eta_grain_grain() / c.m_eff_grain_grain()},
+              {"limit_damping", c.clamp}};
+  if (!materials) {
+    law["eta_n"] = table([&](int a, int b) { return c.eta[a][b]; });
+    law["m_eff"] = table([&](int a, int b) { return c.m_eff[a][b]; });
+    law["interacts"] = table([&](int a, int b) { return bool(c.interacts[a][b]); });
+  } else {
+    json mats = json::array();
+    for (int k = 0; k < c.n_materials; ++k)
+      mats.push_back({{"E", c.materials[std::size_t(k)].E}, {"nu", c.materials[std::size_t(k)].nu}});
+    law["materials"] = mats;
+    law["tsuji_e"] = c.tsuji_e;
+    law["gamma_t_ratio"] = c.gamma_t_ratio;
+  }
+  law["tangential"] = {{"model", contact::name_of(c.tangential_slot())},
+                       {"k_t", c.friction() ? c.tangential.k_t : 0.0},
+                       {"gamma_t", c.friction() ? c.tangential.gamma_t : 0.0},
+                       {"mu", c.friction() ? c.tangential.mu : 0.0},
+                       {"lever", "R: the force acts at each sphere's radius from its centre"}};
+  law["rolling"] = {{"model", contact::name_of(c.rolling_on() ? contact::Rolling::sds : contact::Rolling::none)}, {"k_r", c.roll.k_r}, {"gamma_r", c.roll.gamma_r},
+                    {"mu_r", c.roll.mu_r}};
+  json walls = json::array();
+  for (const Wall& w : s.walls) walls.push_back({{"z", w.z}, {"side", w.side > 0 ? "floor" : "ceiling"}, {"material", w.material}});
+  json top = nullptr;
+  const std::size_t n_top = s.top.end - s.top.begin;
+  if (s.top.present && n_top > 0) {
+    double ox = 0.0;
+    for (double o : s.top.ox) ox += o / double(n_top);
+    top = {{"type", 3}, {"members", n_top}, {"mass", s.top.M},
+           {"rigid", "one rigid body, translating in x and z, not rotating"},
+           {"spring", {{"k_m", s.k_m}, {"end_at_t0", s.X_end + ox}, {"V_d", s.V_d},
+                       {"force_x", "k_m (end_at_t0 + V_d t - X), X the plate's centre of mass in x, unwrapped"}}},
+           {"force_z", -s.pressure_force}};
+  }
+  json j = {
+      {"protocol", "granref-adapter/1"},
+      {"units", "those of the data file (granref's reduced units: d, m and k_n as given)"},
+      {"data_file", "scene.data"},
+      {"atom_style", "sphere: id type diameter density x y z ix iy iz; Velocities: id vx vy vz wx wy wz"},
+      {"types", materials ? json("type k: material k (grains only)")
+                          : json({{"1", "grain (time-integrated)"}, {"2", "fixed sphere (never moves; infinite mass)"},
+                                  {"3", "top-plate sphere (one rigid body, see plate)"}})},
+      {"types_present", [&] {
+         std::array<bool, 64> seen{};
+         for (std::size_t i = 0; i < s.p.size(); ++i)
+           seen[std::size_t(materials ? (s.p.material.empty() ? 0 : int(s.p.material[i])) : int(s.p.body[i]))] = true;
+         json t = json::array();
+         for (int k = 0; k < 64; ++k)
+           if (seen[std::size_t(k)]) t.push_back(k + 1);
+         return t;
+       }()},
+      {"periodic", {true, true, s.box.periodic_z()}},
+      {"law", law},
+      {"walls", walls},
+      {"gravity", {s.gravity[0], s.gravity[1], s.gravity[2]}},
+      {"fixed_spheres", s.bottom_end > s.bottom_begin},
+      {"plate", top},
+      {"run", {{"dt", P.integrate.dt}, {"steps", steps}, {"dump_every", dump_every}, {"series_every", series_every},
+               {"skin", P.integrate.skin}}},
+      {"outputs",
+       {{"dump.forces", "a LAMMPS custom dump, columns id type x y z vx vy vz omegax omegay omegaz fx fy fz tqx tqy tqz, "
+                        "sorted by id, 17 significant digits, at step 0 and every dump_every steps (none if 0)"},
+        {"plate.series", "series_every > 0: '# step X VX F_spring' then one row every series_every steps"},
+        {"not_run.txt", "one line, the reason, when the code cannot express this case (exit 0)"}}}};
+  fs::create_directories(dir);
+  write_file_atomic((fs::path(dir) / "scene.data").string(), data_file(s));
+  write_file_atomic((fs::path(dir) / "case.json").string(), j.dump(2) + "\n");
 }
 
 LammpsExport export_liggghts(const System& s, const Params& P, const std::string& dir, long long steps,

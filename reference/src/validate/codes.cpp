@@ -78,15 +78,26 @@ std::string last_lines(const fs::path& file, int n) {
 
 // LAMMPS and LIGGGHTS: the state as a data file and deck (the code's own
 // dialect), the program run in the case's folder, the dump read back.
+//
+// Any other code through the adapter protocol (docs/validation-of-other-
+// codes.md "Bringing your own code"): the neutral input (scene.data,
+// case.json) written to the case's folder, the user's command run there
+// with {case_dir} replaced by that folder, the same dump read back; a
+// not_run.txt the command leaves says the code cannot express the case.
 class LammpsFamilyCode : public Code {
  public:
   using Exporter = LammpsExport (*)(const System&, const Params&, const std::string&, long long, long long, long long);
   LammpsFamilyCode(std::string name, const std::string& bin, Exporter exporter)
-      : name_(std::move(name)), bin_(resolve_program(bin)), exporter_(exporter) {}
-  std::string name() const override { return name_; }
-  contact::Damping damping_convention() const override {
-    return name_ == "lammps" ? contact::Damping::mass_velocity : contact::Damping::restitution;
+      : name_(std::move(name)), bin_(resolve_program(bin)), exporter_(exporter),
+        convention_(name_ == "lammps" ? contact::Damping::mass_velocity : contact::Damping::restitution) {}
+  // the adapter: `run` holds {case_dir}
+  LammpsFamilyCode(std::string run, contact::Damping convention)
+      : name_("cmd"), exporter_(nullptr), run_(std::move(run)), convention_(convention) {
+    if (run_.find("{case_dir}") == std::string::npos)
+      throw std::invalid_argument(fmt::format("--run '{}': the command must name the case's folder as {{case_dir}}", run_));
   }
+  std::string name() const override { return name_; }
+  contact::Damping damping_convention() const override { return convention_; }
   System advance(const System& s0, const Params& P, long long steps, const std::string& dir) override {
     System s = run_deck(s0, P, dir, steps, std::max(steps, 1LL), 0);  // a dump at step 0 and at the last step
     const fs::path dump = fs::path(dir) / "dump.forces";
@@ -145,21 +156,46 @@ class LammpsFamilyCode : public Code {
     System s = s0;
     s.history.clear();
     fs::remove_all(dir);
+    if (!run_.empty()) return run_adapter(s, P, dir, steps, dump_every, series_every);
     exporter_(s, P, dir, steps, dump_every, series_every);
     const std::string cmd = fmt::format("cd '{}' && '{}' -in in.granref -log log.lammps -screen none > lmp.out 2>&1", dir, bin_);
     const int rc = std::system(cmd.c_str());
     if (rc != 0) {
-      const std::string how = WIFEXITED(rc) ? fmt::format("exit status {}", WEXITSTATUS(rc))
-                                            : fmt::format("killed by signal {}", WIFSIGNALED(rc) ? WTERMSIG(rc) : -1);
-      throw std::runtime_error(fmt::format("{} failed ({}) in {}; log.lammps ends:{}; its output ends:{}", bin_, how, dir,
-                                           last_lines(fs::path(dir) / "log.lammps", 5),
+      throw std::runtime_error(fmt::format("{} failed ({}) in {}; log.lammps ends:{}; its output ends:{}", bin_, how_it_ended(rc),
+                                           dir, last_lines(fs::path(dir) / "log.lammps", 5),
                                            last_lines(fs::path(dir) / "lmp.out", 3)));
+    }
+    return s;
+  }
+
+  static std::string how_it_ended(int rc) {
+    return WIFEXITED(rc) ? fmt::format("exit status {}", WEXITSTATUS(rc))
+                         : fmt::format("killed by signal {}", WIFSIGNALED(rc) ? WTERMSIG(rc) : -1);
+  }
+
+  System run_adapter(const System& s, const Params& P, const std::string& dir, long long steps, long long dump_every,
+                     long long series_every) const {
+    export_adapter_input(s, P, dir, steps, dump_every, series_every);
+    const std::string abs = fs::absolute(dir).string();
+    std::string cmd = run_;
+    for (std::size_t at; (at = cmd.find("{case_dir}")) != std::string::npos;) cmd.replace(at, 10, "'" + abs + "'");
+    const int rc = std::system(fmt::format("cd '{}' && ( {} ) > adapter.out 2>&1", abs, cmd).c_str());
+    if (rc != 0)
+      throw std::runtime_error(fmt::format("the adapter '{}' failed ({}) in {}; its output ends:{}", run_, how_it_ended(rc),
+                                           dir, last_lines(fs::path(dir) / "adapter.out", 5)));
+    std::ifstream why(fs::path(dir) / "not_run.txt");
+    if (why) {
+      std::string reason;
+      std::getline(why, reason);
+      throw LawNotExported("adapter: " + (reason.empty() ? std::string("(no reason given)") : reason));
     }
     return s;
   }
 
   std::string name_, bin_;
   Exporter exporter_;
+  std::string run_;  // the adapter's command (empty: a built-in code)
+  contact::Damping convention_;
 };
 
 // The differences of another code that granref cannot predict and
@@ -234,17 +270,18 @@ System advance_on_engine(const std::string& engine_kind, const System& s0, const
   return run_on_engine(engine_kind, s0, P, steps);
 }
 
-std::unique_ptr<Code> make_code(const std::string& name, const std::string& bin) {
+std::unique_ptr<Code> make_code(const std::string& name, const std::string& bin, contact::Damping convention) {
   if (name == "granref") return std::make_unique<GranrefCode>();
+  if (name == "cmd") return std::make_unique<LammpsFamilyCode>(bin, convention);
   if (name == "lammps") return std::make_unique<LammpsFamilyCode>("lammps", bin.empty() ? "lmp" : bin, &export_lammps);
   if (name == "liggghts")
     return std::make_unique<LammpsFamilyCode>("liggghts", bin.empty() ? "liggghts" : bin, &export_liggghts);
-  throw std::invalid_argument(fmt::format("--code {}: accepted granref, lammps, liggghts", name));
+  throw std::invalid_argument(fmt::format("--code {}: accepted granref, lammps, liggghts, cmd", name));
 }
 
 Report run_validation(const std::string& code_name, const std::string& bin, const std::vector<std::string>& only,
                       const std::string& out_dir, const std::function<void(const std::string&)>& progress,
-                      const std::string& state) {
+                      const std::string& state, contact::Damping convention) {
   std::vector<CaseInfo> available = cases();
   if (!state.empty()) available.insert(available.end(), state_cases().begin(), state_cases().end());
   auto is_state_case = [](const std::string& n) {
@@ -273,7 +310,7 @@ Report run_validation(const std::string& code_name, const std::string& bin, cons
       throw std::invalid_argument(fmt::format("--state: {}", e.what()));
     }
   }
-  auto code = make_code(code_name, bin);
+  auto code = make_code(code_name, bin, convention);
   // The folder first: one that cannot be made or written stops here, before the cases run.
   try {
     fs::create_directories(out_dir);

@@ -51,6 +51,16 @@ struct LammpsExport {
 LammpsExport export_lammps(const System& s, const Params& P, const std::string& dir, long long steps,
                            long long dump_every = 0, long long series_every = 0);
 
+// The neutral input of granref's adapter protocol (docs/validation-of-other-
+// codes.md "Bringing your own code"): <dir>/scene.data (the data file
+// export_lammps writes) and <dir>/case.json, the law in the code's-eye view
+// (per pair of atom types: k_n, eta_n, m_eff; k_t, gamma_t, mu; rolling;
+// the one gamma_n of the mass_velocity convention), the walls, gravity, the
+// plates and their drive, the time step, the number of steps and the dump
+// schedule. Everything a deck needs; nothing of granref's own file formats.
+void export_adapter_input(const System& s, const Params& P, const std::string& dir, long long steps,
+                          long long dump_every = 0, long long series_every = 0);
+
 // The same state for LIGGGHTS (atom_style granular, the same data file):
 // pair gran model hooke/stiffness tangential history with absolute damping, so
 // that k_n, k_t, eta and m_eff gamma_t are given per pair of atom types from

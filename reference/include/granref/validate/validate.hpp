@@ -92,7 +92,10 @@ std::vector<PlateSample> drive_on_engine(const std::string& engine_kind, const S
 // "granref" (the cell-list engine; bin ignored), "lammps" (bin: the program,
 // default "lmp" on PATH) or "liggghts" (default "liggghts"). Throws
 // std::invalid_argument otherwise, or when bin is no executable.
-std::unique_ptr<Code> make_code(const std::string& name, const std::string& bin = "");
+// "cmd": any code through the adapter protocol, bin its command (holding
+// {case_dir}), scored in the given damping convention.
+std::unique_ptr<Code> make_code(const std::string& name, const std::string& bin = "",
+                                contact::Damping convention = contact::Damping::restitution);
 
 // Runs one case on code; never throws for a failure of the code (it becomes
 // the result's error). Throws std::invalid_argument for an unknown case name.
@@ -123,7 +126,7 @@ struct Report {
 };
 Report run_validation(const std::string& code, const std::string& bin, const std::vector<std::string>& only,
                       const std::string& out_dir, const std::function<void(const std::string&)>& progress = {},
-                      const std::string& state = "");
+                      const std::string& state = "", contact::Damping convention = contact::Damping::restitution);
 
 std::string table(const std::vector<CaseResult>& results);
 nlohmann::json to_json(const std::vector<CaseResult>& results, const std::string& code);
