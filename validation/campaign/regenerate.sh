@@ -28,6 +28,9 @@ if [ -d "$work/paper-friction" ]; then
   friction=(--friction "$work/paper-friction")
   # the early-regime screen's closest variant (docs/validation.md): the fourth column
   [ -d "$work/screen-closest" ] && friction+=(--closest "$work/screen-closest")
+  # the closest variant's running exponents (total, rattlers, backbone, sigma_U)
+  [ -d "$work/screen-closest" ] && cp "$work/screen-closest/figures/fig3b_running_exponents.png" \
+    docs/figures/screen/fig3b_running_exponents_closest.png
 fi
 if [ "${1:-}" = "--expected" ]; then
   for name in paper paper-friction screen-closest; do
