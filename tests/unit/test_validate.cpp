@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include <nlohmann/json.hpp>
+
 #include "granref/io/lammps_export.hpp"
 #include "granref/scene/binary_collision.hpp"
 #include "granref/validate/stick_slip_case.hpp"
@@ -95,6 +97,53 @@ TEST_CASE("a case whose law the code's deck cannot express is not run: neither a
     return spec;
   }());
   CHECK_THROWS_AS(export_liggghts(s, P, dir + "/liggghts", 1), LawNotExported);
+}
+
+TEST_CASE("the adapter protocol's input carries the law as granref has it and an adapter's not_run.txt is NOT RUN",
+          "[validate][adapter]") {
+  const std::string dir = granref::test::scratch_dir("validate-adapter").string();
+  Params P;
+  BinaryCollisionSpec spec;
+  spec.mu = 0.5;
+  spec.gamma_t = 2.0;
+  spec.against_plate = true;  // a grain and a fixed sphere: two body kinds, two etas
+  const System s = binary_collision(spec);
+  export_adapter_input(s, P, dir + "/in", 40, 5, 0);
+  export_lammps(s, P, dir + "/lammps", 40, 5, 0);
+  // the state: the very data file export-lammps writes
+  CHECK(granref::test::slurp(dir + "/in/scene.data") == granref::test::slurp(dir + "/lammps/scene.data"));
+  const nlohmann::json c = nlohmann::json::parse(granref::test::slurp(dir + "/in/case.json"));
+  CHECK(c["protocol"] == "granref-adapter/1");
+  const auto& law = c["law"];
+  CHECK(law["normal"] == "hooke");
+  CHECK(law["k_n"].get<double>() == s.contact.k_n);
+  for (int a = 0; a < 2; ++a)  // grain and fixed: granref's own eta and m_eff per pair, to the bit
+    for (int b = 0; b < 2; ++b) {
+      CHECK(law["eta_n"][a][b].get<double>() == s.contact.eta[a][b]);
+      CHECK(law["m_eff"][a][b].get<double>() == s.contact.m_eff[a][b]);
+    }
+  CHECK(law["eta_n"][0][1].get<double>() != law["eta_n"][0][0].get<double>());
+  CHECK(law["tangential"]["model"] == "history");
+  CHECK(law["tangential"]["k_t"].get<double>() == s.contact.tangential.k_t);
+  CHECK(law["tangential"]["gamma_t"].get<double>() == 2.0);
+  CHECK(law["tangential"]["mu"].get<double>() == 0.5);
+  CHECK(c["types_present"] == nlohmann::json::array({1, 2}));
+  CHECK(c["fixed_spheres"] == true);
+  CHECK(c["plate"].is_null());
+  CHECK(c["run"]["dt"].get<double>() == P.integrate.dt);
+  CHECK(c["run"]["steps"] == 40);
+  CHECK(c["run"]["dump_every"] == 5);
+
+  // An adapter that declines: the case is NOT RUN with its reason, neither pass nor failure.
+  auto declines = make_code("cmd", "echo 'no such law here' > {case_dir}/not_run.txt");
+  const CaseResult r = run_case("normal_impact_grain_grain", *declines, dir + "/declines");
+  CHECK(r.not_run == "adapter: no such law here");
+  CHECK(r.error.empty());
+  // A failing adapter is the code's failure, named; a command without {case_dir} is refused.
+  auto fails = make_code("cmd", "exit 3 # {case_dir}");
+  const CaseResult f = run_case("normal_impact_grain_grain", *fails, dir + "/fails");
+  CHECK(f.error.find("failed (exit status 3)") != std::string::npos);
+  CHECK_THROWS_AS(make_code("cmd", "my-code"), std::invalid_argument);
 }
 
 TEST_CASE("the stick-slip statistics count the slips of S >= 1 d and their onset friction", "[validate]") {

@@ -179,7 +179,8 @@ class LammpsFamilyCode : public Code {
     const std::string abs = fs::absolute(dir).string();
     std::string cmd = run_;
     for (std::size_t at; (at = cmd.find("{case_dir}")) != std::string::npos;) cmd.replace(at, 10, "'" + abs + "'");
-    const int rc = std::system(fmt::format("cd '{}' && ( {} ) > adapter.out 2>&1", abs, cmd).c_str());
+    // (a newline before the closing parenthesis: a command ending in a comment stays whole)
+    const int rc = std::system(fmt::format("cd '{}' && ( {}\n) > adapter.out 2>&1", abs, cmd).c_str());
     if (rc != 0)
       throw std::runtime_error(fmt::format("the adapter '{}' failed ({}) in {}; its output ends:{}", run_, how_it_ended(rc),
                                            dir, last_lines(fs::path(dir) / "adapter.out", 5)));
