@@ -5,16 +5,7 @@
 # replay it prints is run: LAMMPS on the same data file without gravity or
 # walls, granref forces, compare_forces.py (tolerance derived there).
 # cmake -DGRANREF=... -DDATA_DIR=... -DCOMPARE=... -DDIR=... -P pour_recipe.cmake
-file(REMOVE_RECURSE ${DIR})
-file(MAKE_DIRECTORY ${DIR})
-find_program(LMP lmp REQUIRED)
-function(run what)
-  execute_process(COMMAND ${ARGN} WORKING_DIRECTORY ${DIR} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
-  endif()
-  set(last_out "${out}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/pour_common.cmake)
 run("the pour-like deck" ${LMP} -in ${DATA_DIR}/pour-like.in -log log.lammps -screen none)
 run("import-lammps" ${GRANREF} import-lammps pour-like.data ${DATA_DIR}/pour-like.toml -o pour.ckpt)
 foreach(said "972 atoms of 2 types \\(type 1: 722 grain, type 2: 250 grain\\)" "z open" "contact histories start at zero"

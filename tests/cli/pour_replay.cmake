@@ -6,16 +6,7 @@
 # gravity); both codes run 40 steps; compare_forces.py (tolerance derived
 # there) must find them agreeing on 3 frames of ATOMS atoms.
 # cmake -DGRANREF=... -DDATA_DIR=... -DDECK=... -DDATA=... -DCASE=... -DATOMS=... -DCOMPARE=... -DDIR=... -P pour_replay.cmake
-file(REMOVE_RECURSE ${DIR})
-file(MAKE_DIRECTORY ${DIR})
-find_program(LMP lmp REQUIRED)
-function(run what)
-  execute_process(COMMAND ${ARGN} WORKING_DIRECTORY ${DIR} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
-  endif()
-  set(last_out "${out}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/pour_common.cmake)
 run("the pour deck" ${LMP} -in ${DATA_DIR}/${DECK} -log log.lammps -screen none)
 run("import-lammps" ${GRANREF} import-lammps ${DATA} ${DATA_DIR}/${CASE} -o pour.ckpt)
 foreach(said "${ATOMS} atoms of 2 types" "grains of their own sizes" "walls: floor at z = 0, gravity \\(0, 0, -1\\)")

@@ -7,16 +7,7 @@
 # file whose law is not the deck's (WRONG: its k_n and gamma_n mistyped) must
 # make the comparison fail: the replay is the user's law, not granref's.
 # cmake -DGRANREF=... -DDATA_DIR=... -DDECK=... -DDATA=... [-DCASE=...] -DCOMPARE=... -DDIR=... -P pour_user_deck.cmake
-file(REMOVE_RECURSE ${DIR})
-file(MAKE_DIRECTORY ${DIR})
-find_program(LMP lmp REQUIRED)
-function(run what)
-  execute_process(COMMAND ${ARGN} WORKING_DIRECTORY ${DIR} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
-  endif()
-  set(last_out "${out}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/pour_common.cmake)
 run("the pour deck" ${LMP} -in ${DATA_DIR}/${DECK} -log log.lammps -screen none)
 if(DEFINED CASE)
   run("import-lammps with a case file" ${GRANREF} import-lammps ${DATA} ${DATA_DIR}/${CASE} -o pour.ckpt)

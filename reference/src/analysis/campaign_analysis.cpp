@@ -261,18 +261,18 @@ std::vector<Replica> load_replicas(const fs::path& root, const nlohmann::json& m
       }
     // The rattlers' and the backbone's K, and sigma_U (over windows of t_ave:
     // a bin with none has n_sigma = 0), on the bins the total K uses.
-    auto part = [&](const char* column, const char* count, CurvePoints& to) {
+    auto part = [&](const char* column, const char* count, double min_count, CurvePoints& to) {
       if (!t.data.count(column)) return;
       const auto &v = t.col(column), &c = t.col(count);
       for (std::size_t i = 0; i < t.rows(); ++i)
-        if (tau[i] >= lo && v[i] > 0 && c[i] >= (std::string(count) == "n" ? 2 : 1)) {
+        if (tau[i] >= lo && v[i] > 0 && c[i] >= min_count) {
           to.tau.push_back(opt.from_last_slip ? tau[i] - r.tau_last_slip : tau[i]);
           to.K.push_back(v[i]);
         }
     };
-    part("K_rattlers", "n", r.rattlers);
-    part("K_backbone", "n", r.backbone);
-    part("sigma_U", "n_sigma", r.sigma_U);
+    part("K_rattlers", "n", 2, r.rattlers);  // as the total K: two samples at least
+    part("K_backbone", "n", 2, r.backbone);
+    part("sigma_U", "n_sigma", 1, r.sigma_U);
     const std::vector<double> no_counts(t.rows(), NAN);  // bins written without collision counting
     const auto &dK = t.col("dK"), &KdK = t.col("K_dK"), &lo_edge = t.col("tau_lo");
     const auto& nc = t.data.count("n_coll") ? t.col("n_coll") : no_counts;

@@ -4,22 +4,10 @@
 #include <cmath>
 
 #include "granref/contact/dispatch.hpp"
+#include "granref/engine/array_sum.hpp"
 
 namespace granref {
 namespace {
-
-// One particle's force or torque sum in p's x, y, z arrays.
-struct ArraySum {
-  struct V { double x, y, z; };
-  static V pack(double a, double b, double c) { return {a, b, c}; }
-  double& x;
-  double& y;
-  double& z;
-  void add(const V& v) { x += v.x; y += v.y; z += v.z; }
-  void sub(const V& v) { x -= v.x; y -= v.y; z -= v.z; }
-};
-ArraySum force_of(Particles& p, std::size_t i) { return {p.fx[i], p.fy[i], p.fz[i]}; }
-ArraySum torque_of(Particles& p, std::size_t i) { return {p.tx[i], p.ty[i], p.tz[i]}; }
 
 // For every pair i < j of interacting particles, in ascending order:
 // separation by the minimum image (positions are unwrapped; z periodic when

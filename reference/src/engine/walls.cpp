@@ -4,20 +4,10 @@
 #include <stdexcept>
 
 #include "granref/contact/dispatch.hpp"
+#include "granref/engine/array_sum.hpp"
 
 namespace granref {
 namespace {
-
-// One grain's force or torque sum in p's x, y, z arrays (the sign rule's target).
-struct ArraySum {
-  struct V { double x, y, z; };
-  static V pack(double a, double b, double c) { return {a, b, c}; }
-  double& x;
-  double& y;
-  double& z;
-  void add(const V& v) { x += v.x; y += v.y; z += v.z; }
-  void sub(const V& v) { x -= v.x; y -= v.y; z -= v.z; }
-};
 
 template <class L>
 ForceSummary walls_of_law(Particles& p, std::size_t n_grains, const std::vector<Wall>& walls,
@@ -45,7 +35,7 @@ ForceSummary walls_of_law(Particles& p, std::size_t n_grains, const std::vector<
       const HistoryEntry old = L::history_width > 0 ? cursor.find_entry(key) : HistoryEntry{};
       const contact::PairConstants c = law.wall_constants(p, i);
       const auto r = L::evaluate(law, k, L::wall_inputs(law, c, R, p.material.empty() ? 0 : p.material[i], wall.material), w_i, w_wall, old.xi, old.roll, dt);
-      L::on_i(r, ArraySum{p.fx[i], p.fy[i], p.fz[i]}, ArraySum{p.tx[i], p.ty[i], p.tz[i]});
+      L::on_i(r, force_of(p, i), torque_of(p, i));
       L::accumulate(r, sum);
       L::keep(r, key, kept);
     }
