@@ -220,6 +220,39 @@ TEMPLATE_LIST_TEST_CASE("rolling sds: below the slider the rolling spring oscill
   }
 }
 
+TEST_CASE("tsuji_collision: undamped it is Hertz's closed forms, damped it is shallower, shorter and below e = 1", "[contact][material]") {
+  // alpha = 0: energy x'^2/2 + (2/5) x^(5/2) = 1/2 is conserved, so x_max =
+  // (5/4)^(2/5), the return speed is 1, and the time to the deepest point is
+  // x_max int_0^1 (1 - u^(5/2))^(-1/2) du = x_max (2/5) B(2/5, 1/2), the
+  // contact twice that (Hertz; Chung & Ooi's 2.868 (m*^2/(R* E*^2 v))^(1/5)).
+  // Runge-Kutta at 20000 steps: 1e-9 on all of them (its own error is far
+  // below; the end's linear interpolation is O(h^2) = 1e-8 in v, 1e-9 at the
+  // speed 1 it ends with when undamped, where x'' -> 0).
+  const contact::TsujiCollision c = contact::tsuji_collision(0.0, false);
+  const double x_max = std::pow(1.25, 0.4);
+  const double quarter = 0.4 * std::tgamma(0.4) * std::tgamma(0.5) / std::tgamma(0.9);
+  CHECK(std::abs(c.x_max - x_max) < 1e-9);
+  CHECK(std::abs(c.s_max - x_max * quarter) < 1e-9);
+  CHECK(std::abs(c.s_c - 2.0 * x_max * quarter) < 1e-9);
+  CHECK(std::abs(c.e - 1.0) < 1e-9);
+  // the clamp changes nothing without a dashpot
+  const contact::TsujiCollision cc = contact::tsuji_collision(0.0, true);
+  CHECK(std::abs(cc.s_c - c.s_c) < 1e-9);
+  // damped: the restitution is tsuji_restitution's, the overlap shallower, and
+  // with the clamp the spheres part later than the force ends but before the
+  // unclamped contact's attractive tail would let them
+  for (double e : {0.2, 0.5, 0.8}) {
+    const double alpha = contact::tsuji_alpha(e);
+    for (bool clamp : {false, true}) {
+      const contact::TsujiCollision d = contact::tsuji_collision(alpha, clamp);
+      CHECK(d.e == contact::tsuji_restitution(alpha, clamp));
+      CHECK(d.x_max < x_max);
+      CHECK(d.s_max < c.s_max);
+      CHECK(d.e < 1.0);
+    }
+  }
+}
+
 TEMPLATE_LIST_TEST_CASE("hertz_material with tsuji: the restitution is tsuji_restitution(alpha) at every speed",
                         "[contact][material]", test::EngineTypes) {
   // Two grains of steel-like constants in SI (R = 0.01 m, rho = 7800 kg/m^3,

@@ -16,6 +16,10 @@
 //    k_n 1% high: the Hertz packing's forces and its trajectory;
 //  - no friction at all in the driven cell (the onset friction a third
 //    lower): the stick-slip case's friction check.
+//  - the Chung-Ooi tests: E* 1% high (delta_max, F_max, t_c of tests 1, 2;
+//    not e), Tsuji's alpha 5% high (test 3's damped restitutions), mu 1% high
+//    (test 5's sliding impacts), G* 10% high (test 4's sticking angles, not
+//    its sliding ones), the pair's torques of the wrong sign (tests 7, 8).
 // And every check whose tolerance is round-off against a fault at its own
 // scale, which every analytic check of the same case passes (so that only
 // the round-off check shows that its precision is needed):
@@ -239,5 +243,48 @@ TEST_CASE("validate's round-off checks fail a fault at their own scale that the 
     CHECK(failing(run_case("packing_forces", gt, dir("gt-1e-9"))).count("torque, max deviation / max |value|"));
     FaultyCode hkn([](System& s, Params&) { s.contact.k_n *= 1.0 + 1e-9; });
     CHECK(failing(run_case("hertz_packing_forces", hkn, dir("hertz-kn-1e-9"))).count("force, max deviation / max |value|"));
+  }
+}
+
+namespace {
+// Every pair of materials' constant scaled: (4/3) E* (k_hertz) or 8 G* (k_mindlin).
+void scale_materials(System& s, double k_hertz, double k_mindlin) {
+  for (auto& row : s.contact.material_pairs)
+    for (auto& pair : row) { pair.k_hertz *= k_hertz; pair.k_mindlin *= k_mindlin; }
+}
+}  // namespace
+
+TEST_CASE("validate's Chung-Ooi tests fail a wrong E*, Tsuji alpha, mu, G* and torque", "[validate][power]") {
+  SECTION("E* 1% high: delta_max, F_max and t_c of tests 1 and 2 (delta and t_c ~ E*^(-2/5)), not e") {
+    FaultyCode code([](System& s, Params&) { scale_materials(s, 1.01, 1.0); });
+    for (int t : {1, 2}) {
+      const auto bad = failing(run_case("chung_ooi_" + std::to_string(t), code, dir("co-E" + std::to_string(t))));
+      CHECK(bad.size() == 6);  // delta_max, F at delta_max and t_c for each material
+      for (const auto& q : bad) CHECK(q.rfind("e, ", 0) != 0);
+    }
+  }
+  SECTION("Tsuji's alpha 5% high: every damped restitution of test 3") {
+    FaultyCode code([](System& s, Params&) { s.contact.tsuji_alpha *= 1.05; });
+    const auto bad = failing(run_case("chung_ooi_3", code, dir("co-alpha")));
+    CHECK(bad.size() == 8);  // e = 0.2 to 0.8 for both materials (e = 1 has alpha 0.0036: 5% of it is too little)
+  }
+  SECTION("mu 1% high: the sliding impacts of test 5 against rigid-body sliding") {
+    FaultyCode code([](System& s, Params&) { s.contact.tangential.mu *= 1.01; });
+    const auto bad = failing(run_case("chung_ooi_5", code, dir("co-mu")));
+    CHECK(bad.count("v_t after / 5 m/s vs sliding, steel, v_t = 20"));
+    CHECK(bad.count("R w after / 5 m/s vs sliding, polyethylene, v_t = 20"));
+    CHECK(bad.count("v_t after / 5 m/s, steel, v_t = 20"));
+  }
+  SECTION("G* 10% high: the sticking impacts of test 4 at small angles") {
+    FaultyCode code([](System& s, Params&) { scale_materials(s, 1.0, 1.10); });
+    const auto bad = failing(run_case("chung_ooi_4", code, dir("co-G")));
+    CHECK(bad.count("R w after / 3.9 m/s, aluminium oxide, angle_deg = 15"));
+    CHECK(bad.count("R w after / 3.9 m/s, aluminium alloy, angle_deg = 5"));
+    CHECK(!bad.count("v_t after / 3.9 m/s vs sliding, aluminium oxide, angle_deg = 80"));  // sliding: G* does not enter
+  }
+  SECTION("the pair's torques of the wrong sign: the spins of tests 7 and 8") {
+    FaultyCode code([](System&, Params&) {}, true);  // (the flip is the pair loop's: a wall's torque is not flipped)
+    CHECK(failing(run_case("chung_ooi_7", code, dir("co-torque7"))).count("R w after / 0.2 m/s, copper, w = 22"));
+    CHECK(failing(run_case("chung_ooi_8", code, dir("co-torque8"))).count("R w after / 0.2 m/s, nylon, w = 22"));
   }
 }

@@ -59,27 +59,68 @@ def pair_style(law, gamma_n):
     return f"pair_style gran/hooke {l}\npair_coeff * *\n", "hooke " + l
 
 
+def material_law(law, a, b, explicit):
+    """pair granular's hertz/material arguments for materials a and b (0-based):
+    a material with itself as E e nu (LAMMPS derives E* and G*); a pair of two,
+    or a wall's, with E* and 8 G* given (E = 2 E*, nu = 0, mindlin's k_t = 8 G*),
+    since LAMMPS mixes two materials otherwise (docs/model.md)."""
+    A, B = law["materials"][a], law["materials"][b]
+    e_star = 1.0 / ((1.0 - A["nu"] * A["nu"]) / A["E"] + (1.0 - B["nu"] * B["nu"]) / B["E"])
+    g_star = 1.0 / (2.0 * (2.0 - A["nu"]) * (1.0 + A["nu"]) / A["E"] + 2.0 * (2.0 - B["nu"]) * (1.0 + B["nu"]) / B["E"])
+    k_hertz, k_mindlin = 4.0 / 3.0 * e_star, 8.0 * g_star
+    own = a == b and not explicit
+    t = law["tangential"]
+    normal = (f"hertz/material {A['E']!r} {law['tsuji_e']!r} {A['nu']!r}" if own
+              else f"hertz/material {2.0 * (0.75 * k_hertz)!r} {law['tsuji_e']!r} 0.0")
+    tangential = (f"tangential mindlin {'NULL' if own else repr(k_mindlin)} {law['gamma_t_ratio']!r} {t['mu']!r}"
+                  if t["mu"] > 0 else "tangential linear_nohistory 0.0 0.0")
+    return normal + " damping tsuji " + tangential + (" limit_damping" if law["limit_damping"] else "")
+
+
+def material_deck(c):
+    """hertz_material (pair granular, tsuji, mindlin): atom type k is material k,
+    every atom a grain; a wall's law per material (fix wall/gran has one law per group)."""
+    law, n = c["law"], len(c["law"]["materials"])
+    if c["plate"] or c["fixed_spheres"]:
+        return None
+    out = f"group grains type 1:{n}\n" + "".join(f"group grains_{k} type {k + 1}\n" for k in range(n))
+    out += "pair_style granular\n"
+    out += "".join(f"pair_coeff {a + 1} {b + 1} {material_law(law, a, b, False)}\n" for a in range(n) for b in range(a, n))
+    walls = ""
+    for k, w in enumerate(c["walls"]):
+        plane = f"zplane {w['z']!r} NULL" if w["side"] == "floor" else f"zplane NULL {w['z']!r}"
+        walls += "".join(f"fix wall{k}_{m} grains_{m} wall/gran granular {material_law(law, m, w['material'], True)} "
+                         f"{plane}\n" for m in range(n))
+    return out, walls
+
+
 def deck(c, case_dir):
     law, run = c["law"], c["run"]
-    if law["normal"] == "hertz_material":
-        not_run(case_dir, "this adapter writes LAMMPS' gran/* styles; hertz_material is granref's built-in runner's "
-                          "(pair granular hertz/material)")
-    if law["tangential"]["model"] == "mindlin":
-        not_run(case_dir, "tangential mindlin is not in LAMMPS' gran/* styles")
-    gamma_n = one_gamma_n(law, c["types_present"])
-    if gamma_n is None:
-        not_run(case_dir, "every pair has its own eta (damping restitution): LAMMPS' gran styles take one gamma_n; "
-                          "run with --damping-convention mass_velocity")
-    lines, wall_law = pair_style(law, gamma_n)
-    if lines is None:
-        not_run(case_dir, "a rolling model is written with pair granular's hooke only")
     pz = c["periodic"][2]
     d = ["# LAMMPS deck written by validation/adapters/lammps.py from case.json",
          "units lj", "atom_style sphere", "dimension 3", f"boundary p p {'p' if pz else 'm'}", "newton on",
-         "comm_modify vel yes", f"read_data {c['data_file']}", "group grains type 1", "group bottom type 2",
-         "group top type 3"]
-    out = "\n".join(d) + "\n" + lines
-    out += f"neighbor {run['skin']!r} bin\nneigh_modify delay 0 every 1 check yes exclude type 2 2 exclude type 3 3\n"
+         "comm_modify vel yes", f"read_data {c['data_file']}"]
+    walls = None
+    if law["normal"] == "hertz_material":
+        lines = material_deck(c)
+        if lines is None:
+            not_run(case_dir, "this adapter writes hertz_material for grains and walls only (no plates, no fixed spheres)")
+        lines, walls = lines
+        out = "\n".join(d) + "\n" + lines
+        out += f"neighbor {run['skin']!r} bin\nneigh_modify delay 0 every 1 check yes\n"
+    else:
+        if law["tangential"]["model"] == "mindlin":
+            not_run(case_dir, "tangential mindlin composes with hertz_material only")
+        gamma_n = one_gamma_n(law, c["types_present"])
+        if gamma_n is None:
+            not_run(case_dir, "every pair has its own eta (damping restitution): LAMMPS' gran styles take one gamma_n; "
+                              "run with --damping-convention mass_velocity")
+        lines, wall_law = pair_style(law, gamma_n)
+        if lines is None:
+            not_run(case_dir, "a rolling model is written with pair granular's hooke only")
+        d += ["group grains type 1", "group bottom type 2", "group top type 3"]
+        out = "\n".join(d) + "\n" + lines
+        out += f"neighbor {run['skin']!r} bin\nneigh_modify delay 0 every 1 check yes exclude type 2 2 exclude type 3 3\n"
     out += f"timestep {run['dt']!r}\n"
     plate = c["plate"]
     if plate:
@@ -95,9 +136,12 @@ def deck(c, case_dir):
             out += (f"fix series all print {run['series_every']} \"${{pstep}} ${{pX}} ${{pVX}} ${{pF}}\" file plate.series "
                     f"screen no title \"# step X VX F_spring\"\n")
     out += "fix move grains nve/sphere\n"
-    for k, w in enumerate(c["walls"]):
-        plane = f"zplane {w['z']!r} NULL" if w["side"] == "floor" else f"zplane NULL {w['z']!r}"
-        out += f"fix wall{k} grains wall/gran {wall_law} {plane}\n"
+    if walls is not None:
+        out += walls
+    else:
+        for k, w in enumerate(c["walls"]):
+            plane = f"zplane {w['z']!r} NULL" if w["side"] == "floor" else f"zplane NULL {w['z']!r}"
+            out += f"fix wall{k} grains wall/gran {wall_law} {plane}\n"
     g = c["gravity"]
     g_mag = sum(x * x for x in g) ** 0.5
     if g_mag > 0:

@@ -20,10 +20,14 @@ hertz_ cases, gran/hertz/history):
   with m_eff = m the damping ratio is sqrt(2) zeta and the expected e' =
   exp(-pi sqrt(2) zeta / sqrt(1 - 2 zeta^2)) = 0.8345 for e = 0.88: the
   normal_impact_grain_wall checks must expect exactly that.
+LAMMPS, the Chung-Ooi tests (pair granular hertz/material, damping tsuji,
+tangential mindlin, limit_damping; fix wall/gran granular for the plane):
+  every check passes (and every measured value is granref's to 3e-13).
 LIGGGHTS (Debian's liggghts 3.8, pair gran model hooke/stiffness tangential
 history, absolute damping per type pair):
   the hertz_ cases are not run (export-liggghts writes the hooke law only,
-  and says so); the normal impacts, the homogeneous cooling and the driven stick-slip
+  and says so); nor the Chung-Ooi tests (grains of their own sizes, walls
+  and material constants are exported to LAMMPS only, and it says so); the normal impacts, the homogeneous cooling and the driven stick-slip
   case pass (per-type damping: granref's law for every pair; the deck takes
   the plate's unwrapped position from fix rigid, since LIGGGHTS' group xcm
   of the rigid plate wraps at the periodic x face);
@@ -98,14 +102,18 @@ def main(path, granref_path=None):
     code = doc.get("code")
     need = ["normal_impact_grain_grain", "normal_impact_grain_wall", "oblique_impact_sliding", "oblique_impact_sticking",
             "packing_forces", "packing_trajectory", "hertz_normal_impact", "hertz_packing_forces",
-            "hertz_packing_trajectory", "homogeneous_cooling", "stick_slip_short"]
+            "hertz_packing_trajectory", "homogeneous_cooling", "stick_slip_short"] + \
+        [f"chung_ooi_{k}" for k in range(1, 9)]
     bad = [f"case {n} is not in the report (run every case)" for n in need
            if n not in {c["name"] for c in doc["cases"]}]
     granref_spin = {}  # granref's own values of the spin check (torque at R), from its report
+    granref_chung_ooi = {}  # and of the Chung-Ooi tests, (case, quantity) -> measured
     if granref_path:
         for case in json.load(open(granref_path))["cases"]:
             if case["name"] == "oblique_impact_sliding":
                 granref_spin = {c["quantity"]: c["measured"] for c in case["checks"]}
+            if case["name"].startswith("chung_ooi_"):
+                granref_chung_ooi.update({(case["name"], c["quantity"]): c["measured"] for c in case["checks"]})
     for case in doc["cases"]:
         if "error" in case:
             bad.append(f"{case['name']}: did not run: {case['error']}")
@@ -116,11 +124,26 @@ def main(path, granref_path=None):
                 bad.append(f"{case['name']}: ran on LIGGGHTS; the finding is that its deck cannot carry model H "
                            "(update the findings)")
             continue
+        chung_ooi = case["name"].startswith("chung_ooi_")
+        if code == "liggghts" and chung_ooi:  # grains of their own sizes and walls: exported to LAMMPS only
+            if "not_run" not in case or "exported to LAMMPS only" not in case["not_run"]:
+                bad.append(f"{case['name']}: ran on LIGGGHTS; the finding is that its deck cannot carry grains of "
+                           "their own sizes, walls or material constants (update the findings)")
+            continue
         if "not_run" in case:
             bad.append(f"{case['name']}: not run: {case['not_run']}")
             continue
         for c in case["checks"]:
-            if code == "lammps":
+            if code == "lammps" and chung_ooi:
+                # pair granular and fix wall/gran run granref's law in granref's
+                # order of operations: round-off, 1e-12 (the engines' own bound)
+                g = granref_chung_ooi.get((case["name"], c["quantity"])) if granref_path else c["measured"]
+                why = lammps(case, c)
+                if why is None and g is None:
+                    why = "granref's own value of this check is missing (give its report)"
+                elif why is None and abs(c["measured"] - g) > 1e-12 * max(1.0, abs(g)):
+                    why = f"measured {c['measured']!r}, granref {g!r}: not the same to round-off (1e-12)"
+            elif code == "lammps":
                 why = lammps(case, c)
             elif code == "liggghts":
                 why = liggghts(case, c, granref_spin)

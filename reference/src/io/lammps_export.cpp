@@ -332,7 +332,7 @@ void export_adapter_input(const System& s, const Params& P, const std::string& d
   }
   json j = {
       {"protocol", "granref-adapter/1"},
-      {"units", "those of the data file (granref's reduced units: d, m and k_n as given)"},
+      {"units", "those of the data file and of this file's numbers: any consistent set (granref's reduced units d, m, k_m for its own scenes; SI, m kg s Pa, for the Chung-Ooi tests)"},
       {"data_file", "scene.data"},
       {"atom_style", "sphere: id type diameter density x y z ix iy iz; Velocities: id vx vy vz wx wy wz"},
       {"types", materials ? json("type k: material k (grains only)")

@@ -22,6 +22,7 @@
 #include "granref/validate/hertz_impact.hpp"
 #include "granref/validate/stick_slip_case.hpp"
 #include "granref/validate/validate.hpp"
+#include "case_chung_ooi.hpp"
 #include "case_cooling.hpp"
 
 namespace granref::validation {
@@ -419,6 +420,44 @@ const std::vector<Entry>& registry() {
         "of its first slip of S >= 1 d, every contact new: the macroscopic friction at slip onset and the slip "
         "rate of the slips of S >= 1 d against granref's reference engine over t = 30000, with error bars"},
        [](Code& c, const std::string& d) { return stick_slip_short(c, d); }},
+      // Chung & Ooi (2011), Hertz-Mindlin from material constants, SI (case_chung_ooi.cpp)
+      {{"chung_ooi_1",
+        "Chung-Ooi test 1: two identical spheres head-on at 10 m/s each (R = 10 mm; glass, limestone), elastic: "
+        "delta_max, F_max, t_c and e against Hertz's closed forms"},
+       [](Code& c, const std::string& d) { return chung_ooi(1, c, d); }},
+      {{"chung_ooi_2",
+        "Chung-Ooi test 2: a sphere (R = 0.1 m; aluminium alloy, magnesium alloy) on a rigid plane at 0.2 m/s, "
+        "elastic: delta_max, F_max, t_c and e against Hertz's closed forms"},
+       [](Code& c, const std::string& d) { return chung_ooi(2, c, d); }},
+      {{"chung_ooi_3",
+        "Chung-Ooi test 3: a sphere (R = 2.5 mm; aluminium oxide, cast iron) on a plane at 3.9 m/s with Tsuji's "
+        "dashpot of e = 0.2 to 1: the restitution against the damped Hertzian collision's"},
+       [](Code& c, const std::string& d) { return chung_ooi(3, c, d); }},
+      {{"chung_ooi_4",
+        "Chung-Ooi test 4: oblique impacts on a plane at 3.9 m/s, incident angle 5 to 80 degrees (R = 2.5 mm; "
+        "aluminium oxide, aluminium alloy; mu = 0.092, e = 0.98): v_t and R w after, against the law in "
+        "continuous time and rigid-body sliding"},
+       [](Code& c, const std::string& d) { return chung_ooi(4, c, d); }},
+      {{"chung_ooi_5",
+        "Chung-Ooi test 5: oblique impacts on a plane at v_n = 5 m/s, v_t = 0.5 to 20 m/s (R = 10 mm; steel, "
+        "polyethylene; mu = 0.3, elastic): v_t and R w after, against the law in continuous time and rigid-body "
+        "sliding"},
+       [](Code& c, const std::string& d) { return chung_ooi(5, c, d); }},
+      {{"chung_ooi_6",
+        "Chung-Ooi test 6: a spinning sphere (w = 0.175 to 21 rad/s, R = 0.1 m; aluminium alloy, nylon; mu = 0.4, "
+        "e = 0.5) on a plane at v_n = 0.2 m/s: v_t and R w after, against the law in continuous time and "
+        "rigid-body sliding"},
+       [](Code& c, const std::string& d) { return chung_ooi(6, c, d); }},
+      {{"chung_ooi_7",
+        "Chung-Ooi test 7: two identical spheres (R = 0.1 m; aluminium alloy, copper; mu = 0.4, e = 0.5) head-on "
+        "at 0.2 m/s each with the same spin, 0.175 to 22 rad/s: v_t and R w after, against the law in continuous "
+        "time"},
+       [](Code& c, const std::string& d) { return chung_ooi(7, c, d); }},
+      {{"chung_ooi_8",
+        "Chung-Ooi test 8: a spinning sphere (R = 0.1 m, 0.175 to 22 rad/s) onto a larger one at rest (R = 0.5 m, "
+        "1000 times denser; aluminium alloy, nylon; mu = 0.4, e = 0.5) at 0.2 m/s: v_t and R w after, against "
+        "the law in continuous time"},
+       [](Code& c, const std::string& d) { return chung_ooi(8, c, d); }},
   };
   return all;
 }

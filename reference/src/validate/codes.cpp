@@ -271,6 +271,11 @@ System advance_on_engine(const std::string& engine_kind, const System& s0, const
   return run_on_engine(engine_kind, s0, P, steps);
 }
 
+System advance_on_engine(const std::string& engine_kind, const System& s0, const Params& P, long long steps,
+                         long long every, const std::function<void(const System&)>& sample) {
+  return run_on_engine(engine_kind, s0, P, steps, every, sample);
+}
+
 std::unique_ptr<Code> make_code(const std::string& name, const std::string& bin, contact::Damping convention) {
   if (name == "granref") return std::make_unique<GranrefCode>();
   if (name == "cmd") return std::make_unique<LammpsFamilyCode>(bin, convention);

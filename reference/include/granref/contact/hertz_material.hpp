@@ -69,4 +69,18 @@ inline HertzMaterialEvaluation hertz_material_tsuji(double delta, double v_n, do
 // below 1e-9 (halving the step moves e by less).
 double tsuji_restitution(double alpha, bool clamp);
 
+// The whole scaled collision of the same equation: the restitution e, the
+// deepest overlap x_max and its time s_max, the contact's duration s_c (until
+// x returns to 0; with clamp the force ends first, at a small overlap, and the
+// spheres fly apart freely from there), in the units delta_0 and
+// t_0 = delta_0 / v. Undamped (alpha = 0) they are Hertz's closed forms:
+// x_max = (5/4)^(2/5), s_max = s_c / 2 = 1.4716 x_max. The same Runge-Kutta
+// steps as tsuji_restitution (which returns its e); x_max and s_max from the
+// step where x' changes sign, refined by cubic Hermite interpolation (error
+// O(h^4), far below 1e-9 at this h).
+struct TsujiCollision {
+  double e = 0.0, x_max = 0.0, s_max = 0.0, s_c = 0.0;
+};
+TsujiCollision tsuji_collision(double alpha, bool clamp);
+
 }  // namespace granref::contact

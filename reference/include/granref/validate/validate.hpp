@@ -85,6 +85,10 @@ class Code {
 // granref's engines ("reference" or "cell_list"): the expected trajectory of
 // the cases, and the granref code.
 System advance_on_engine(const std::string& engine_kind, const System& s, const Params& P, long long steps);
+// The same, sample(s) called after every `every` steps (the state then: its
+// forces and the summary of their evaluation, System::last).
+System advance_on_engine(const std::string& engine_kind, const System& s, const Params& P, long long steps,
+                         long long every, const std::function<void(const System&)>& sample);
 // The same, returning the top plate's path sampled every `every` steps.
 std::vector<PlateSample> drive_on_engine(const std::string& engine_kind, const System& s, const Params& P,
                                          long long steps, long long every);
