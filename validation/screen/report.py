@@ -78,6 +78,10 @@ WHAT = {  # the axis each variant moves, as the table's second column
     "hertz": "Hertzian contacts (model H)", "plate-M10": "top plate M = 10", "plate-M1000": "top plate M = 1000",
     "plate-M10-rough-0.2": "combined: top plate M = 10 and roughness 0.2",
     "rough-0.2": "plate roughness 0.2", "rough-0.95": "plate roughness 0.95", "mu-0.1": "mu = 0.1", "mu-0.3": "mu = 0.3",
+    "kn-40": "k_n = 40, softer (overlaps to 0.2 d allowed)", "kn-63": "k_n = 63, softer (overlaps to 0.2 d allowed)",
+    "kn-100": "k_n = 100, softer", "kn-160": "k_n = 160, softer", "kn-250": "k_n = 250, softer",
+    "kn-400": "k_n = 400, softer", "kn-630": "k_n = 630, softer", "mu-1.0": "mu = 1.0",
+    "prep-frictionless": "prepared frictionless, then mu = 0.5",
 }
 
 
@@ -110,7 +114,7 @@ def variant(folder):
     analysis = json.load(open(os.path.join(folder, "analysis.json")))
     by_id = {r["id"]: r for r in analysis.get("replicas", [])}
     reps = manifest["replicas"]
-    long_ids = sorted(k for k, r in reps.items() if r.get("tau_max") == LONG_TAU and r.get("status") == "done")
+    long_ids = sorted(k for k, r in reps.items() if (r.get("tau_max") or 0.0) >= LONG_TAU and r.get("status") == "done")
     small = {int(s["index"]): s["S"] for s in read_tsv(os.path.join(folder, "driven", "run.slips.tsv"))}
     short_only = not long_ids  # run to tau = 3000 only: all its replicas stand in
     if short_only:
