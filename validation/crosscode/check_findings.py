@@ -21,8 +21,8 @@ hertz_ cases, gran/hertz/history):
   exp(-pi sqrt(2) zeta / sqrt(1 - 2 zeta^2)) = 0.8345 for e = 0.88: the
   normal_impact_grain_wall checks must expect exactly that.
 LAMMPS, the Chung-Ooi tests (pair granular hertz/material, damping tsuji,
-tangential mindlin, limit_damping; fix wall/gran granular for the plane):
-  every check passes (and every measured value is granref's to 3e-13).
+tangential mindlin, unclamped; fix wall/gran granular for the plane):
+  every check passes (and every measured value is granref's to 2e-14).
 LIGGGHTS (Debian's liggghts 3.8, pair gran model hooke/stiffness tangential
 history, absolute damping per type pair):
   the hertz_ cases are not run (export-liggghts writes the hooke law only,
