@@ -264,6 +264,32 @@ add_test(NAME crosscode_adapter_failing
           -DSTREAM=stdout -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.cmake)
 set_tests_properties(crosscode_adapter_lammps_run crosscode_adapter_lammps_table crosscode_adapter_not_run
   crosscode_adapter_failing PROPERTIES LABELS "crosscode")
+# Yade through validation/adapters/yade.py, the protocol's second adapter
+# (docs/validation-of-other-codes.md "Yade"): its findings, held to the
+# recorded set of failing checks (validation/adapters/yade_findings.txt).
+# The default suite runs the normal impacts (tests 1, 3) and the oblique ones
+# on a plane at constant v_n (test 5), plus a hooke case the adapter does not
+# write (NOT RUN); crosscode_adapter_yade_all (slow) runs all eight tests.
+set(ADAPTER_YADE "/usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/adapters/yade.py {case_dir}")
+foreach(set quick all)
+  if(set STREQUAL "quick")
+    set(only "--only;chung_ooi_1;chung_ooi_3;chung_ooi_5;normal_impact_grain_grain")
+  else()
+    set(only "--only;chung_ooi_1;chung_ooi_2;chung_ooi_3;chung_ooi_4;chung_ooi_5;chung_ooi_6;chung_ooi_7;chung_ooi_8")
+  endif()
+  add_test(NAME crosscode_adapter_yade_${set}_run
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:granref>;validate;--code;cmd;--run;${ADAPTER_YADE};${only};-o;${CMAKE_CURRENT_BINARY_DIR}/validate-adapter-yade-${set}"
+            "-DEXPECT=chung_ooi_1 .* pass.*failed cases: .*chung_ooi_5"
+            -DSTREAM=stdout -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.cmake)
+  set_tests_properties(crosscode_adapter_yade_${set}_run PROPERTIES FIXTURES_SETUP validate_adapter_yade_${set})
+  add_test(NAME crosscode_adapter_yade_${set}_findings
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/crosscode/check_findings.py --as-yade
+            ${CMAKE_CURRENT_BINARY_DIR}/validate-adapter-yade-${set}/validate.json
+            ${PROJECT_SOURCE_DIR}/validation/adapters/yade_findings.txt)
+  set_tests_properties(crosscode_adapter_yade_${set}_findings PROPERTIES FIXTURES_REQUIRED validate_adapter_yade_${set})
+endforeach()
+set_tests_properties(crosscode_adapter_yade_quick_run crosscode_adapter_yade_quick_findings PROPERTIES LABELS "crosscode")
+set_tests_properties(crosscode_adapter_yade_all_run crosscode_adapter_yade_all_findings PROPERTIES LABELS "crosscode;slow")
 # LIGGGHTS' packing difference isolated: on two grains at a new contact the
 # dashpot above mu |f_n| is zeroed by granref and LAMMPS and kept whole by
 # LIGGGHTS (deviations as predicted, to 1e-9); a plain model of LIGGGHTS' rule

@@ -3,6 +3,7 @@
 `granref validate --code CODE` (docs/validation-of-other-codes.md).
 
     check_findings.py VALIDATE.json [GRANREF.json]
+    check_findings.py --as-yade VALIDATE.json validation/adapters/yade_findings.txt
 
 GRANREF.json (`granref validate --code granref`) gives granref's own values
 where a finding is stated relative to them (LIGGGHTS' spin ratio).
@@ -21,8 +22,8 @@ hertz_ cases, gran/hertz/history):
   exp(-pi sqrt(2) zeta / sqrt(1 - 2 zeta^2)) = 0.8345 for e = 0.88: the
   normal_impact_grain_wall checks must expect exactly that.
 LAMMPS, the Chung-Ooi tests (pair granular hertz/material, damping tsuji,
-tangential mindlin, unclamped; fix wall/gran granular for the plane):
-  every check passes (and every measured value is granref's to 2e-14).
+tangential mindlin, limit_damping; fix wall/gran granular for the plane):
+  every check passes (and every measured value is granref's to 3e-13).
 LIGGGHTS (Debian's liggghts 3.8, pair gran model hooke/stiffness tangential
 history, absolute damping per type pair):
   the hertz_ cases are not run (export-liggghts writes the hooke law only,
@@ -97,6 +98,47 @@ def liggghts(case, c, granref_spin):
     return None
 
 
+def yade(path, findings_path):
+    """Yade behind validation/adapters/yade.py (its report's code is "cmd"): the
+    checks that fail are exactly those recorded in findings_path, over the cases
+    run; tests 1-3 pass whole; against rigid-body sliding every v_t passes and
+    every R w falls short (Yade's spin changes less: its lever on the plane is
+    shorter than R); every other case is NOT RUN (the adapter writes the
+    Hertz-Mindlin law only)."""
+    doc = json.load(open(path))
+    recorded = {l.strip() for l in open(findings_path) if l.strip() and not l.startswith("#")}
+    ran = {c["name"] for c in doc["cases"] if "checks" in c and c["checks"]}
+    bad = []
+    for case in doc["cases"]:
+        if "error" in case:
+            bad.append(f"{case['name']}: did not run: {case['error']}")
+            continue
+        if not case["name"].startswith("chung_ooi_"):
+            if "not_run" not in case or "Hertz-Mindlin law" not in case["not_run"]:
+                bad.append(f"{case['name']}: ran on Yade; the finding is that the adapter writes Hertz-Mindlin only")
+            continue
+        for c in case["checks"]:
+            key = f"{case['name']} / {c['quantity']}"
+            if c["pass"] and key in recorded:
+                bad.append(f"{key}: passes now; the recorded deviation is gone")
+            if not c["pass"] and key not in recorded:
+                bad.append(f"{key}: fails ({c['measured']!r} against {c['expected']!r} +- {c['tolerance']:.3g})")
+            if case["name"] in ("chung_ooi_1", "chung_ooi_2", "chung_ooi_3") and not c["pass"]:
+                bad.append(f"{key}: a normal impact fails (Yade's normal law is granref's)")
+            if "vs sliding" in c["quantity"]:
+                if c["quantity"].startswith("v_t") and not c["pass"]:
+                    bad.append(f"{key}: the sliding impulse differs")
+                if c["quantity"].startswith("R w") and not (c["measured"] - c["expected"]) * c["expected"] < 0:
+                    bad.append(f"{key}: the spin change is not short of rigid-body sliding's")
+    missing = {k for k in recorded if k.split(" / ")[0] in ran} - {
+        f"{c['name']} / {k['quantity']}" for c in doc["cases"] for k in c.get("checks", [])}
+    bad += [f"{k}: recorded, not in the report" for k in sorted(missing)]
+    for b in bad:
+        print("FAIL", b)
+    print(f"yade findings: {len(bad)} differences")
+    return 1 if bad else 0
+
+
 def main(path, granref_path=None):
     doc = json.load(open(path))
     code = doc.get("code")
@@ -158,4 +200,6 @@ def main(path, granref_path=None):
 
 
 if __name__ == "__main__":
+    if len(sys.argv) == 4 and sys.argv[1] == "--as-yade":  # check_findings.py --as-yade VALIDATE.json FINDINGS.txt
+        sys.exit(yade(sys.argv[2], sys.argv[3]))
     sys.exit(main(sys.argv[1], sys.argv[2] if len(sys.argv) > 2 else None))

@@ -93,9 +93,9 @@ Params law_of(const Impact& im) {
   P.contact.mu = im.mu;
   P.contact.tangential = "mindlin";
   P.contact.gamma_t_ratio = 0.0;
-  // unclamped: the dashpot may pull at the end of the contact, as pair granular's default, Yade's
-  // Law2_ScGeom_MindlinPhys_Mindlin and LIGGGHTS' hertz model do (the codes' common law)
-  P.contact.clamp = false;
+  // no attractive force: Thornton's contact, and the law the codes share (Yade's Mindlin law sets
+  // the normal force to 0 where the dashpot would pull, pair granular's limit_damping does)
+  P.contact.clamp = true;
   P.materials = {{im.mat.E, im.mat.nu}, {kPlaneStiffening * im.mat.E, im.mat.nu}};
   P.scene.d = 2.0 * im.R0;
   P.scene.m = mass_of_sphere(im.R0, im.rho0 > 0 ? im.rho0 : im.mat.rho);
@@ -107,18 +107,16 @@ Params law_of(const Impact& im) {
 // The pair's constants and the Hertzian scales of its collision.
 struct Scales {
   double m_eff, R_star, k_H, G8, v;  // k_H = (4/3) E* sqrt(R*), G8 = 8 G*, v the approach speed
-  contact::TsujiCollision c;         // the scaled collision (unclamped)
-  double e_c;                        // its speed where the force turns attractive (the clamped collision's e)
+  contact::TsujiCollision c;         // the scaled collision
   double delta0, t0;                 // delta_0 = (m_eff v^2 / k_H)^(2/5), t_0 = delta_0 / v
   double m_t;                        // the contact point's tangential inertia: 1/m_t = (7/2) (1/m_0 + 1/m_1)
   double omega;                      // the fastest frequency at the deepest overlap
   double alpha;                      // Tsuji's alpha(e)
   double delta_max() const { return c.x_max * delta0; }
-  // Tsuji's dashpot starts and ends as delta^(1/4), not smoothly, so the
-  // steps in which the contact begins and ends carry an error up to the
-  // dashpot's impulse over a step, alpha sqrt(m* k_H) (v dt)^(1/4) v dt each:
-  // relative to m* v,
-  double onset(double dt) const { return 2.0 * alpha * std::sqrt(k_H / m_eff) * std::pow(v * dt, 0.25) * dt; }
+  // Tsuji's dashpot starts as delta^(1/4), not smoothly, so the step in which
+  // the contact begins carries an error up to the dashpot's impulse over that
+  // step, alpha sqrt(m* k_H) (v dt)^(1/4) v dt: relative to m* v,
+  double onset(double dt) const { return alpha * std::sqrt(k_H / m_eff) * std::pow(v * dt, 0.25) * dt; }
   // the tolerance: second order at omega, plus the onset
   double tolerance(double dt) const { return std::pow(omega * dt, 2) + onset(dt); }
   double t_c() const { return c.s_c * t0; }
@@ -135,8 +133,7 @@ Scales scales_of(const Impact& im) {
   s.G8 = 8.0 * contact::effective_shear_modulus(im.mat.E, im.mat.nu, other.E, other.nu);
   s.v = im.v0 + im.v1;
   s.alpha = contact::tsuji_alpha(im.e);
-  s.c = contact::tsuji_collision(s.alpha, false);
-  s.e_c = contact::tsuji_collision(s.alpha, true).e;
+  s.c = contact::tsuji_collision(s.alpha, true);
   s.delta0 = std::pow(s.m_eff * s.v * s.v / s.k_H, 0.4);
   s.t0 = s.delta0 / s.v;
   s.m_t = 1.0 / (3.5 * (1.0 / m0 + inv1));
@@ -251,10 +248,10 @@ void write_points(const std::string& dir, const std::vector<Point>& points) {
 }
 
 std::string tolerance_basis(const Scales& sc, double dt) {
-  return fmt::format("tolerance (omega dt)^2 + 2 alpha sqrt(k_H / m*) (v dt)^(1/4) dt = {:.3g} + {:.3g}: velocity "
+  return fmt::format("tolerance (omega dt)^2 + alpha sqrt(k_H / m*) (v dt)^(1/4) dt = {:.3g} + {:.3g}: velocity "
                      "Verlet is second order, omega = {:.4g}/s the contact's fastest frequency at its deepest overlap, "
-                     "dt = t_c / {}; plus the steps where Tsuji's dashpot (~ delta^(1/4)) sets in and ends, at most "
-                     "its impulse over a step each (relative to m* v)",
+                     "dt = t_c / {}; plus the step where Tsuji's dashpot (~ delta^(1/4)) sets in, at most its impulse "
+                     "over that step (relative to m* v)",
                      std::pow(sc.omega * dt, 2), sc.onset(dt), sc.omega, kStepsPerContact);
 }
 
@@ -314,18 +311,16 @@ double slip_of(const System& s) {
   return s.walls.size() == 1 ? u0 : u0 - (s.p.vx[1] + s.p.radius[1] * s.p.wy[1]);
 }
 
-// Rigid-body sliding throughout (the slip never stops): the Coulomb limit acts
-// on |f_n|, so the tangential impulse is mu (J_rep + A) against the slip, J_rep
-// = m* (1 + e_c) v the repulsive part, A = m* (e_c - e) v the attractive tail's
-// (the normal impulse J_n = J_rep - A = m* (1 + e) v); sphere 0's velocity and
-// spin after it. nan where the slip would stop.
+// Rigid-body sliding throughout (the slip never stops): the normal impulse
+// J_n = m_eff (1 + e) v, the tangential mu J_n against the slip; sphere 0's
+// velocity and spin after it. nan where the slip would stop.
 struct Sliding {
   double vt0, w0;
 };
 Sliding rigid_sliding(const Impact& im, const Scales& sc, double u) {
-  const double J_abs = sc.m_eff * (1.0 + 2.0 * sc.e_c - sc.c.e) * sc.v;  // int |f_n| dt
-  const double J_t = -(u > 0 ? 1.0 : -1.0) * im.mu * J_abs;
-  if (std::abs(u) <= im.mu * J_abs / sc.m_t) return {std::nan(""), std::nan("")};
+  const double J_n = sc.m_eff * (1.0 + sc.c.e) * sc.v;
+  const double J_t = -(u > 0 ? 1.0 : -1.0) * im.mu * J_n;
+  if (std::abs(u) <= im.mu * J_n / sc.m_t) return {std::nan(""), std::nan("")};
   const double m0 = mass_of_sphere(im.R0, im.rho0 > 0 ? im.rho0 : im.mat.rho);
   const double I0 = 0.4 * m0 * im.R0 * im.R0;
   return {im.vt0 + J_t / m0, im.w0 - im.R0 * J_t / I0};
@@ -352,8 +347,8 @@ void oblique_checks(CaseResult& r, std::vector<Point>& points, const Impact& im,
       ", the onset's share times (1 + 5 mu / 2) v / (the scale); plus {} changes between sticking and sliding in the "
       "reference run, each inside a step: (5/2) mu F_max dt / (m v_scale) = {:.3g} each", run.changes, per_change);
   const std::string tag = fmt::format("{}, {} = {}", im.mat.name, x_name, x);
-  // On a plane the normal stays put, so a contact that slides at every step
-  // gives J_t = mu int |f_n| dt exactly
+  // On a plane the normal stays put and the clamped normal force never
+  // pulls, so a contact that slides at every step gives J_t = mu J_n exactly
   // (where Tsuji's dashpot, ~ delta^(1/4), outgrows the spring at the first
   // touch, the contact sticks briefly and it does not: the reference run's
   // changes say so). Between two spheres the line of centres turns during
@@ -363,8 +358,8 @@ void oblique_checks(CaseResult& r, std::vector<Point>& points, const Impact& im,
   const Sliding slide = im.floor ? rigid_sliding(im, sc, slip_of(run.s0)) : Sliding{std::nan(""), std::nan("")};
   const std::string ref = fmt::format("granref's reference engine at dt / {} (the law in continuous time to "
                                       "(omega dt / {})^2)", kRefine, kRefine);
-  const std::string closed = "rigid-body sliding throughout: J_t = mu int |f_n| dt = mu m* (1 + 2 e_c - e) v against "
-                             "the slip (e_c the speed where the force turns attractive), dv = J_t / m, dw = -R J_t / I";
+  const std::string closed = "rigid-body sliding throughout: J_t = mu J_n against the slip, J_n = m* (1 + e) v, "
+                             "dv = J_t / m, dw = -R J_t / I";
   struct Q {
     const char* name;
     double got, reference, closed, scale;
