@@ -27,8 +27,11 @@ tangential mindlin, limit_damping; fix wall/gran granular for the plane):
 LIGGGHTS (Debian's liggghts 3.8, pair gran model hooke/stiffness tangential
 history, absolute damping per type pair):
   the hertz_ cases are not run (export-liggghts writes the hooke law only,
-  and says so); nor the Chung-Ooi tests (grains of their own sizes, walls
-  and material constants are exported to LAMMPS only, and it says so); the normal impacts, the homogeneous cooling and the driven stick-slip
+  and says so); the Chung-Ooi tests (pair gran model hertz tangential
+  history with material constants, fix wall/gran primitive for the plane)
+  pass but for test 5's spins, which its lever R - delta/2 on the plane
+  shortens: in gross sliding by half the force-weighted mean overlap over R
+  (within 30%); the normal impacts, the homogeneous cooling and the driven stick-slip
   case pass (per-type damping: granref's law for every pair; the deck takes
   the plate's unwrapped position from fix rigid, since LIGGGHTS' group xcm
   of the rigid plate wraps at the periodic x face);
@@ -73,8 +76,42 @@ def lammps(case, c):
     return None
 
 
+# Chung-Ooi test 5's spheres (R = 10 mm, v_n = 5 m/s, the plane 1000 times
+# stiffer): delta_max / R by Hertz's closed form, and the force-weighted mean
+# overlap of a Hertzian impact, 0.8176 delta_max (its scaled equation).
+TEST5 = {"steel": (2.08e11, 0.30, 7850.0), "polyethylene": (1.0e9, 0.40, 1400.0)}
+MEAN_OVERLAP = 0.8176
+
+
+def test5_overlap(material):
+    E, nu, rho = TEST5[material]
+    R, v = 0.010, 5.0
+    m = rho * 4.0 / 3.0 * math.pi * R ** 3
+    e_star = 1.0 / ((1 - nu * nu) / E + (1 - nu * nu) / (1000 * E))
+    return (15 * m * v * v / (16 * e_star * math.sqrt(R))) ** 0.4 / R
+
+
+# LIGGGHTS' failing Chung-Ooi checks: test 5's spins, where its lever on the
+# plane, R - delta/2, shortens the torque (gross sliding at v_t = 10 and 20
+# m/s; and polyethylene's micro-slip point at 1 m/s, whose overlap is largest).
+LIGGGHTS_CHUNG_OOI = {f"R w after / 5 m/s{s}, {m}, v_t = {v}" for m in TEST5 for v in (10, 20)
+                      for s in ("", " vs sliding") if s == "" or v == 20} | {"R w after / 5 m/s, polyethylene, v_t = 1"}
+
+
 def liggghts(case, c, granref_spin):
     name, q = case["name"], c["quantity"]
+    if name.startswith("chung_ooi_"):
+        fails = name == "chung_ooi_5" and q in LIGGGHTS_CHUNG_OOI
+        if fails == c["pass"]:
+            return "passes now; the recorded deviation is gone" if fails else "fails"
+        if fails and not c.get("known_difference"):
+            return "fails without naming its documented reason (known_difference)"
+        if fails and (q.endswith("v_t = 10") or q.endswith("v_t = 20")):
+            material = q.split(", ")[1]
+            rel, lever = 1.0 - c["measured"] / c["expected"], 0.5 * MEAN_OVERLAP * test5_overlap(material)
+            if not (0.7 * lever <= rel <= 1.3 * lever):
+                return f"spin short by {rel:.3g}; the lever R - delta/2 predicts {lever:.3g} (within 30%)"
+        return None
     fails = (name in ("oblique_impact_sliding", "oblique_impact_sticking") and "vs velocity Verlet" in q) or (
         name == "packing_trajectory") or (
         name == "packing_forces" and (q.startswith("force") or q.startswith("torque")))
@@ -167,11 +204,6 @@ def main(path, granref_path=None):
                            "(update the findings)")
             continue
         chung_ooi = case["name"].startswith("chung_ooi_")
-        if code == "liggghts" and chung_ooi:  # grains of their own sizes and walls: exported to LAMMPS only
-            if "not_run" not in case or "exported to LAMMPS only" not in case["not_run"]:
-                bad.append(f"{case['name']}: ran on LIGGGHTS; the finding is that its deck cannot carry grains of "
-                           "their own sizes, walls or material constants (update the findings)")
-            continue
         if "not_run" in case:
             bad.append(f"{case['name']}: not run: {case['not_run']}")
             continue

@@ -365,9 +365,68 @@ void export_adapter_input(const System& s, const Params& P, const std::string& d
   write_file_atomic((fs::path(dir) / "case.json").string(), j.dump(2) + "\n");
 }
 
+// hertz_material for LIGGGHTS: `pair_style gran model hertz tangential
+// history`, its atom types granref's materials, Young's modulus and Poisson's
+// ratio per type (LIGGGHTS mixes Y* and G* as granref does). Its normal
+// dashpot, 2 sqrt(5/6) |beta| sqrt(S_n m*) with S_n = 2 Y* a and beta =
+// ln e / sqrt(ln^2 e + pi^2) of a restitution per type pair, is sqrt(5) |beta|
+// sqrt(m* k) with k = (4/3) Y* a: Tsuji's form, so granref's alpha is written
+// as the restitution of |beta| = alpha / sqrt(5). No tangential dashpot (off),
+// limitForce as contact.clamp; a wall per material's group, its material the
+// primitive wall's type.
+LammpsExport export_liggghts_material(const System& s, const Params& P, const std::string& dir, long long steps,
+                                      long long dump_every, long long series_every) {
+  const auto& t = s.contact;
+  if (s.bottom_end > s.bottom_begin || s.top.present)
+    throw LawNotExported("export-liggghts: hertz_material is exported for grains and walls only (its atom types are "
+                         "its materials): this state has fixed spheres or a top plate");
+  if (t.rolling_on() || (t.friction() && t.gamma_t_ratio != 0.0))
+    throw LawNotExported("export-liggghts: LIGGGHTS' hertz model has its own tangential dashpot (2 sqrt(5/6) |beta| "
+                         "sqrt(S_t m*)), not a multiple of the normal one's, and no rolling: gamma_t_ratio must be 0");
+  const double beta = t.tsuji_alpha / std::sqrt(5.0);
+  const double e_liggghts = beta < 1.0 ? std::exp(-M_PI * beta / std::sqrt(1.0 - beta * beta)) : 0.0;
+  if (!(e_liggghts > 0.05))
+    throw LawNotExported(fmt::format("export-liggghts: Tsuji's alpha {} needs LIGGGHTS' coefficientRestitution {}, "
+                                     "outside the (0.05, 1] it accepts", t.tsuji_alpha, e_liggghts));
+  const int n = t.n_materials;
+  std::string deck;
+  deck += fmt::format("# granref {}: a granref state, for LIGGGHTS (docs/validation-of-other-codes.md)\n", GRANREF_VERSION);
+  deck += "units lj\natom_style granular\natom_modify map array\ndimension 3\n" + boundary(s) +
+          "newton off\ncommunicate single vel yes\n";
+  std::string groups = read_and_group_of(s);  // (LIGGGHTS has no empty groups: no plates here to need them)
+  groups.erase(groups.find("group bottom empty"));
+  deck += groups;
+  std::string E = "fix m1 all property/global youngsModulus peratomtype", nu = "fix m2 all property/global poissonsRatio peratomtype";
+  for (int a = 0; a < n; ++a) {
+    E += fmt::format(" {}", t.materials[std::size_t(a)].E);
+    nu += fmt::format(" {}", t.materials[std::size_t(a)].nu);
+  }
+  std::string e = fmt::format("fix m3 all property/global coefficientRestitution peratomtypepair {}", n);
+  std::string mu = fmt::format("fix m4 all property/global coefficientFriction peratomtypepair {}", n);
+  for (int k = 0; k < n * n; ++k) {
+    e += fmt::format(" {}", e_liggghts);
+    mu += fmt::format(" {}", t.tangential.mu);
+  }
+  deck += E + "\n" + nu + "\n" + e + "\n" + mu + "\n";
+  const std::string settings = fmt::format("tangential_damping off limitForce {}", t.clamp ? "on" : "off");
+  deck += "pair_style gran model hertz tangential history " + settings + "\npair_coeff * *\n";
+  std::string walls;  // (the model's settings after the wall's geometry, as fix wall/gran parses them)
+  for (std::size_t w = 0; w < s.walls.size(); ++w)
+    walls += fmt::format("fix wall{} grains wall/gran model hertz tangential history primitive type {} zplane {} {}\n",
+                         w, s.walls[w].material + 1, s.walls[w].z, settings);
+  if (gravity_on(s)) {
+    const double g = std::sqrt(s.gravity[0] * s.gravity[0] + s.gravity[1] * s.gravity[1] + s.gravity[2] * s.gravity[2]);
+    walls += fmt::format("fix gravity grains gravity {} vector {} {} {}\n", g, s.gravity[0], s.gravity[1], s.gravity[2]);
+  }
+  deck += deck_tail(s, P, steps, dump_every, series_every, true, walls);
+  return write_scene(s, dir, deck);
+}
+
 LammpsExport export_liggghts(const System& s, const Params& P, const std::string& dir, long long steps,
                              long long dump_every, long long series_every) {
   const auto& t = s.contact;
+  if (t.normal == contact::Normal::hertz_material)
+    return export_liggghts_material(s, P, dir, steps, dump_every, series_every);
   if (own_sizes(s) || !s.walls.empty() || gravity_on(s))
     throw LawNotExported("export-liggghts: grains of their own sizes, walls and gravity are exported to LAMMPS only "
                          "(LIGGGHTS' absolute damping is one eta per pair of atom types)");

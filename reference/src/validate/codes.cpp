@@ -226,6 +226,8 @@ void annotate_known_differences(const std::string& code, std::vector<CaseResult>
       const bool impact = (r.name == "oblique_impact_sliding" || r.name == "oblique_impact_sticking") &&
                           c.quantity.find("vs velocity Verlet") != std::string::npos;
       if (impact) c.known_difference = arm;
+      // (on the plane too: fix wall/gran, like granref, at R)
+      if (r.name.rfind("chung_ooi_", 0) == 0) c.known_difference = arm;
       // validation/crosscode/liggghts_packing_model.py reproduces LIGGGHTS'
       // packing forces to 4e-14 with this rule (tangential_model_history.h).
       if (r.name == "packing_forces" || r.name == "packing_trajectory")
