@@ -220,7 +220,7 @@ TEMPLATE_LIST_TEST_CASE("rolling sds: below the slider the rolling spring oscill
   }
 }
 
-TEST_CASE("tsuji_collision: undamped it is Hertz's closed forms, damped it is shallower, shorter and below e = 1", "[contact][material]") {
+TEST_CASE("tsuji_collision: undamped it is Hertz's closed forms, damped it is shallower, deepest sooner and below e = 1", "[contact][material]") {
   // alpha = 0: energy x'^2/2 + (2/5) x^(5/2) = 1/2 is conserved, so x_max =
   // (5/4)^(2/5), the return speed is 1, and the time to the deepest point is
   // x_max int_0^1 (1 - u^(5/2))^(-1/2) du = x_max (2/5) B(2/5, 1/2), the
@@ -247,6 +247,7 @@ TEST_CASE("tsuji_collision: undamped it is Hertz's closed forms, damped it is sh
       const contact::TsujiCollision d = contact::tsuji_collision(alpha, clamp);
       CHECK(d.e == contact::tsuji_restitution(alpha, clamp));
       CHECK(d.x_max < x_max);
+      if (clamp) CHECK(d.e > contact::tsuji_collision(alpha, false).e);  // no attractive tail to take speed
       CHECK(d.s_max < c.s_max);
       CHECK(d.e < 1.0);
     }

@@ -27,7 +27,10 @@ What it writes, and why (Yade 2023.02a, pkg/dem/HertzMindlin.cpp):
     velocities are set half a step back (v_0 - a_0 dt/2, a_0 from a force
     evaluation without motion), and the dump's are brought to the step
     (v_{N-1/2} + a_N dt/2, a_N from another such evaluation), so that the
-    protocol's states are velocity Verlet's.
+    protocol's states are velocity Verlet's. (Each such evaluation runs the
+    law once more, which also adds one increment to the shear histories: a
+    case dumped only at its end, as every Chung-Ooi case is, is not changed
+    by it; one with dumps inside a contact would be, by one step's increment.)
 What it cannot express (NOT RUN): the hooke and hertz (model H) laws (this
 adapter writes the Hertz-Mindlin law only), an unclamped normal force (Yade's
 Mindlin law sets the normal force to 0 where its dashpot would pull), a
@@ -196,7 +199,7 @@ def inside_yade(case_dir):  # pragma: no cover - runs in Yade's interpreter
             s.angVel = tuple(s.angVel[j] + sign * 0.5 * O.dt * T[j] / s.inertia[j] for j in range(3))
         return f
 
-    def frame(step, f):
+    def frame(f):
         rows = []
         for i in ids:
             k = body_of[i]
@@ -222,7 +225,7 @@ def inside_yade(case_dir):  # pragma: no cover - runs in Yade's interpreter
             done += n
             if every > 0 and (done % every == 0 or done == run["steps"]):
                 f = half_step(+1.0)  # to the step's velocities
-                rows = frame(done, f)
+                rows = frame(f)
                 write_frame(out, done, box, rows)
                 half_step(-1.0)  # and back to leapfrog's (same positions: the same forces)
     os.replace(os.path.join(case_dir, "dump.forces.partial"), os.path.join(case_dir, "dump.forces"))

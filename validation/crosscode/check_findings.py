@@ -94,8 +94,10 @@ def test5_overlap(material):
 # LIGGGHTS' failing Chung-Ooi checks: test 5's spins, where its lever on the
 # plane, R - delta/2, shortens the torque (gross sliding at v_t = 10 and 20
 # m/s; and polyethylene's micro-slip point at 1 m/s, whose overlap is largest).
-LIGGGHTS_CHUNG_OOI = {f"R w after / 5 m/s{s}, {m}, v_t = {v}" for m in TEST5 for v in (10, 20)
-                      for s in ("", " vs sliding") if s == "" or v == 20} | {"R w after / 5 m/s, polyethylene, v_t = 1"}
+LIGGGHTS_CHUNG_OOI = {f"R w after / 5 m/s, {m}, v_t = 10" for m in TEST5} | \
+                     {f"R w after / 5 m/s, {m}, v_t = 20" for m in TEST5} | \
+                     {f"R w after / 5 m/s vs sliding, {m}, v_t = 20" for m in TEST5} | \
+                     {"R w after / 5 m/s, polyethylene, v_t = 1"}
 
 
 def liggghts(case, c, granref_spin):
@@ -211,7 +213,7 @@ def main(path, granref_path=None):
             if code == "lammps" and chung_ooi:
                 # pair granular and fix wall/gran run granref's law in granref's
                 # order of operations: round-off, 1e-12 (the engines' own bound)
-                g = granref_chung_ooi.get((case["name"], c["quantity"])) if granref_path else c["measured"]
+                g = granref_chung_ooi.get((case["name"], c["quantity"]))
                 why = lammps(case, c)
                 if why is None and g is None:
                     why = "granref's own value of this check is missing (give its report)"

@@ -163,6 +163,12 @@ LammpsExport write_scene(const System& s, const std::string& dir, const std::str
 // arguments) and gravity (fix gravity), in granref's order: the walls'
 // forces after the pairs', gravity last.
 std::string material_law(const contact::ContactModel& c, int a, int b, bool explicit_pair);
+// fix gravity on the grains, in both codes' dialect (empty without gravity).
+std::string gravity_fix(const System& s) {
+  if (!gravity_on(s)) return "";
+  const double g = std::sqrt(s.gravity[0] * s.gravity[0] + s.gravity[1] * s.gravity[1] + s.gravity[2] * s.gravity[2]);
+  return fmt::format("fix gravity grains gravity {} vector {} {} {}\n", g, s.gravity[0], s.gravity[1], s.gravity[2]);
+}
 // (With materials one fix per wall and material: LAMMPS' fix wall/gran has
 // one law for every atom of its group.)
 std::string walls_and_gravity(const System& s, const std::string& wall_law) {
@@ -180,11 +186,7 @@ std::string walls_and_gravity(const System& s, const std::string& wall_law) {
       out += fmt::format("fix wall{}_{} grains_{} wall/gran granular {} {}\n", w, k, k,
                          material_law(s.contact, k, wall.material, true), plane);
   }
-  if (gravity_on(s)) {
-    const double g = std::sqrt(s.gravity[0] * s.gravity[0] + s.gravity[1] * s.gravity[1] + s.gravity[2] * s.gravity[2]);
-    out += fmt::format("fix gravity grains gravity {} vector {} {} {}\n", g, s.gravity[0], s.gravity[1], s.gravity[2]);
-  }
-  return out;
+  return out + gravity_fix(s);
 }
 
 // pair granular's arguments for the materials a and b of hertz_material
@@ -372,8 +374,9 @@ void export_adapter_input(const System& s, const Params& P, const std::string& d
 // ln e / sqrt(ln^2 e + pi^2) of a restitution per type pair, is sqrt(5) |beta|
 // sqrt(m* k) with k = (4/3) Y* a: Tsuji's form, so granref's alpha is written
 // as the restitution of |beta| = alpha / sqrt(5). No tangential dashpot (off),
-// limitForce as contact.clamp; a wall per material's group, its material the
-// primitive wall's type.
+// limitForce as contact.clamp; one fix wall/gran per wall over every grain,
+// its material the primitive wall's atom type (LIGGGHTS looks the pair up by
+// type, where LAMMPS' fix needs one per material).
 LammpsExport export_liggghts_material(const System& s, const Params& P, const std::string& dir, long long steps,
                                       long long dump_every, long long series_every) {
   const auto& t = s.contact;
@@ -414,11 +417,7 @@ LammpsExport export_liggghts_material(const System& s, const Params& P, const st
   for (std::size_t w = 0; w < s.walls.size(); ++w)
     walls += fmt::format("fix wall{} grains wall/gran model hertz tangential history primitive type {} zplane {} {}\n",
                          w, s.walls[w].material + 1, s.walls[w].z, settings);
-  if (gravity_on(s)) {
-    const double g = std::sqrt(s.gravity[0] * s.gravity[0] + s.gravity[1] * s.gravity[1] + s.gravity[2] * s.gravity[2]);
-    walls += fmt::format("fix gravity grains gravity {} vector {} {} {}\n", g, s.gravity[0], s.gravity[1], s.gravity[2]);
-  }
-  deck += deck_tail(s, P, steps, dump_every, series_every, true, walls);
+  deck += deck_tail(s, P, steps, dump_every, series_every, true, walls + gravity_fix(s));
   return write_scene(s, dir, deck);
 }
 

@@ -84,9 +84,14 @@ struct Impact {
 };
 
 double mass_of_sphere(double R, double rho) { return rho * 4.0 / 3.0 * M_PI * R * R * R; }
+// The two spheres' masses (rho = 0: the material's density).
+double mass0(const Impact& im) { return mass_of_sphere(im.R0, im.rho0 > 0 ? im.rho0 : im.mat.rho); }
+double mass1(const Impact& im) { return mass_of_sphere(im.R1, im.rho1 > 0 ? im.rho1 : im.mat.rho); }
 
-Params law_of(const Impact& im) {
+// The case's law and numbers at the step dt.
+Params law_of(const Impact& im, double dt) {
   Params P;
+  P.integrate.dt = dt;
   P.contact.normal = "hertz_material";
   P.contact.damping = "tsuji";
   P.contact.e = im.e;
@@ -98,7 +103,7 @@ Params law_of(const Impact& im) {
   P.contact.clamp = true;
   P.materials = {{im.mat.E, im.mat.nu}, {kPlaneStiffening * im.mat.E, im.mat.nu}};
   P.scene.d = 2.0 * im.R0;
-  P.scene.m = mass_of_sphere(im.R0, im.rho0 > 0 ? im.rho0 : im.mat.rho);
+  P.scene.m = mass0(im);
   P.integrate.skin = 0.1 * im.R0;
   P.integrate.max_overlap = 0.1 * im.R0;
   return P;
@@ -113,6 +118,7 @@ struct Scales {
   double omega;                      // the fastest frequency at the deepest overlap
   double alpha;                      // Tsuji's alpha(e)
   double delta_max() const { return c.x_max * delta0; }
+  double F_max() const { return k_H * std::pow(delta_max(), 1.5); }  // the dashpot is 0 at the deepest point
   // Tsuji's dashpot starts as delta^(1/4), not smoothly, so the step in which
   // the contact begins carries an error up to the dashpot's impulse over that
   // step, alpha sqrt(m* k_H) (v dt)^(1/4) v dt: relative to m* v,
@@ -124,8 +130,8 @@ struct Scales {
 
 Scales scales_of(const Impact& im) {
   Scales s{};
-  const double m0 = mass_of_sphere(im.R0, im.rho0 > 0 ? im.rho0 : im.mat.rho);
-  const double inv1 = im.floor ? 0.0 : 1.0 / mass_of_sphere(im.R1, im.rho1 > 0 ? im.rho1 : im.mat.rho);
+  const double m0 = mass0(im);
+  const double inv1 = im.floor ? 0.0 : 1.0 / mass1(im);
   s.m_eff = 1.0 / (1.0 / m0 + inv1);
   s.R_star = im.floor ? im.R0 : im.R0 * im.R1 / (im.R0 + im.R1);
   const Material other = im.floor ? Material{"plane", kPlaneStiffening * im.mat.E, im.mat.nu, 0} : im.mat;
@@ -157,8 +163,7 @@ System impact_state(const Impact& im, const Params& P, double dt, double phase) 
   s.contact = contact_model_for(P);
   const double c = 10.0 * D;
   std::vector<double> radius, mass;
-  std::vector<std::uint8_t> material;
-  const double m0 = mass_of_sphere(im.R0, im.rho0 > 0 ? im.rho0 : im.mat.rho);
+  const double m0 = mass0(im);
   if (im.floor) {
     s.p.add(c, c, im.R0 + gap, Body::grain);
     radius = {im.R0};
@@ -167,7 +172,7 @@ System impact_state(const Impact& im, const Params& P, double dt, double phase) 
     s.p.add(c, c, 2.0 * D + im.R1 + im.R0 + gap, Body::grain);
     s.p.add(c, c, 2.0 * D, Body::grain);
     radius = {im.R0, im.R1};
-    mass = {m0, mass_of_sphere(im.R1, im.rho1 > 0 ? im.rho1 : im.mat.rho)};
+    mass = {m0, mass1(im)};
     s.p.vz[1] = im.v1;
     s.p.wy[1] = im.w1;
   }
@@ -209,7 +214,7 @@ Run run_impact(const Impact& im, double phase, Code& code, const std::string& di
   const Scales sc = scales_of(im);
   Run r;
   r.dt = sc.t_c() / kStepsPerContact;
-  const Params P = [&] { Params p = law_of(im); p.integrate.dt = r.dt; return p; }();
+  const Params P = law_of(im, r.dt);
   r.s0 = impact_state(im, P, r.dt, phase);
   r.steps = 1 + (long long)std::ceil(1.5 * sc.t_c() / r.dt);
   r.got = code.advance(r.s0, P, r.steps, dir);
@@ -272,7 +277,7 @@ void normal_checks(CaseResult& r, std::vector<Point>& points, const Impact& im, 
   const double t_c_got = double(run.steps) * run.dt - end.gap / end.rate - t_start;
   r.checks.push_back({fmt::format("e, {}", tag), sc.c.e, e_got, tol,
                       fmt::format("the Hertzian collision with Tsuji's dashpot of e = {} (alpha = {:.6g}), scaled: "
-                                  "its restitution; {}", im.e, contact::tsuji_alpha(im.e), basis)});
+                                  "its restitution; {}", im.e, sc.alpha, basis)});
   points.push_back({im.mat.name, x_name, x, "e", sc.c.e, im.e, e_got});
   if (!deep) return;
   r.checks.push_back({fmt::format("t_c / expected, {}", tag), 1.0, t_c_got / sc.t_c(), tol,
@@ -283,13 +288,12 @@ void normal_checks(CaseResult& r, std::vector<Point>& points, const Impact& im, 
   points.push_back({im.mat.name, x_name, x, "t_c", sc.t_c(), sc.t_c(), t_c_got});
   // the deepest point: the step nearest s_max t_0 after the contact began
   const long long k = std::llround((t_start + sc.c.s_max * sc.t0) / run.dt);
-  const Params P = [&] { Params p = law_of(im); p.integrate.dt = run.dt; return p; }();
-  const System mid = code.advance(run.s0, P, k, (fs::path(dir) / "deepest").string());
+  const System mid = code.advance(run.s0, law_of(im, run.dt), k, (fs::path(dir) / "deepest").string());
   const double delta = -gap_of(mid).gap;
   const double F = std::sqrt(mid.p.fx[0] * mid.p.fx[0] + mid.p.fy[0] * mid.p.fy[0] + mid.p.fz[0] * mid.p.fz[0]);
-  const double F_max = sc.k_H * std::pow(sc.delta_max(), 1.5);
+  const double F_max = sc.F_max();
   const double off = std::abs(double(k) * run.dt - t_start - sc.c.s_max * sc.t0);  // <= dt / 2
-  const double alpha = contact::tsuji_alpha(im.e);
+  const double alpha = sc.alpha;
   r.checks.push_back({fmt::format("delta_max / expected, {}", tag), 1.0, delta / sc.delta_max(), tol,
                       fmt::format("delta_max = {:.6g} m: Hertz's (15 m* v^2 / (16 E* sqrt(R*)))^(2/5) times the "
                                   "scaled collision's x_max / (5/4)^(2/5) = {:.8f} for the dashpot, read {:.3g} dt "
@@ -321,14 +325,14 @@ Sliding rigid_sliding(const Impact& im, const Scales& sc, double u) {
   const double J_n = sc.m_eff * (1.0 + sc.c.e) * sc.v;
   const double J_t = -(u > 0 ? 1.0 : -1.0) * im.mu * J_n;
   if (std::abs(u) <= im.mu * J_n / sc.m_t) return {std::nan(""), std::nan("")};
-  const double m0 = mass_of_sphere(im.R0, im.rho0 > 0 ? im.rho0 : im.mat.rho);
+  const double m0 = mass0(im);
   const double I0 = 0.4 * m0 * im.R0 * im.R0;
   return {im.vt0 + J_t / m0, im.w0 - im.R0 * J_t / I0};
 }
 
 // Tests 4-8: sphere 0's tangential velocity and spin after the impact, against
 // the law in continuous time and, sliding throughout, rigid-body sliding.
-// v_scale, w_scale: the quantities' scales (the tolerance is relative to them).
+// v_scale: the speed both quantities are scaled by (the tolerance is relative to it).
 void oblique_checks(CaseResult& r, std::vector<Point>& points, const Impact& im, double phase, Code& code,
                     const std::string& dir, const std::string& x_name, double x, double v_scale) {
   const Scales sc = scales_of(im);
@@ -338,9 +342,7 @@ void oblique_checks(CaseResult& r, std::vector<Point>& points, const Impact& im,
   // between sticking and sliding falls inside a step, where the Coulomb cut
   // is first order: up to mu F_max dt of tangential impulse each, 5/2 of it
   // in R w (velocity Verlet's error halves with dt there, measured: docs)
-  const double m0 = mass_of_sphere(im.R0, im.rho0 > 0 ? im.rho0 : im.mat.rho);
-  const double F_max = sc.k_H * std::pow(sc.delta_max(), 1.5);
-  const double per_change = 2.5 * im.mu * F_max * run.dt / (m0 * v_scale);
+  const double per_change = 2.5 * im.mu * sc.F_max() * run.dt / (mass0(im) * v_scale);
   const double tol = std::pow(sc.omega * run.dt, 2) + (1.0 + 2.5 * im.mu) * sc.onset(run.dt) * sc.v / v_scale +
                      double(run.changes) * per_change;
   const std::string basis = tolerance_basis(sc, run.dt) + fmt::format(
