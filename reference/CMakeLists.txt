@@ -137,9 +137,11 @@ endif()
 # The analyze command finds its plotting script beside the sources.
 target_compile_definitions(granref PRIVATE GRANREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# cmake --install: the program, and the plotting scripts it calls, which it
-# finds relative to itself (io/resources.hpp).
+# cmake --install: the program, and the plotting scripts and adapters it
+# calls, which it finds relative to itself (io/resources.hpp).
 include(GNUInstallDirs)
 install(TARGETS granref RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/validation/plots/plot_campaign.py ${PROJECT_SOURCE_DIR}/validation/plots/plot_toy.py
         DESTINATION ${CMAKE_INSTALL_DATADIR}/granref/plots)
+install(FILES ${PROJECT_SOURCE_DIR}/validation/adapters/yade.py ${PROJECT_SOURCE_DIR}/validation/adapters/lammps.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/granref/adapters)

@@ -265,20 +265,21 @@ add_test(NAME crosscode_adapter_failing
 set_tests_properties(crosscode_adapter_lammps_run crosscode_adapter_lammps_table crosscode_adapter_not_run
   crosscode_adapter_failing PROPERTIES LABELS "crosscode")
 # Yade through validation/adapters/yade.py, the protocol's second adapter
-# (docs/validation-of-other-codes.md "Yade"): its findings, held to the
-# recorded set of failing checks (validation/adapters/yade_findings.txt).
-# The default suite runs the normal impacts (tests 1, 3) and the oblique ones
-# on a plane at constant v_n (test 5), plus a hooke case the adapter does not
-# write (NOT RUN); crosscode_adapter_yade_all (slow) runs all eight tests.
-set(ADAPTER_YADE "/usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/adapters/yade.py {case_dir}")
+# (`granref validate --code yade`; docs/validation-of-other-codes.md "Yade"):
+# its findings, held to the recorded set of failing checks
+# (validation/adapters/yade_findings.txt). The default suite runs the normal
+# impacts (tests 1, 3), the oblique ones on a plane at constant v_n (test 5),
+# the hooke cases the linear law runs (the clamped impacts, the sticking
+# one) and one it cannot express (NOT RUN); crosscode_adapter_yade_all
+# (slow) runs every case.
 foreach(set quick all)
   if(set STREQUAL "quick")
-    set(only "--only;chung_ooi_1;chung_ooi_3;chung_ooi_5;normal_impact_grain_grain")
+    set(only "--only;chung_ooi_1;chung_ooi_3;chung_ooi_5;normal_impact_clamped;oblique_impact_sticking;normal_impact_grain_grain;")
   else()
-    set(only "--only;chung_ooi_1;chung_ooi_2;chung_ooi_3;chung_ooi_4;chung_ooi_5;chung_ooi_6;chung_ooi_7;chung_ooi_8")
+    set(only "")
   endif()
   add_test(NAME crosscode_adapter_yade_${set}_run
-    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:granref>;validate;--code;cmd;--run;${ADAPTER_YADE};${only};-o;${CMAKE_CURRENT_BINARY_DIR}/validate-adapter-yade-${set}"
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:granref>;validate;--code;yade;${only}-o;${CMAKE_CURRENT_BINARY_DIR}/validate-adapter-yade-${set}"
             "-DEXPECT=chung_ooi_1 .* pass.*failed cases: .*chung_ooi_5"
             -DSTREAM=stdout -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.cmake)
   set_tests_properties(crosscode_adapter_yade_${set}_run PROPERTIES FIXTURES_SETUP validate_adapter_yade_${set})
@@ -323,6 +324,18 @@ granref_validate_failure(missing_output stdout "packing_forces +\\(did not run\\
 granref_validate_failure(missing_series stdout
   "stick_slip_short +\\(did not run\\) +FAIL: .*plate.series: no plate series written"
   --bin ${FAKE_LMP}/silent.sh --only stick_slip_short)
+# --code yade's own flags: a yade program that is none, and a damping
+# convention named for a code whose convention is its own, are refused
+# before any case runs (exit 2).
+add_test(NAME cli_validate_yade_no_such_bin
+  COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:granref>;validate;--code;yade;--bin;/nonexistent/yade;-o;${CMAKE_CURRENT_BINARY_DIR}/validate-yade-no-bin"
+          "-DEXPECT=validate --code yade: --bin /nonexistent/yade: not an executable file" -DRC=2
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.cmake)
+add_test(NAME cli_validate_convention_not_adapter
+  COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:granref>;validate;--code;lammps;--damping-convention;mass_velocity;-o;${CMAKE_CURRENT_BINARY_DIR}/validate-convention"
+          "-DEXPECT=validate --damping-convention: only with --code cmd or yade" -DRC=2
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.cmake)
+set_tests_properties(cli_validate_yade_no_such_bin cli_validate_convention_not_adapter PROPERTIES LABELS "fast;cli")
 set_tests_properties(crosscode_validate_granref PROPERTIES LABELS "crosscode")
 # A case NOT RUN (its law not exported to the code) does not decide the exit
 # status: LIGGGHTS on model H (not exported) and a hooke impact (passes) exits 0,

@@ -257,6 +257,14 @@ int cmd_replay_deck(const std::string& deck, const std::string& data, const std:
   return kDone;
 }
 
+std::string yade_adapter(const std::string& yade_bin) {
+  try {
+    return validation::yade_command(adapter_script("yade.py", GRANREF_SOURCE_DIR), yade_bin);
+  } catch (const std::exception& e) {
+    throw InputError(fmt::format("validate --code yade: {}", e.what()));
+  }
+}
+
 int cmd_validate(const std::string& code, const std::string& bin, const std::vector<std::string>& only,
                  const std::string& out, bool list, const std::string& state, const std::string& junit,
                  contact::Damping convention) {

@@ -37,6 +37,9 @@ int cmd_import_lammps(const ImportFlags& f);
 // granref replay-deck IN DATA -o DIR: the user's deck made a replay of DATA (io/lammps_deck.hpp).
 int cmd_replay_deck(const std::string& deck, const std::string& data, const std::string& out, long long steps,
                     long long dump_every);
+// validate --code yade's adapter command: validation/adapters/yade.py as the
+// program finds it (io/resources.hpp), yade_bin the yade program if given.
+std::string yade_adapter(const std::string& yade_bin);
 int cmd_validate(const std::string& code, const std::string& bin, const std::vector<std::string>& only,
                  const std::string& out, bool list, const std::string& state, const std::string& junit,
                  contact::Damping convention);

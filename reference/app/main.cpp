@@ -149,16 +149,17 @@ int main(int argc, char** argv) {
   bool validate_list = false;
   auto* validate = app.add_subcommand("validate", "score a DEM code on scenes with known answers "
                                                   "(docs/validation-of-other-codes.md); exit 1 on any failure");
-  validate->add_option("--code", validate_code, "granref, lammps, liggghts, or cmd: any code through an adapter (--run)")
-      ->check(CLI::IsMember({"granref", "lammps", "liggghts", "cmd"}));
+  validate->add_option("--code", validate_code, "granref, lammps, liggghts, yade (through validation/adapters/yade.py), "
+                                               "or cmd: any code through an adapter (--run)")
+      ->check(CLI::IsMember({"granref", "lammps", "liggghts", "yade", "cmd"}));
   std::string validate_run, validate_convention = "restitution";
   validate->add_option("--run", validate_run, "--code cmd: the adapter's command, run in each case's folder with "
                                               "{case_dir} replaced by it (docs/validation-of-other-codes.md)");
-  validate->add_option("--damping-convention", validate_convention,
-                       "--code cmd: restitution (eta per pair from e, granref's) or mass_velocity (one gamma_n, "
-                       "eta = m_eff gamma_n, as LAMMPS' gran styles)")
+  auto* convention_flag = validate->add_option("--damping-convention", validate_convention,
+                       "--code cmd or yade: restitution (eta per pair from e, granref's) or mass_velocity (one "
+                       "gamma_n, eta = m_eff gamma_n, as LAMMPS' gran styles)")
       ->check(CLI::IsMember({"restitution", "mass_velocity"}));
-  validate->add_option("--bin", validate_bin, "the code's program (default: lmp or liggghts on PATH)");
+  validate->add_option("--bin", validate_bin, "the code's program (default: lmp, liggghts or yade on PATH)");
   validate->add_option("--only", validate_only, "run only these cases (see --list)");
   validate->add_option("-o,--out", validate_out, "folder for validate.json and the cases' work files");
   validate->add_flag("--list", validate_list, "name the cases and what each checks");
@@ -229,7 +230,12 @@ int main(int argc, char** argv) {
         throw granref::InputError(validate_code == "cmd" ? "validate --code cmd: --run 'PROGRAM {case_dir}' names the adapter"
                                                 : "validate --run: only with --code cmd");
       if (validate_code == "cmd" && !validate_bin.empty()) throw granref::InputError("validate --bin: not with --code cmd (--run names the program)");
-      return cmd_validate(validate_code, validate_code == "cmd" ? validate_run : validate_bin, validate_only, validate_out,
+      if (validate_code == "yade") validate_run = granref::app::yade_adapter(validate_bin);
+      const bool adapter = validate_code == "cmd" || validate_code == "yade";
+      if (!adapter && convention_flag->count() > 0)
+        throw granref::InputError("validate --damping-convention: only with --code cmd or yade (the other codes' "
+                                  "conventions are their own)");
+      return cmd_validate(validate_code, adapter ? validate_run : validate_bin, validate_only, validate_out,
                           validate_list, validate_state, validate_junit,
                           validate_convention == "mass_velocity" ? granref::contact::Damping::mass_velocity
                                                                  : granref::contact::Damping::restitution);

@@ -4,8 +4,11 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "granref/io/lammps_deck.hpp"
+#include "granref/io/lammps_export.hpp"
+#include "granref/scene/binary_collision.hpp"
 #include "support/files.hpp"
 
 using namespace granref;
@@ -87,4 +90,38 @@ TEST_CASE("a deck granref cannot express is refused, naming the file and the lin
   refused("none.in", head, "no pair_style");
   refused("2d.in", "dimension 2\n" + head + law, "three-dimensional");
   refused("nonve.in", "units lj\n" + law, "no fix nve/sphere");
+}
+
+TEST_CASE("contact.clamp reaches every exported LAMMPS style as limit_damping, and reads back", "[io][lammps][deck]") {
+  // gran/hooke, gran/hooke/history, gran/hertz/history and pair granular (rolling): a clamped law
+  // exported without limit_damping would run unclamped in LAMMPS (a restitution 0.50 for 0.55 at e = 0.5).
+  struct Style {
+    const char* name;
+    contact::Normal normal;
+    double mu;
+    bool rolling;
+  };
+  for (const Style& st : {Style{"gran/hooke", contact::Normal::hooke, 0.0, false},
+                          Style{"gran/hooke/history", contact::Normal::hooke, 0.5, false},
+                          Style{"gran/hertz/history", contact::Normal::hertz, 0.5, false},
+                          Style{"granular", contact::Normal::hooke, 0.5, true}})
+    for (bool clamp : {false, true}) {
+      BinaryCollisionSpec spec;
+      spec.normal = st.normal;
+      spec.mu = st.mu;
+      spec.rolling = st.rolling;
+      spec.mu_r = st.rolling ? 0.1 : 0.0;
+      spec.clamp = clamp;
+      spec.damping = contact::Damping::mass_velocity;
+      const System s = binary_collision(spec);
+      const auto dir = test::scratch_dir(std::string("lammps-clamp-") + (clamp ? "on-" : "off-") + std::to_string(int(st.normal)) +
+                                         (st.rolling ? "r" : "") + (st.mu > 0 ? "f" : ""));
+      const LammpsExport out = export_lammps(s, Params{}, dir.string(), 10, 10, 0);
+      std::ifstream in(out.deck);
+      const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      INFO(st.name << ", clamp " << clamp << ":\n" << text);
+      CHECK(text.find(std::string("pair_style ") + st.name) != std::string::npos);
+      CHECK((text.find("limit_damping") != std::string::npos) == clamp);
+      CHECK(read_lammps_deck(out.deck, Params{}).params.contact.clamp == clamp);
+    }
 }

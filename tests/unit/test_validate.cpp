@@ -144,6 +144,14 @@ TEST_CASE("the adapter protocol's input carries the law as granref has it and an
   const CaseResult f = run_case("normal_impact_grain_grain", *fails, dir + "/fails");
   CHECK(f.error.find("failed (exit status 3)") != std::string::npos);
   CHECK_THROWS_AS(make_code("cmd", "my-code"), std::invalid_argument);
+
+  // --code yade: the adapter script run by Debian's python3, $YADE the program when one is named.
+  CHECK(yade_command("/opt/g/yade.py", "") == "/usr/bin/python3 '/opt/g/yade.py' {case_dir}");
+  CHECK(yade_command("/opt/g/yade.py", "/bin/sh") == "YADE='/bin/sh' /usr/bin/python3 '/opt/g/yade.py' {case_dir}");
+  CHECK(yade_command("/opt/g/yade.py", "sh").rfind("YADE='/", 0) == 0);  // a name is found on PATH
+  CHECK_THROWS_AS(yade_command("/opt/g/yade.py", "/nonexistent/yade"), std::invalid_argument);
+  CHECK_THROWS_AS(yade_command("/opt/it's/yade.py", ""), std::invalid_argument);  // cannot be quoted
+  CHECK(make_code("yade", "echo 'not here' > {case_dir}/not_run.txt")->name() == "yade");
 }
 
 TEST_CASE("the stick-slip statistics count the slips of S >= 1 d and their onset friction", "[validate]") {

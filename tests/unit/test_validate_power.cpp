@@ -5,6 +5,8 @@
 // of the checks" has the table):
 //  - restitution low by 0.08 (twice the impacts' tolerance): every "e at v_n"
 //    check of both normal-impact cases, and every "vs velocity Verlet" one;
+//  - the clamped impacts: a code that does not clamp (e 0.5 for 0.550), and
+//    e 0.04 low, fail every check;
 //  - the Coulomb coefficient 10% high: the sliding impact's impulse ratio;
 //  - the torque on the grain of the wrong sign: the sliding impact's spin ratio;
 //  - k_t 1% high: the packing's trajectory checks; not its forces at the
@@ -144,6 +146,18 @@ TEST_CASE("validate's normal impacts fail a restitution low by twice their toler
   }
 }
 
+TEST_CASE("validate's clamped impacts fail a code that does not clamp, and a restitution low by twice their tolerance",
+          "[validate][power]") {
+  SECTION("unclamped: e = 0.5 instead of e_c = 0.550, every check") {
+    FaultyCode code([](System& s, Params&) { s.contact.clamp = false; });
+    CHECK(failing(run_case("normal_impact_clamped", code, dir("unclamped"))).size() == 12);
+  }
+  SECTION("e 0.04 low (clamped)") {
+    FaultyCode code([](System& s, Params&) { set_e(s, 0.46); });
+    CHECK(failing(run_case("normal_impact_clamped", code, dir("clamped-e"))).size() == 12);
+  }
+}
+
 TEST_CASE("validate's sliding impact fails a Coulomb limit 10% high, and a torque of the wrong sign",
           "[validate][power]") {
   SECTION("mu 10% high: the impulse ratio and the trajectory") {
@@ -217,11 +231,13 @@ TEST_CASE("validate's round-off checks fail a fault at their own scale that the 
   };
   SECTION("the dashpot on the full-step velocity: e vs velocity Verlet fails, e passes") {
     MethodCode code(Method::velocity_verlet_predicted);
-    for (const char* name : {"normal_impact_grain_grain", "normal_impact_grain_wall", "hertz_normal_impact"}) {
+    for (const char* name :
+         {"normal_impact_grain_grain", "normal_impact_grain_wall", "normal_impact_clamped", "hertz_normal_impact"}) {
       const auto bad = failing(run_case(name, code, dir(std::string("predicted-") + name)));
       INFO(name);
-      CHECK(bad.size() == 3);       // only ...
-      CHECK(vs_verlet(bad) == 3);   // ... the three speeds' "e at v_n = ..., vs velocity Verlet"
+      const std::size_t speeds = std::string(name) == "normal_impact_clamped" ? 6 : 3;  // grain and wall
+      CHECK(bad.size() == speeds);       // only ...
+      CHECK(vs_verlet(bad) == speeds);   // ... each speed's "e at v_n = ..., vs velocity Verlet"
     }
   }
   SECTION("mu relatively 1e-6 high: the sliding impact's round-off check fails, its ratios pass") {

@@ -3,7 +3,7 @@
 (docs/validation-of-other-codes.md, "Bringing your own code").
 
     granref validate --code cmd --damping-convention mass_velocity \\
-        --run '/usr/bin/python3 validation/adapters/lammps.py {case_dir}'
+        --run "/usr/bin/python3 $PWD/validation/adapters/lammps.py {case_dir}"
 
 For one case: reads CASE_DIR/case.json (protocol granref-adapter/1) and
 writes CASE_DIR/in.adapter, a LAMMPS deck of the law it describes that
@@ -42,20 +42,22 @@ def one_gamma_n(law, present):
 def pair_style(law, gamma_n):
     """The deck's pair style lines and the same law as fix wall/gran's style."""
     t, r = law["tangential"], law["rolling"]
+    # limit_damping (the normal force set to 0 where it would pull) after the law, in every style
+    limit = " limit_damping" if law["limit_damping"] else ""
     if r["model"] != "none":
         if law["normal"] != "hooke":
             return None, None
         l = (f"hooke {law['k_n']!r} {gamma_n!r} tangential linear_history {t['k_t']!r} {t['gamma_t'] / gamma_n!r} "
-             f"{t['mu']!r} damping mass_velocity rolling sds {r['k_r']!r} {r['gamma_r']!r} {r['mu_r']!r}")
+             f"{t['mu']!r} damping mass_velocity rolling sds {r['k_r']!r} {r['gamma_r']!r} {r['mu_r']!r}{limit}")
         return f"pair_style granular\npair_coeff * * {l}\n", "granular " + l
     if law["normal"] == "hertz":  # gran/hertz/history's coefficients are granref's times 2/d
         f = 2.0 / law["d"]
-        l = f"{f * law['k_n']!r} {f * t['k_t']!r} {f * gamma_n!r} {f * t['gamma_t']!r} {t['mu']!r} 1"
+        l = f"{f * law['k_n']!r} {f * t['k_t']!r} {f * gamma_n!r} {f * t['gamma_t']!r} {t['mu']!r} 1{limit}"
         return f"pair_style gran/hertz/history {l}\npair_coeff * *\n", "hertz/history " + l
     if t["model"] == "history":
-        l = f"{law['k_n']!r} {t['k_t']!r} {gamma_n!r} {t['gamma_t']!r} {t['mu']!r} 1"
+        l = f"{law['k_n']!r} {t['k_t']!r} {gamma_n!r} {t['gamma_t']!r} {t['mu']!r} 1{limit}"
         return f"pair_style gran/hooke/history {l}\npair_coeff * *\n", "hooke/history " + l
-    l = f"{law['k_n']!r} 0.0 {gamma_n!r} 0.0 0.0 0"
+    l = f"{law['k_n']!r} 0.0 {gamma_n!r} 0.0 0.0 0{limit}"
     return f"pair_style gran/hooke {l}\npair_coeff * *\n", "hooke " + l
 
 

@@ -2,17 +2,20 @@
 """Yade as a code behind granref's adapter protocol (docs/validation-of-other-
 codes.md, "Bringing your own code" and "Yade"): the protocol's second adapter.
 
-    granref validate --code cmd --run '/usr/bin/python3 validation/adapters/yade.py {case_dir}'
+    granref validate --code yade
+    (the same: granref validate --code cmd --run '/usr/bin/python3 /path/to/yade.py {case_dir}')
 
 Run by python3 with a case's folder: reads CASE_DIR/case.json (protocol
-granref-adapter/1). A case Yade's Hertz-Mindlin law cannot express gets
+granref-adapter/1). A case Yade's laws cannot express gets
 CASE_DIR/not_run.txt with the reason, and exit 0. Otherwise it runs itself
 inside Yade (`yade -n -x yade.py CASE_DIR`; the program in $YADE, else yade
 on PATH), which reads scene.data, advances it and writes dump.forces.
 
-What it writes, and why (Yade 2023.02a, pkg/dem/HertzMindlin.cpp):
-  - Law2_ScGeom_MindlinPhys_Mindlin with Ip2_FrictMat_FrictMat_MindlinPhys,
-    one FrictMat per material (E, nu, friction angle atan(mu)).
+What it writes, and why (Yade 2023.02a, pkg/dem/HertzMindlin.cpp and
+pkg/dem/ViscoelasticPM.cpp):
+  hertz_material: Law2_ScGeom_MindlinPhys_Mindlin with
+  Ip2_FrictMat_FrictMat_MindlinPhys, one FrictMat per material (E, nu,
+  friction angle atan(mu)).
   - Its normal dashpot with betan: c_n = 2 betan sqrt(m* k_n), k_n = (3/2)
     kno delta^(1/2), is Tsuji's eta = alpha sqrt(m* kno) delta^(1/4) at
     betan = alpha / sqrt(6) (alpha the polynomial of LAMMPS and granref);
@@ -23,25 +26,33 @@ What it writes, and why (Yade 2023.02a, pkg/dem/HertzMindlin.cpp):
     where granref (and LAMMPS) take R and G*; Yade's own runs of the Chung-Ooi
     tests set kno and kso the same way. A contact's first step runs on Ip2's
     values (the law is read before a Python hook can reach it).
-  - NewtonIntegrator is leapfrog: velocities at half steps. The initial
+  hooke: Law2_ScGeom_ViscElPhys_Basic with Ip2_ViscElMat_ViscElMat_ViscElPhys,
+  one ViscElMat for the grains and one for the fixed spheres (dynamic =
+  False). Ip2 mixes two materials' kn, ks, cn harmonically (1/k = 1/k_1 +
+  1/k_2, a 0 counting as absent), so each material has kn = 2 k_n and ks =
+  2 k_t, and the dashpots are solved from the case's eta_n (linear_dashpots).
+  Both: NewtonIntegrator is leapfrog: velocities at half steps. The initial
     velocities are set half a step back (v_0 - a_0 dt/2, a_0 from a force
     evaluation without motion), and the dump's are brought to the step
     (v_{N-1/2} + a_N dt/2, a_N from another such evaluation), so that the
     protocol's states are velocity Verlet's. (Each such evaluation runs the
     law once more, which also adds one increment to the shear histories: a
-    case dumped only at its end, as every Chung-Ooi case is, is not changed
-    by it; one with dumps inside a contact would be, by one step's increment.)
-What it cannot express (NOT RUN): the hooke and hertz (model H) laws (this
-adapter writes the Hertz-Mindlin law only), an unclamped normal force (Yade's
-Mindlin law sets the normal force to 0 where its dashpot would pull), a
-tangential dashpot (Yade adds it only while sticking), rolling resistance,
-plates and fixed spheres. What it runs as Yade has it, for the validation
-to show (docs: the findings): Yade's shear force is incremental, F_t <- F_t -
-k_t(delta) du with the stiffness of the moment, where granref's and
-LAMMPS' mindlin is k_t(delta) xi on the whole displacement; and Yade applies
-a contact's force at the middle of the overlap. The box's
-periodic x and y are not set up: the scene runs in an open box, and the run
-fails if a particle comes within a diameter of a periodic face.
+    case dumped only at its end, as every case granref runs here is, is not
+    changed by it; one with dumps inside a contact would be, by one step's
+    increment.)
+What it cannot express (NOT RUN): model H (Yade has no Silbert law); a
+damped unclamped normal force (both laws set the normal force to 0 where
+the dashpot would pull); a tangential dashpot (both add it only while
+sticking); rolling resistance; plates; walls with hooke, fixed spheres with
+hertz_material; dashpots harmonic mixing cannot give, and grains of their
+own sizes with a dashpot (one cn per pair of materials). What it runs as
+Yade has it, for the validation to show (docs: the findings): the Mindlin
+shear force is incremental, F_t <- F_t - k_t(delta) du with the stiffness of
+the moment, where granref's and LAMMPS' mindlin is k_t(delta) xi on the
+whole displacement; and Yade takes a contact's point at the middle of the
+overlap (the lever R - delta/2 between spheres, R - delta on a plane). The
+box's periodic x and y are not set up: the scene runs in an open box, and
+the run fails if a particle comes within a diameter of a periodic face.
 """
 import json
 import math
@@ -58,11 +69,19 @@ def not_run(case_dir, why):
 
 
 def what_yade_cannot(c):
-    """The reason Yade's Hertz-Mindlin law cannot express case.json c, or None."""
+    """The reason Yade's laws cannot express case.json c, or None."""
     law = c["law"]
-    if law["normal"] != "hertz_material":
-        return (f"this adapter writes Yade's Hertz-Mindlin law (Law2_ScGeom_MindlinPhys_Mindlin) only; "
-                f"the {law['normal']} law is not written")
+    if law["normal"] == "hertz_material":
+        return what_mindlin_cannot(c)
+    if law["normal"] == "hooke":
+        return what_linear_cannot(c)
+    return (f"Yade has no {law['normal']} law (Silbert's model H scales spring and dashpot by sqrt(delta/d)); this "
+            "adapter writes Law2_ScGeom_MindlinPhys_Mindlin for hertz_material and Law2_ScGeom_ViscElPhys_Basic for "
+            "hooke")
+
+
+def what_mindlin_cannot(c):
+    law = c["law"]
     if not law["limit_damping"]:
         return ("Yade's Mindlin law always clamps the normal force at 0 where its dashpot would pull: an unclamped "
                 "law (contact.clamp = false) is not Yade's")
@@ -71,7 +90,53 @@ def what_yade_cannot(c):
     if law["rolling"]["model"] != "none":
         return "rolling resistance is not written by this adapter"
     if c["plate"] or c["fixed_spheres"]:
-        return "plates and fixed spheres are not written by this adapter"
+        return "plates and fixed spheres are not written by this adapter for hertz_material"
+    return None
+
+
+def what_linear_cannot(c):
+    law = c["law"]
+    damped = any(eta != 0 for row in law["eta_n"] for eta in row)
+    if damped and not law["limit_damping"]:
+        return ("Yade's linear law (Law2_ScGeom_ViscElPhys_Basic) sets the normal force to 0 where its dashpot would "
+                "pull: a damped unclamped law (contact.clamp = false) is not Yade's")
+    if damped and law["own_sizes"]:
+        return ("Yade's linear law takes one normal dashpot per pair of materials: grains of their own sizes give "
+                "every pair its own eta_n")
+    tangential = law["tangential"]
+    if tangential["model"] not in ("none", "history"):
+        return f"the tangential model {tangential['model']} is not written by this adapter"
+    if tangential["mu"] > 0 and tangential["gamma_t"] != 0:
+        return ("Yade's linear law adds its tangential dashpot only while the contact sticks, outside the Coulomb "
+                "limit: gamma_t must be 0")
+    if law["rolling"]["model"] != "none":
+        return "rolling resistance is not written by this adapter"
+    if c["plate"]:
+        return "plates are not written by this adapter"
+    if c["walls"]:
+        return "walls with the hooke law are not written by this adapter"
+    if linear_dashpots(law) is None:
+        return ("Yade's linear law mixes two materials' dashpots harmonically, 1/c = 1/c_1 + 1/c_2: no pair of "
+                f"materials gives this case's eta_n (grain-grain, grain-fixed) = {law['eta_n'][0][0]!r}, "
+                f"{law['eta_n'][0][1]!r}")
+    return None
+
+
+def linear_dashpots(law):
+    """cn of the grains' and the fixed spheres' ViscElMat that Yade's harmonic mixing (contactParameterCalculation:
+    1/c = 1/c_1 + 1/c_2, a 0 counting as absent) turns into the case's eta_n, or None where none does."""
+    eta_gg, eta_gf = abs(law["eta_n"][0][0]), abs(law["eta_n"][0][1])
+    c_grain = 2.0 * eta_gg  # grain-grain: c / 2
+    if eta_gf == 0.0 and c_grain == 0.0:
+        return 0.0, 0.0
+    if not law["interacts"][0][1]:
+        return c_grain, 0.0
+    if c_grain == 0.0:
+        return None  # a grain-grain pair without dashpot cannot mix into a damped grain-fixed pair
+    if abs(eta_gf - c_grain) <= 1e-15 * c_grain:
+        return c_grain, 0.0  # one c alone: the fixed spheres' material without dashpot
+    if eta_gf < c_grain:
+        return c_grain, 1.0 / (1.0 / eta_gf - 1.0 / c_grain)
     return None
 
 
@@ -122,26 +187,41 @@ def write_frame(out, step, box, rows):
 def inside_yade(case_dir):  # pragma: no cover - runs in Yade's interpreter
     import builtins
     from yade.utils import sphere, wall
-    from yade.wrapper import (FrictMat, ForceResetter, InsertionSortCollider, Bo1_Sphere_Aabb, Bo1_Wall_Aabb,
-                              InteractionLoop, Ig2_Sphere_Sphere_ScGeom, Ig2_Wall_Sphere_ScGeom,
-                              Ip2_FrictMat_FrictMat_MindlinPhys, Law2_ScGeom_MindlinPhys_Mindlin, NewtonIntegrator,
+    from yade.wrapper import (FrictMat, ViscElMat, ForceResetter, InsertionSortCollider, Bo1_Sphere_Aabb,
+                              Bo1_Wall_Aabb, InteractionLoop, Ig2_Sphere_Sphere_ScGeom, Ig2_Wall_Sphere_ScGeom,
+                              Ip2_FrictMat_FrictMat_MindlinPhys, Law2_ScGeom_MindlinPhys_Mindlin,
+                              Ip2_ViscElMat_ViscElMat_ViscElPhys, Law2_ScGeom_ViscElPhys_Basic, NewtonIntegrator,
                               PyRunner)
     O = builtins.O  # Yade's simulation, which its interpreter puts among the builtins
     c = json.load(open(os.path.join(case_dir, "case.json")))
     law, run = c["law"], c["run"]
     mu = law["tangential"]["mu"]
-    mats = [O.materials.append(FrictMat(young=m["E"], poisson=m["nu"], density=1.0, frictionAngle=math.atan(mu)))
-            for m in law["materials"]]
+    linear = law["normal"] == "hooke"
+    if linear:
+        # Per body kind (grain, fixed sphere), mixed harmonically into each pair's kn, ks, cn: 2 k_n and 2 k_t
+        # give k_n and k_t to every pair; the dashpots as linear_dashpots() solves them.
+        c_grain, c_fixed = linear_dashpots(law)
+        k_t = law["tangential"]["k_t"] if mu > 0 else 0.0
+        mats = [O.materials.append(ViscElMat(kn=2.0 * law["k_n"], ks=2.0 * k_t, cn=cn, cs=0.0, density=1.0,
+                                             frictionAngle=math.atan(mu)))
+                for cn in (c_grain, c_fixed)]
+        material_of_type = {1: mats[0], 2: mats[1]}
+    else:
+        mats = [O.materials.append(FrictMat(young=m["E"], poisson=m["nu"], density=1.0, frictionAngle=math.atan(mu)))
+                for m in law["materials"]]
+        material_of_type = {t + 1: mats[t] for t in range(len(mats))}
     atoms, vel, box = read_data(os.path.join(case_dir, c["data_file"]))
     ids = sorted(atoms)
     body_of, material_of, radius_of = {}, {}, {}
     for i in ids:
         t, d, rho, x, y, z = atoms[i]
-        b = sphere((x, y, z), 0.5 * d, material=mats[t - 1])
-        m = rho * math.pi * d ** 3 / 6.0
-        b.state.mass = m
-        I = 0.4 * m * (0.5 * d) ** 2
-        b.state.inertia = (I, I, I)
+        fixed = linear and t == 2
+        b = sphere((x, y, z), 0.5 * d, material=material_of_type[t], fixed=fixed)
+        if not fixed:
+            m = rho * math.pi * d ** 3 / 6.0
+            b.state.mass = m
+            I = 0.4 * m * (0.5 * d) ** 2
+            b.state.inertia = (I, I, I)
         k = O.bodies.append(b)
         body_of[i], material_of[k], radius_of[k] = k, t - 1, 0.5 * d
         v = vel.get(i, (0.0,) * 6)
@@ -151,7 +231,7 @@ def inside_yade(case_dir):  # pragma: no cover - runs in Yade's interpreter
         k = O.bodies.append(wall(position=w["z"], axis=2, sense=1 if w["side"] == "floor" else -1,
                                  material=mats[w["material"]]))
         wall_material[k] = w["material"]
-    alpha = tsuji_alpha(law["tsuji_e"])
+    alpha = tsuji_alpha(law["tsuji_e"]) if not linear else 0.0
     betan = alpha / math.sqrt(6.0)
     constants = {}
 
@@ -174,12 +254,18 @@ def inside_yade(case_dir):  # pragma: no cover - runs in Yade's interpreter
             I.phys.betan, I.phys.betas = betan, 0.0
 
     newton = NewtonIntegrator(damping=0.0, gravity=tuple(c["gravity"]))
-    O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()]),
-                 InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()],
-                                 [Ip2_FrictMat_FrictMat_MindlinPhys(betan=betan, betas=0.0)],
-                                 [Law2_ScGeom_MindlinPhys_Mindlin()]),
-                 PyRunner(command="own_constants()", iterPeriod=1), newton]
-    builtins.own_constants = own_constants  # PyRunner's command runs in Yade's namespace
+    if linear:
+        O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()]),
+                     InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()],
+                                     [Ip2_ViscElMat_ViscElMat_ViscElPhys()], [Law2_ScGeom_ViscElPhys_Basic()]),
+                     newton]
+    else:
+        O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()]),
+                     InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()],
+                                     [Ip2_FrictMat_FrictMat_MindlinPhys(betan=betan, betas=0.0)],
+                                     [Law2_ScGeom_MindlinPhys_Mindlin()]),
+                     PyRunner(command="own_constants()", iterPeriod=1), newton]
+        builtins.own_constants = own_constants  # PyRunner's command runs in Yade's namespace
     O.dt = run["dt"]
 
     def forces_here():
@@ -194,6 +280,8 @@ def inside_yade(case_dir):  # pragma: no cover - runs in Yade's interpreter
         f = forces_here()
         g = c["gravity"]
         for k, (F, T) in f.items():
+            if not O.bodies[k].dynamic:
+                continue  # a fixed sphere never moves
             s = O.bodies[k].state
             s.vel = tuple(s.vel[j] + sign * 0.5 * O.dt * (F[j] / s.mass + g[j]) for j in range(3))
             s.angVel = tuple(s.angVel[j] + sign * 0.5 * O.dt * T[j] / s.inertia[j] for j in range(3))

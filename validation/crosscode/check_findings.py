@@ -15,7 +15,8 @@ a finding that disappears fails too.
 
 LAMMPS (Debian's lmp, pair gran/hooke, gran/hooke/history and, for the
 hertz_ cases, gran/hertz/history):
-  every check passes (homogeneous cooling and Silbert's model H included). It is scored in its own
+  every check passes (homogeneous cooling, Silbert's model H and the clamped impacts, limit_damping,
+  included). It is scored in its own
   damping convention: against a fixed sphere gran/hooke rebounds with the
   restitution of its one gamma_n, the deck's gamma_n = eta_gg / m_eff,gg, so
   with m_eff = m the damping ratio is sqrt(2) zeta and the expected e' =
@@ -137,13 +138,22 @@ def liggghts(case, c, granref_spin):
     return None
 
 
+# The cases Yade runs (validation/adapters/yade.py): the Chung-Ooi tests on its
+# Hertz-Mindlin law, and on its linear law the hooke cases it can express (a
+# clamped or undamped normal force, no tangential dashpot, no plate).
+YADE_RUNS = {"normal_impact_clamped", "oblique_impact_sticking"} | {f"chung_ooi_{k}" for k in range(1, 9)}
+
+
 def yade(path, findings_path):
-    """Yade behind validation/adapters/yade.py (its report's code is "cmd"): the
-    checks that fail are exactly those recorded in findings_path, over the cases
-    run; tests 1-3 pass whole; against rigid-body sliding every v_t passes and
-    every R w falls short (Yade's spin changes less: its lever on the plane is
-    shorter than R); every other case is NOT RUN (the adapter writes the
-    Hertz-Mindlin law only)."""
+    """Yade behind validation/adapters/yade.py (`granref validate --code yade`,
+    or --code cmd with the adapter): the checks that fail are exactly those
+    recorded in findings_path, over the cases run, each naming its reason;
+    tests 1-3 and the clamped impacts pass whole; against rigid-body sliding
+    every v_t passes and every R w falls short (Yade's spin changes less: its
+    lever on the plane is shorter than R); oblique_impact_sticking fails only
+    against velocity Verlet, by its contact point at R - delta/2 (within 3x of
+    delta_w / (2R), as LIGGGHTS); every other case is NOT RUN with the
+    adapter's reason."""
     doc = json.load(open(path))
     recorded = {l.strip() for l in open(findings_path) if l.strip() and not l.startswith("#")}
     ran = {c["name"] for c in doc["cases"] if "checks" in c and c["checks"]}
@@ -152,9 +162,12 @@ def yade(path, findings_path):
         if "error" in case:
             bad.append(f"{case['name']}: did not run: {case['error']}")
             continue
-        if not case["name"].startswith("chung_ooi_"):
-            if "not_run" not in case or "Hertz-Mindlin law" not in case["not_run"]:
-                bad.append(f"{case['name']}: ran on Yade; the finding is that the adapter writes Hertz-Mindlin only")
+        if case["name"] not in YADE_RUNS:
+            if "not_run" not in case or not case["not_run"].startswith("adapter: "):
+                bad.append(f"{case['name']}: ran on Yade; the finding is that the adapter cannot express it")
+            continue
+        if "not_run" in case:
+            bad.append(f"{case['name']}: not run ({case['not_run']}); the adapter runs it")
             continue
         for c in case["checks"]:
             key = f"{case['name']} / {c['quantity']}"
@@ -162,8 +175,16 @@ def yade(path, findings_path):
                 bad.append(f"{key}: passes now; the recorded deviation is gone")
             if not c["pass"] and key not in recorded:
                 bad.append(f"{key}: fails ({c['measured']!r} against {c['expected']!r} +- {c['tolerance']:.3g})")
-            if case["name"] in ("chung_ooi_1", "chung_ooi_2", "chung_ooi_3") and not c["pass"]:
+            if not c["pass"] and doc.get("code") == "yade" and not c.get("known_difference"):
+                bad.append(f"{key}: fails without naming its documented reason (known_difference)")
+            if case["name"] in ("chung_ooi_1", "chung_ooi_2", "chung_ooi_3", "normal_impact_clamped") and \
+                    not c["pass"]:
                 bad.append(f"{key}: a normal impact fails (Yade's normal law is granref's)")
+            if case["name"] == "oblique_impact_sticking" and "vs velocity Verlet" in c["quantity"]:
+                lever = lever_arm(c["quantity"])
+                if not (lever / 3 <= c["measured"] <= 3 * lever):
+                    bad.append(f"{key}: deviation {c['measured']:.3g}; the contact point at R - delta/2 predicts "
+                               f"{lever:.3g} (within 3x)")
             if "vs sliding" in c["quantity"]:
                 if c["quantity"].startswith("v_t") and not c["pass"]:
                     bad.append(f"{key}: the sliding impulse differs")
@@ -181,7 +202,12 @@ def yade(path, findings_path):
 def main(path, granref_path=None):
     doc = json.load(open(path))
     code = doc.get("code")
-    need = ["normal_impact_grain_grain", "normal_impact_grain_wall", "oblique_impact_sliding", "oblique_impact_sticking",
+    if code == "yade":
+        print(f"FAIL {path}: a Yade report is held to its findings file: check_findings.py --as-yade {path} "
+              "validation/adapters/yade_findings.txt")
+        return 1
+    need = ["normal_impact_grain_grain", "normal_impact_grain_wall", "normal_impact_clamped", "oblique_impact_sliding",
+            "oblique_impact_sticking",
             "packing_forces", "packing_trajectory", "hertz_normal_impact", "hertz_packing_forces",
             "hertz_packing_trajectory", "homogeneous_cooling", "stick_slip_short"] + \
         [f"chung_ooi_{k}" for k in range(1, 9)]

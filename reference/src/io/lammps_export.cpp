@@ -235,24 +235,29 @@ PairStyle pair_style(const contact::ContactModel& c, double gamma_n) {
         lines += fmt::format("pair_coeff {} {} {}\n", a + 1, b + 1, material_law(c, a, b, a != b));
     return {lines, ""};
   }
+  // contact.clamp: LAMMPS' limit_damping (the normal force set to 0 where it
+  // would pull), the same keyword after the law in pair_style, pair granular's
+  // pair_coeff and fix wall/gran.
+  const std::string limit = c.clamp ? " limit_damping" : "";
   if (c.rolling_on()) {
     if (c.normal != contact::Normal::hooke)
       throw LawNotExported("export-lammps: a rolling model is exported with pair granular's hooke only");
     const std::string law = fmt::format("hooke {} {} tangential linear_history {} {} {} damping mass_velocity rolling sds "
-                                        "{} {} {}", c.k_n, gamma_n, tan.k_t, tan.gamma_t / gamma_n, tan.mu, c.roll.k_r,
-                                        c.roll.gamma_r, c.roll.mu_r);
+                                        "{} {} {}{}", c.k_n, gamma_n, tan.k_t, tan.gamma_t / gamma_n, tan.mu, c.roll.k_r,
+                                        c.roll.gamma_r, c.roll.mu_r, limit);
     return {"pair_style granular\npair_coeff * * " + law + "\n", "granular " + law};
   }
   if (c.normal == contact::Normal::hertz) {
     const double f = 2.0 / c.d;
-    const std::string law = fmt::format("{} {} {} {} {} 1", f * c.k_n, f * tan.k_t, f * gamma_n, f * tan.gamma_t, tan.mu);
+    const std::string law =
+        fmt::format("{} {} {} {} {} 1{}", f * c.k_n, f * tan.k_t, f * gamma_n, f * tan.gamma_t, tan.mu, limit);
     return {"pair_style gran/hertz/history " + law + "\npair_coeff * *\n", "hertz/history " + law};
   }
   if (c.friction()) {  // Silbert's law: shear history, k_t, gamma_t per unit m_eff, Coulomb mu (dampflag 1)
-    const std::string law = fmt::format("{} {} {} {} {} 1", c.k_n, tan.k_t, gamma_n, tan.gamma_t, tan.mu);
+    const std::string law = fmt::format("{} {} {} {} {} 1{}", c.k_n, tan.k_t, gamma_n, tan.gamma_t, tan.mu, limit);
     return {"pair_style gran/hooke/history " + law + "\npair_coeff * *\n", "hooke/history " + law};
   }
-  const std::string law = fmt::format("{} 0.0 {} 0.0 0.0 0", c.k_n, gamma_n);
+  const std::string law = fmt::format("{} 0.0 {} 0.0 0.0 0{}", c.k_n, gamma_n, limit);
   return {"pair_style gran/hooke " + law + "\npair_coeff * *\n", "hooke " + law};
 }
 

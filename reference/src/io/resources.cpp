@@ -12,21 +12,33 @@ extern char** environ;
 
 namespace granref {
 
-std::string plot_script(const std::string& name, const std::string& source_dir) {
+namespace {
+// kind: "plots" or "adapters"; env: the variable that names its folder.
+std::string resource_file(const std::string& kind, const char* env_var, const std::string& name,
+                          const std::string& source_dir) {
   namespace fs = std::filesystem;
   std::vector<fs::path> tried;
-  if (const char* env = std::getenv("GRANREF_PLOTS_DIR")) tried.push_back(fs::path(env) / name);
+  if (const char* env = std::getenv(env_var)) tried.push_back(fs::path(env) / name);
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);  // Linux: the running program
-  if (!ec) tried.push_back(exe.parent_path().parent_path() / "share" / "granref" / "plots" / name);
-  if (!source_dir.empty()) tried.push_back(fs::path(source_dir) / "validation" / "plots" / name);
+  if (!ec) tried.push_back(exe.parent_path().parent_path() / "share" / "granref" / kind / name);
+  if (!source_dir.empty()) tried.push_back(fs::path(source_dir) / "validation" / kind / name);
   std::string where;
   for (const auto& p : tried) {
-    if (fs::is_regular_file(p, ec)) return p.string();
+    if (fs::is_regular_file(p, ec)) return fs::absolute(p).string();
     where += (where.empty() ? "" : ", ") + p.string();
   }
-  throw std::runtime_error("the plotting script " + name + " is in none of: " + where +
-                           " (set GRANREF_PLOTS_DIR to its folder)");
+  throw std::runtime_error("the " + std::string(kind == "plots" ? "plotting script " : "adapter ") + name +
+                           " is in none of: " + where + " (set " + env_var + " to its folder)");
+}
+}  // namespace
+
+std::string plot_script(const std::string& name, const std::string& source_dir) {
+  return resource_file("plots", "GRANREF_PLOTS_DIR", name, source_dir);
+}
+
+std::string adapter_script(const std::string& name, const std::string& source_dir) {
+  return resource_file("adapters", "GRANREF_ADAPTERS_DIR", name, source_dir);
 }
 
 int run_plot_script(const std::string& name, const std::vector<std::string>& args, const std::string& source_dir) {

@@ -66,11 +66,22 @@ Restitutions impact_restitutions(const System& s0, const Params& P, long long st
   return {restitution_between(s0, expected), restitution_between(s0, got)};
 }
 
-// Normal impacts of a grain on a grain or on a fixed sphere at several speeds.
-CaseResult normal_impact(const std::string& name, bool against_fixed, Code& code, const std::string& dir) {
+// Normal impacts of a grain on a grain or on a fixed sphere at several speeds;
+// with clamp the normal force is never attractive (contact.clamp = true).
+CaseResult normal_impact(const std::string& name, bool against_fixed, Code& code, const std::string& dir,
+                         bool clamp = false) {
   CaseResult r{name, {}, {}, {}};
   Params P;
   P.contact.mu = 0.0;
+  P.contact.clamp = clamp;
+  if (clamp) {
+    // Clamping moves e by O(zeta^2), the tolerance is O(zeta omega dt): at
+    // e = 0.88 and dt = 5e-3 an unclamped code would pass (0.883 against
+    // 0.880, tolerance 0.036). At e = 0.5 the clamp gives e_c = 0.550, and at
+    // dt = 5e-4 (140 steps a contact) the tolerance is 0.019 grain-grain.
+    P.contact.e = 0.5;
+    P.integrate.dt = 5e-4;
+  }
   // The law is scale-free (linear spring and dashpot): e depends on where in
   // a step the contact begins, not on the speed; each speed gets another phase.
   const double speeds[3] = {0.01, 0.1, 1.0}, phases[3] = {0.11, 0.47, 0.83};
@@ -80,6 +91,7 @@ CaseResult normal_impact(const std::string& name, bool against_fixed, Code& code
     spec.k_n = P.contact.k_n;
     spec.e = P.contact.e;
     spec.against_plate = against_fixed;
+    spec.clamp = clamp;
     spec.speed = speed;
     // In the code's own damping convention: with one gamma_n (LAMMPS) a grain
     // on a fixed sphere has eta = m gamma_n, twice the grain-grain eta, and
@@ -94,13 +106,23 @@ CaseResult normal_impact(const std::string& name, bool against_fixed, Code& code
     const long long steps = 1 + (long long)std::ceil(3.0 * t_c / dt);  // the contact and two more of its length
     const auto [e_ref, e_got] = impact_restitutions(s0, P, steps, code, dir, speed);
     const bool own = spec.damping == contact::Damping::mass_velocity && against_fixed;
-    const double e_law = contact::restitution(spec.k_n, eta, m_eff);  // e itself with per-pair eta
-    const std::string tol_basis = "tolerance 2 eta dt / m_eff: the dashpot force jumps by eta v_n at the start and end "
-                                  "of a contact, each inside one step";
+    // Unclamped, e itself (with per-pair eta); clamped, the contact ends
+    // where k_n delta = eta v_n, before the overlap closes, and rebounds faster.
+    const double e_law = clamp ? contact::restitution_clamped(spec.k_n, eta, m_eff)
+                               : contact::restitution(spec.k_n, eta, m_eff);
+    const std::string tol_basis =
+        clamp ? "tolerance 2 eta dt / m_eff: the dashpot force jumps by eta v_n at the start of a contact, inside one "
+                "step (eta dt / m_eff of e); the clamped force falls to 0 continuously at the end, which the second "
+                "eta dt / m_eff bounds with the scheme's own error over the contact"
+              : "tolerance 2 eta dt / m_eff: the dashpot force jumps by eta v_n at the start and end of a contact, "
+                "each inside one step";
+    const std::string law = clamp ? "e_c = exp(-(beta/omega) (pi - atan(2 beta omega / (omega^2 - beta^2)))) of the "
+                                    "clamped law (it ends where k_n delta = eta v_n)"
+                                  : "e = exp(-pi beta / omega)";
     r.checks.push_back({fmt::format("e at v_n = {}", speed), e_law, e_got, 2.0 * eta * dt / m_eff,
-                        own ? "e of the code's own law: one gamma_n (the grain-grain one) for every pair, so this "
-                              "pair's eta = m gamma_n and e = exp(-pi beta / omega) at it; " + tol_basis
-                            : "e of the contact law; " + tol_basis});
+                        own ? "the code's own law: one gamma_n (the grain-grain one) for every pair, so this pair's "
+                              "eta = m gamma_n and " + law + " at it; " + tol_basis
+                            : "the contact law's " + law + "; " + tol_basis});
     r.checks.push_back({fmt::format("e at v_n = {}, vs velocity Verlet", speed), e_ref, e_got, 1e-9,
                         "granref's reference engine from the same state at the same dt (velocity Verlet, dashpot on "
                         "the half-step velocity): the same arithmetic, so round-off only"});
@@ -378,6 +400,18 @@ const std::vector<Entry>& registry() {
         "a grain head-on on a fixed sphere (m_eff = m), same speeds: restitution against e and against velocity "
         "Verlet at that dt"},
        [](Code& c, const std::string& d) { return normal_impact("normal_impact_grain_wall", true, c, d); }},
+      {{"normal_impact_clamped",
+        "a grain head-on on a grain and on a fixed sphere, the force clamped (contact.clamp = true: never "
+        "attractive), same speeds and phases, e = 0.5, dt = 5e-4: restitution against the clamped law's (0.550: the "
+        "contact ends before the overlap closes) and against velocity Verlet at that dt"},
+       [](Code& c, const std::string& d) {
+         CaseResult r = normal_impact("normal_impact_clamped", false, c, (std::filesystem::path(d) / "grain").string(), true);
+         CaseResult w = normal_impact("normal_impact_clamped", true, c, (std::filesystem::path(d) / "wall").string(), true);
+         for (auto* part : {&r, &w})
+           for (auto& k : part->checks) k.quantity = (part == &r ? "grain-grain " : "grain-wall ") + k.quantity;
+         r.checks.insert(r.checks.end(), w.checks.begin(), w.checks.end());
+         return r;
+       }},
       {{"oblique_impact_sliding",
         "a grain spinning so that its contact point slips at 5 v_n, head-on on a fixed sphere at v_n = 0.01, 0.1 "
         "(mu = 0.5, k_t = 2/7 k_n, one gamma_n): gross sliding, the impulses against the Coulomb limit and the spin against the "

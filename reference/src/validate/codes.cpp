@@ -91,8 +91,8 @@ class LammpsFamilyCode : public Code {
       : name_(std::move(name)), bin_(resolve_program(bin)), exporter_(exporter),
         convention_(name_ == "lammps" ? contact::Damping::mass_velocity : contact::Damping::restitution) {}
   // the adapter: `run` holds {case_dir}
-  LammpsFamilyCode(std::string run, contact::Damping convention)
-      : name_("cmd"), exporter_(nullptr), run_(std::move(run)), convention_(convention) {
+  LammpsFamilyCode(std::string name, std::string run, contact::Damping convention)
+      : name_(std::move(name)), exporter_(nullptr), run_(std::move(run)), convention_(convention) {
     if (run_.find("{case_dir}") == std::string::npos)
       throw std::invalid_argument(fmt::format("--run '{}': the command must name the case's folder as {{case_dir}}", run_));
   }
@@ -217,6 +217,20 @@ void annotate_known_differences(const std::string& code, std::vector<CaseResult>
                                "gran styles take one gamma_n for every pair";
     return;
   }
+  if (code == "yade") {
+    // validation/adapters/yade_findings.txt holds the set; docs/validation-of-other-codes.md "Yade".
+    for (auto& r : results)
+      for (auto& c : r.checks) {
+        if (c.pass()) continue;
+        if (r.name == "oblique_impact_sticking")
+          c.known_difference = "Yade's linear law takes the contact point at R - delta/2 from each centre (the "
+                               "middle of the overlap), granref and gran/hooke/history at R";
+        if (r.name.rfind("chung_ooi_", 0) == 0)
+          c.known_difference = "Yade's Mindlin shear force is incremental (F_t -= k_t(delta) du, the stiffness of "
+                               "the moment), and its lever on a plane is R - delta";
+      }
+    return;
+  }
   if (code != "liggghts") return;
   const std::string arm = "LIGGGHTS applies the tangential force at R - delta/2 from the centre, granref and "
                           "gran/hooke/history at R";
@@ -280,11 +294,19 @@ System advance_on_engine(const std::string& engine_kind, const System& s0, const
 
 std::unique_ptr<Code> make_code(const std::string& name, const std::string& bin, contact::Damping convention) {
   if (name == "granref") return std::make_unique<GranrefCode>();
-  if (name == "cmd") return std::make_unique<LammpsFamilyCode>(bin, convention);
+  if (name == "cmd" || name == "yade") return std::make_unique<LammpsFamilyCode>(name, bin, convention);
   if (name == "lammps") return std::make_unique<LammpsFamilyCode>("lammps", bin.empty() ? "lmp" : bin, &export_lammps);
   if (name == "liggghts")
     return std::make_unique<LammpsFamilyCode>("liggghts", bin.empty() ? "liggghts" : bin, &export_liggghts);
-  throw std::invalid_argument(fmt::format("--code {}: accepted granref, lammps, liggghts, cmd", name));
+  throw std::invalid_argument(fmt::format("--code {}: accepted granref, lammps, liggghts, yade, cmd", name));
+}
+
+std::string yade_command(const std::string& script, const std::string& yade_bin) {
+  const std::string program = yade_bin.empty() ? "" : resolve_program(yade_bin);
+  for (const auto* p : {&script, &program})
+    if (p->find('\'') != std::string::npos)
+      throw std::invalid_argument(fmt::format("{}: a path with a single quote cannot be quoted for the shell", *p));
+  return fmt::format("{}/usr/bin/python3 '{}' {{case_dir}}", program.empty() ? "" : "YADE='" + program + "' ", script);
 }
 
 Report run_validation(const std::string& code_name, const std::string& bin, const std::vector<std::string>& only,

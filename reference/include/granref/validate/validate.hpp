@@ -97,9 +97,17 @@ std::vector<PlateSample> drive_on_engine(const std::string& engine_kind, const S
 // default "lmp" on PATH) or "liggghts" (default "liggghts"). Throws
 // std::invalid_argument otherwise, or when bin is no executable.
 // "cmd": any code through the adapter protocol, bin its command (holding
-// {case_dir}), scored in the given damping convention.
+// {case_dir}), scored in the given damping convention; "yade": the same,
+// bin the command yade_command() makes, the report's code named yade.
 std::unique_ptr<Code> make_code(const std::string& name, const std::string& bin = "",
                                 contact::Damping convention = contact::Damping::restitution);
+
+// The adapter command of `validate --code yade`: Debian's python3 on the
+// adapter script (validation/adapters/yade.py, found by the caller), with
+// $YADE the program yade_bin (a path, or a name on PATH) when it is given,
+// else yade on PATH as the script finds it. Throws std::invalid_argument
+// when yade_bin is no executable or a path holds a single quote.
+std::string yade_command(const std::string& script, const std::string& yade_bin);
 
 // Runs one case on code; never throws for a failure of the code (it becomes
 // the result's error). Throws std::invalid_argument for an unknown case name.
