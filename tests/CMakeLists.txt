@@ -366,6 +366,14 @@ add_test(NAME install_copy_campaign
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_BINARY_DIR}/cli-campaign ${CMAKE_CURRENT_BINARY_DIR}/installed-campaign)
 set_tests_properties(install_copy_campaign PROPERTIES FIXTURES_REQUIRED cli_campaign_done FIXTURES_SETUP installed_campaign
   LABELS "e2e")
+# ... and the Yade adapter (stderr names it): a case it cannot express is
+# NOT RUN by the installed script (nothing checked: exit 6, where a failing
+# adapter would be 1), no yade started.
+add_test(NAME install_validate_yade_adapter
+  COMMAND ${CMAKE_COMMAND} "-DCMD=${CMAKE_CURRENT_BINARY_DIR}/installed/bin/granref;validate;--code;yade;--only;hertz_normal_impact;-o;${CMAKE_CURRENT_BINARY_DIR}/installed-validate-yade"
+          "-DEXPECT=validate yade: each case through /usr/bin/python3 '[^']*/installed/share/granref/adapters/yade.py' {case_dir}"
+          -DRC=6 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.cmake)
+set_tests_properties(install_validate_yade_adapter PROPERTIES FIXTURES_REQUIRED installed LABELS "e2e")
 add_test(NAME install_analyze_with_figures
   COMMAND ${CMAKE_CURRENT_BINARY_DIR}/installed/bin/granref analyze ${CMAKE_CURRENT_BINARY_DIR}/installed-campaign --tau-min 2)
 set_tests_properties(install_analyze_with_figures PROPERTIES FIXTURES_REQUIRED "installed;installed_campaign" LABELS "e2e"

@@ -259,7 +259,9 @@ int cmd_replay_deck(const std::string& deck, const std::string& data, const std:
 
 std::string yade_adapter(const std::string& yade_bin) {
   try {
-    return validation::yade_command(adapter_script("yade.py", GRANREF_SOURCE_DIR), yade_bin);
+    const std::string run = validation::yade_command(adapter_script("yade.py", GRANREF_SOURCE_DIR), yade_bin);
+    std::cerr << "validate yade: each case through " << run << "\n";
+    return run;
   } catch (const std::exception& e) {
     throw InputError(fmt::format("validate --code yade: {}", e.what()));
   }
