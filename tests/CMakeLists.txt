@@ -400,6 +400,17 @@ add_test(NAME docs_screen_table
   COMMAND bash ${PROJECT_SOURCE_DIR}/validation/screen/regenerate.sh --check $<TARGET_FILE:granref>
           ${CMAKE_CURRENT_BINARY_DIR}/screen-table)
 set_tests_properties(docs_screen_table PROPERTIES LABELS "docs")
+# docs/validation.md "The rattlers' K from their cages": the committed
+# per-replica table is what validation/campaign/cage_model.py writes now
+# (deterministic: seeded Monte Carlo, the toy, the committed replicas; 54 s).
+add_test(NAME docs_cage_model_run
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/campaign/cage_model.py $<TARGET_FILE:granref>
+          ${CMAKE_CURRENT_BINARY_DIR}/cage-model)
+set_tests_properties(docs_cage_model_run PROPERTIES LABELS "docs;slow" FIXTURES_SETUP cage_model)
+add_test(NAME docs_cage_model_table
+  COMMAND ${CMAKE_COMMAND} -E compare_files ${CMAKE_CURRENT_BINARY_DIR}/cage-model/cage_model.tsv
+          ${PROJECT_SOURCE_DIR}/docs/figures/cage_model.tsv)
+set_tests_properties(docs_cage_model_table PROPERTIES LABELS "docs;slow" FIXTURES_REQUIRED cage_model)
 
 # One exit-code policy for every command (README "Exit codes"): each command's
 # outcomes provoked, the codes checked, and the README's table against them.
