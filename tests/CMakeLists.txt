@@ -175,6 +175,36 @@ foreach(name paper paper-friction screen-closest)
             --expect "${collapse_verdict_${name}}")
   set_tests_properties(campaign_${tag}_collapse PROPERTIES FIXTURES_REQUIRED campaign_${tag}_analysed LABELS "campaign")
 endforeach()
+# Eq. 2 without fits (docs/validation.md "Eq. 2 without fits"), recomputed
+# from the bins by validation/campaign/check_fit_free.py: each asserts the
+# verdict the data show and whether the curves' own time scales beat shuffled
+# ones (p < 0.05). The one claim that they do (the frictional Q sweep by
+# tau_x: the spread falls 0.185 -> 0.123, p = 0.0028) must fail, naming the
+# control, when the time scales are assigned to the wrong curves (_rotated_*); a "no
+# collapse" with p >= 0.05 is what shuffled scales give too, so it has no
+# such control and is held as it is.
+function(campaign_fit_free name group index scale verdict control)
+  string(REPLACE "-" "_" tag "${name}")
+  add_test(NAME campaign_${tag}_fit_free_${group}_${index}_${scale}
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/campaign/check_fit_free.py
+            ${CMAKE_CURRENT_BINARY_DIR}/campaign-${name} ${group} ${index} ${scale} --expect "${verdict}" --control ${control}
+            ${ARGN})
+  set_tests_properties(campaign_${tag}_fit_free_${group}_${index}_${scale} PROPERTIES
+    FIXTURES_REQUIRED campaign_${tag}_analysed LABELS "campaign")
+endfunction()
+campaign_fit_free(paper-friction across_Q 0 tau_x "raw curves agree within noise" better)
+campaign_fit_free(paper-friction across_Q 0 tau_b "no collapse" not-better)
+campaign_fit_free(paper-friction across_slips 1 tau_x "no collapse" not-better)
+campaign_fit_free(paper-friction across_slips 1 tau_b "no collapse" not-better)
+campaign_fit_free(screen-closest across_slips 0 tau_b "no collapse" not-better)
+foreach(rotate 1 3)
+  add_test(NAME campaign_paper_friction_fit_free_across_Q_0_tau_x_rotated_${rotate}
+    COMMAND ${CMAKE_COMMAND} "-DCMD=/usr/bin/python3;${PROJECT_SOURCE_DIR}/validation/campaign/check_fit_free.py;${CMAKE_CURRENT_BINARY_DIR}/campaign-paper-friction;across_Q;0;tau_x;--expect;raw curves agree within noise;--control;better;--rotate;${rotate}"
+            "-DEXPECT=FAIL p_shuffled = [0-9.]+: the assignment is not better than shuffled ones"
+            -DSTREAM=stdout -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.cmake)
+  set_tests_properties(campaign_paper_friction_fit_free_across_Q_0_tau_x_rotated_${rotate} PROPERTIES
+    FIXTURES_REQUIRED campaign_paper_friction_analysed LABELS "campaign")
+endforeach()
 # granref tile and the interleaved granref bench of two checkpoints (the scaling harness's tools).
 add_test(NAME cli_tile_and_bench
   COMMAND ${CMAKE_COMMAND} -DGRANREF=$<TARGET_FILE:granref> -DCASE=${CASES}/tiny.toml
