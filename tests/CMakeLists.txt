@@ -175,14 +175,15 @@ foreach(name paper paper-friction screen-closest)
             --expect "${collapse_verdict_${name}}")
   set_tests_properties(campaign_${tag}_collapse PROPERTIES FIXTURES_REQUIRED campaign_${tag}_analysed LABELS "campaign")
 endforeach()
-# Eq. 2 without fits (docs/validation.md "Eq. 2 without fits"), recomputed
-# from the bins by validation/campaign/check_fit_free.py: each asserts the
-# verdict the data show and whether the curves' own time scales beat shuffled
-# ones (p < 0.05). The one claim that they do (the frictional Q sweep by
-# tau_x: the spread falls 0.185 -> 0.123, p = 0.0028) must fail, naming the
-# control, when the time scales are assigned to the wrong curves (_rotated_*); a "no
-# collapse" with p >= 0.05 is what shuffled scales give too, so it has no
-# such control and is held as it is.
+# Eq. 2 without fits (docs/validation.md "The frictional campaign (mu = 0.5)",
+# its "Eq. 2 without fits"), recomputed from the bins by
+# validation/campaign/check_fit_free.py: each asserts the verdict the data
+# show and whether the curves' own time scales beat shuffled ones (p < 0.05).
+# The one claim that they do (the frictional Q sweep by tau_x: the spread
+# falls 0.185 -> 0.123, p = 0.0028) must fail, naming the control, when the
+# time scales are assigned to the wrong curves (_rotated_*); a "no collapse"
+# with p >= 0.05 is what shuffled scales give too, so it has no such control
+# and is held as it is.
 function(campaign_fit_free name group index scale verdict control)
   string(REPLACE "-" "_" tag "${name}")
   add_test(NAME campaign_${tag}_fit_free_${group}_${index}_${scale}

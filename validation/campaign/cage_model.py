@@ -165,8 +165,9 @@ def main():
               f"{mean:.4g} +- {sd / math.sqrt(len(tails)):.2g} (ratio {mean / theory:.3f})")
     lam_fcc = sum(lam) / len(lam)
     print(f"  lambda = l / V^(1/3) = {lam_fcc:.4f} (the FCC cage's shape, the same at both gaps)")
-    # Cages that are not rigid: their grains tethered to their sites (docs/analysis.md "Soft cage"), the
-    # tether's stiffness against the contact's (k_n = 1000) and its damping ratio eta / (2 sqrt(k m)).
+    # Cages that are not rigid: their grains tethered to their sites (docs/analysis.md
+    # "The toy model: one rattler in a cage", its soft cage), the tether's stiffness
+    # against the contact's (k_n = 1000) and its damping ratio eta / (2 sqrt(k m)).
     V, S, l, _, _ = fcc_cage(0.05)
     theory = 8.0 * l * l / (1 - e * e) ** 2
     soft_mean = None

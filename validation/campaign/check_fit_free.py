@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Eq. 2 without fits as a test (docs/validation.md "Eq. 2 without fits").
+"""Eq. 2 without fits as a test (docs/validation.md "The frictional campaign
+(mu = 0.5)", its "Eq. 2 without fits").
 
     check_fit_free.py FOLDER GROUP INDEX SCALE --expect VERDICT --control better|not-better [--rotate K]
 
