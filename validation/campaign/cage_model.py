@@ -184,6 +184,7 @@ def main():
     print(f"  a free cage grain, its energy lost: K t^2 / rigid prediction = {free:.4f}")
     rows = []
     curves = {}
+    jaccards = []  # each replica's mean Jaccard index of its rattler set between classification windows
     for group, name, rep, b in replicas():
         cages = rep.get("cages", {})
         vols = cages.get("free_volumes", [])
@@ -215,6 +216,7 @@ def main():
             return sum(2.0 * K0 * (tau / t) / (1.0 + tau / t) ** 3 for t in t0) / K
         psis = (psi_model(100.0), psi_model(1000.0))
         mu = p["contact"].get("mu", 0.0)
+        jaccards.append(rep["rattlers"].get("mean_jaccard", float("nan")))
         rows.append((group, name, p["contact"]["k_n"], mu, len(vols), cages.get("n_open", 0), M, P, M / P,
                      max(t0), sorted(t0)[len(t0) // 2], psis[0], psis[1]))
     with open(os.path.join(out, "cage_model.tsv"), "w") as f:
@@ -244,6 +246,9 @@ def main():
     print(f"the model's own exponent: at tau = 100 median {pm[len(pm) // 2]:.2f} ({pm[0]:.2f} - {pm[-1]:.2f}), at 1000 "
           f"{pm2[len(pm2) // 2]:.2f} ({pm2[0]:.2f} - {pm2[-1]:.2f}); the slowest rattler's t0: median "
           f"{t0m[len(t0m) // 2]:.3g} ({t0m[0]:.3g} - {t0m[-1]:.3g})")
+    jac = sorted(j for j in jaccards if j == j)
+    print(f"the rattler set between windows (Jaccard index, each replica's mean): median {jac[len(jac) // 2]:.5f}, "
+          f"lowest {jac[0]:.4f} ({len(jac)} replicas): rattlers keep their identity")
     xs, ys = [math.log(r[7]) for r in rows], [math.log(r[6]) for r in rows]
     mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
     sxy = sum((x - mx) * (y - my) for x, y in zip(xs, ys))
