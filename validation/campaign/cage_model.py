@@ -19,7 +19,8 @@ So dK/dt = -(1 - e^2) K v / (2 l), v = sqrt(2 K / m), and
 t0 = 2 l / ((1 - e^2) v0), docs/analysis.md's e l / ((1 - e) v0) to first
 order in 1 - e). The tail K t^2 does not depend on where the rattler
 started. A cage's V is measured (cages.free_volumes of a replica's JSON,
-the free volume of each closed cage at the replica's start); its l is taken
+the free volume of each closed cage of its last classification, at the
+replica's end: the late cages, which set the tail); its l is taken
 as l = lambda V^(1/3) with lambda the rigid FCC toy cage's, computed here
 by Monte Carlo (V, S, hence 4 V / S) and checked against `granref toy`
 runs of that cage (their late K t^2). The prediction for a replica:
