@@ -227,7 +227,8 @@ void annotate_known_differences(const std::string& code, std::vector<CaseResult>
                                "middle of the overlap), granref and gran/hooke/history at R";
         if (r.name.rfind("chung_ooi_", 0) == 0)
           c.known_difference = "Yade's Mindlin shear force is incremental (F_t -= k_t(delta) du, the stiffness of "
-                               "the moment), and its lever on a plane is R - delta";
+                               "the moment), and its contact point is the middle of the overlap (a lever of R - delta "
+                               "on a plane, R - delta/2 between spheres)";
       }
     return;
   }
