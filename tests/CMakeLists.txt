@@ -300,12 +300,12 @@ set_tests_properties(crosscode_adapter_lammps_run crosscode_adapter_lammps_table
 # its findings, held to the recorded set of failing checks
 # (validation/adapters/yade_findings.txt). The default suite runs the normal
 # impacts (tests 1, 3), the oblique ones on a plane at constant v_n (test 5),
-# the hooke cases the linear law runs (the clamped impacts, the sticking
-# one) and one it cannot express (NOT RUN); crosscode_adapter_yade_all
-# (slow) runs every case.
+# the hooke cases the linear law runs (the clamped normal and sliding
+# impacts, the sticking one) and one it cannot express (NOT RUN);
+# crosscode_adapter_yade_all (slow) runs every case.
 foreach(set quick all)
   if(set STREQUAL "quick")
-    set(only "--only;chung_ooi_1;chung_ooi_3;chung_ooi_5;normal_impact_clamped;oblique_impact_sticking;normal_impact_grain_grain;")
+    set(only "--only;chung_ooi_1;chung_ooi_3;chung_ooi_5;normal_impact_clamped;oblique_impact_sliding_clamped;oblique_impact_sticking;normal_impact_grain_grain;")
   else()
     set(only "")
   endif()

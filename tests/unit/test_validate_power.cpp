@@ -7,8 +7,10 @@
 //    check of both normal-impact cases, and every "vs velocity Verlet" one;
 //  - the clamped impacts: a code that does not clamp (e 0.5 for 0.550), and
 //    e 0.04 low, fail every check;
-//  - the Coulomb coefficient 10% high: the sliding impact's impulse ratio;
-//  - the torque on the grain of the wrong sign: the sliding impact's spin ratio;
+//  - the Coulomb coefficient 10% high: the sliding impact's impulse ratio
+//    (clamped too);
+//  - the torque on the grain of the wrong sign: the sliding impact's spin ratio
+//    (clamped too);
 //  - k_t 1% high: the packing's trajectory checks; not its forces at the
 //    state (every contact new: k_t enters no force there); gamma_t 1% high:
 //    the forces and torques at the state;
@@ -167,6 +169,15 @@ TEST_CASE("validate's sliding impact fails a Coulomb limit 10% high, and a torqu
     CHECK(bad.count("|dv_t| / (mu |dv_n|) at v_n = 0.1"));
     CHECK(bad.count("dv_n, dv_t, dw vs velocity Verlet at v_n = 0.01"));
     CHECK(!bad.count("dw d / (5 |dv_t|) at v_n = 0.01"));  // the spin follows the impulse: that check cannot see mu
+  }
+  SECTION("clamped: mu 10% high fails the impulse ratio, the torque's sign the spin ratio") {
+    FaultyCode mu([](System& s, Params&) { s.contact.tangential.mu *= 1.10; });
+    const auto bad = failing(run_case("oblique_impact_sliding_clamped", mu, dir("mu-clamped")));
+    CHECK(bad.count("|dv_t| / (mu |dv_n|) at v_n = 0.01"));
+    CHECK(bad.count("|dv_t| / (mu |dv_n|) at v_n = 0.1"));
+    FaultyCode flip([](System&, Params&) {}, true);
+    CHECK(failing(run_case("oblique_impact_sliding_clamped", flip, dir("torque-clamped"))).count(
+        "dw d / (5 |dv_t|) at v_n = 0.1"));
   }
   SECTION("the grain's torque of the wrong sign: the spin ratio") {
     FaultyCode code([](System&, Params&) {}, true);

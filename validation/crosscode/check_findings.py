@@ -36,7 +36,7 @@ history, absolute damping per type pair):
   case pass (per-type damping: granref's law for every pair; the deck takes
   the plate's unwrapped position from fix rigid, since LIGGGHTS' group xcm
   of the rigid plate wraps at the periodic x face);
-  oblique_impact_sliding fails only against velocity Verlet, and its spin
+  oblique_impact_sliding (and its clamped twin) fails only against velocity Verlet, and its spin
   ratio is below granref's by the lever arm R - delta/2 LIGGGHTS applies the
   tangential force at: the relative difference of the spin ratios must lie
   within a factor 2 of delta_w / (2R) = (pi/4) v_n sqrt(m/k_n) / d, the
@@ -57,6 +57,9 @@ ZETA = -math.log(E) / math.sqrt(math.pi ** 2 + math.log(E) ** 2)
 GAMMA_N = 2 * ZETA * math.sqrt(0.5 * K_N) / 0.5  # the deck's gamma_n: eta_gg / m_eff,gg
 E_LAMMPS = math.exp(-math.pi * math.sqrt(2) * ZETA / math.sqrt(1 - 2 * ZETA ** 2))  # against a fixed sphere
 TOL_LAMMPS = 2 * GAMMA_N * DT
+
+
+SLIDING = ("oblique_impact_sliding", "oblique_impact_sliding_clamped")  # the sliding impact, unclamped and clamped
 
 
 def lever_arm(quantity):
@@ -115,7 +118,7 @@ def liggghts(case, c, granref_spin):
             if not (0.7 * lever <= rel <= 1.3 * lever):
                 return f"spin short by {rel:.3g}; the lever R - delta/2 predicts {lever:.3g} (within 30%)"
         return None
-    fails = (name in ("oblique_impact_sliding", "oblique_impact_sticking") and "vs velocity Verlet" in q) or (
+    fails = (name in SLIDING + ("oblique_impact_sticking",) and "vs velocity Verlet" in q) or (
         name == "packing_trajectory") or (
         name == "packing_forces" and (q.startswith("force") or q.startswith("torque")))
     if fails and c["pass"]:
@@ -128,11 +131,11 @@ def liggghts(case, c, granref_spin):
         lever = lever_arm(q)
         if not (lever / 3 <= c["measured"] <= 3 * lever):
             return f"deviation {c['measured']:.3g}; the lever arm R - delta/2 predicts {lever:.3g} (within 3x)"
-    if name == "oblique_impact_sliding" and q.startswith("dw d / (5 |dv_t|) at v_n = "):
+    if name in SLIDING and q.startswith("dw d / (5 |dv_t|) at v_n = "):
         lever = lever_arm(q)
-        if q not in granref_spin:
+        if (name, q) not in granref_spin:
             return "granref's own value of this check is missing (give its report)"
-        rel = 1.0 - c["measured"] / granref_spin[q]
+        rel = 1.0 - c["measured"] / granref_spin[(name, q)]
         if not (0.5 * lever <= rel <= 2.0 * lever):
             return f"spin ratio below granref's by {rel:.3g}; the lever arm R - delta/2 predicts {lever:.3g} (within 2x)"
     return None
@@ -141,7 +144,8 @@ def liggghts(case, c, granref_spin):
 # The cases Yade runs (validation/adapters/yade.py): the Chung-Ooi tests on its
 # Hertz-Mindlin law, and on its linear law the hooke cases it can express (a
 # clamped or undamped normal force, no tangential dashpot, no plate).
-YADE_RUNS = {"normal_impact_clamped", "oblique_impact_sticking"} | {f"chung_ooi_{k}" for k in range(1, 9)}
+YADE_RUNS = {"normal_impact_clamped", "oblique_impact_sliding_clamped", "oblique_impact_sticking"} | \
+    {f"chung_ooi_{k}" for k in range(1, 9)}
 
 
 def yade(path, findings_path):
@@ -150,10 +154,10 @@ def yade(path, findings_path):
     recorded in findings_path, over the cases run, each naming its reason;
     tests 1-3 and the clamped impacts pass whole; against rigid-body sliding
     every v_t passes and every R w falls short (Yade's spin changes less: its
-    lever on the plane is shorter than R); oblique_impact_sticking fails only
-    against velocity Verlet, by its contact point at R - delta/2 (within 3x of
-    delta_w / (2R), as LIGGGHTS); every other case is NOT RUN with the
-    adapter's reason."""
+    lever on the plane is shorter than R); oblique_impact_sticking and
+    oblique_impact_sliding_clamped fail only against velocity Verlet, by the
+    contact point at R - delta/2 (within 3x of delta_w / (2R), as LIGGGHTS');
+    every other case is NOT RUN with the adapter's reason."""
     doc = json.load(open(path))
     recorded = {l.strip() for l in open(findings_path) if l.strip() and not l.startswith("#")}
     ran = {c["name"] for c in doc["cases"] if "checks" in c and c["checks"]}
@@ -180,7 +184,8 @@ def yade(path, findings_path):
             if case["name"] in ("chung_ooi_1", "chung_ooi_2", "chung_ooi_3", "normal_impact_clamped") and \
                     not c["pass"]:
                 bad.append(f"{key}: a normal impact fails (Yade's normal law is granref's)")
-            if case["name"] == "oblique_impact_sticking" and "vs velocity Verlet" in c["quantity"]:
+            if case["name"] in ("oblique_impact_sticking", "oblique_impact_sliding_clamped") and \
+                    "vs velocity Verlet" in c["quantity"]:
                 lever = lever_arm(c["quantity"])
                 if not (lever / 3 <= c["measured"] <= 3 * lever):
                     bad.append(f"{key}: deviation {c['measured']:.3g}; the contact point at R - delta/2 predicts "
@@ -207,18 +212,18 @@ def main(path, granref_path=None):
               "validation/adapters/yade_findings.txt")
         return 1
     need = ["normal_impact_grain_grain", "normal_impact_grain_wall", "normal_impact_clamped", "oblique_impact_sliding",
-            "oblique_impact_sticking",
+            "oblique_impact_sliding_clamped", "oblique_impact_sticking",
             "packing_forces", "packing_trajectory", "hertz_normal_impact", "hertz_packing_forces",
             "hertz_packing_trajectory", "homogeneous_cooling", "stick_slip_short"] + \
         [f"chung_ooi_{k}" for k in range(1, 9)]
     bad = [f"case {n} is not in the report (run every case)" for n in need
            if n not in {c["name"] for c in doc["cases"]}]
-    granref_spin = {}  # granref's own values of the spin check (torque at R), from its report
+    granref_spin = {}  # granref's own values of the spin checks (torque at R), (case, quantity) -> measured
     granref_chung_ooi = {}  # and of the Chung-Ooi tests, (case, quantity) -> measured
     if granref_path:
         for case in json.load(open(granref_path))["cases"]:
-            if case["name"] == "oblique_impact_sliding":
-                granref_spin = {c["quantity"]: c["measured"] for c in case["checks"]}
+            if case["name"] in SLIDING:
+                granref_spin.update({(case["name"], c["quantity"]): c["measured"] for c in case["checks"]})
             if case["name"].startswith("chung_ooi_"):
                 granref_chung_ooi.update({(case["name"], c["quantity"]): c["measured"] for c in case["checks"]})
     for case in doc["cases"]:

@@ -184,6 +184,7 @@ System grain_on_fixed_sphere(const Params& P, double v_n, double phase, double e
   spec.k_n = P.contact.k_n;
   spec.e = e;
   spec.damping = contact::Damping::mass_velocity;
+  spec.clamp = P.contact.clamp;
   spec.mu = P.contact.mu;
   spec.kt_over_kn = P.contact.kt_over_kn;
   spec.gamma_t = P.contact.gamma_t;
@@ -198,12 +199,15 @@ System grain_on_fixed_sphere(const Params& P, double v_n, double phase, double e
 // A spinning grain dropped head-on onto a fixed sphere, its contact point
 // slipping at 5 v_n: gross sliding throughout the contact (sliding persists
 // while the slip exceeds (7/2) mu (1 + e) v_n = 3.3 v_n, the most it can lose),
-// so the Coulomb limit holds at every step and the impulses follow.
-CaseResult oblique_impact_sliding(Code& code, const std::string& dir) {
-  CaseResult r{"oblique_impact_sliding", {}, {}, {}};
+// so the Coulomb limit holds at every step and the impulses follow. With
+// clamp the normal force is never attractive (contact.clamp = true: codes
+// that always clamp, as Yade, run this one).
+CaseResult oblique_impact_sliding(Code& code, const std::string& dir, bool clamp = false) {
+  CaseResult r{clamp ? "oblique_impact_sliding_clamped" : "oblique_impact_sliding", {}, {}, {}};
   Params P;
   P.contact.mu = 0.5;
   P.contact.gamma_t = 0.0;
+  P.contact.clamp = clamp;
   const double speeds[2] = {0.01, 0.1}, phases[2] = {0.29, 0.61};
   for (int k = 0; k < 2; ++k) {
     const double v_n = speeds[k], dt = P.integrate.dt;
@@ -226,15 +230,19 @@ CaseResult oblique_impact_sliding(Code& code, const std::string& dir) {
     // most theta = (tangential travel) / (centre distance) <= dv_t t_c / (0.9 d)
     // (overlaps < integrate.max_overlap = 0.1 d); the normal impulse then
     // leaks into the initial tangent by <= J_n theta = J_t theta / mu.
-    const double dv_t_max = mu * (1.0 + 2.0 * e_c - e) * v_n;
+    // Unclamped, the attractive tail (impulse A) adds to J_t what it takes from J_n; clamped there is none.
+    const double dv_t_max = mu * (clamp ? 1.0 + e_c : 1.0 + 2.0 * e_c - e) * v_n;
     const double theta = dv_t_max * t_c / (0.9 * d);
-    const double jump = 4.0 * eta * dt / (m * (1.0 + e));  // both ends of the contact, each inside one step
-    r.checks.push_back({fmt::format("|dv_t| / (mu |dv_n|) at v_n = {}", v_n),
-                        1.0 + 2.0 * (e_c - e) / (1.0 + e), std::abs(g[1]) / (mu * std::abs(g[0])),
-                        theta * (1.0 / mu + mu) + theta * theta + jump,
-                        "Coulomb on the whole normal force |f_n|: J_t = mu (J_n + 2 A), A = m (e_c - e) v_n the "
-                        "attractive tail's impulse (e_c the restitution without it); tolerance: the normal's turn "
-                        "theta (1/mu + mu) + theta^2, and 4 eta dt / (m (1 + e)) for where the contact starts and ends"});
+    // where the contact starts (and, unclamped, ends: the clamped force falls to 0 continuously) inside a step
+    const double jump = (clamp ? 2.0 : 4.0) * eta * dt / (m * (1.0 + (clamp ? e_c : e)));
+    r.checks.push_back(
+        {fmt::format("|dv_t| / (mu |dv_n|) at v_n = {}", v_n), clamp ? 1.0 : 1.0 + 2.0 * (e_c - e) / (1.0 + e),
+         std::abs(g[1]) / (mu * std::abs(g[0])), theta * (1.0 / mu + mu) + theta * theta + jump,
+         clamp ? "Coulomb on the whole normal force, never attractive: J_t = mu J_n; tolerance: the normal's turn "
+                 "theta (1/mu + mu) + theta^2, and 2 eta dt / (m (1 + e_c)) for where the contact starts"
+               : "Coulomb on the whole normal force |f_n|: J_t = mu (J_n + 2 A), A = m (e_c - e) v_n the attractive "
+                 "tail's impulse (e_c the restitution without it); tolerance: the normal's turn theta (1/mu + mu) + "
+                 "theta^2, and 4 eta dt / (m (1 + e)) for where the contact starts and ends"});
     r.checks.push_back({fmt::format("dw d / (5 |dv_t|) at v_n = {}", v_n), 1.0, g[2] * d / (5.0 * std::abs(g[1])),
                         theta / mu + 0.5 * theta * theta,
                         "torque R |F_t| about y at every step, I = m d^2 / 10: dw = (5/d) J_t / m, and positive (friction "
@@ -417,6 +425,11 @@ const std::vector<Entry>& registry() {
         "(mu = 0.5, k_t = 2/7 k_n, one gamma_n): gross sliding, the impulses against the Coulomb limit and the spin against the "
         "torque, and against velocity Verlet at that dt"},
        [](Code& c, const std::string& d) { return oblique_impact_sliding(c, d); }},
+      {{"oblique_impact_sliding_clamped",
+        "oblique_impact_sliding with the normal force clamped (contact.clamp = true: never attractive): the "
+        "tangential impulse is then mu times the normal one exactly; the spin against the torque, and against "
+        "velocity Verlet at that dt"},
+       [](Code& c, const std::string& d) { return oblique_impact_sliding(c, d, true); }},
       {{"oblique_impact_sticking",
         "a grain without spin, tangential speed v_n / 2, head-on on a fixed sphere at v_n = 0.01, 0.1 (mu = 0.5, "
         "k_t = 2/7 k_n, undamped normal law, e = 1): the contact sticks, its slip is reversed (beta = 1 on a flat "

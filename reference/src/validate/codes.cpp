@@ -222,7 +222,7 @@ void annotate_known_differences(const std::string& code, std::vector<CaseResult>
     for (auto& r : results)
       for (auto& c : r.checks) {
         if (c.pass()) continue;
-        if (r.name == "oblique_impact_sticking")
+        if (r.name == "oblique_impact_sticking" || r.name == "oblique_impact_sliding_clamped")
           c.known_difference = "Yade's linear law takes the contact point at R - delta/2 from each centre (the "
                                "middle of the overlap), granref and gran/hooke/history at R";
         if (r.name.rfind("chung_ooi_", 0) == 0)
@@ -238,7 +238,8 @@ void annotate_known_differences(const std::string& code, std::vector<CaseResult>
   for (auto& r : results)
     for (auto& c : r.checks) {
       if (c.pass()) continue;
-      const bool impact = (r.name == "oblique_impact_sliding" || r.name == "oblique_impact_sticking") &&
+      const bool impact = (r.name == "oblique_impact_sliding" || r.name == "oblique_impact_sliding_clamped" ||
+                           r.name == "oblique_impact_sticking") &&
                           c.quantity.find("vs velocity Verlet") != std::string::npos;
       if (impact) c.known_difference = arm;
       // (on the plane too: fix wall/gran, like granref, at R)
