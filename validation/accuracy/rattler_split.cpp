@@ -43,12 +43,6 @@ double quantile(std::vector<double> v, double q) {
   return v[std::size_t(q * double(v.size() - 1) + 0.5)];
 }
 
-double jaccard(const std::vector<int>& a, const std::vector<int>& b, std::size_t n) {
-  int both = 0, either = 0;
-  for (std::size_t i = 0; i < n; ++i) { both += a[i] && b[i]; either += a[i] || b[i]; }
-  return either == 0 ? 1.0 : double(both) / either;
-}
-
 void one(const std::string& path) {
   Checkpoint c = load_checkpoint(path);  // as every command that runs a state (the contact model completed)
   System& s = c.system;
@@ -121,10 +115,9 @@ void one(const std::string& path) {
     for (double p : {0.8, 0.9, 0.97}) {
       const auto r = classify_rattlers(s.p.body, window.persistent(p), z_min);
       const double K_r = kinetic_energy_of(s, r, GrainSet::rattlers);
+      const RattlerStats st = compare_classifications(own, r, n);
       std::printf("  W = %4.0f, p = %.2f: %4d rattlers (%.1f%%), %5.1f%% of K at tau = Delta + 20, Jaccard with own %.3f\n",
-                  W, p, int(std::count(r.begin(), r.begin() + long(n), 1)),
-                  100.0 * std::count(r.begin(), r.begin() + long(n), 1) / double(n), 100.0 * K_r / K_all,
-                  jaccard(r, own, n));
+                  W, p, st.n_rattlers, 100.0 * st.fraction, 100.0 * K_r / K_all, st.jaccard);
     }
   }
 }

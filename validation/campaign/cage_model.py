@@ -153,9 +153,10 @@ def main():
     os.makedirs(out, exist_ok=True)
     e = 0.88
     print("rigid FCC cage (Monte Carlo, 4e5 points each):")
-    lam = []
+    lam, mean_path = [], {}
     for gap in (0.02, 0.05):
         V, S, l, V_se, S_se = fcc_cage(gap)
+        mean_path[gap] = l
         lam.append(l / V ** (1.0 / 3.0))
         theory = 8.0 * l * l / (1 - e * e) ** 2
         tails = [toy_tail(granref, gap, seed)[0] for seed in range(1, 9)]
@@ -169,14 +170,12 @@ def main():
     # Cages that are not rigid: their grains tethered to their sites (docs/analysis.md
     # "The toy model: one rattler in a cage", its soft cage), the tether's stiffness
     # against the contact's (k_n = 1000) and its damping ratio eta / (2 sqrt(k m)).
-    V, S, l, _, _ = fcc_cage(0.05)
-    theory = 8.0 * l * l / (1 - e * e) ** 2
-    soft_mean = None
+    theory = 8.0 * mean_path[0.05] ** 2 / (1 - e * e) ** 2
+    soft_means = {}
     for k, eta in ((50, 1), (50, 14), (5000, 2), (5000, 140)):
         flags = ("--soft", "--k-tether", str(k), "--eta-tether", str(eta))
         soft = [toy_tail(granref, 0.05, seed, soft=flags)[0] / theory for seed in range(1, 5)]
-        mean = sum(soft) / len(soft)
-        soft_mean = mean if soft_mean is None else soft_mean
+        mean = soft_means[(k, eta)] = sum(soft) / len(soft)
         print(f"  soft cage, tethers k = {k}, eta = {eta} (damping ratio {eta / (2 * math.sqrt(k)):.2f}), gap 0.05, "
               f"4 seeds: K t^2 / rigid prediction = {mean:.3f} ({min(soft):.3f} - {max(soft):.3f})")
     # The limit of a cage grain free during the contact (equal mass, at rest): the rattler keeps (1 - e)/2 of its
@@ -193,7 +192,7 @@ def main():
             continue  # no cages measured, or a pile that is not jammed (validation/screen/report.py's rule)
         p = rep["parameters"]
         e_r = p["contact"]["e"]
-        m = 1.0
+        m = p["scene"]["m"]
         P = sum(8.0 * m * (lam_fcc * v ** (1.0 / 3.0)) ** 2 / (1 - e_r * e_r) ** 2 for v in vols)
         # the whole curve: the first bin's rattler K (the first with rattlers) shared equally among the closed cages
         first = next((r for r in b if r["K_rattlers"] > 0), None)
@@ -271,8 +270,8 @@ def main():
         if g.startswith("campaign/paper") or g in ("screen/kn-63", "screen/baseline"):
             ax[1].loglog([t for t, _ in c], [r for _, r in c], lw=0.7, label=f"{g} {name}")
     ax[1].axhline(1.0, color="k", lw=0.8)
-    ax[1].axhline(soft_mean, color="k", lw=0.8, ls="--")
-    ax[1].text(12, soft_mean * 1.1, "toy: soft cage (k 50, eta 1)", fontsize=6)
+    ax[1].axhline(soft_means[(50, 1)], color="k", lw=0.8, ls="--")
+    ax[1].text(12, soft_means[(50, 1)] * 1.1, "toy: soft cage (k 50, eta 1)", fontsize=6)
     ax[1].axhline(free, color="k", lw=0.8, ls=":")
     ax[1].text(12, free * 1.1, "a free cage grain", fontsize=6)
     ax[0].loglog([lo, hi], [lo * free, hi * free], "k:", lw=0.8, label="a free cage grain")

@@ -62,6 +62,16 @@ TOL_LAMMPS = 2 * GAMMA_N * DT
 SLIDING = ("oblique_impact_sliding", "oblique_impact_sliding_clamped")  # the sliding impact, unclamped and clamped
 
 
+def lever_deviation(c):
+    """None if an impact's deviation from velocity Verlet lies within 3x of the lever arm R - delta/2's
+    prediction (lever_arm), else what differs (the arm also changes the contact point's inertia: no
+    closer prediction)."""
+    lever = lever_arm(c["quantity"])
+    if lever / 3 <= c["measured"] <= 3 * lever:
+        return None
+    return f"deviation {c['measured']:.3g}; the lever arm R - delta/2 predicts {lever:.3g} (within 3x)"
+
+
 def lever_arm(quantity):
     """delta_w / d = delta_w / (2R) at the check's impact speed ('... at v_n = V'): the
     force-weighted mean overlap of a half-sine contact, (pi/4) v_n sqrt(m/k_n), over d."""
@@ -127,10 +137,8 @@ def liggghts(case, c, granref_spin):
         return "fails without naming its documented reason (known_difference)"
     if not fails and not c["pass"]:
         return "fails"
-    if name == "oblique_impact_sticking" and "vs velocity Verlet" in q:
-        lever = lever_arm(q)
-        if not (lever / 3 <= c["measured"] <= 3 * lever):
-            return f"deviation {c['measured']:.3g}; the lever arm R - delta/2 predicts {lever:.3g} (within 3x)"
+    if name == "oblique_impact_sticking" and "vs velocity Verlet" in q and lever_deviation(c):
+        return lever_deviation(c)
     if name in SLIDING and q.startswith("dw d / (5 |dv_t|) at v_n = "):
         lever = lever_arm(q)
         if (name, q) not in granref_spin:
@@ -185,11 +193,8 @@ def yade(path, findings_path):
                     not c["pass"]:
                 bad.append(f"{key}: a normal impact fails (Yade's normal law is granref's)")
             if case["name"] in ("oblique_impact_sticking", "oblique_impact_sliding_clamped") and \
-                    "vs velocity Verlet" in c["quantity"]:
-                lever = lever_arm(c["quantity"])
-                if not (lever / 3 <= c["measured"] <= 3 * lever):
-                    bad.append(f"{key}: deviation {c['measured']:.3g}; the contact point at R - delta/2 predicts "
-                               f"{lever:.3g} (within 3x)")
+                    "vs velocity Verlet" in c["quantity"] and lever_deviation(c):
+                bad.append(f"{key}: {lever_deviation(c)}")
             if "vs sliding" in c["quantity"]:
                 if c["quantity"].startswith("v_t") and not c["pass"]:
                     bad.append(f"{key}: the sliding impulse differs")
