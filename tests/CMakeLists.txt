@@ -179,8 +179,10 @@ endforeach()
 # its "Eq. 2 without fits"), recomputed from the bins by
 # validation/campaign/check_fit_free.py: each asserts the verdict the data
 # show and whether the curves' own time scales beat shuffled ones (p < 0.05).
-# The one claim that they do (the frictional Q sweep by tau_x: the spread
-# falls 0.185 -> 0.123, p = 0.0028) must fail, naming the control, when the
+# A curve without a measured time scale (no crossing, or psi past midway at
+# the first centre: tau_x only a bound) is left out and named in analysis.json.
+# The one claim that they do (the frictional Q sweep by tau_x, Q = 10 left
+# out: the spread falls 0.144 -> 0.126, p = 0.025) must fail, naming the control, when the
 # time scales are assigned to the wrong curves (_rotated_*); a "no collapse"
 # with p >= 0.05 is what shuffled scales give too, so it has no such control
 # and is held as it is.
@@ -197,6 +199,7 @@ campaign_fit_free(paper-friction across_Q 0 tau_x "raw curves agree within noise
 campaign_fit_free(paper-friction across_Q 0 tau_b "no collapse" not-better)
 campaign_fit_free(paper-friction across_slips 1 tau_x "no collapse" not-better)
 campaign_fit_free(paper-friction across_slips 1 tau_b "no collapse" not-better)
+campaign_fit_free(screen-closest across_slips 0 tau_x "no collapse" not-better)
 campaign_fit_free(screen-closest across_slips 0 tau_b "no collapse" not-better)
 foreach(rotate 1 3)
   add_test(NAME campaign_paper_friction_fit_free_across_Q_0_tau_x_rotated_${rotate}

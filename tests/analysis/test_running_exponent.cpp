@@ -105,6 +105,54 @@ TEST_CASE("the crossover time of exact Eq. 1 is where psi crosses midway", "[ana
   CHECK(std::isnan(crossover_of_curve(flat.tau, flat.K, w).tau_x));  // psi_early == psi_late
 }
 
+TEST_CASE("a curve already past midway at its first centre gives an upper bound, flagged, not a crossing",
+          "[analysis]") {
+  // psi rises from 1.5 to 2.0; the first centre from tau_from = 20 on is 22.4
+  RunningExponent r;
+  r.tau = {17.8, 22.4, 28.2, 35.5, 44.7};
+  r.se = {0, 0, 0, 0, 0};
+  r.n = {5, 5, 5, 5, 5};
+  bool at_first = true;
+  r.psi = {1.5, 1.6, 1.7, 1.8, 1.9};  // midway 1.75 crossed between 28.2 and 35.5
+  const double crossed = crossover_time(r, 1.5, 2.0, 20.0, &at_first);
+  CHECK_FALSE(at_first);
+  CHECK(crossed > 28.2);
+  CHECK(crossed < 35.5);
+  r.psi = {1.5, 1.9, 1.95, 2.0, 2.0};  // past midway at 22.4 already: no crossing seen
+  CHECK(crossover_time(r, 1.5, 2.0, 20.0, &at_first) == 22.4);
+  CHECK(at_first);
+  // The same on whole curves, psi piecewise constant. Slower first (1.0), then
+  // 1.8: the first centres lie below midway, the crossing is a true one. Then a
+  // hump (1.0, 2.6, 2.0): the early window's mean (~2.2) is above the late 2.0,
+  // so psi must fall to cross midway, and the first centre's 1.0 is past it.
+  CurvePoints c;
+  double lnK = 0;
+  for (double b = 10; b <= 50; ++b) {
+    const double tau = std::pow(10.0, (b + 0.5) / 10), prev = std::pow(10.0, (b - 0.5) / 10);
+    const double psi = tau < 40 ? 1.0 : 1.8;
+    lnK -= psi * std::log(tau / prev);
+    c.tau.push_back(tau);
+    c.K.push_back(std::exp(lnK));
+  }
+  const Crossover x = crossover_of_curve(c.tau, c.K, CrossoverWindows{});
+  REQUIRE(x.why_not.empty());
+  CHECK_FALSE(x.tau_x_upper_bound);  // 1.0 at the first centres, below midway: a true crossing later
+  lnK = 0;
+  c = {};
+  for (double b = 10; b <= 50; ++b) {
+    const double tau = std::pow(10.0, (b + 0.5) / 10), prev = std::pow(10.0, (b - 0.5) / 10);
+    const double psi = tau < 40 ? 1.0 : (tau < 300 ? 2.6 : 2.0);
+    lnK -= psi * std::log(tau / prev);
+    c.tau.push_back(tau);
+    c.K.push_back(std::exp(lnK));
+  }
+  const Crossover y = crossover_of_curve(c.tau, c.K, CrossoverWindows{});
+  REQUIRE(y.why_not.empty());
+  CHECK(y.psi_late < y.psi_early);
+  CHECK(y.tau_x_upper_bound);  // psi = 1.0 at the first centre is past midway toward the lower late value
+  CHECK(y.tau_x == Approx(std::pow(10.0, 13.5 / 10)));
+}
+
 TEST_CASE("the backbone's crossover, faster to slower decay, is found as the reverse is, in the backbone windows",
           "[analysis]") {
   // The backbone windows of granref analyze (campaign_analysis.hpp): the

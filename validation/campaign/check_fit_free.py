@@ -63,7 +63,7 @@ def main():
     if "error" in e:
         raise SystemExit(f"{a.group}[{a.index}] {a.scale}: {e['error']}")
     reps = {r["id"]: r for r in got["replicas"]}
-    ids = entry["replicas"]
+    ids = e["replicas"]  # the curves with a measured time scale (e["left_out"] names the others)
     m = len(ids)
     curves = [curve(a.folder, reps[rid]) for rid in ids]
     alpha = e["alpha"]

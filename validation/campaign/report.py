@@ -96,8 +96,12 @@ def rows(folder):
             continue
         w = b["windows"]
         fmt = lambda x, se: "-" if x is None else f"{x:.2f} +- {se:.2f}" if se is not None else f"{x:.2f}"
-        at = (f"{b['tau_x']:.3g} (ln +- {b['se_ln_tau_x']:.2g})" if b["se_ln_tau_x"] is not None else f"{b['tau_x']:.3g}") \
-            if b["tau_x"] is not None else f"none ({b['why_not']})"
+        if b["tau_x"] is None:
+            at = f"none ({b['why_not']})"
+        elif b.get("tau_x_upper_bound"):  # psi past midway at the first centre: a bound, not a crossing
+            at = f"<= {b['tau_x']:.3g} (psi past midway from the window's start)"
+        else:
+            at = f"{b['tau_x']:.3g}" + (f" (ln +- {b['se_ln_tau_x']:.2g})" if b["se_ln_tau_x"] is not None else "")
         out.append((label, paper, f"{at}; psi on [{w['early'][0]:g}, {w['early'][1]:g}] = {fmt(b['psi_early'], b['se_psi_early'])}, "
                                   f"on [{w['late'][0]:g}, {w['late'][1]:g}] = {fmt(b['psi_late'], b['se_psi_late'])}"))
     for key, label in [("across_slips", "Eq. 2 without fits across slips (Delta = 10): tau_x // tau_b"),
@@ -110,8 +114,9 @@ def rows(folder):
             parts = []
             for t in ("tau_x", "tau_b"):
                 x = e[t]
+                left = f" ({len(x['left_out'])} of {len(e['replicas'])} left out: no measured {t})" if x.get("left_out") else ""
                 parts.append(x["error"] if "error" in x else
-                             f"{t}: spread {x['raw_spread']:.3g} -> {x['rescaled_spread']:.3g}, noise bound "
+                             f"{t}{left}: spread {x['raw_spread']:.3g} -> {x['rescaled_spread']:.3g}, noise bound "
                              f"{x['noise_bound']:.3g}, shuffled as good p = {x['p_shuffled']:.2g}: {x['verdict_with_control']}")
             texts.append(where + " // ".join(parts))
         out.append((label, "collapse", " // ".join(texts) if texts else "-"))

@@ -24,6 +24,18 @@ tau_x, Eq. 1, the criterion and the distance are "-".
   [20, 300] and on [3000, 3e4], +- the standard error of that mean;
 - tau_x: where the replicas' mean running exponent first crosses midway
   (analysis/running_exponent.hpp), with its error as a factor exp(se ln tau_x);
+  "<= 35.5" where psi is past midway already at the first centre (no
+  crossing seen: a bound);
+- tau_b: the same for the backbone's K (analysis.json backbone_crossover:
+  faster to slower between its windows [1000, 3000] and [1e4, 3e4]), or "-"
+  when the analysis cannot locate it;
+- R: how the early K stands to its own tail, K tau^1.8 in the log bin holding
+  tau = 20 over the median of K tau^1.8 on the bins from tau = 1000 on (tau
+  each bin's mean); Eq. 1 with the paper's exponents gives R = (20 /
+  tau_c)^0.5, 0.05 at tau_c = 7000; the median over the long replicas and
+  their range;
+- cage: the median over the long replicas of their rattlers' median cage free
+  volume at the replica's end (d^3; the paper's ~1e-3);
 - Eq. 1: how many of the replicas' own fits determine tau_c (converged and
   se(tau_c) < tau_c);
 - criterion: how many replicas meet the early-regime criterion (a plateau of
@@ -48,7 +60,7 @@ tau_x, Eq. 1, the criterion and the distance are "-".
   jammed (no aftershock: an aftershock's K steps up and is no decay):
   |psi early - 1.3| / 0.15, plus the decades from tau_x to [2000, 2e4] (0
   inside), plus (1.6 - psi late) / 0.15 where psi late is below the 1.6 it
-  must rise past (0 above). "-" with fewer than 2 such replicas (the
+  must rise past (0 above); ">=" where tau_x is a bound. "-" with fewer than 2 such replicas (the
   criterion needs 2). The closest variant has the smallest;
 - rattlers: the fraction of grains and their share of K at the replicas' end;
 - cost: the campaign's measured wall time in core-minutes (the driven run and
@@ -108,6 +120,25 @@ def bin_at(rows, tau):
     return None
 
 
+def tail_ratio(bins_path, tau_early=20.0, tau_tail=1000.0, psi=1.8):
+    """R = K tau^psi in the bin holding tau_early over its median on the bins
+    from tau_tail on (see R above); None without both."""
+    rows = [r for r in read_tsv(bins_path) if r["K"] > 0]
+    early = bin_at(rows, tau_early)
+    tail = [r["K"] * r["tau_mean"] ** psi for r in rows if r["tau_lo"] >= tau_tail]
+    if early is None or not tail:
+        return None
+    return early["K"] * early["tau_mean"] ** psi / statistics.median(tail)
+
+
+def fmt_median_range(values, spec):
+    if not values:
+        return "-"
+    if len(values) == 1:
+        return format(values[0], spec)
+    return f"{statistics.median(values):{spec}} ({min(values):{spec}}-{max(values):{spec}})"
+
+
 def variant(folder):
     name = os.path.basename(folder.rstrip("/"))
     manifest = json.load(open(os.path.join(folder, "manifest.json")))
@@ -126,8 +157,16 @@ def variant(folder):
     out["psi_early"], out["psi_late"] = early, late
     group = analysis.get("running_exponent", {})
     out["tau_x"], out["se_ln_tau_x"] = group.get("tau_x"), group.get("se_ln_tau_x")
+    out["tau_x_bound"] = group.get("tau_x_upper_bound", False)
     out["tau_x_why_not"] = group.get("why_not", "no replica covers both windows")
     out["running"] = group.get("running_exponent")
+    backbone = analysis.get("backbone_crossover", {})
+    out["tau_b"], out["se_ln_tau_b"] = backbone.get("tau_x"), backbone.get("se_ln_tau_x")
+    out["tau_b_bound"] = backbone.get("tau_x_upper_bound", False)
+    out["R"] = [r for r in (tail_ratio(os.path.join(folder, "replicas", i + ".bins.tsv")) for i in long_ids)
+                if r is not None]
+    out["cage"] = [reps[i]["cage_free_volume_median"] for i in long_ids
+                   if reps[i].get("cage_free_volume_median") is not None]
     # each replica's own curve (drawn for the variants run to tau = 3000 only)
     out["replica_curves"] = {i: by_id[i]["crossover"]["running_exponent"] for i in long_ids
                              if "crossover" in by_id.get(i, {})}
@@ -180,21 +219,33 @@ def variant(folder):
     return out
 
 
+def time_scale(tau, se_ln, upper_bound):
+    """A crossover time with its error factor; "<= tau" where the mean psi is
+    past midway already at the first centre (analysis.json's
+    tau_x_upper_bound: a bound, not a crossing)."""
+    if tau is None:
+        return "-"
+    if upper_bound:
+        return f"<= {tau:.3g}"
+    return f"{tau:.3g}" + ("" if se_ln is None else f" (x/ {math.exp(se_ln):.2g})")
+
+
 def row(v):
     name = v["variant"]
     base = name.replace("+rotation", "")
     what = WHAT.get(base, base) + (" with K = K + K_rot (same runs)" if name.endswith("+rotation") else "")
-    tx = "-" if v["tau_x"] is None else (
-        f"{v['tau_x']:.3g}" + ("" if v["se_ln_tau_x"] is None else f" (x/ {math.exp(v['se_ln_tau_x']):.2g})"))
+    tx = time_scale(v["tau_x"], v["se_ln_tau_x"], v["tau_x_bound"])
     p = v["probes"]
     share = lambda key: " / ".join(fmt_mse(p[t][key], 3) if p[t][key] else "-" for t in PROBES)
     s = v["slips"]
     jam = f"{v['small_jammed']} of {v['small_slips']}" if v["small_slips"] else "no small slip"
     eq1, crit = ("-", "-") if v["short_only"] else (f"{v['eq1_determined']} of {len(v['long'])}",
                                                      f"{v['criterion']} of {len(v['long'])}")
-    return (f"| {name} | {what} | {fmt_mse(v['psi_early'])} | {fmt_mse(v['psi_late'])} | {tx} | "
+    tb = time_scale(v["tau_b"], v["se_ln_tau_b"], v["tau_b_bound"])
+    return (f"| {name} | {what} | {fmt_mse(v['psi_early'])} | {fmt_mse(v['psi_late'])} | {tx} | {tb} | "
+            f"{fmt_median_range(v['R'], '.2g')} | {fmt_median_range(v['cage'], '.2g')} | "
             f"{eq1} | {crit} | "
-            f"{'-' if v['distance'] is None else format(v['distance'], '.2f')} | "
+            f"{'-' if v['distance'] is None else ('>= ' if v['tau_x_bound'] else '') + format(v['distance'], '.2f')} | "
             f"{share('sliding')} | {share('near')} | {fmt_mse(p[300.0]['Kb'], 2)} / {fmt_mse(p[3000.0]['Kb'], 2)} | "
             f"{fmt_mse(p[3000.0]['rot'], 2, 'g')} | "
             f"{s.get('S_median', float('nan')):.2g} d, {100 * s.get('S_share_below_0.1', float('nan')):.0f}% | "
@@ -203,11 +254,12 @@ def row(v):
             f"{fmt_mse([100 * x for x in v['rattler_K_share']], 0)}% | {v['core_minutes']:.0f} |")
 
 
-HEADER = ("| variant | what moves | psi [20, 300] | psi [3000, 3e4] | tau_x | Eq. 1 tau_c determined | "
+HEADER = ("| variant | what moves | psi [20, 300] | psi [3000, 3e4] | tau_x | tau_b | R | median cage (d^3) | "
+          "Eq. 1 tau_c determined | "
           "criterion met | distance from the criterion | sliding share, tau ~ 30 / 300 / 3000 | near-limit share, tau ~ 30 / 300 / 3000 | "
           "K_b / K, tau ~ 300 / 3000 | K_rot / K, tau ~ 3000 | slips: median S, S < 0.1 d | friction at onset | "
           "gap (d) | small slips jammed; long replicas: aftershocks, creeping | rattlers, their share of K | "
-          "cost (core-min) |\n|" + "---|" * 18)
+          "cost (core-min) |\n|" + "---|" * 21)
 
 
 def figure(variants, path):

@@ -51,9 +51,17 @@ nlohmann::json crossover_json(const Crossover& c) {
                       {"psi_late", num(c.psi_late)}, {"se_psi_late", num(c.se_psi_late)},
                       {"psi_early_window", num(c.psi_early_window)}, {"se_psi_early_window", num(c.se_psi_early_window)},
                       {"tau_x", num(c.tau_x)},
-                      {"se_ln_tau_x", num(c.se_ln_tau_x)}, {"why_not", c.why_not},
+                      {"se_ln_tau_x", num(c.se_ln_tau_x)}, {"tau_x_upper_bound", c.tau_x_upper_bound},
+                      {"why_not", c.why_not},
                       {"running_exponent", running_json(c.curve)}};
   return j;
+}
+// tau_x as the table prints it: "<= " where psi is past midway from the first
+// centre on (an upper bound, not a crossing).
+std::string tau_x_text(const Crossover& c, const char* error_label) {
+  if (!std::isfinite(c.tau_x)) return "none (" + c.why_not + ")";
+  if (c.tau_x_upper_bound) return fmt::format("<= {:.4g} (psi past midway from the first centre)", c.tau_x);
+  return fmt::format("{:.4g} ({} +- {:.2g})", c.tau_x, error_label, c.se_ln_tau_x);
 }
 nlohmann::json verdict_json(const EarlyRegimeVerdict& v) {
   return {{"plateau_decades", v.plateau_decades}, {"plateau_from", v.plateau_from}, {"plateau_to", v.plateau_to},
@@ -196,7 +204,9 @@ static std::string against_the_paper(const std::vector<Replica>& reps, const nlo
     std::string at = "-";
     if (out.contains(key)) {
       const auto& c = out[key];
-      at = c["tau_x"].is_number() ? fmt::format("{:.3g}", c["tau_x"].get<double>()) : std::string("none");
+      at = c["tau_x"].is_number() ? fmt::format("{}{:.3g}", c.value("tau_x_upper_bound", false) ? "<= " : "",
+                                                c["tau_x"].get<double>())
+                                  : std::string("none");
       if (c["se_ln_tau_x"].is_number()) at += fmt::format(" (ln +- {:.2g})", c["se_ln_tau_x"].get<double>());
     }
     o << fmt::format("  {}          {:<27} {}\n", label, at, paper);
@@ -376,8 +386,7 @@ void running_exponent_record(const std::vector<const Replica*>& q1, const Analyz
                          "{:.3f} +- {:.3f}; tau_x = {}\n",
                          pts.size(), delta, opt.windows.early_lo, opt.windows.early_hi, c.psi_early, c.se_psi_early,
                          opt.windows.late_lo, opt.windows.late_hi, c.psi_late, c.se_psi_late,
-                         std::isfinite(c.tau_x) ? fmt::format("{:.4g} (ln tau_x +- {:.2g})", c.tau_x, c.se_ln_tau_x)
-                                                : "none (" + c.why_not + ")");
+                         tau_x_text(c, "ln tau_x"));
       // The same replicas' rattlers (the total's windows), backbone and
       // sigma_U (the backbone windows): tau_b and tau_sigma.
       const auto& bw = opt.backbone_windows;
@@ -397,8 +406,7 @@ void running_exponent_record(const std::vector<const Replica*>& q1, const Analyz
         tab << fmt::format("  {}: psi on [{:g}, {:g}] = {:.3f} +- {:.3f}, on [{:g}, {:g}] = {:.3f} +- {:.3f}; crossover {}\n",
                            part.label, part.w->early_lo, part.w->early_hi, pc.psi_early, pc.se_psi_early, part.w->late_lo,
                            part.w->late_hi, pc.psi_late, pc.se_psi_late,
-                           std::isfinite(pc.tau_x) ? fmt::format("{:.4g} (ln +- {:.2g})", pc.tau_x, pc.se_ln_tau_x)
-                                                   : "none (" + pc.why_not + ")");
+                           tau_x_text(pc, "ln"));
       }
     }
   }
@@ -607,20 +615,35 @@ nlohmann::json fit_free_json(const std::vector<const Replica*>& g) {
   psi1 = n_early > 0 ? psi1 / n_early : NAN;
   j["psi_early_mean"] = std::isfinite(psi1) ? nlohmann::json(psi1) : nlohmann::json(nullptr);
   j["n_psi_early"] = n_early;
-  std::vector<Curve> curves;
-  std::vector<Eq1Params> models;
-  for (const auto* r : g) {
-    curves.push_back(r->curve);
-    models.push_back({r->power.B, r->power.psi, r->power.psi, INFINITY});
-  }
   for (const auto& [key, member] : {std::pair{"tau_x", &Replica::crossover}, std::pair{"tau_b", &Replica::backbone_x}}) {
+    // A curve joins only with a measured time scale: one without a crossing,
+    // or whose psi is past midway already at the first centre (tau_x only an
+    // upper bound), has none, and is left out and named.
+    std::vector<Curve> curves;
+    std::vector<Eq1Params> models;
     std::vector<double> scale;
-    for (const auto* r : g) scale.push_back((r->*member).tau_x);
-    nlohmann::json e;
-    e["scale"] = nlohmann::json::array();
-    for (double t : scale) e["scale"].push_back(std::isfinite(t) ? nlohmann::json(t) : nlohmann::json(nullptr));
+    nlohmann::json e, kept = nlohmann::json::array(), left_out = nlohmann::json::array();
+    for (const auto* r : g) {
+      const Crossover& c = r->*member;
+      if (!std::isfinite(c.tau_x) || c.tau_x_upper_bound) {
+        left_out.push_back({{"id", r->id}, {"why", c.tau_x_upper_bound ? "psi past midway at the first centre: "
+                                                                          "its crossover only an upper bound"
+                                                                        : "no crossover"}});
+        continue;
+      }
+      kept.push_back(r->id);
+      curves.push_back(r->curve);
+      models.push_back({r->power.B, r->power.psi, r->power.psi, INFINITY});
+      scale.push_back(c.tau_x);
+    }
+    e["replicas"] = kept;
+    e["left_out"] = left_out;
+    e["scale"] = scale;
     try {
       if (!std::isfinite(psi1)) throw std::invalid_argument("no replica covers the early window");
+      if (curves.size() < 2)
+        throw std::invalid_argument(fmt::format("fewer than two curves with a measured time scale ({} left out)",
+                                                left_out.size()));
       const double alpha = alpha_of_psi1(psi1);
       const FitFreeCollapse f = fit_free_collapse(curves, scale, alpha, models, 2.0);
       e.update({{"alpha", alpha}, {"raw_spread", f.collapse.raw_spread}, {"rescaled_spread", f.collapse.rescaled_spread},

@@ -74,7 +74,9 @@ RunningExponent mean_running_exponent(const std::vector<RunningExponent>& replic
   return m;
 }
 
-double crossover_time(const RunningExponent& r, double psi_early, double psi_late, double tau_from) {
+double crossover_time(const RunningExponent& r, double psi_early, double psi_late, double tau_from,
+                      bool* at_first_centre) {
+  if (at_first_centre) *at_first_centre = false;
   // Equal up to round-off: no crossover to look for (a spurious one would be found in the noise of the last digit).
   if (!(std::abs(psi_late - psi_early) > 1e-9 * std::max(1.0, std::abs(psi_early)))) return NAN;
   const double mid = 0.5 * (psi_early + psi_late), sign = psi_late > psi_early ? 1.0 : -1.0;
@@ -82,7 +84,10 @@ double crossover_time(const RunningExponent& r, double psi_early, double psi_lat
     if (r.tau[i] < tau_from) continue;
     if (sign * (r.psi[i] - mid) < 0) continue;
     // the first centre at or past the midpoint: interpolate from the one before
-    if (i == 0 || r.tau[i - 1] < tau_from) return r.tau[i];
+    if (i == 0 || r.tau[i - 1] < tau_from) {
+      if (at_first_centre) *at_first_centre = true;
+      return r.tau[i];
+    }
     const double a = r.psi[i - 1], b = r.psi[i];
     const double f = (mid - a) / (b - a);
     return std::exp(std::log(r.tau[i - 1]) + f * (std::log(r.tau[i]) - std::log(r.tau[i - 1])));
@@ -130,7 +135,7 @@ Crossover crossover_of_curve(const std::vector<double>& tau, const std::vector<d
     c.why_not = "the curve does not cover both the early and the late window";
     return c;
   }
-  c.tau_x = crossover_time(c.curve, c.psi_early, c.psi_late, w.early_lo);
+  c.tau_x = crossover_time(c.curve, c.psi_early, c.psi_late, w.early_lo, &c.tau_x_upper_bound);
   c.se_ln_tau_x = NAN;
   if (!std::isfinite(c.tau_x)) c.why_not = "psi(tau) does not cross midway between its early and late values";
   return c;
@@ -175,7 +180,7 @@ Crossover crossover_over_replicas(const std::vector<CurvePoints>& replicas, cons
   c.curve = mean_running_exponent(curves, need);
   c.psi_early = mean_of(early, m); c.se_psi_early = sem_of(early);
   c.psi_late = mean_of(late, m); c.se_psi_late = sem_of(late);
-  c.tau_x = crossover_time(c.curve, c.psi_early, c.psi_late, w.early_lo);
+  c.tau_x = crossover_time(c.curve, c.psi_early, c.psi_late, w.early_lo, &c.tau_x_upper_bound);
   if (!std::isfinite(c.tau_x)) {
     c.why_not = "the mean psi(tau) does not cross midway between its early and late values";
     return c;

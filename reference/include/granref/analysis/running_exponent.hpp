@@ -61,8 +61,12 @@ RunningExponent running_exponent(const std::vector<double>& tau, const std::vect
 RunningExponent mean_running_exponent(const std::vector<RunningExponent>& replicas, int min_replicas = 2);
 
 // tau_x on a running-exponent curve: NaN if psi never crosses psi_mid after
-// tau_from, or if psi_early and psi_late are equal to round-off (1e-9).
-double crossover_time(const RunningExponent& r, double psi_early, double psi_late, double tau_from = 0.0);
+// tau_from, or if psi_early and psi_late are equal to round-off (1e-9). When
+// psi is already at or past psi_mid at the first centre from tau_from, no
+// crossing is seen: that centre is returned, an upper bound on tau_x, and
+// *at_first_centre (where given) is set.
+double crossover_time(const RunningExponent& r, double psi_early, double psi_late, double tau_from = 0.0,
+                      bool* at_first_centre = nullptr);
 
 // Windows of tau for the early and late exponents, and of the estimator.
 struct CrossoverWindows {
@@ -79,6 +83,7 @@ struct Crossover {
   double psi_early_window = NAN, se_psi_early_window = NAN;
   double tau_x = 0;          // NaN: no crossing
   double se_ln_tau_x = 0;    // over replicas, the delta method's (NaN: one replica, or psi not running toward psi_late at tau_x)
+  bool tau_x_upper_bound = false;  // psi past midway already at the first centre: tau_x is that centre, an upper bound (no error)
   bool covers_windows = true;  // the data reach into both the early and the late window
   std::string why_not;       // empty when tau_x is defined
   RunningExponent curve;     // the running exponent it was read from
