@@ -434,6 +434,11 @@ add_test(NAME docs_screen_table
   COMMAND bash ${PROJECT_SOURCE_DIR}/validation/screen/regenerate.sh --check $<TARGET_FILE:granref>
           ${CMAKE_CURRENT_BINARY_DIR}/screen-table)
 set_tests_properties(docs_screen_table PROPERTIES LABELS "docs")
+# The steep passage's detector (validation/screen/passage.py) on curves whose
+# answer is known: Eq. 1 has none, an overshoot has one, noise hides it.
+add_test(NAME screen_passage_detector
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/screen/test_passage.py)
+set_tests_properties(screen_passage_detector PROPERTIES LABELS "docs")
 # docs/validation.md "The rattlers' K from their cages": the committed
 # per-replica table is what validation/campaign/cage_model.py writes now
 # (deterministic: seeded Monte Carlo, the toy, the committed replicas; 54 s).
