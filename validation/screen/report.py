@@ -26,7 +26,10 @@ tau_x, Eq. 1, the criterion and the distance are "-".
   (analysis/running_exponent.hpp), with its error as a factor exp(se ln tau_x);
   "<= 35.5" where psi is past midway already at the first centre (no
   crossing seen: a bound);
-- tau_b: the same for the backbone's K (analysis.json backbone_crossover:
+- rattlers' psi: the rattlers' K alone on [20, 300] (analysis.json
+  rattlers_running_exponent: the mean over the replicas, +- its standard
+  error);
+- tau_b: the same as tau_x for the backbone's K (analysis.json backbone_crossover:
   faster to slower between its windows [1000, 3000] and [1e4, 3e4]), or "-"
   when the analysis cannot locate it;
 - R: how the early K stands to its own tail, K tau^1.8 in the log bin holding
@@ -160,6 +163,8 @@ def variant(folder):
     out["tau_x_bound"] = group.get("tau_x_upper_bound", False)
     out["tau_x_why_not"] = group.get("why_not", "no replica covers both windows")
     out["running"] = group.get("running_exponent")
+    rattlers = analysis.get("rattlers_running_exponent", {})
+    out["rattlers_psi_early"] = (rattlers.get("psi_early"), rattlers.get("se_psi_early"))
     backbone = analysis.get("backbone_crossover", {})
     out["tau_b"], out["se_ln_tau_b"] = backbone.get("tau_x"), backbone.get("se_ln_tau_x")
     out["tau_b_bound"] = backbone.get("tau_x_upper_bound", False)
@@ -242,7 +247,9 @@ def row(v):
     eq1, crit = ("-", "-") if v["short_only"] else (f"{v['eq1_determined']} of {len(v['long'])}",
                                                      f"{v['criterion']} of {len(v['long'])}")
     tb = time_scale(v["tau_b"], v["se_ln_tau_b"], v["tau_b_bound"])
-    return (f"| {name} | {what} | {fmt_mse(v['psi_early'])} | {fmt_mse(v['psi_late'])} | {tx} | {tb} | "
+    rp, rse = v["rattlers_psi_early"]
+    rattlers = "-" if rp is None else (f"{rp:.2f}" if rse is None else f"{rp:.2f} +- {rse:.2f}")
+    return (f"| {name} | {what} | {fmt_mse(v['psi_early'])} | {fmt_mse(v['psi_late'])} | {rattlers} | {tx} | {tb} | "
             f"{fmt_median_range(v['R'], '.2g')} | {fmt_median_range(v['cage'], '.2g')} | "
             f"{eq1} | {crit} | "
             f"{'-' if v['distance'] is None else ('>= ' if v['tau_x_bound'] else '') + format(v['distance'], '.2f')} | "
@@ -254,12 +261,13 @@ def row(v):
             f"{fmt_mse([100 * x for x in v['rattler_K_share']], 0)}% | {v['core_minutes']:.0f} |")
 
 
-HEADER = ("| variant | what moves | psi [20, 300] | psi [3000, 3e4] | tau_x | tau_b | R | median cage (d^3) | "
+HEADER = ("| variant | what moves | psi [20, 300] | psi [3000, 3e4] | rattlers' psi [20, 300] | tau_x | tau_b | R | "
+          "median cage (d^3) | "
           "Eq. 1 tau_c determined | "
           "criterion met | distance from the criterion | sliding share, tau ~ 30 / 300 / 3000 | near-limit share, tau ~ 30 / 300 / 3000 | "
           "K_b / K, tau ~ 300 / 3000 | K_rot / K, tau ~ 3000 | slips: median S, S < 0.1 d | friction at onset | "
           "gap (d) | small slips jammed; long replicas: aftershocks, creeping | rattlers, their share of K | "
-          "cost (core-min) |\n|" + "---|" * 21)
+          "cost (core-min) |\n|" + "---|" * 22)
 
 
 def figure(variants, path):
