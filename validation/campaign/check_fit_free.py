@@ -23,7 +23,9 @@ rescaled spread is at most the assignment's. It fails unless
   2. the verdict is VERDICT;
   3. with --control better, p < 0.05: the curves' own time scales bring
      them closer than shuffled ones do; with not-better, p >= 0.05.
---rotate K assigns each curve the time scale of the curve K places on (a
+Only the curves with a measured time scale join (a replica whose crossover
+is missing or only an upper bound is left out, as analysis.json's left_out
+must say). --rotate K assigns each curve the time scale of the curve K places on (a
 wrong assignment) and checks 2 and 3 on it (1 is skipped: analysis.json
 holds the true assignment's numbers): a claim of "better" that such a
 test also passes is no claim, so the ctest that runs it must fail.
@@ -93,6 +95,14 @@ def main():
     as_good = sum(1 for p in others if rescaled_spread(curves, [scale[k] for k in p], alpha)[0] <= resc)
     p_shuffled = as_good / len(others)
     fails = []
+    # the curves left out are exactly those without a measured time scale (no
+    # crossing, or only a bound), and the rest are all the group's
+    key = "crossover" if a.scale == "tau_x" else "backbone_crossover"
+    unmeasured = [rid for rid in entry["replicas"]
+                  if reps[rid][key]["tau_x"] is None or reps[rid][key].get("tau_x_upper_bound")]
+    if sorted(x["id"] for x in e.get("left_out", [])) != sorted(unmeasured) or \
+            sorted(ids + unmeasured) != sorted(entry["replicas"]):
+        fails.append(f"left out {[x['id'] for x in e.get('left_out', [])]}, without a measured {a.scale}: {unmeasured}")
     if a.rotate % m == 0:
         for name, mine in [("raw_spread", raw), ("rescaled_spread", resc), ("noise_bound", bound),
                            ("noise_points", n_points)]:
