@@ -13,7 +13,7 @@ others are left out), over the replicas of analysis.json's running_exponent
 group (Q = 1, Delta = 10, both windows covered):
 
 - late psi: the regime after the passage, on its own window [3e4, 1e5] (the
-  runs' last half decade, where the rattlers carry > 90% of K): per replica
+  runs' last half decade): per replica
   the least-squares slope of ln K on ln tau over the bins inside it, mean +-
   standard error over the replicas;
 - passage: the centres where the mean running exponent exceeds the late psi
@@ -111,8 +111,12 @@ def detect(tau, psi, se, late, se_late):
     return found
 
 
-def contact_time(folder, rid):
-    return json.load(open(os.path.join(folder, "replicas", rid + ".json")))["derived"]["contacts"]["grain-grain"]["t_c"]
+def replica_json(folder, rid):
+    return json.load(open(os.path.join(folder, "replicas", rid + ".json")))
+
+
+def contact_time(replica):
+    return replica["derived"]["contacts"]["grain-grain"]["t_c"]
 
 
 def backbone_peak(folder):
@@ -123,11 +127,11 @@ def backbone_peak(folder):
     ids = analysis.get("running_exponent", {}).get("replicas", [])
     if not curve.get("tau") or not ids:
         return None
-    k = max(range(len(curve["psi"])), key=lambda i: curve["psi"][i])
-    t_c = contact_time(folder, ids[0])
-    replica = json.load(open(os.path.join(folder, "replicas", ids[0] + ".json")))
+    replica = replica_json(folder, ids[0])
     if replica["parameters"]["contact"].get("normal", "hooke") != "hooke":  # written before model H: always hooke
         return None
+    k = max(range(len(curve["psi"])), key=lambda i: curve["psi"][i])
+    t_c = contact_time(replica)
     return {"variant": os.path.basename(folder.rstrip("/")), "n": len(ids), "psi": curve["psi"][k],
             "se": curve["se"][k], "tau": curve["tau"][k], "t_c": t_c, "at_end": k == len(curve["tau"]) - 1}
 
@@ -136,12 +140,12 @@ def passage(folder):
     analysis = json.load(open(os.path.join(folder, "analysis.json")))
     group = analysis.get("running_exponent", {})
     ids = group.get("replicas", [])
-    rows = {i: [r for r in read_tsv(os.path.join(folder, "replicas", i + ".bins.tsv"))] for i in ids}
+    rows = {i: read_tsv(os.path.join(folder, "replicas", i + ".bins.tsv")) for i in ids}
     late = {i: slope(rows[i], *LATE) for i in ids}
     ids = [i for i in ids if late[i] is not None]
     if not ids:
         return None
-    out = {"variant": os.path.basename(folder.rstrip("/")), "n": len(ids), "t_c": contact_time(folder, ids[0])}
+    out = {"variant": os.path.basename(folder.rstrip("/")), "n": len(ids), "t_c": contact_time(replica_json(folder, ids[0]))}
     lates = [late[i] for i in ids]
     out["late"] = statistics.mean(lates)
     out["se_late"] = statistics.stdev(lates) / math.sqrt(len(lates)) if len(lates) > 1 else 0.0
